@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.25)
+project(quatviz
+  VERSION 0.1.0
+  DESCRIPTION "Seeing and using quaternion geometry, after Hanson's Visualizing Quaternions"
+  LANGUAGES CXX)
+
+option(QUATVIZ_BUILD_TESTS "Build the tests (GoogleTest; Eigen 3.4 as a peer)" ${PROJECT_IS_TOP_LEVEL})
+option(QUATVIZ_BUILD_APPS "Build the quatviz executable" ${PROJECT_IS_TOP_LEVEL})
+option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+set(QUATVIZ_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for every target (e.g. address,undefined)")
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(QuatvizTargets)
+
+add_subdirectory(src/core)
+
+if(QUATVIZ_BUILD_APPS)
+  add_subdirectory(apps/quatviz)
+endif()
+
+if(QUATVIZ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(QuatvizInstall)

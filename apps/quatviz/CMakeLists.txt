@@ -1,0 +1,5 @@
+add_executable(quatviz
+  main.cpp
+  tour.cpp)
+target_link_libraries(quatviz PRIVATE quatviz::core quatviz_build_flags)
+install(TARGETS quatviz RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

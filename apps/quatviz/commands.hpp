@@ -1,0 +1,12 @@
+#pragma once
+// The subcommands of the quatviz executable. Each takes the arguments after its name and
+// returns the process exit status.
+
+#include <span>
+#include <string_view>
+
+namespace qv::app {
+
+int run_tour(std::span<const std::string_view> args);
+
+}  // namespace qv::app

@@ -1,0 +1,58 @@
+// quatviz: the one executable of QuatViz, a dispatcher over subcommands.
+
+#include <cstdio>
+#include <exception>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "commands.hpp"
+#include "quatviz/core/error.hpp"
+
+namespace {
+
+struct Command {
+  std::string_view name;
+  std::string_view help;
+  int (*run)(std::span<const std::string_view>);
+};
+
+constexpr Command kCommands[] = {
+    {"tour", "print a short tour: a rotation as a quaternion, its frame, its projections", qv::app::run_tour},
+};
+
+void print_usage(std::FILE* out) {
+  std::fprintf(out, "usage: quatviz <command> [arguments]\n\ncommands:\n");
+  for (const Command& c : kCommands)
+    std::fprintf(out, "  %-10.*s %.*s\n", int(c.name.size()), c.name.data(), int(c.help.size()), c.help.data());
+  std::fprintf(out, "\n'quatviz <command> --help' describes one command.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string_view> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    print_usage(args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("quatviz 0.1.0\n");
+    return 0;
+  }
+  for (const Command& c : kCommands) {
+    if (c.name != args[0]) continue;
+    try {
+      return c.run(std::span<const std::string_view>(args).subspan(1));
+    } catch (const qv::Error& e) {
+      std::fprintf(stderr, "quatviz %.*s: %s\n", int(c.name.size()), c.name.data(), e.what());
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "quatviz %.*s: internal error: %s\n", int(c.name.size()), c.name.data(), e.what());
+      return 3;
+    }
+  }
+  std::fprintf(stderr, "quatviz: unknown command '%.*s'\n\n", int(args[0].size()), args[0].data());
+  print_usage(stderr);
+  return 2;
+}

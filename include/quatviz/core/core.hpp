@@ -1,0 +1,13 @@
+#pragma once
+/// @file
+/// Everything of quatviz::core in one include.
+
+#include "quatviz/core/double_cover.hpp"
+#include "quatviz/core/error.hpp"
+#include "quatviz/core/exp_log.hpp"
+#include "quatviz/core/mat3.hpp"
+#include "quatviz/core/projection.hpp"
+#include "quatviz/core/quat.hpp"
+#include "quatviz/core/rotation.hpp"
+#include "quatviz/core/sphere.hpp"
+#include "quatviz/core/vec.hpp"

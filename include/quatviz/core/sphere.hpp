@@ -1,0 +1,197 @@
+#pragma once
+/// @file
+/// Points of S^(n−1) ⊂ R^n for any n, of fixed size (Vec<T, N>) or run-time size (spans), and
+/// the notes' SLERP ("Interpolating on Spheres"): the constant-angular-velocity transition
+///   Slerp(n̂1, n̂2, t) = n̂1 sin((1−t)θ)/sin θ + n̂2 sin(tθ)/sin θ,  cos θ = n̂1·n̂2,
+/// computed in the Gram-Schmidt form the notes' remark points to: with p̂ the unit vector of
+/// n̂2 − (n̂1·n̂2) n̂1, Slerp = n̂1 cos(tθ) + p̂ sin(tθ), and θ = 2 atan2(|n̂1−n̂2|, |n̂1+n̂2|).
+/// The two forms agree exactly in exact arithmetic; this one has no 0/0 as θ → 0 and keeps
+/// O(eps) absolute error at every angle. Quaternion slerp with an explicit path choice is here too.
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+
+#include "quatviz/core/error.hpp"
+#include "quatviz/core/quat.hpp"
+#include "quatviz/core/vec.hpp"
+
+namespace qv {
+
+namespace detail {
+
+[[noreturn]] void throw_size_mismatch(const char* function, std::size_t a, std::size_t b);
+
+template <class T>
+T sphere_angle(const T* a, const T* b, std::size_t n) noexcept {
+  T d2 = T(0), s2 = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T d = a[i] - b[i], s = a[i] + b[i];
+    d2 += d * d;
+    s2 += s * s;
+  }
+  return T(2) * std::atan2(std::sqrt(d2), std::sqrt(s2));
+}
+
+// The unit vector perpendicular to unit a that slerp uses when the great circle through a and
+// b is undefined: the basis vector e_k of a's smallest |a_k| (lowest k on ties), made
+// perpendicular to a by one Gram-Schmidt step. |a_k| ≤ 1/sqrt(n) keeps it well conditioned.
+template <class T>
+void perpendicular_unit(const T* a, std::size_t n, T* out) noexcept {
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (std::abs(a[i]) < std::abs(a[k])) k = i;
+  T len2 = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = (i == k ? T(1) : T(0)) - a[k] * a[i];
+    len2 += out[i] * out[i];
+  }
+  const T inv = T(1) / std::sqrt(len2);
+  for (std::size_t i = 0; i < n; ++i) out[i] *= inv;
+}
+
+// Slerp in the Gram-Schmidt form, travelling half_turns·π further along the great circle
+// (so it ends at (−1)^half_turns · b). out may alias neither a nor b.
+template <class T>
+void slerp(const T* a, const T* b, std::size_t n, T t, int half_turns, T* out) noexcept {
+  const T theta = sphere_angle(a, b, n);
+  T c = T(0);
+  for (std::size_t i = 0; i < n; ++i) c += a[i] * b[i];
+  T u2 = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = b[i] - c * a[i];
+    u2 += out[i] * out[i];
+  }
+  // Below this |u| the direction from a to b is round-off, not data: the inputs are identical
+  // or antipodal to within a few ulps, and the great circle is not defined by them.
+  constexpr T kUndefinedDirection = T(4) * std::numeric_limits<T>::epsilon();
+  if (!(u2 > kUndefinedDirection * kUndefinedDirection)) {
+    perpendicular_unit(a, n, out);
+  } else {
+    // A second Gram-Schmidt pass ("twice is enough"): the first leaves a component along a
+    // of about eps/|u|, which near antipodal inputs would take the result off the sphere.
+    T ua = T(0);
+    for (std::size_t i = 0; i < n; ++i) ua += out[i] * a[i];
+    u2 = T(0);
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] -= ua * a[i];
+      u2 += out[i] * out[i];
+    }
+    const T inv = T(1) / std::sqrt(u2);
+    for (std::size_t i = 0; i < n; ++i) out[i] *= inv;
+  }
+  const T phi = t * (theta + T(half_turns) * T(3.14159265358979323846264338327950288L));
+  const T ca = std::cos(phi), sa = std::sin(phi);
+  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * ca + out[i] * sa;
+}
+
+template <class T>
+void nlerp(const T* a, const T* b, std::size_t n, T t, T* out) noexcept {
+  T len2 = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = a[i] + t * (b[i] - a[i]);
+    len2 += out[i] * out[i];
+  }
+  constexpr T kTiny = T(16) * std::numeric_limits<T>::epsilon();
+  if (!(len2 > kTiny * kTiny)) {
+    // The chord passes through the origin (antipodal ends at the middle): fall back to the
+    // deterministic great circle of slerp, which is defined there.
+    slerp(a, b, n, t, 0, out);
+    return;
+  }
+  const T inv = T(1) / std::sqrt(len2);
+  for (std::size_t i = 0; i < n; ++i) out[i] *= inv;
+}
+
+}  // namespace detail
+
+/// The angle between unit vectors a and b of R^N, 2 atan2(|a − b|, |a + b|) ∈ [0, π]:
+/// accurate to a few ulps at every angle (acos(a·b) loses half its digits near 0 and π).
+template <class T, std::size_t N>
+T sphere_angle(const Vec<T, N>& a, const Vec<T, N>& b) noexcept {
+  return detail::sphere_angle(a.data(), b.data(), N);
+}
+
+/// sphere_angle for run-time sized vectors; throws qv::Error when the sizes differ.
+template <class T>
+T sphere_angle(std::span<const T> a, std::span<const T> b) {
+  if (a.size() != b.size()) detail::throw_size_mismatch("sphere_angle", a.size(), b.size());
+  return detail::sphere_angle(a.data(), b.data(), a.size());
+}
+
+/// The notes' SLERP of unit vectors a, b of R^N (points of S^(N−1)) at parameter t: constant
+/// angular speed θ along the great circle, a at t = 0, b at t = 1; t outside [0, 1]
+/// extrapolates along the same great circle. Branches (see the file comment for the form):
+/// θ → 0 needs no series (the form has no division by sin θ). When b − (a·b) a is shorter
+/// than 4 eps, the inputs are identical or antipodal to round-off and the great circle is
+/// undefined; the circle through a and detail::perpendicular_unit(a) is used: for identical
+/// inputs that moves nothing (θ = 0), for antipodal inputs it is a deterministic half circle.
+/// Never NaN for finite unit inputs. Preconditions: |a| = |b| = 1.
+template <class T, std::size_t N>
+Vec<T, N> slerp(const Vec<T, N>& a, const Vec<T, N>& b, T t) noexcept {
+  Vec<T, N> r;
+  detail::slerp(a.data(), b.data(), N, t, 0, r.data());
+  return r;
+}
+
+/// slerp for run-time sized vectors, written to out; throws qv::Error when sizes differ.
+template <class T>
+void slerp(std::span<const T> a, std::span<const T> b, T t, std::span<T> out) {
+  if (a.size() != b.size()) detail::throw_size_mismatch("slerp", a.size(), b.size());
+  if (out.size() != a.size()) detail::throw_size_mismatch("slerp (output)", out.size(), a.size());
+  if (out.data() == a.data() || out.data() == b.data()) throw Error("slerp: the output must not alias an input");
+  detail::slerp(a.data(), b.data(), a.size(), t, 0, out.data());
+}
+
+/// Normalized linear interpolation (a + t(b − a))/|…|: the same path as slerp, not the same
+/// speed. Where the chord passes through the origin (antipodal ends, t = ½) it falls back to
+/// slerp's deterministic circle. Preconditions: |a| = |b| = 1.
+template <class T, std::size_t N>
+Vec<T, N> nlerp(const Vec<T, N>& a, const Vec<T, N>& b, T t) noexcept {
+  Vec<T, N> r;
+  detail::nlerp(a.data(), b.data(), N, t, r.data());
+  return r;
+}
+
+/// nlerp for run-time sized vectors, written to out; throws qv::Error when sizes differ.
+template <class T>
+void nlerp(std::span<const T> a, std::span<const T> b, T t, std::span<T> out) {
+  if (a.size() != b.size()) detail::throw_size_mismatch("nlerp", a.size(), b.size());
+  if (out.size() != a.size()) detail::throw_size_mismatch("nlerp (output)", out.size(), a.size());
+  if (out.data() == a.data() || out.data() == b.data()) throw Error("nlerp: the output must not alias an input");
+  detail::nlerp(a.data(), b.data(), a.size(), t, out.data());
+}
+
+/// Which of the two great-circle arcs between quaternions a and ±b to follow.
+enum class QuatPath {
+  kRaw,       ///< the points of S^3 as given: a to b, even when a·b < 0 (the notes' curves)
+  kShortest,  ///< rotations: b is negated when a·b < 0, so the rotation turns by at most π
+};
+
+/// SLERP of unit quaternions with an explicit path: kRaw is the S^N slerp of (w, x, y, z);
+/// kShortest first replaces b by −b when a·b < 0 (a·b = 0 keeps b). extra_spins ≥ 0 adds that
+/// many full turns (2π of rotation, π on S^3) to the rotation, as GLM's slerp(x, y, a, k):
+/// the end is then (−1)^extra_spins times the chosen b, the same rotation. Antipodal and
+/// identical inputs as for the vector slerp. Preconditions: |a| = |b| = 1.
+template <class T>
+Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, QuatPath path, int extra_spins = 0) noexcept {
+  const Vec4<T> va = a.to_vec4();
+  Vec4<T> vb = b.to_vec4();
+  if (path == QuatPath::kShortest && dot(va, vb) < T(0)) vb = -vb;
+  Vec4<T> r;
+  detail::slerp(va.data(), vb.data(), 4, t, extra_spins, r.data());
+  return Quat<T>::from_vec4(r);
+}
+
+/// nlerp of unit quaternions with the same path choice as slerp.
+template <class T>
+Quat<T> nlerp(const Quat<T>& a, const Quat<T>& b, T t, QuatPath path) noexcept {
+  const Vec4<T> va = a.to_vec4();
+  Vec4<T> vb = b.to_vec4();
+  if (path == QuatPath::kShortest && dot(va, vb) < T(0)) vb = -vb;
+  return Quat<T>::from_vec4(nlerp(va, vb, t));
+}
+
+}  // namespace qv

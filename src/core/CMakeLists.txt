@@ -1,0 +1,6 @@
+# quatviz::core: the algebra of the notes. C++ standard library only.
+quatviz_add_library(core
+  SOURCES
+    error.cpp
+    exp_log.cpp
+    rotation.cpp)

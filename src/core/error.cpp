@@ -1,0 +1,48 @@
+// Out-of-line throw helpers, so that the inline hot paths carry only a call on their cold
+// branch, and the message formatting lives in one place.
+
+#include <cstdio>
+#include <string>
+
+#include "quatviz/core/error.hpp"
+#include "quatviz/core/projection.hpp"
+#include "quatviz/core/quat.hpp"
+#include "quatviz/core/sphere.hpp"
+
+namespace qv {
+
+namespace {
+std::string format_double(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+}  // namespace
+
+std::string to_string(const Quat<double>& q) {
+  return "(" + format_double(q.w) + ", " + format_double(q.x) + ", " + format_double(q.y) + ", " +
+         format_double(q.z) + ")";
+}
+
+namespace detail {
+
+void throw_not_invertible(const char* what, double w, double x, double y, double z) {
+  throw Error(std::string("cannot ") + what + " the quaternion " + to_string(Quat<double>{w, x, y, z}) +
+              ": its norm is zero or not finite");
+}
+
+void throw_size_mismatch(const char* function, std::size_t a, std::size_t b) {
+  throw Error(std::string(function) + ": sizes differ (" + std::to_string(a) + " and " + std::to_string(b) + ")");
+}
+
+void throw_lift_outside_ball(const char* function, double length) {
+  throw Error(std::string(function) + ": the vector part has length " + format_double(length) +
+              " > 1, so no point of the unit sphere projects there");
+}
+
+void throw_not_finite(const char* function) {
+  throw Error(std::string(function) + ": an input component is NaN or infinite");
+}
+
+}  // namespace detail
+}  // namespace qv

@@ -1,0 +1,45 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per module, its files mirroring the module's headers.
+file(GLOB core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+find_package(Eigen3 3.4 QUIET NO_MODULE)
+if(NOT Eigen3_FOUND)
+  # Eigen is the peer the core is cross-checked against; scripts/setup installs it.
+  message(WARNING "Eigen 3.4 not found (Debian: libeigen3-dev): the Eigen peer test is skipped")
+  list(FILTER core_test_sources EXCLUDE REGEX "eigen_peer_test\\.cpp$")
+endif()
+add_executable(quatviz_core_tests ${core_test_sources})
+target_link_libraries(quatviz_core_tests PRIVATE quatviz::core GTest::gtest_main quatviz_build_flags)
+if(Eigen3_FOUND)
+  target_link_libraries(quatviz_core_tests PRIVATE Eigen3::Eigen)
+endif()
+gtest_discover_tests(quatviz_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
+
+# Each public header compiles on its own (rtm's check): one translation unit per header, built
+# by a test so that a failure is reported as one.
+file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/include/quatviz/*.hpp)
+set(header_check_sources)
+foreach(header IN LISTS public_headers)
+  string(MAKE_C_IDENTIFIER ${header} name)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n")
+  list(APPEND header_check_sources ${source})
+endforeach()
+add_library(quatviz_header_check OBJECT EXCLUDE_FROM_ALL ${header_check_sources})
+target_link_libraries(quatviz_header_check PRIVATE quatviz::core quatviz_build_flags)
+add_test(NAME headers_compile_alone
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target quatviz_header_check)
+set_tests_properties(headers_compile_alone PROPERTIES LABELS build)
+
+# The installed package works for a consumer: install into a scratch prefix, then configure,
+# build and run examples/ against it with find_package(quatviz).
+add_test(NAME examples_against_installed_package
+  COMMAND ${CMAKE_COMMAND}
+    -DQUATVIZ_BUILD_DIR=${PROJECT_BINARY_DIR}
+    -DQUATVIZ_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples
+    -DSCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_package
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/examples_against_install.cmake)
+set_tests_properties(examples_against_installed_package PROPERTIES LABELS install)
