@@ -6,13 +6,12 @@
 #include <string>
 
 #include "quatviz/core/error.hpp"
-#include "vector_norm.hpp"
 
 namespace qv {
 
 template <class T>
 Quat<T> exp(const Quat<T>& q) noexcept {
-  const T n = detail::vector_norm(q.x, q.y, q.z);
+  const T n = stable_norm(q.vec());
   const T e = std::exp(q.w);
   const T s = detail::sinc(n);
   // Zero components stay zero even when e^w overflows (∞ · 0 would be NaN).
@@ -25,7 +24,7 @@ Quat<T> log(const Quat<T>& q) {
   if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
     throw Error("log: the quaternion " + to_string(Quat<double>{double(q.w), double(q.x), double(q.y), double(q.z)}) +
                 " is not finite");
-  const T n = detail::vector_norm(q.x, q.y, q.z);
+  const T n = stable_norm(q.vec());
   const T r = std::hypot(q.w, n);
   if (r == T(0)) throw Error("log: the zero quaternion has no logarithm (log 0 = -infinity)");
   const T angle = std::atan2(n, q.w);
@@ -36,14 +35,14 @@ Quat<T> log(const Quat<T>& q) {
 
 template <class T>
 Quat<T> exp_map(const Vec3<T>& v) noexcept {
-  const T n = detail::vector_norm(v[0], v[1], v[2]);
+  const T n = stable_norm(v);
   const T s = detail::sinc(n);
   return Quat<T>{std::cos(n), v[0] * s, v[1] * s, v[2] * s};
 }
 
 template <class T>
 Vec3<T> log_map(const Quat<T>& q) noexcept {
-  const T n = detail::vector_norm(q.x, q.y, q.z);
+  const T n = stable_norm(q.vec());
   if (n == T(0)) return Vec3<T>{{q.w < T(0) ? std::numbers::pi_v<T> : T(0), T(0), T(0)}};
   const T k = std::atan2(n, q.w) / n;
   return Vec3<T>{{q.x * k, q.y * k, q.z * k}};

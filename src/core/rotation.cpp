@@ -10,7 +10,6 @@
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"
-#include "vector_norm.hpp"
 
 namespace qv {
 
@@ -158,7 +157,7 @@ template <class T>
 Quat<T> from_axis_angle(const Vec3<T>& axis, T angle) {
   if (!std::isfinite(angle) || !std::isfinite(axis[0]) || !std::isfinite(axis[1]) || !std::isfinite(axis[2]))
     throw Error("from_axis_angle: the axis or the angle is NaN or infinite");
-  const T n = detail::vector_norm(axis[0], axis[1], axis[2]);
+  const T n = stable_norm(axis);
   if (n == T(0)) {
     if (angle == T(0)) return Quat<T>::identity();
     throw Error("from_axis_angle: the axis is the zero vector but the angle is " + format_value(double(angle)));
@@ -169,7 +168,7 @@ Quat<T> from_axis_angle(const Vec3<T>& axis, T angle) {
 
 template <class T>
 AxisAngle<T> to_axis_angle(const Quat<T>& q) noexcept {
-  const T n = detail::vector_norm(q.x, q.y, q.z);
+  const T n = stable_norm(q.vec());
   AxisAngle<T> r;
   r.angle = T(2) * std::atan2(n, q.w);
   if (n > T(0)) r.axis = q.vec() / n;

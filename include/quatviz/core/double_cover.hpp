@@ -50,7 +50,7 @@ T geodesic_distance(const Quat<T>& a, const Quat<T>& b) noexcept {
 template <class T>
 T rotation_angle(const Quat<T>& a, const Quat<T>& b) noexcept {
   const Quat<T> r = conjugate(a) * b;
-  return T(2) * std::atan2(norm(r.vec()), std::abs(r.w));
+  return T(2) * std::atan2(stable_norm(r.vec()), std::abs(r.w));
 }
 
 }  // namespace qv
