@@ -75,23 +75,29 @@ void parallel_lift(const T* v, std::size_t m, Hemisphere h, T* out) {
 template <class T>
 bool stereographic_project(const T* p, std::size_t m, T* out) noexcept {
   const T q0 = p[0];
-  T r2 = T(0);
-  for (std::size_t i = 0; i < m; ++i) r2 += p[i + 1] * p[i + 1];
-  // 1 + q0 cancels catastrophically near the south pole; there 1 + q0 = |q⃗|²/(1 − q0) on
-  // the sphere, which keeps full relative accuracy.
-  T scale;
-  if (q0 >= T(0)) scale = T(1) / (T(1) + q0);
-  else scale = r2 > T(0) ? (T(1) - q0) / r2 : std::numeric_limits<T>::infinity();
-  bool finite = std::isfinite(scale);
-  for (std::size_t i = 0; i < m && finite; ++i) {
-    out[i] = p[i + 1] * scale;
-    finite = std::isfinite(out[i]);
+  const T r = detail::stable_norm(p + 1, m);
+  // 1 + q0 cancels catastrophically near the south pole; there 1 + q0 = |q⃗|²/(1 − q0) on the
+  // sphere, which keeps full relative accuracy. It is applied as (q⃗/|q⃗|)·((1 − q0)/|q⃗|) so that
+  // |q⃗|² cannot underflow before the quotient does.
+  bool finite = true;
+  if (q0 >= T(0)) {
+    const T scale = T(1) / (T(1) + q0);
+    for (std::size_t i = 0; i < m; ++i) out[i] = p[i + 1] * scale;
+  } else if (r > T(0)) {
+    const T scale = (T(1) - q0) / r;
+    finite = std::isfinite(scale);
+    for (std::size_t i = 0; i < m && finite; ++i) {
+      out[i] = (p[i + 1] / r) * scale;
+      finite = std::isfinite(out[i]);
+    }
+  } else {
+    finite = false;
   }
   if (finite) return false;
   constexpr T kInf = std::numeric_limits<T>::infinity();
   for (std::size_t i = 0; i < m; ++i) {
     const T c = p[i + 1];
-    out[i] = r2 > T(0) ? (c > T(0) ? kInf : (c < T(0) ? -kInf : T(0))) : kInf;
+    out[i] = r > T(0) ? (c > T(0) ? kInf : (c < T(0) ? -kInf : T(0))) : kInf;
   }
   return true;
 }

@@ -110,23 +110,34 @@ T norm(const Vec<T, N>& a) noexcept {
   return std::sqrt(squared_norm(a));
 }
 
+namespace detail {
+
+// The stable norm of p[0..n), see stable_norm.
+template <class T>
+T stable_norm(const T* p, std::size_t n) noexcept {
+  T s2 = T(0);
+  for (std::size_t i = 0; i < n; ++i) s2 += p[i] * p[i];
+  if (s2 >= std::numeric_limits<T>::min() && s2 <= std::numeric_limits<T>::max()) return std::sqrt(s2);
+  if (std::isnan(s2)) return s2;
+  T m = T(0);
+  for (std::size_t i = 0; i < n; ++i) m = std::max(m, std::abs(p[i]));
+  if (m == T(0) || std::isinf(m)) return m;
+  T r2 = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T c = p[i] / m;
+    r2 += c * c;
+  }
+  return m * std::sqrt(r2);
+}
+
+}  // namespace detail
+
 /// |a| without spurious underflow or overflow (Eigen's stableNorm): the plain sqrt of the sum of
 /// squares when that sum is a normal number, else the sum rescaled by the largest |a_i|. So a
 /// vector as short as the smallest subnormal still has its length, not 0. NaN in, NaN out.
 template <class T, std::size_t N>
 T stable_norm(const Vec<T, N>& a) noexcept {
-  const T s2 = squared_norm(a);
-  if (s2 >= std::numeric_limits<T>::min() && s2 <= std::numeric_limits<T>::max()) return std::sqrt(s2);
-  if (std::isnan(s2)) return s2;
-  T m = T(0);
-  for (std::size_t i = 0; i < N; ++i) m = std::max(m, std::abs(a[i]));
-  if (m == T(0) || std::isinf(m)) return m;
-  T r2 = T(0);
-  for (std::size_t i = 0; i < N; ++i) {
-    const T c = a[i] / m;
-    r2 += c * c;
-  }
-  return m * std::sqrt(r2);
+  return detail::stable_norm(a.data(), N);
 }
 
 /// a / |a|; precondition |a| > 0 (a zero vector gives non-finite components).
