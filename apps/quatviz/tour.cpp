@@ -15,12 +15,15 @@ namespace qv::app {
 
 namespace {
 
+// Rounds values that print as ±0.000000 to +0, so round-off does not show as "-0.000000".
+double tidy(double v) { return std::abs(v) < 5e-7 ? 0.0 : v; }
+
 void print_quat(const char* label, const Quatd& q) {
-  std::printf("  %-28s (%+.6f, %+.6f, %+.6f, %+.6f)\n", label, q.w, q.x, q.y, q.z);
+  std::printf("  %-28s (%+.6f, %+.6f, %+.6f, %+.6f)\n", label, tidy(q.w), tidy(q.x), tidy(q.y), tidy(q.z));
 }
 
 void print_vec(const char* label, const Vec3<double>& v) {
-  std::printf("  %-28s (%+.6f, %+.6f, %+.6f)\n", label, v[0], v[1], v[2]);
+  std::printf("  %-28s (%+.6f, %+.6f, %+.6f)\n", label, tidy(v[0]), tidy(v[1]), tidy(v[2]));
 }
 
 }  // namespace
@@ -46,7 +49,7 @@ int run_tour(std::span<const std::string_view> args) {
   std::printf("2. q is a frame: its 3x3 matrix has the rotated x, y, z axes as columns.\n");
   std::printf("   This rotation carries x to y, y to z and z to x:\n");
   const Mat3<double> m = to_matrix(q);
-  for (int r = 0; r < 3; ++r) std::printf("     [%+.6f %+.6f %+.6f]\n", m(r, 0), m(r, 1), m(r, 2));
+  for (int r = 0; r < 3; ++r) std::printf("     [%+.6f %+.6f %+.6f]\n", tidy(m(r, 0)), tidy(m(r, 1)), tidy(m(r, 2)));
   std::printf("   and back to a quaternion (Shepperd's method): ");
   const Quatd back = from_matrix(m);
   std::printf("(%+.6f, %+.6f, %+.6f, %+.6f)\n\n", back.w, back.x, back.y, back.z);
@@ -56,7 +59,7 @@ int run_tour(std::span<const std::string_view> args) {
   for (int k = 0; k <= 8; ++k) {
     const double t = k * kPi / 2.0;
     const Quatd g = from_axis_angle(axis, t);
-    std::printf("     theta = %4.2f pi   q0 = %+.4f   |q_vec| = %.4f\n", t / kPi, g.w, norm(g.vec()));
+    std::printf("     theta = %4.2f pi   q0 = %+.4f   |q_vec| = %.4f\n", t / kPi, tidy(g.w), norm(g.vec()));
   }
   std::printf("\n");
 
