@@ -11,20 +11,18 @@
 
 namespace qv {
 
-namespace {
-std::string format_double(double v) {
+std::string to_string(const Quat<double>& q) {
+  return "(" + detail::format_number(q.w) + ", " + detail::format_number(q.x) + ", " + detail::format_number(q.y) + ", " +
+         detail::format_number(q.z) + ")";
+}
+
+namespace detail {
+
+std::string format_number(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
 }
-}  // namespace
-
-std::string to_string(const Quat<double>& q) {
-  return "(" + format_double(q.w) + ", " + format_double(q.x) + ", " + format_double(q.y) + ", " +
-         format_double(q.z) + ")";
-}
-
-namespace detail {
 
 void throw_not_invertible(const char* what, double w, double x, double y, double z) {
   throw Error(std::string("cannot ") + what + " the quaternion " + to_string(Quat<double>{w, x, y, z}) +
@@ -36,7 +34,7 @@ void throw_size_mismatch(const char* function, std::size_t a, std::size_t b) {
 }
 
 void throw_lift_outside_ball(const char* function, double length) {
-  throw Error(std::string(function) + ": the vector part has length " + format_double(length) +
+  throw Error(std::string(function) + ": the vector part has length " + format_number(length) +
               " > 1, so no point of the unit sphere projects there");
 }
 

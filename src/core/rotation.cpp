@@ -15,12 +15,6 @@ namespace qv {
 
 namespace {
 
-std::string format_value(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 template <class T>
 bool all_finite(const Mat3<T>& m) noexcept {
   return std::all_of(m.e.begin(), m.e.end(), [](T v) { return std::isfinite(v); });
@@ -31,7 +25,7 @@ void require_proper(const Mat3<T>& m, const char* function) {
   if (!all_finite(m)) throw Error(std::string(function) + ": the matrix has a NaN or infinite entry");
   const T det = determinant(m);
   if (!(det > T(0)))
-    throw Error(std::string(function) + ": the matrix has determinant " + format_value(double(det)) +
+    throw Error(std::string(function) + ": the matrix has determinant " + detail::format_number(double(det)) +
                 (det < T(0) ? " < 0 (a reflection, not a rotation)" : " (singular, not a rotation)"));
 }
 
@@ -147,8 +141,8 @@ Quat<T> from_matrix(const Mat3<T>& m, MatrixRepair repair, T tolerance) {
   const T error = orthonormality_error(m);
   if (error <= tolerance) return shepperd(m);
   if (repair == MatrixRepair::kReject)
-    throw Error("from_matrix: the matrix is not orthonormal: max |(M^T M - I)_ij| = " + format_value(double(error)) +
-                " > tolerance " + format_value(double(tolerance)) +
+    throw Error("from_matrix: the matrix is not orthonormal: max |(M^T M - I)_ij| = " + detail::format_number(double(error)) +
+                " > tolerance " + detail::format_number(double(tolerance)) +
                 " (pass MatrixRepair::kNearestRotation to use the nearest rotation)");
   return shepperd(nearest_rotation(m));
 }
@@ -160,7 +154,7 @@ Quat<T> from_axis_angle(const Vec3<T>& axis, T angle) {
   const T n = stable_norm(axis);
   if (n == T(0)) {
     if (angle == T(0)) return Quat<T>::identity();
-    throw Error("from_axis_angle: the axis is the zero vector but the angle is " + format_value(double(angle)));
+    throw Error("from_axis_angle: the axis is the zero vector but the angle is " + detail::format_number(double(angle)));
   }
   const T h = angle / T(2);
   return Quat<T>::from_scalar_vector(std::cos(h), axis * (std::sin(h) / n));

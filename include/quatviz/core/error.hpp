@@ -15,4 +15,9 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+namespace detail {
+/// `v` with 17 significant digits ("%.17g"), the form error messages quote values in.
+std::string format_number(double v);
+}  // namespace detail
+
 }  // namespace qv
