@@ -2,5 +2,7 @@
 quatviz_add_library(core
   SOURCES
     error.cpp
+    pyramid.cpp
+    spline.cpp
     exp_log.cpp
     rotation.cpp)

@@ -1,0 +1,118 @@
+#pragma once
+/// @file
+/// The interpolator L(a, b, t) of the notes' "Spline Families" as a small policy object, so that
+/// one construction (de Casteljau, Schlag's cubics, the piecewise splines) draws the plane, the
+/// sphere and the quaternion pictures alike:
+///  - Lerp:  L(a, b, t) = a(1 − t) + bt on R^n (Vec) or R^4 (Quat);
+///  - Slerp: the spherical interpolator on S^n (Vec) or S^3 (Quat, with a QuatPath);
+///  - Nlerp: lerp then normalize, for comparison.
+/// Each policy also gives the distance that chord-length knot spacings use, and, where the space
+/// has one, `tangent(a, b)` (the log, a vector at a pointing to b) and `offset(a, v)` (the exp,
+/// inverse of tangent), which Squad and Kochanek–Bartels need to place their inner points.
+
+#include <cstddef>
+#include <type_traits>
+
+#include "quatviz/core/double_cover.hpp"
+#include "quatviz/core/exp_log.hpp"
+#include "quatviz/core/quat.hpp"
+#include "quatviz/core/sphere.hpp"
+#include "quatviz/core/vec.hpp"
+
+namespace qv {
+
+/// The scalar type of a point type: T for Vec<T, N> and for Quat<T>.
+template <class P>
+struct scalar_of;
+template <class T, std::size_t N>
+struct scalar_of<Vec<T, N>> {
+  using type = T;
+};
+template <class T>
+struct scalar_of<Quat<T>> {
+  using type = T;
+};
+template <class P>
+using scalar_t = typename scalar_of<P>::type;
+
+/// The Euclidean interpolator a + t (b − a), on R^n (Vec) or on R^4 (Quat, no normalization).
+template <class P>
+struct Lerp {
+  using Scalar = scalar_t<P>;
+  using Tangent = P;
+  static constexpr bool kHasTangents = true;
+
+  /// a + t (b − a); t outside [0, 1] extrapolates along the line.
+  P operator()(const P& a, const P& b, Scalar t) const noexcept { return a + (b - a) * t; }
+  /// |b − a|, the chord length.
+  Scalar distance(const P& a, const P& b) const noexcept { return norm(b - a); }
+  /// b − a.
+  Tangent tangent(const P& a, const P& b) const noexcept { return b - a; }
+  /// a + v.
+  P offset(const P& a, const Tangent& v) const noexcept { return a + v; }
+};
+
+/// The spherical interpolator on S^(N−1): the notes' SLERP (sphere.hpp). No tangents: a tangent
+/// at one point of S^n is not a tangent at another without a transport, so Squad and
+/// Kochanek–Bartels are offered on R^n and on the quaternions, not on S^n.
+template <class P>
+struct Slerp;
+
+template <class T, std::size_t N>
+struct Slerp<Vec<T, N>> {
+  using Scalar = T;
+  static constexpr bool kHasTangents = false;
+
+  /// slerp(a, b, t), extrapolating along the great circle.
+  Vec<T, N> operator()(const Vec<T, N>& a, const Vec<T, N>& b, T t) const noexcept { return slerp(a, b, t); }
+  /// The great-circle angle.
+  T distance(const Vec<T, N>& a, const Vec<T, N>& b) const noexcept { return sphere_angle(a, b); }
+};
+
+/// SLERP of unit quaternions with a fixed path choice. The default, QuatPath::kRaw, treats
+/// control points as the notes do, as points of S^3: unflip them first (double_cover.hpp) when
+/// they stand for rotations and neighbours should take the short way.
+template <class T>
+struct Slerp<Quat<T>> {
+  using Scalar = T;
+  using Tangent = Vec3<T>;
+  static constexpr bool kHasTangents = true;
+  QuatPath path = QuatPath::kRaw;
+
+  /// slerp(a, b, t, path), extrapolating along the great circle.
+  Quat<T> operator()(const Quat<T>& a, const Quat<T>& b, T t) const noexcept { return slerp(a, b, t, path); }
+  /// The geodesic distance on S^3 (sign-sensitive, as the raw path is).
+  T distance(const Quat<T>& a, const Quat<T>& b) const noexcept { return geodesic_distance(a, b); }
+  /// log(a⁻¹ b) in the half-angle convention of log_map: the body-frame vector from a to b.
+  Tangent tangent(const Quat<T>& a, const Quat<T>& b) const noexcept { return log_map(conjugate(a) * b); }
+  /// a exp(v), the inverse of tangent.
+  Quat<T> offset(const Quat<T>& a, const Tangent& v) const noexcept { return a * exp_map(v); }
+};
+
+/// Lerp, then normalize: the same path as Slerp at a different speed; falls back to Slerp's
+/// deterministic circle where the chord passes through the origin.
+template <class P>
+struct Nlerp;
+
+template <class T, std::size_t N>
+struct Nlerp<Vec<T, N>> {
+  using Scalar = T;
+  static constexpr bool kHasTangents = false;
+  /// nlerp(a, b, t).
+  Vec<T, N> operator()(const Vec<T, N>& a, const Vec<T, N>& b, T t) const noexcept { return nlerp(a, b, t); }
+  /// The great-circle angle.
+  T distance(const Vec<T, N>& a, const Vec<T, N>& b) const noexcept { return sphere_angle(a, b); }
+};
+
+template <class T>
+struct Nlerp<Quat<T>> {
+  using Scalar = T;
+  static constexpr bool kHasTangents = false;
+  QuatPath path = QuatPath::kRaw;
+  /// nlerp(a, b, t, path).
+  Quat<T> operator()(const Quat<T>& a, const Quat<T>& b, T t) const noexcept { return nlerp(a, b, t, path); }
+  /// The geodesic distance on S^3.
+  T distance(const Quat<T>& a, const Quat<T>& b) const noexcept { return geodesic_distance(a, b); }
+};
+
+}  // namespace qv

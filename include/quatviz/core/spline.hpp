@@ -1,0 +1,365 @@
+#pragma once
+/// @file
+/// Piecewise curves through (or near) n control points, in any space the interpolator L gives:
+/// the notes' plane (Lerp on R^2), sphere (Slerp on S^2) and quaternion (Slerp on S^3) splines
+/// are one class. The global parameter x runs over [0, S] with S segments (segment k over
+/// [k, k + 1], local t = x − k, the last sample x = S belonging to the last segment at t = 1), or
+/// over the key times when the spline is built with times (segment k over its own time span).
+///
+/// | scheme       | segment k uses                 | ends and S                                       |
+/// | ------------ | ------------------------------ | ------------------------------------------------ |
+/// | slerp        | p_k → p_{k+1}                  | open S = n−1; closed S = n                       |
+/// | bezier       | p_{3k} … p_{3k+3}              | open only; n = 3m + 1, S = m                     |
+/// | catmull-rom  | 4 points, runs middle two      | open S = n−3 (p_k…p_{k+3}); extrapolate, clamp   |
+/// |              |                                | S = n−1 (p_{k−1}…p_{k+2}, phantom ends); closed S = n |
+/// | bspline      | 4 points                       | open S = n−3; closed S = n                        |
+/// | decasteljau  | all n points                   | open only; S = 1                                  |
+/// | squad, kochanek-bartels | keys p_k → p_{k+1} with inner points from tangents | open = extrapolate S = n−1; clamp S = n−1; closed S = n |
+///
+/// Phantom end points: "extrapolate" continues p_1 → p_0 along the interpolator's path to
+/// L(p_0, p_1, −1) (the great circle on spheres), "clamp" repeats the end point.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quatviz/core/error.hpp"
+#include "quatviz/core/interpolators.hpp"
+#include "quatviz/core/pyramid.hpp"
+
+namespace qv {
+
+/// The curve constructions. kMinAccel (the optimizing spline of Barr et al.) is built by
+/// QuatCurve (quat_curve.hpp), on quaternions only.
+enum class SplineScheme { kSlerp, kBezier, kCatmullRom, kBSpline, kDeCasteljau, kSquad, kKochanekBartels, kMinAccel };
+
+/// What happens at the first and last control points (see the table above).
+enum class SplineEnds { kOpen, kExtrapolate, kClamp, kClosed };
+
+/// Catmull-Rom knot spacing t_{j+1} − t_j = d(p_j, p_{j+1})^α: uniform α = 0, centripetal
+/// α = ½, chordal α = 1, d the interpolator's distance (chord on R^n, great-circle angle on S^n).
+enum class KnotSpacing { kUniform, kCentripetal, kChordal };
+
+/// The name the command line uses: "slerp", "bezier", "catmull-rom", "bspline", "decasteljau",
+/// "squad", "kochanek-bartels", "min-accel".
+std::string_view to_string(SplineScheme scheme) noexcept;
+/// "open", "extrapolate", "clamp", "closed".
+std::string_view to_string(SplineEnds ends) noexcept;
+/// "uniform", "centripetal", "chordal".
+std::string_view to_string(KnotSpacing spacing) noexcept;
+/// Parses a scheme name; throws qv::Error naming the string and listing the valid ones.
+SplineScheme parse_spline_scheme(std::string_view name);
+/// Parses an ends name; throws qv::Error naming the string and listing the valid ones.
+SplineEnds parse_spline_ends(std::string_view name);
+/// Parses a spacing name; throws qv::Error naming the string and listing the valid ones.
+KnotSpacing parse_knot_spacing(std::string_view name);
+
+/// Throws qv::Error, saying what is needed, when n control points cannot make this scheme with
+/// these ends (too few points, Bezier's n ≠ 3m + 1, an end condition the scheme does not have).
+void check_spline_points(SplineScheme scheme, SplineEnds ends, std::size_t n);
+
+/// The number of segments S of a scheme with these ends over n (valid) control points.
+std::size_t spline_segment_count(SplineScheme scheme, SplineEnds ends, std::size_t n) noexcept;
+
+/// The options of a spline.
+template <class T>
+struct SplineOptions {
+  SplineScheme scheme = SplineScheme::kCatmullRom;
+  SplineEnds ends = SplineEnds::kOpen;
+  KnotSpacing spacing = KnotSpacing::kUniform;  ///< Catmull-Rom without times only
+  T tension = 0, continuity = 0, bias = 0;      ///< Kochanek–Bartels only
+  /// Closed curves built with times: the duration of the whole loop, so the last key's segment
+  /// back to the first ends at times[0] + period. Must exceed times.back() − times.front().
+  T period = 0;
+};
+
+namespace detail {
+[[noreturn]] void throw_bad_times(std::size_t key, double time, double previous);
+[[noreturn]] void throw_spline_needs_tangents(SplineScheme scheme);
+}  // namespace detail
+
+/// A piecewise curve over control points, with interpolator L (Lerp, Slerp, Nlerp).
+template <class P, class L>
+class Spline {
+ public:
+  using T = typename L::Scalar;
+
+  /// One segment: its control points (`count` of them from `first` in the flat point list), its
+  /// pyramid, and the affine map from the global parameter x ∈ [x_begin, x_end] to the pyramid's s.
+  struct Segment {
+    std::size_t first = 0, count = 0;
+    Pyramid<T> pyramid = Pyramid<T>::bernstein(1);
+    T x_begin = 0, x_end = 1;
+    T s_begin = 0, s_per_x = 1;
+  };
+
+  /// Where a global parameter falls: the segment and the pyramid parameter s there.
+  struct Location {
+    std::size_t segment = 0;
+    T s = 0;
+  };
+
+  /// Builds the spline. `times` (empty, or one per control point, strictly increasing and
+  /// finite) make x a time: each scheme then uses them as its knots (Catmull-Rom's Barry–Goldman
+  /// knots, B-spline's de Boor knots, the local span of every other segment), so non-uniform
+  /// keys are handled as such. Errors (qv::Error, naming the problem): see check_spline_points;
+  /// times of the wrong count, not finite or not increasing (naming the key); a closed timed
+  /// curve without a long enough period; Squad or Kochanek–Bartels with an interpolator that
+  /// has no tangents (Slerp on S^n); kMinAccel (use QuatCurve).
+  Spline(std::span<const P> points, const SplineOptions<T>& options, L interp = {}, std::span<const T> times = {})
+      : interp_(interp), options_(options), timed_(!times.empty()) {
+    build(points, times);
+  }
+
+  std::size_t segment_count() const noexcept { return segments_.size(); }
+  /// The first value of the global parameter: 0, or the time where the curve starts.
+  T domain_begin() const noexcept { return segments_.front().x_begin; }
+  /// The last value of the global parameter: S, or the time where the curve ends.
+  T domain_end() const noexcept { return segments_.back().x_end; }
+  bool timed() const noexcept { return timed_; }
+  const SplineOptions<T>& options() const noexcept { return options_; }
+  const L& interpolator() const noexcept { return interp_; }
+  const Segment& segment(std::size_t k) const noexcept { return segments_[k]; }
+  /// The control points segment k is built on (phantom and inner points included).
+  std::span<const P> segment_points(std::size_t k) const noexcept {
+    return std::span<const P>(points_).subspan(segments_[k].first, segments_[k].count);
+  }
+
+  /// The segment holding x and the pyramid parameter there. Outside the domain the first or
+  /// last segment is used, so evaluation extrapolates; a joint belongs to the segment after it,
+  /// except domain_end, which belongs to the last.
+  Location locate(T x) const noexcept {
+    std::size_t k;
+    if (uniform_) {
+      const T f = std::floor(x - segments_.front().x_begin);
+      k = f <= T(0) ? 0 : std::min(std::size_t(f), segments_.size() - 1);
+    } else {
+      auto it = std::upper_bound(starts_.begin(), starts_.end(), x);
+      k = it == starts_.begin() ? 0 : std::size_t(it - starts_.begin()) - 1;
+      k = std::min(k, segments_.size() - 1);
+    }
+    return Location{k, s_at(k, x)};
+  }
+
+  /// The pyramid parameter of segment k at global parameter x (extrapolating past its span).
+  T s_at(std::size_t k, T x) const noexcept {
+    const Segment& g = segments_[k];
+    return g.s_begin + (x - g.x_begin) * g.s_per_x;
+  }
+
+  /// Segment k's own construction at pyramid parameter s.
+  P evaluate_segment(std::size_t k, T s) const { return evaluate_pyramid(segments_[k].pyramid, segment_points(k), s, interp_); }
+
+  /// The curve at global parameter x (extrapolating outside the domain).
+  P operator()(T x) const {
+    const Location at = locate(x);
+    return evaluate_segment(at.segment, at.s);
+  }
+
+  /// N samples at x = begin + (end − begin) k / (N − 1), k = 0 … N − 1 (one sample: begin).
+  void sample_uniform(std::span<P> out) const {
+    const T a = domain_begin(), b = domain_end();
+    const std::size_t n = out.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const T x = n == 1 ? a : (i + 1 == n ? b : a + (b - a) * T(i) / T(n - 1));
+      out[i] = (*this)(x);
+    }
+  }
+
+  /// The curve at each x of xs, into out (same size; throws qv::Error otherwise).
+  void sample(std::span<const T> xs, std::span<P> out) const {
+    if (xs.size() != out.size()) throw Error("Spline::sample: " + std::to_string(xs.size()) + " parameters but room for " +
+                                             std::to_string(out.size()) + " samples");
+    for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
+  }
+
+ private:
+  void build(std::span<const P> points, std::span<const T> times);
+  void add_segment(std::initializer_list<P> pts, const Pyramid<T>& pyramid, T x_begin, T x_end);
+  template <class Range>
+  void add_segment_range(const Range& pts, const Pyramid<T>& pyramid, T x_begin, T x_end);
+
+  L interp_;
+  SplineOptions<T> options_;
+  bool timed_;
+  bool uniform_ = false;
+  std::vector<P> points_;
+  std::vector<Segment> segments_;
+  std::vector<T> starts_;
+};
+
+template <class P, class L>
+template <class Range>
+void Spline<P, L>::add_segment_range(const Range& pts, const Pyramid<T>& pyramid, T x_begin, T x_end) {
+  Segment g;
+  g.first = points_.size();
+  for (const P& p : pts) points_.push_back(p);
+  g.count = points_.size() - g.first;
+  g.pyramid = pyramid;
+  g.x_begin = x_begin;
+  g.x_end = x_end;
+  g.s_begin = pyramid.lo();
+  g.s_per_x = (pyramid.hi() - pyramid.lo()) / (x_end - x_begin);
+  segments_.push_back(g);
+  starts_.push_back(x_begin);
+}
+
+template <class P, class L>
+void Spline<P, L>::add_segment(std::initializer_list<P> pts, const Pyramid<T>& pyramid, T x_begin, T x_end) {
+  add_segment_range(pts, pyramid, x_begin, x_end);
+}
+
+template <class P, class L>
+void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
+  const SplineScheme scheme = options_.scheme;
+  const SplineEnds ends = options_.ends;
+  if (scheme == SplineScheme::kMinAccel)
+    throw Error("the min-accel scheme optimizes quaternion curves: build it with QuatCurve");
+  check_spline_points(scheme, ends, points.size());
+  const std::size_t n = points.size();
+  const auto sn = std::ptrdiff_t(n);
+  if (timed_) {
+    if (times.size() != n)
+      throw Error(std::to_string(times.size()) + " times for " + std::to_string(n) + " control points: give one time per point");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(times[i])) detail::throw_bad_times(i, double(times[i]), i ? double(times[i - 1]) : 0.0);
+      if (i > 0 && !(times[i] > times[i - 1])) detail::throw_bad_times(i, double(times[i]), double(times[i - 1]));
+    }
+    if (ends == SplineEnds::kClosed && !(options_.period > times[n - 1] - times[0]))
+      throw Error("a closed curve with times needs a period (the loop's duration) longer than the keys' span " +
+                  detail::format_number(double(times[n - 1] - times[0])) + ", got " +
+                  detail::format_number(double(options_.period)));
+  }
+  if ((scheme == SplineScheme::kSquad || scheme == SplineScheme::kKochanekBartels) && !L::kHasTangents)
+    detail::throw_spline_needs_tangents(scheme);
+
+  auto mod = [sn](std::ptrdiff_t i) { return std::size_t(((i % sn) + sn) % sn); };
+  // Extended points p(i) for i in [−1, n]: the phantom ends of each end condition.
+  auto ext = [&](std::ptrdiff_t i) -> P {
+    if (i >= 0 && i < sn) return points[std::size_t(i)];
+    if (ends == SplineEnds::kClosed) return points[mod(i)];
+    if (ends == SplineEnds::kClamp) return i < 0 ? points[0] : points[n - 1];
+    return i < 0 ? interp_(points[0], points[1], T(-1)) : interp_(points[n - 2], points[n - 1], T(2));
+  };
+  // Extended key times: the period wraps closed curves; the end interval continues open ones.
+  auto ext_time = [&](std::ptrdiff_t i) -> T {
+    if (i >= 0 && i < sn) return times[std::size_t(i)];
+    if (ends == SplineEnds::kClosed) {
+      const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
+      return times[mod(i)] + T(wraps) * options_.period;
+    }
+    return i < 0 ? times[0] + T(i) * (times[1] - times[0]) : times[n - 1] + T(i - sn + 1) * (times[n - 1] - times[n - 2]);
+  };
+  // The global span of a segment: [k, k + 1], or the given times.
+  auto span_of = [&](std::size_t k, std::ptrdiff_t i0, std::ptrdiff_t i1) {
+    return timed_ ? std::pair<T, T>{ext_time(i0), ext_time(i1)} : std::pair<T, T>{T(k), T(k + 1)};
+  };
+  const std::size_t segments = spline_segment_count(scheme, ends, n);
+  segments_.reserve(segments);
+  uniform_ = !timed_;
+
+  switch (scheme) {
+    case SplineScheme::kSlerp:
+      for (std::size_t k = 0; k < segments; ++k) {
+        const auto [x0, x1] = span_of(k, std::ptrdiff_t(k), std::ptrdiff_t(k) + 1);
+        add_segment({points[k], ext(std::ptrdiff_t(k) + 1)}, Pyramid<T>::bernstein(1, x0, x1), x0, x1);
+      }
+      break;
+    case SplineScheme::kBezier:
+      for (std::size_t k = 0; k < segments; ++k) {
+        const auto [x0, x1] = span_of(k, std::ptrdiff_t(3 * k), std::ptrdiff_t(3 * k + 3));
+        add_segment({points[3 * k], points[3 * k + 1], points[3 * k + 2], points[3 * k + 3]},
+                    Pyramid<T>::bernstein(3, x0, x1), x0, x1);
+      }
+      break;
+    case SplineScheme::kDeCasteljau: {
+      const auto [x0, x1] = span_of(0, 0, sn - 1);
+      add_segment_range(points, Pyramid<T>::bernstein(int(n) - 1, x0, x1), x0, x1);
+      break;
+    }
+    case SplineScheme::kCatmullRom:
+      for (std::size_t k = 0; k < segments; ++k) {
+        // Open curves start at p_1 with segment 0 on p_0 … p_3; the others start at p_0.
+        const std::ptrdiff_t i = ends == SplineEnds::kOpen ? std::ptrdiff_t(k) : std::ptrdiff_t(k) - 1;
+        const P p0 = ext(i), p1 = ext(i + 1), p2 = ext(i + 2), p3 = ext(i + 3);
+        std::array<T, 4> knots{T(-1), T(0), T(1), T(2)};
+        if (timed_) {
+          knots = {ext_time(i), ext_time(i + 1), ext_time(i + 2), ext_time(i + 3)};
+        } else if (options_.spacing != KnotSpacing::kUniform) {
+          const T alpha = options_.spacing == KnotSpacing::kCentripetal ? T(0.5) : T(1);
+          std::array<T, 3> d{std::pow(interp_.distance(p0, p1), alpha), std::pow(interp_.distance(p1, p2), alpha),
+                             std::pow(interp_.distance(p2, p3), alpha)};
+          // A zero interval (a repeated point, clamp's repeated end) takes the mean of the others.
+          T sum = 0;
+          int nonzero = 0;
+          for (T v : d)
+            if (v > T(0)) sum += v, ++nonzero;
+          for (T& v : d)
+            if (!(v > T(0))) v = nonzero ? sum / T(nonzero) : T(1);
+          knots = {-d[0], T(0), d[1], d[1] + d[2]};
+        }
+        const T x0 = timed_ ? knots[1] : T(k), x1 = timed_ ? knots[2] : T(k + 1);
+        add_segment({p0, p1, p2, p3}, Pyramid<T>::barry_goldman(knots[0], knots[1], knots[2], knots[3]), x0, x1);
+      }
+      break;
+    case SplineScheme::kBSpline:
+      for (std::size_t k = 0; k < segments; ++k) {
+        const std::ptrdiff_t i = ends == SplineEnds::kOpen ? std::ptrdiff_t(k) : std::ptrdiff_t(k) - 1;
+        std::array<T, 6> knots{T(-2), T(-1), T(0), T(1), T(2), T(3)};
+        if (timed_)
+          knots = {ext_time(i - 1), ext_time(i), ext_time(i + 1), ext_time(i + 2), ext_time(i + 3), ext_time(i + 4)};
+        const T x0 = timed_ ? knots[2] : T(k), x1 = timed_ ? knots[3] : T(k + 1);
+        add_segment({ext(i), ext(i + 1), ext(i + 2), ext(i + 3)}, Pyramid<T>::de_boor(knots), x0, x1);
+      }
+      break;
+    case SplineScheme::kSquad:
+    case SplineScheme::kKochanekBartels:
+      if constexpr (L::kHasTangents) {
+        using V = typename L::Tangent;
+        const bool kb = scheme == SplineScheme::kKochanekBartels;
+        const T te = kb ? options_.tension : T(0), co = kb ? options_.continuity : T(0), bi = kb ? options_.bias : T(0);
+        std::vector<V> out_tangent(n), in_tangent(n), d_out(n), d_in(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          const auto si = std::ptrdiff_t(i);
+          const P q = points[i];
+          // Both chords as vectors at q: toward the next key, and from the previous one.
+          d_out[i] = interp_.tangent(q, ext(si + 1));
+          d_in[i] = interp_.tangent(q, ext(si - 1)) * T(-1);
+          const T h_before = timed_ ? ext_time(si) - ext_time(si - 1) : T(1);
+          const T h_after = timed_ ? ext_time(si + 1) - ext_time(si) : T(1);
+          // Kochanek and Bartels (SIGGRAPH 1984), with their adjustment for uneven key spacing.
+          const T out_scale = T(2) * h_after / (h_before + h_after), in_scale = T(2) * h_before / (h_before + h_after);
+          out_tangent[i] = (d_in[i] * ((1 - te) * (1 + bi) * (1 + co) / 2) + d_out[i] * ((1 - te) * (1 - bi) * (1 - co) / 2)) * out_scale;
+          in_tangent[i] = (d_in[i] * ((1 - te) * (1 + bi) * (1 - co) / 2) + d_out[i] * ((1 - te) * (1 - bi) * (1 + co) / 2)) * in_scale;
+        }
+        for (std::size_t k = 0; k < segments; ++k) {
+          const std::size_t j = (k + 1) % n;
+          const auto [x0, x1] = span_of(k, std::ptrdiff_t(k), std::ptrdiff_t(k) + 1);
+          const P a = points[k], b = points[j];
+          if (kb) {
+            // The Hermite segment as a cubic Bezier: handles a third of each tangent away.
+            add_segment({a, interp_.offset(a, out_tangent[k] * (T(1) / 3)), interp_.offset(b, in_tangent[j] * (T(-1) / 3)), b},
+                        Pyramid<T>::bernstein(3, x0, x1), x0, x1);
+          } else {
+            // Squad's inner points: its derivative at a key is d_out + 2 log(q⁻¹ s) (Shoemake),
+            // so s is placed to make that the tangent; even keys give Shoemake's
+            // s_i = q_i exp(−(log(q_i⁻¹ q_{i+1}) + log(q_i⁻¹ q_{i−1}))/4).
+            add_segment({a, interp_.offset(a, (out_tangent[k] - d_out[k]) * T(0.5)),
+                         interp_.offset(b, (d_in[j] - in_tangent[j]) * T(0.5)), b},
+                        Pyramid<T>::squad(x0, x1), x0, x1);
+          }
+        }
+      }
+      break;
+    case SplineScheme::kMinAccel:
+      break;
+  }
+  if (timed_) uniform_ = false;
+}
+
+}  // namespace qv
