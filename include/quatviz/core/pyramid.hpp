@@ -94,7 +94,11 @@ class Pyramid {
   }
 
   /// Squad's tree over points (q_i, s_i, s_{i+1}, q_{i+1}) for s ∈ [lo, hi].
-  static Pyramid squad(T lo = T(0), T hi = T(1)) { return Pyramid(Kind::kSquad, 3, lo, hi); }
+  static Pyramid squad(T lo = T(0), T hi = T(1)) {
+    Pyramid p(Kind::kSquad, 3, lo, hi);
+    p.bernstein_ = true;  // its one parameter t is (s − lo)/(hi − lo), as in a Bernstein pyramid
+    return p;
+  }
 
   Kind kind() const noexcept { return kind_; }
   int degree() const noexcept { return degree_; }
