@@ -2,6 +2,8 @@
 quatviz_add_library(core
   SOURCES
     error.cpp
+    min_accel.cpp
+    quat_curve.cpp
     pyramid.cpp
     spline.cpp
     exp_log.cpp

@@ -1,0 +1,302 @@
+#include "quatviz/core/quat_curve.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "quatviz/core/double_cover.hpp"
+#include "quatviz/core/error.hpp"
+#include "quatviz/core/exp_log.hpp"
+#include "quatviz/core/min_accel.hpp"
+
+namespace qv {
+
+namespace {
+constexpr std::array<std::string_view, 4> kSpaceNames{"sphere", "euclid", "expmap", "expmap-base"};
+}  // namespace
+
+std::string_view to_string(CurveSpace space) noexcept { return kSpaceNames[std::size_t(space)]; }
+
+CurveSpace parse_curve_space(std::string_view name) {
+  for (std::size_t i = 0; i < kSpaceNames.size(); ++i)
+    if (kSpaceNames[i] == name) return CurveSpace(i);
+  throw Error("unknown space '" + std::string(name) + "' (use one of sphere, euclid, expmap, expmap-base)");
+}
+
+
+template <class T>
+QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<T>& options, std::span<const T> times)
+    : options_(options), timed_(!times.empty()) {
+  points_.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Quat<T>& q = points[i];
+    const T n = norm(q);
+    if (!(n > T(0)) || !std::isfinite(n))
+      throw Error("control point " + std::to_string(i) + " " +
+                  to_string(Quat<double>{double(q.w), double(q.x), double(q.y), double(q.z)}) +
+                  " is zero or not finite");
+    points_.push_back(q * (T(1) / n));
+  }
+  if (!options_.keep_signs) unflip(std::span<Quat<T>>(points_));
+  const SplineOptions<T>& so = options_.spline;
+  CurveSpace space = options_.space;
+
+  if (so.scheme == SplineScheme::kMinAccel) {
+    check_spline_points(so.scheme, so.ends, points_.size());
+    const bool closed = so.ends == SplineEnds::kClosed;
+    MinAccelOptions<T> mo;
+    mo.samples_per_segment = options_.min_accel_samples_per_segment;
+    mo.max_iterations = options_.min_accel_max_iterations;
+    const T period = timed_ ? so.period : T(points_.size());
+    const MinAccelResult<T> r = min_accel_spline(std::span<const Quat<T>>(points_), times, closed, period, mo);
+    SplineOptions<T> inner = so;
+    inner.scheme = SplineScheme::kCatmullRom;
+    inner.ends = closed ? SplineEnds::kClosed : SplineEnds::kExtrapolate;
+    inner.spacing = KnotSpacing::kUniform;
+    inner.period = period;
+    sphere_.emplace(std::span<const Quat<T>>(r.samples), inner, Slerp<Quat<T>>{}, std::span<const T>(r.params));
+    space = CurveSpace::kExpMap;
+    timed_ = !times.empty();
+  } else if (space == CurveSpace::kSphere || space == CurveSpace::kExpMap) {
+    sphere_.emplace(std::span<const Quat<T>>(points_), so, Slerp<Quat<T>>{}, times);
+  } else if (space == CurveSpace::kEuclid) {
+    euclid_.emplace(std::span<const Quat<T>>(points_), so, Lerp<Quat<T>>{}, times);
+  } else {
+    base_point_ = points_.front();
+    std::vector<Vec3<T>> logs;
+    logs.reserve(points_.size());
+    for (const Quat<T>& q : points_) logs.push_back(log_map(conjugate(base_point_) * q));
+    base_.emplace(std::span<const Vec3<T>>(logs), so, Lerp<Vec3<T>>{}, times);
+  }
+  analytic_ = space == CurveSpace::kExpMap || (space == CurveSpace::kSphere && so.scheme == SplineScheme::kSlerp);
+  if (analytic_) {
+    const auto& s = *sphere_;
+    const auto& last = s.segment(s.segment_count() - 1);
+    omegas_.resize(last.first + last.count);
+    for (std::size_t k = 0; k < s.segment_count(); ++k) {
+      const auto pts = s.segment_points(k);
+      for (std::size_t j = 1; j < pts.size(); ++j)
+        omegas_[s.segment(k).first + j] = log_map(conjugate(pts[j - 1]) * pts[j]);
+    }
+  }
+}
+
+template <class T>
+std::size_t QuatCurve<T>::segment_count() const noexcept {
+  return with_spline([](const auto& s) { return s.segment_count(); });
+}
+
+template <class T>
+T QuatCurve<T>::domain_begin() const noexcept {
+  return with_spline([](const auto& s) { return s.domain_begin(); });
+}
+
+template <class T>
+T QuatCurve<T>::domain_end() const noexcept {
+  return with_spline([](const auto& s) { return s.domain_end(); });
+}
+
+template <class T>
+std::pair<T, T> QuatCurve<T>::segment_span(std::size_t k) const noexcept {
+  return with_spline([k](const auto& s) { return std::pair<T, T>{s.segment(k).x_begin, s.segment(k).x_end}; });
+}
+
+template <class T>
+Quat<T> QuatCurve<T>::segment_value(std::size_t k, T x) const {
+  if (analytic_) return cumulative(k, x, 0).q;
+  if (sphere_) return sphere_->evaluate_segment(k, sphere_->s_at(k, x));
+  if (euclid_) return normalized(euclid_->evaluate_segment(k, euclid_->s_at(k, x)));
+  return base_point_ * exp_map(base_->evaluate_segment(k, base_->s_at(k, x)));
+}
+
+template <class T>
+template <class S>
+CurveSample<T> QuatCurve<T>::numeric(const S& value_at, T x, T span, int order) const {
+  CurveSample<T> r;
+  r.q = value_at(x);
+  if (order >= 1) {
+    const T h1 = std::cbrt(std::numeric_limits<T>::epsilon()) * span;
+    r.velocity = log_map(value_at(x + h1) * conjugate(value_at(x - h1))) * (T(1) / h1);
+  }
+  if (order >= 2) {
+    const T h2 = std::sqrt(std::sqrt(std::numeric_limits<T>::epsilon())) * span;
+    const Vec3<T> ahead = log_map(value_at(x + h2) * conjugate(r.q)) * (T(2) / h2);
+    const Vec3<T> behind = log_map(r.q * conjugate(value_at(x - h2))) * (T(2) / h2);
+    r.acceleration = (ahead - behind) * (T(1) / h2);
+  }
+  return r;
+}
+
+template <class T>
+CurveSample<T> QuatCurve<T>::cumulative(std::size_t k, T x, int order) const {
+  const auto& spline = *sphere_;
+  const auto& segment = spline.segment(k);
+  const auto pts = spline.segment_points(k);
+  const T s = spline.s_at(k, x), ds = segment.s_per_x;
+  std::array<Jet<T>, 4> small;
+  std::vector<Jet<T>> large;
+  std::span<Jet<T>> w;
+  if (pts.size() <= small.size()) {
+    w = std::span<Jet<T>>(small.data(), pts.size());
+  } else {
+    large.resize(pts.size());
+    w = std::span<Jet<T>>(large);
+  }
+  pyramid_weights(segment.pyramid, s, w);
+  CurveSample<T> r;
+  Quat<T> q = pts[0];
+  Jet<T> tail{};  // the cumulative basis B̃_j = Σ_{i ≥ j} w_i, built from the end
+  std::array<Jet<T>, 4> cum_small;
+  std::vector<Jet<T>> cum_large(pts.size() > 4 ? pts.size() : 0);
+  Jet<T>* cum = pts.size() <= 4 ? cum_small.data() : cum_large.data();
+  for (std::size_t j = pts.size(); j-- > 1;) {
+    tail.v += w[j].v;
+    tail.d1 += w[j].d1;
+    tail.d2 += w[j].d2;
+    cum[j] = tail;
+  }
+  Vec3<T> omega{}, alpha{};
+  for (std::size_t j = 1; j < pts.size(); ++j) {
+    const Vec3<T>& wj = omegas_[segment.first + j];
+    if (order >= 1) {
+      // rotate(P_{j−1}, ω_j) = rotate(P_j, ω_j): the factor exp(ω_j B̃_j) turns about ω_j itself.
+      const Vec3<T> axis = rotate(q, wj);
+      const Vec3<T> v = axis * (T(2) * cum[j].d1 * ds);
+      if (order >= 2) alpha = alpha + axis * (T(2) * cum[j].d2 * ds * ds) + cross(omega, v);
+      omega = omega + v;
+    }
+    q = q * exp_map(wj * cum[j].v);
+  }
+  r.q = q;
+  r.velocity = omega;
+  r.acceleration = alpha;
+  return r;
+}
+
+template <class T>
+CurveSample<T> QuatCurve<T>::evaluate_segment(std::size_t k, T x, int order) const {
+  if (analytic_) return cumulative(k, x, order);
+  const auto [x0, x1] = segment_span(k);
+  return numeric([this, k](T at) { return segment_value(k, at); }, x, x1 - x0, order);
+}
+
+template <class T>
+CurveSample<T> QuatCurve<T>::evaluate(T x, int order) const {
+  const T a = domain_begin(), b = domain_end();
+  if (options_.outside == OutsideRange::kClamp && (x < a || x > b)) {
+    CurveSample<T> r;
+    r.q = evaluate(x < a ? a : b, 0).q;
+    return r;
+  }
+  const std::size_t k = with_spline([x](const auto& s) { return s.locate(x).segment; });
+  return evaluate_segment(k, x, order);
+}
+
+template <class T>
+Quat<T> QuatCurve<T>::operator()(T x) const {
+  return evaluate(x, 0).q;
+}
+
+template <class T>
+void QuatCurve<T>::sample(std::span<const T> xs, std::span<Quat<T>> out) const {
+  if (xs.size() != out.size())
+    throw Error("QuatCurve::sample: " + std::to_string(xs.size()) + " parameters but room for " +
+                std::to_string(out.size()) + " samples");
+  for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
+}
+
+template <class T>
+void QuatCurve<T>::sample(std::span<const T> xs, std::span<CurveSample<T>> out, int order) const {
+  if (xs.size() != out.size())
+    throw Error("QuatCurve::sample: " + std::to_string(xs.size()) + " parameters but room for " +
+                std::to_string(out.size()) + " samples");
+  for (std::size_t i = 0; i < xs.size(); ++i) out[i] = evaluate(xs[i], order);
+}
+
+template <class T>
+void QuatCurve<T>::sample_uniform(std::span<Quat<T>> out) const {
+  const T a = domain_begin(), b = domain_end();
+  const std::size_t n = out.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const T x = n == 1 ? a : (i + 1 == n ? b : a + (b - a) * T(i) / T(n - 1));
+    out[i] = (*this)(x);
+  }
+}
+
+
+template <class T>
+QuatCurve<T> make_track(std::span<const Key<T>> keys, QuatCurveOptions<T> options, OutsideRange outside) {
+  std::vector<T> times;
+  std::vector<Quat<T>> qs;
+  times.reserve(keys.size());
+  qs.reserve(keys.size());
+  for (const Key<T>& k : keys) {
+    times.push_back(k.time);
+    qs.push_back(k.q);
+  }
+  options.outside = outside;
+  return QuatCurve<T>(std::span<const Quat<T>>(qs), options, std::span<const T>(times));
+}
+
+template <class T>
+ContinuityReport<T> continuity_report(const QuatCurve<T>& curve, int samples_per_segment) {
+  ContinuityReport<T> r;
+  const std::size_t segments = curve.segment_count();
+  const bool closed = curve.options().spline.ends == SplineEnds::kClosed;
+  auto joint = [&](std::size_t left, std::size_t right) {
+    const T x_left = curve.segment_span(left).second, x_right = curve.segment_span(right).first;
+    const CurveSample<T> a = curve.evaluate_segment(left, x_left), b = curve.evaluate_segment(right, x_right);
+    JointContinuity<T> j;
+    j.left_segment = left;
+    j.x = x_left;
+    j.value_jump = geodesic_distance(a.q, b.q);
+    j.velocity_jump = norm(a.velocity - b.velocity);
+    j.acceleration_jump = norm(a.acceleration - b.acceleration);
+    r.max_value_jump = std::max(r.max_value_jump, j.value_jump);
+    r.max_velocity_jump = std::max(r.max_velocity_jump, j.velocity_jump);
+    r.max_acceleration_jump = std::max(r.max_acceleration_jump, j.acceleration_jump);
+    r.joints.push_back(j);
+  };
+  for (std::size_t k = 0; k + 1 < segments; ++k) joint(k, k + 1);
+  if (closed && segments > 1) joint(segments - 1, 0);
+  for (std::size_t k = 0; k < segments; ++k) {
+    const auto [x0, x1] = curve.segment_span(k);
+    for (int i = 0; i <= samples_per_segment; ++i) {
+      const CurveSample<T> s = curve.evaluate_segment(k, x0 + (x1 - x0) * T(i) / T(samples_per_segment));
+      r.max_speed = std::max(r.max_speed, norm(s.velocity));
+      r.max_acceleration = std::max(r.max_acceleration, norm(s.acceleration));
+    }
+  }
+  return r;
+}
+
+template <class T>
+T integrated_squared_acceleration(const QuatCurve<T>& curve, int samples_per_segment) {
+  if (samples_per_segment < 2 || samples_per_segment % 2 != 0)
+    throw Error("integrated_squared_acceleration: samples_per_segment must be even and >= 2, got " +
+                std::to_string(samples_per_segment));
+  T total = 0;
+  for (std::size_t k = 0; k < curve.segment_count(); ++k) {
+    const auto [x0, x1] = curve.segment_span(k);
+    const T h = (x1 - x0) / T(samples_per_segment);
+    T sum = 0;
+    for (int i = 0; i <= samples_per_segment; ++i) {
+      const T a2 = squared_norm(curve.evaluate_segment(k, x0 + h * T(i)).acceleration);
+      sum += a2 * (i == 0 || i == samples_per_segment ? T(1) : (i % 2 ? T(4) : T(2)));
+    }
+    total += sum * h / T(3);
+  }
+  return total;
+}
+
+template class QuatCurve<float>;
+template class QuatCurve<double>;
+template QuatCurve<float> make_track(std::span<const Key<float>>, QuatCurveOptions<float>, OutsideRange);
+template QuatCurve<double> make_track(std::span<const Key<double>>, QuatCurveOptions<double>, OutsideRange);
+template ContinuityReport<float> continuity_report(const QuatCurve<float>&, int);
+template ContinuityReport<double> continuity_report(const QuatCurve<double>&, int);
+template float integrated_squared_acceleration(const QuatCurve<float>&, int);
+template double integrated_squared_acceleration(const QuatCurve<double>&, int);
+
+}  // namespace qv

@@ -1,0 +1,270 @@
+// quat_curve.hpp: every scheme in every space on quaternions — unit norm, the commuting-axis
+// reduction to a Euclidean spline of angles, analytic derivatives against finite differences,
+// the continuity the notes claim (measured), the optimizing spline, timed tracks.
+
+#include "quatviz/core/quat_curve.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "../support/generators.hpp"
+#include "quatviz/core/min_accel.hpp"
+#include "quatviz/core/rotation.hpp"
+
+namespace qv {
+namespace {
+
+using test::kEps;
+
+// A random walk on S^3 with steps of about `step` radians of rotation: smooth-ish keys.
+std::vector<Quatd> walk(std::size_t n, double step, std::uint64_t seed = 101) {
+  std::mt19937_64 rng(seed);
+  std::vector<Quatd> q{test::random_unit<double>(rng)};
+  while (q.size() < n) q.push_back(q.back() * test::rotation_about(test::random_unit_vec3<double>(rng), step));
+  return q;
+}
+
+QuatCurveOptions<double> options(SplineScheme scheme, CurveSpace space, SplineEnds ends = SplineEnds::kOpen) {
+  QuatCurveOptions<double> o;
+  o.spline.scheme = scheme;
+  o.spline.ends = ends;
+  o.space = space;
+  return o;
+}
+
+struct Case {
+  SplineScheme scheme;
+  SplineEnds ends;
+};
+const std::vector<Case> kCases{{SplineScheme::kSlerp, SplineEnds::kOpen},        {SplineScheme::kBezier, SplineEnds::kOpen},
+                               {SplineScheme::kCatmullRom, SplineEnds::kOpen},   {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate},
+                               {SplineScheme::kCatmullRom, SplineEnds::kClamp},  {SplineScheme::kCatmullRom, SplineEnds::kClosed},
+                               {SplineScheme::kBSpline, SplineEnds::kOpen},      {SplineScheme::kBSpline, SplineEnds::kClosed},
+                               {SplineScheme::kDeCasteljau, SplineEnds::kOpen},  {SplineScheme::kSquad, SplineEnds::kOpen},
+                               {SplineScheme::kKochanekBartels, SplineEnds::kOpen}};
+const std::vector<CurveSpace> kSpaces{CurveSpace::kSphere, CurveSpace::kEuclid, CurveSpace::kExpMap, CurveSpace::kExpMapBase};
+
+// Unit norm everywhere; the expmap space gets it without renormalizing (a product of unit
+// factors), within 16 eps.
+TEST(QuatCurve, EverySchemeInEverySpaceStaysOnS3) {
+  const auto keys = walk(10, 0.7);
+  for (const Case& c : kCases) {
+    for (CurveSpace space : kSpaces) {
+      const QuatCurve<double> curve(keys, options(c.scheme, space, c.ends));
+      for (int i = 0; i <= 200; ++i) {
+        const double x = curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * i / 200.0;
+        EXPECT_NEAR(norm(curve(x)), 1.0, 16 * kEps<double>) << to_string(c.scheme) << " " << to_string(space);
+      }
+    }
+  }
+}
+
+// Rotations about one fixed axis commute, so every construction but euclid's (which moves
+// along chords) reduces to the Euclidean spline of the rotation angles: checked against the
+// generic Spline on R^1, for every scheme.
+TEST(QuatCurve, CommutingRotationsReduceToTheEuclideanSplineOfAngles) {
+  const std::vector<double> angles{0.1, 0.9, 1.3, 2.4, 2.0, 2.9, 3.6, 4.0, 5.1, 5.3};
+  const Vec3<double> axis{{0, 0.6, 0.8}};
+  std::vector<Quatd> keys;
+  std::vector<Vec<double, 1>> halves;
+  for (double a : angles) {
+    keys.push_back(from_axis_angle(axis, a));
+    halves.push_back(Vec<double, 1>{{a / 2}});
+  }
+  for (const Case& c : kCases) {
+    if (c.ends == SplineEnds::kClosed) continue;  // a closed loop of angles is not a loop of rotations
+    SplineOptions<double> so;
+    so.scheme = c.scheme;
+    so.ends = c.ends;
+    const Spline<Vec<double, 1>, Lerp<Vec<double, 1>>> reference(std::span<const Vec<double, 1>>(halves), so);
+    for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap, CurveSpace::kExpMapBase}) {
+      auto o = options(c.scheme, space, c.ends);
+      o.keep_signs = true;  // half-angles beyond π/2 are part of the data here
+      const QuatCurve<double> curve(keys, o);
+      for (int i = 0; i <= 50; ++i) {
+        const double x = curve.domain_end() * i / 50.0;
+        const Quatd expected = exp_map(axis * reference(x)[0]);
+        EXPECT_LE(test::max_abs_diff(curve(x), expected), 1e-13) << to_string(c.scheme) << " " << to_string(space) << " x=" << x;
+      }
+    }
+  }
+}
+
+// The test's own finite differences (h = 1e-5), independent of the library's numeric scheme.
+CurveSample<double> finite_differences(const QuatCurve<double>& c, std::size_t k, double x) {
+  const double h = 1e-5;
+  auto q = [&](double at) { return c.evaluate_segment(k, at, 0).q; };
+  CurveSample<double> r;
+  r.q = q(x);
+  r.velocity = log_map(q(x + h) * conjugate(q(x - h))) / h;
+  const Vec3<double> ahead = log_map(q(x + h) * conjugate(r.q)) * (2 / h), behind = log_map(r.q * conjugate(q(x - h))) * (2 / h);
+  r.acceleration = (ahead - behind) / h;
+  return r;
+}
+
+// The analytic derivatives (expmap: the product rule on the cumulative form; sphere slerp: its
+// constant ω) and the numeric ones (every other space) agree with the test's finite
+// differences to 1e-6 of the curve's own scale.
+TEST(QuatCurve, DerivativesMatchFiniteDifferences) {
+  const auto keys = walk(10, 0.8, 102);
+  for (const Case& c : kCases) {
+    for (CurveSpace space : kSpaces) {
+      const QuatCurve<double> curve(keys, options(c.scheme, space, c.ends));
+      for (std::size_t k = 0; k < curve.segment_count(); ++k) {
+        const auto [x0, x1] = curve.segment_span(k);
+        for (double f : {0.0, 0.3, 0.77, 1.0}) {
+          const double x = x0 + (x1 - x0) * f;
+          const CurveSample<double> got = curve.evaluate_segment(k, x), want = finite_differences(curve, k, x);
+          const double vs = std::max(1.0, norm(want.velocity)), as = std::max(1.0, norm(want.acceleration));
+          EXPECT_LE(norm(got.velocity - want.velocity), 1e-6 * vs) << to_string(c.scheme) << " " << to_string(space) << " k=" << k;
+          EXPECT_LE(norm(got.acceleration - want.acceleration), 2e-4 * as)
+              << to_string(c.scheme) << " " << to_string(space) << " k=" << k;
+        }
+      }
+    }
+  }
+  // Slerp: constant ω = 2 log(q_{i+1} q_i*) per unit u, zero α, in the sphere space.
+  const QuatCurve<double> s(keys, options(SplineScheme::kSlerp, CurveSpace::kSphere));
+  const CurveSample<double> mid = s.evaluate(2.5);
+  EXPECT_LE(norm(mid.velocity - log_map(keys[3] * conjugate(keys[2])) * 2.0), 1e-14);
+  EXPECT_EQ(norm(mid.acceleration), 0.0);
+}
+
+double jump_velocity_scale(const ContinuityReport<double>& r) { return r.max_velocity_jump / std::max(r.max_speed, 1e-300); }
+double jump_acceleration_scale(const ContinuityReport<double>& r) {
+  return r.max_acceleration_jump / std::max(r.max_acceleration, 1e-300);
+}
+
+// What the notes claim, measured: Catmull-Rom interpolates and is C1 but not C2; the uniform
+// B-spline is C2 and does not interpolate; Bezier only meets at every third point (C0). The
+// spherical and exponential-map forms keep Catmull-Rom's C1 (shown exactly by the symmetry of
+// the pyramid at a joint, and by the cumulative basis' derivatives); the bounds are those of
+// the numeric derivatives.
+TEST(QuatCurve, ContinuityIsWhatTheNotesSay) {
+  const auto keys = walk(12, 0.6, 103);
+  for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kEuclid, CurveSpace::kExpMap}) {
+    const std::string name(to_string(space));
+    const QuatCurve<double> cr(keys, options(SplineScheme::kCatmullRom, space));
+    const auto rc = continuity_report(cr);
+    EXPECT_LE(rc.max_value_jump, 1e-13) << name;
+    EXPECT_LE(jump_velocity_scale(rc), 1e-7) << name;
+    EXPECT_GE(jump_acceleration_scale(rc), 1e-2) << name;  // C1, not C2
+    for (std::size_t k = 0; k + 2 < keys.size(); ++k) EXPECT_LE(geodesic_distance(cr(double(k)), keys[k + 1]), 1e-13) << name;
+
+    const QuatCurve<double> bs(keys, options(SplineScheme::kBSpline, space));
+    const auto rb = continuity_report(bs);
+    EXPECT_LE(rb.max_value_jump, 1e-13) << name;
+    if (space != CurveSpace::kSphere) {
+      EXPECT_LE(jump_velocity_scale(rb), 1e-7) << name;
+      EXPECT_LE(jump_acceleration_scale(rb), 1e-5) << name;  // C2
+    }
+    double nearest = 1;
+    for (std::size_t k = 0; k + 3 < keys.size(); ++k) nearest = std::min(nearest, geodesic_distance(bs(double(k)), keys[k + 1]));
+    EXPECT_GT(nearest, 1e-3) << name;  // approximates, does not interpolate
+
+    std::vector<Quatd> bezier_keys(keys.begin(), keys.begin() + 10);
+    const QuatCurve<double> bz(bezier_keys, options(SplineScheme::kBezier, space));
+    const auto rz = continuity_report(bz);
+    EXPECT_LE(rz.max_value_jump, 1e-13) << name;
+    EXPECT_GE(jump_velocity_scale(rz), 1e-2) << name;  // C0 only
+    for (std::size_t k = 0; k <= 3; ++k) EXPECT_LE(geodesic_distance(bz(double(k)), bezier_keys[3 * k]), 1e-13) << name;
+  }
+}
+
+// The optimizing spline interpolates its keys and has less integrated squared angular
+// acceleration than Catmull-Rom through the same keys (the same domain: extrapolated ends).
+TEST(QuatCurve, MinAccelBeatsCatmullRomOnItsOwnEnergy) {
+  for (bool closed : {false, true}) {
+    const auto keys = walk(12, 0.9, 104);
+    auto o = options(SplineScheme::kMinAccel, CurveSpace::kSphere, closed ? SplineEnds::kClosed : SplineEnds::kOpen);
+    const QuatCurve<double> opt(keys, o);
+    EXPECT_EQ(opt.domain_end(), closed ? 12.0 : 11.0);
+    for (std::size_t k = 0; k < keys.size(); ++k) EXPECT_LE(geodesic_distance(opt(double(k)), keys[k]), 1e-12);
+    const SplineEnds cr_ends = closed ? SplineEnds::kClosed : SplineEnds::kExtrapolate;
+    for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap}) {
+      const QuatCurve<double> cr(keys, options(SplineScheme::kCatmullRom, space, cr_ends));
+      const double e_opt = integrated_squared_acceleration(opt), e_cr = integrated_squared_acceleration(cr);
+      EXPECT_LT(e_opt, e_cr) << "closed=" << closed << " " << to_string(space);
+    }
+    const MinAccelResult<double> r = min_accel_spline(std::span<const Quatd>(keys), {}, closed, 12.0);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(r.energy, r.initial_energy);
+    EXPECT_EQ(r.samples.size(), closed ? 12u * 16u : 11u * 16u + 1u);
+  }
+}
+
+// Timed tracks: keys reached at their times, velocity per unit time, explicit outside policy.
+TEST(QuatCurve, TimedTracks) {
+  const auto keys = walk(6, 0.5, 105);
+  std::vector<Key<double>> track;
+  const std::vector<double> times{0.0, 0.5, 2.0, 2.25, 4.0, 6.5};
+  for (std::size_t i = 0; i < keys.size(); ++i) track.push_back(Key<double>{times[i], keys[i]});
+  for (SplineScheme scheme : {SplineScheme::kSlerp, SplineScheme::kCatmullRom, SplineScheme::kSquad,
+                              SplineScheme::kKochanekBartels, SplineScheme::kMinAccel}) {
+    for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap}) {
+      auto o = options(scheme, space, scheme == SplineScheme::kCatmullRom ? SplineEnds::kExtrapolate : SplineEnds::kOpen);
+      const QuatCurve<double> c = make_track(std::span<const Key<double>>(track), o, OutsideRange::kClamp);
+      EXPECT_TRUE(c.timed());
+      EXPECT_EQ(c.domain_begin(), 0.0);
+      EXPECT_EQ(c.domain_end(), 6.5);
+      for (std::size_t i = 0; i < keys.size(); ++i)
+        EXPECT_LE(geodesic_distance(c(times[i]), keys[i]), 1e-12) << to_string(scheme) << " " << to_string(space);
+      EXPECT_EQ(c(-1.0), c(0.0));
+      EXPECT_EQ(c(9.0), c(6.5));
+      EXPECT_EQ(norm(c.evaluate(9.0).velocity), 0.0);
+      const QuatCurve<double> e = make_track(std::span<const Key<double>>(track), o, OutsideRange::kExtrapolate);
+      EXPECT_GT(geodesic_distance(e(8.0), e(6.5)), 1e-3);
+    }
+  }
+  // Doubling every time halves the angular velocity: derivatives are per unit of time.
+  std::vector<double> doubled;
+  for (double t : times) doubled.push_back(2 * t);
+  const auto o = options(SplineScheme::kCatmullRom, CurveSpace::kExpMap, SplineEnds::kExtrapolate);
+  const QuatCurve<double> c1(keys, o, times), c2(keys, o, doubled);
+  EXPECT_LE(norm(c1.evaluate(1.0).velocity - c2.evaluate(2.0).velocity * 2.0), 1e-12);
+  std::vector<Key<double>> bad = track;
+  bad[3].time = 1.0;
+  try {
+    (void)make_track(std::span<const Key<double>>(bad), o, OutsideRange::kClamp);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "times must increase strictly: key 3 has time 1, not after key 2 at 2");
+  }
+}
+
+// Unflipping by default; keep_signs uses the points of S^3 as given.
+TEST(QuatCurve, SignsAreUnflippedUnlessKept) {
+  auto keys = walk(5, 0.4, 106);
+  keys[2] = -keys[2];
+  const auto o = options(SplineScheme::kSlerp, CurveSpace::kSphere);
+  const QuatCurve<double> unflipped(keys, o);
+  EXPECT_LT(rotation_angle(unflipped(1.0), unflipped(1.5)), 0.3);
+  auto kept = o;
+  kept.keep_signs = true;
+  const QuatCurve<double> raw(keys, kept);
+  EXPECT_GT(rotation_angle(raw(1.0), raw(1.5)), 1.0);  // the long way round
+  EXPECT_EQ(raw.control_points()[2], keys[2]);
+  std::vector<Quatd> zero = keys;
+  zero[1] = Quatd{0, 0, 0, 0};
+  EXPECT_THROW(QuatCurve<double>(zero, o), Error);
+}
+
+TEST(QuatCurve, FloatCurvesWork) {
+  std::vector<Quatf> keys;
+  for (const Quatd& q : walk(8, 0.6, 107)) keys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  QuatCurveOptions<float> o;
+  o.space = CurveSpace::kExpMap;
+  const QuatCurve<float> c(keys, o);
+  std::vector<Quatf> out(100);
+  c.sample_uniform(std::span<Quatf>(out));
+  for (const Quatf& q : out) EXPECT_NEAR(norm(q), 1.0f, 16 * kEps<float>);
+  EXPECT_LE(geodesic_distance(out.front(), keys[1]), 1e-6f);
+  EXPECT_EQ(parse_curve_space("expmap-base"), CurveSpace::kExpMapBase);
+  EXPECT_THROW(parse_curve_space("log"), Error);
+}
+
+}  // namespace
+}  // namespace qv
