@@ -6,6 +6,7 @@ project(quatviz
 
 option(QUATVIZ_BUILD_TESTS "Build the tests (GoogleTest; Eigen 3.4 as a peer)" ${PROJECT_IS_TOP_LEVEL})
 option(QUATVIZ_BUILD_APPS "Build the quatviz executable" ${PROJECT_IS_TOP_LEVEL})
+option(QUATVIZ_BUILD_BENCH "Build the Google Benchmark suites in bench/" OFF)
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(QUATVIZ_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for every target (e.g. address,undefined)")
 
@@ -21,6 +22,10 @@ endif()
 if(QUATVIZ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(QUATVIZ_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 include(QuatvizInstall)

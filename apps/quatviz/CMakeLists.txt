@@ -1,4 +1,5 @@
 add_executable(quatviz
+  continuity.cpp
   main.cpp
   tour.cpp)
 target_link_libraries(quatviz PRIVATE quatviz::core quatviz_build_flags)

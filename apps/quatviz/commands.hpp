@@ -8,5 +8,6 @@
 namespace qv::app {
 
 int run_tour(std::span<const std::string_view> args);
+int run_continuity(std::span<const std::string_view> args);
 
 }  // namespace qv::app

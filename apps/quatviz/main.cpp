@@ -19,6 +19,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"tour", "print a short tour: a rotation as a quaternion, its frame, its projections", qv::app::run_tour},
+    {"continuity", "measure the continuity of every spline scheme in every space", qv::app::run_continuity},
 };
 
 void print_usage(std::FILE* out) {

@@ -1,5 +1,6 @@
 #include "quatviz/core/pyramid.hpp"
 
+#include <array>
 #include <vector>
 
 namespace qv {
@@ -31,12 +32,19 @@ void pyramid_weights(const Pyramid<T>& pyramid, T s, std::span<Jet<T>> out) {
     const T inv = T(1) / (n.b - n.a);
     return Jet<T>{(s - n.a) * inv, inv, T(0)};
   };
-  std::vector<Jet<T>> level(m * m);
+  // Cubic segments (the common case) work in a stack buffer; higher degrees allocate.
+  std::array<Jet<T>, 16> small{};
+  std::vector<Jet<T>> large;
+  Jet<T>* level = small.data();
+  if (m > 4) {
+    large.resize(m * m);
+    level = large.data();
+  }
   for (std::size_t j = 0; j < m; ++j) level[j * m + j] = Jet<T>{T(1), T(0), T(0)};
   if (pyramid.kind() == Pyramid<T>::Kind::kSquad) {
     const Jet<T> t = f_jet(1, 0);
     const Jet<T> g{T(2) * t.v * (T(1) - t.v), T(2) * (T(1) - T(2) * t.v) * t.d1, T(-4) * t.d1 * t.d1};
-    std::vector<Jet<T>> a(m), b(m);
+    std::array<Jet<T>, 4> a, b;
     lerp_weights(&level[0], &level[3 * m], t, m, a.data());
     lerp_weights(&level[1 * m], &level[2 * m], t, m, b.data());
     lerp_weights(a.data(), b.data(), g, m, out.data());

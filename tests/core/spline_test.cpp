@@ -171,6 +171,26 @@ TEST(Spline, NonUniformCatmullRomMatchesItsHermiteForm) {
   }
 }
 
+// On S^2 the knots come from great-circle angles; the curve still interpolates and stays on
+// the sphere, and uneven steps change the curve (the knots are not silently uniform).
+TEST(Spline, CentripetalCatmullRomOnTheSphere) {
+  auto p = sphere_points(7, 96);
+  p[3] = normalized(p[2] + (p[3] - p[2]) * 0.05);  // one very short step
+  SplineOptions<double> o;
+  o.ends = SplineEnds::kExtrapolate;
+  o.spacing = KnotSpacing::kCentripetal;
+  const Spline<V3, Slerp<V3>> s(std::span<const V3>(p), o);
+  o.spacing = KnotSpacing::kUniform;
+  const Spline<V3, Slerp<V3>> u(std::span<const V3>(p), o);
+  double differ = 0;
+  for (double x = 0; x <= 6; x += 0.05) {
+    EXPECT_NEAR(norm(s(x)), 1.0, 1e-14);
+    differ = std::max(differ, sphere_angle(s(x), u(x)));
+  }
+  for (std::size_t k = 0; k < 7; ++k) EXPECT_LE(sphere_angle(s(double(k)), p[k]), 1e-14);
+  EXPECT_GT(differ, 1e-3);
+}
+
 // Times are knots: with integer times the timed curve is the uniform one; with uneven times
 // each key is reached at its own time.
 TEST(Spline, TimesAreKnots) {

@@ -24,4 +24,10 @@ run_step("run rotate_frame" ${SCRATCH_DIR}/build/rotate_frame)
 if(NOT step_output MATCHES "x -> \\(0\\.000000, 1\\.000000, 0\\.000000\\)")
   message(FATAL_ERROR "rotate_frame printed an unexpected result:\n${step_output}")
 endif()
+run_step("run keyframe_track" ${SCRATCH_DIR}/build/keyframe_track)
+# The track passes its keys: 90 degrees about z at t = 1 and 180 at t = 2.5.
+if(NOT step_output MATCHES "t = 1\\.0  angle about z =  90\\.000 deg" OR
+   NOT step_output MATCHES "t = 2\\.5  angle about z = 180\\.000 deg")
+  message(FATAL_ERROR "keyframe_track printed an unexpected result:\n${step_output}")
+endif()
 message(STATUS "examples built and ran against the installed package:\n${step_output}")
