@@ -9,16 +9,14 @@
 #include <vector>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 
 namespace qv {
 namespace {
 
 using test::kEps;
 
-template <class T>
-class DoubleCoverTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(DoubleCoverTest, Scalars);
+QV_FLOATING_TEST_SUITE(DoubleCoverTest);
 
 template <class T>
 bool same_bits(const Quat<T>& a, const Quat<T>& b) {

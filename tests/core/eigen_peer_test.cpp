@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 #include "quatviz/core/core.hpp"
 
 namespace qv {
@@ -13,10 +14,7 @@ namespace {
 
 using test::kEps;
 
-template <class T>
-class EigenPeer : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(EigenPeer, Scalars);
+QV_FLOATING_TEST_SUITE(EigenPeer);
 
 template <class T>
 Eigen::Quaternion<T> to_eigen(const Quat<T>& q) {

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 #include "quatviz/core/rotation.hpp"
 #include "quatviz/core/sphere.hpp"
 
@@ -15,10 +16,7 @@ namespace {
 
 using test::kEps;
 
-template <class T>
-class ExpLogTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ExpLogTest, Scalars);
+QV_FLOATING_TEST_SUITE(ExpLogTest);
 
 // The notes' half angle: exp_map(n̂ θ/2) is the rotation by θ about n̂.
 TYPED_TEST(ExpLogTest, ExpMapUsesTheHalfAngle) {

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 #include "quatviz/core/core.hpp"
 
 namespace qv {
@@ -16,10 +17,7 @@ namespace {
 
 using test::kEps;
 
-template <class T>
-class Laws : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(Laws, Scalars);
+QV_FLOATING_TEST_SUITE(Laws);
 
 // |q| stays 1 under the product, exp_map and slerp: within 4 eps (a handful of roundings).
 TYPED_TEST(Laws, UnitNormIsPreserved) {

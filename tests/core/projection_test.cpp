@@ -9,16 +9,14 @@
 #include <vector>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 
 namespace qv {
 namespace {
 
 using test::kEps;
 
-template <class T>
-class ProjectionTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ProjectionTest, Scalars);
+QV_FLOATING_TEST_SUITE(ProjectionTest);
 
 // The notes' S^1 picture: (a, b) with a² + b² = 1 shows b; the upper and lower points share it.
 TYPED_TEST(ProjectionTest, CircleNorthAndSouthShareAProjection) {

@@ -5,16 +5,14 @@
 #include <gtest/gtest.h>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 
 namespace qv {
 namespace {
 
 using test::kEps;
 
-template <class T>
-class QuatTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(QuatTest, Scalars);
+QV_FLOATING_TEST_SUITE(QuatTest);
 
 TYPED_TEST(QuatTest, HamiltonUnitsMultiplyAsHamiltonWrote) {
   using Q = Quat<TypeParam>;

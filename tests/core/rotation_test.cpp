@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 #include "quatviz/core/double_cover.hpp"
 
 namespace qv {
@@ -16,10 +17,7 @@ namespace {
 
 using test::kEps;
 
-template <class T>
-class RotationTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(RotationTest, Scalars);
+QV_FLOATING_TEST_SUITE(RotationTest);
 
 // The elementary rotation matrix about axis 0/1/2, written out from the textbook, independent
 // of the quaternion code.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "../support/generators.hpp"
+#include "../support/typed.hpp"
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/rotation.hpp"
 
@@ -17,10 +18,7 @@ namespace {
 
 using test::kEps;
 
-template <class T>
-class SphereTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(SphereTest, Scalars);
+QV_FLOATING_TEST_SUITE(SphereTest);
 
 template <class T, std::size_t N>
 Vec<T, N> random_point(std::mt19937_64& rng) {
