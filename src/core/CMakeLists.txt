@@ -7,4 +7,7 @@ quatviz_add_library(core
     pyramid.cpp
     spline.cpp
     exp_log.cpp
-    rotation.cpp)
+    rotation.cpp
+    space_curve.cpp
+    frames.cpp
+    quat_surface.cpp)
