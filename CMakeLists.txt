@@ -14,6 +14,7 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(QuatvizTargets)
 
 add_subdirectory(src/core)
+add_subdirectory(src/scene)
 
 if(QUATVIZ_BUILD_APPS)
   add_subdirectory(apps/quatviz)

@@ -16,6 +16,11 @@ if(Eigen3_FOUND)
 endif()
 gtest_discover_tests(quatviz_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
 
+file(GLOB scene_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*_test.cpp)
+add_executable(quatviz_scene_tests ${scene_test_sources})
+target_link_libraries(quatviz_scene_tests PRIVATE quatviz::scene GTest::gtest_main quatviz_build_flags)
+gtest_discover_tests(quatviz_scene_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS scene)
+
 # Each public header compiles on its own (rtm's check): one translation unit per header, built
 # by a test so that a failure is reported as one.
 file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
@@ -28,7 +33,7 @@ foreach(header IN LISTS public_headers)
   list(APPEND header_check_sources ${source})
 endforeach()
 add_library(quatviz_header_check OBJECT EXCLUDE_FROM_ALL ${header_check_sources})
-target_link_libraries(quatviz_header_check PRIVATE quatviz::core quatviz_build_flags)
+target_link_libraries(quatviz_header_check PRIVATE quatviz::core quatviz::scene quatviz_build_flags)
 add_test(NAME headers_compile_alone
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target quatviz_header_check)
 set_tests_properties(headers_compile_alone PROPERTIES LABELS build)
