@@ -48,3 +48,11 @@ add_test(NAME examples_against_installed_package
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/examples_against_install.cmake)
 set_tests_properties(examples_against_installed_package PROPERTIES LABELS install)
+
+# The quatviz executable end to end, on real files.
+if(TARGET quatviz)
+  add_test(NAME quatviz_cli
+    COMMAND ${CMAKE_COMMAND} -DQUATVIZ=$<TARGET_FILE:quatviz> -DSCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/quatviz_cli.cmake)
+  set_tests_properties(quatviz_cli PROPERTIES LABELS apps)
+endif()

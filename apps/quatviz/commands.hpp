@@ -9,5 +9,6 @@ namespace qv::app {
 
 int run_tour(std::span<const std::string_view> args);
 int run_continuity(std::span<const std::string_view> args);
+int run_mesh(std::span<const std::string_view> args);
 
 }  // namespace qv::app

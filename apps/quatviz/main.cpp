@@ -20,6 +20,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"tour", "print a short tour: a rotation as a quaternion, its frame, its projections", qv::app::run_tour},
     {"continuity", "measure the continuity of every spline scheme in every space", qv::app::run_continuity},
+    {"mesh", "write a curve's framed tube or ribbon, or the joint surface, as OBJ or PLY", qv::app::run_mesh},
 };
 
 void print_usage(std::FILE* out) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -12,6 +13,13 @@
 namespace qv {
 
 namespace {
+
+// Parameters in curve names: six significant digits, "0.4" rather than "0.40000000000000002".
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 template <class T>
 class Circle final : public AnalyticCurve<T> {
@@ -24,7 +32,7 @@ class Circle final : public AnalyticCurve<T> {
   T begin() const override { return T(0); }
   T end() const override { return T(2) * std::numbers::pi_v<T>; }
   bool closed() const override { return true; }
-  std::string name() const override { return "circle r=" + detail::format_number(double(r_)); }
+  std::string name() const override { return "circle r=" + short_number(double(r_)); }
 
  private:
   T r_;
@@ -42,8 +50,8 @@ class Helix final : public AnalyticCurve<T> {
   T end() const override { return T(2) * std::numbers::pi_v<T> * turns_; }
   bool closed() const override { return false; }
   std::string name() const override {
-    return "helix r=" + detail::format_number(double(r_)) + " pitch=" + detail::format_number(double(pitch_)) +
-           " turns=" + detail::format_number(double(turns_));
+    return "helix r=" + short_number(double(r_)) + " pitch=" + short_number(double(pitch_)) +
+           " turns=" + short_number(double(turns_));
   }
 
  private:
@@ -69,8 +77,8 @@ class TorusKnot final : public AnalyticCurve<T> {
   T end() const override { return T(2) * std::numbers::pi_v<T>; }
   bool closed() const override { return true; }
   std::string name() const override {
-    return "torus-knot p=" + std::to_string(p_) + " q=" + std::to_string(q_) + " R=" + detail::format_number(double(big_)) +
-           " r=" + detail::format_number(double(small_));
+    return "torus-knot p=" + std::to_string(p_) + " q=" + std::to_string(q_) + " R=" + short_number(double(big_)) +
+           " r=" + short_number(double(small_));
   }
 
  private:

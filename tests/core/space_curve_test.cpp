@@ -30,7 +30,7 @@ TEST(SpaceCurve, DerivativesAreExact) {
   const auto knot = make_torus_knot<double>(2, 3, 1.0, 0.4);
   EXPECT_LE(test::max_abs_diff(knot->jet(0).position, knot->jet(2 * kPi).position), 1e-14);
   EXPECT_TRUE(knot->closed());
-  EXPECT_EQ(knot->name(), "torus-knot p=2 q=3 R=1 r=0.40000000000000002");
+  EXPECT_EQ(knot->name(), "torus-knot p=2 q=3 R=1 r=0.4");
 }
 
 TEST(SpaceCurve, BadParametersAreNamed) {
