@@ -65,12 +65,19 @@ struct Problem {
   std::vector<bool> fixed;   // keys
   bool closed = false;
   double period = 0;         // closed: x of the wrap-around copy of sample 0 is x[0] + period
+  bool negate_wrap = false;  // closed: the loop closes through −q_0 (its keys end on the far side)
 
   std::size_t size() const { return x.size(); }
   double h(std::size_t j) const {  // the interval j → j + 1
     return j + 1 < x.size() ? x[j + 1] - x[j] : x[0] + period - x[j];
   }
 };
+
+// Sample b seen as the neighbour of sample j: negated when the pair straddles a negated wrap.
+Quatd neighbour(const Problem& p, const std::vector<Quatd>& q, std::size_t j, std::size_t b) {
+  const bool wraps = p.closed && ((b + 1) % p.size() == 0 ? j == 0 : (j + 1) % p.size() == 0 ? b == 0 : false);
+  return p.negate_wrap && wraps ? -q[b] : q[b];
+}
 
 // The interior nodes j whose acceleration term enters E, with their neighbours.
 template <class F>
@@ -86,8 +93,8 @@ void for_each_term(const Problem& p, F&& f) {
 double energy(const Problem& p, const std::vector<Quatd>& q) {
   double e = 0;
   for_each_term(p, [&](std::size_t a, std::size_t j, std::size_t b, double ha, double hb) {
-    const V3 w_before = log_map(conjugate(q[a]) * q[j]) * (2.0 / ha);
-    const V3 w_after = log_map(conjugate(q[j]) * q[b]) * (2.0 / hb);
+    const V3 w_before = log_map(conjugate(neighbour(p, q, j, a)) * q[j]) * (2.0 / ha);
+    const V3 w_after = log_map(conjugate(q[j]) * neighbour(p, q, j, b)) * (2.0 / hb);
     const double m = 0.5 * (ha + hb);
     e += squared_norm((w_after - w_before) / m) * m;
   });
@@ -103,8 +110,8 @@ std::vector<V3> gauss_newton_step(const Problem& p, const std::vector<Quatd>& q)
   double wrap = 0;  // closed: the one coupling across the cut at sample 0, between n−1 and 1
   for_each_term(p, [&](std::size_t ia, std::size_t j, std::size_t ib, double ha, double hb) {
     const double m = 0.5 * (ha + hb), s = std::sqrt(m);
-    const V3 w_before = log_map(conjugate(q[ia]) * q[j]) * (2.0 / ha);
-    const V3 w_after = log_map(conjugate(q[j]) * q[ib]) * (2.0 / hb);
+    const V3 w_before = log_map(conjugate(neighbour(p, q, j, ia)) * q[j]) * (2.0 / ha);
+    const V3 w_after = log_map(conjugate(q[j]) * neighbour(p, q, j, ib)) * (2.0 / hb);
     const V3 r = (w_after - w_before) * (s / m);
     const std::array<std::size_t, 3> idx{ia, j, ib};
     const std::array<double, 3> c{s * 2.0 / (ha * m), -s * (2.0 / hb + 2.0 / ha) / m, s * 2.0 / (hb * m)};
@@ -165,10 +172,13 @@ MinAccelResult<double> solve(std::span<const Quatd> keys, std::span<const double
   start.spline.period = period;
   start.space = CurveSpace::kExpMap;
   start.keep_signs = true;
+  const bool negate_wrap = closed && dot(keys.back(), keys.front()) < 0;
+  start.spline.negate_on_wrap = negate_wrap;
   const QuatCurve<double> initial(keys, start, times);
 
   Problem p;
   p.closed = closed;
+  p.negate_wrap = negate_wrap;
   const std::size_t segments = closed ? n : n - 1;
   auto key_x = [&](std::size_t k) {
     if (k == n) return times.empty() ? double(n) : times[0] + period;

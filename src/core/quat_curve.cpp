@@ -39,6 +39,11 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     points_.push_back(q * (T(1) / n));
   }
   if (!options_.keep_signs) unflip(std::span<Quat<T>>(points_));
+  // A loop of rotations whose unflipped quaternions end on the far side of −q_0 closes on S^3
+  // only through −q_0: wrap around negated, so the closing segment also takes the short way.
+  if (!options_.keep_signs && options_.spline.ends == SplineEnds::kClosed && points_.size() > 1 &&
+      dot(points_.back(), points_.front()) < T(0))
+    options_.spline.negate_on_wrap = true;
   const SplineOptions<T>& so = options_.spline;
   CurveSpace space = options_.space;
 
@@ -250,7 +255,9 @@ ContinuityReport<T> continuity_report(const QuatCurve<T>& curve, int samples_per
     JointContinuity<T> j;
     j.left_segment = left;
     j.x = x_left;
-    j.value_jump = geodesic_distance(a.q, b.q);
+    // A loop that wraps negated meets its start at −q_0 (ω and α do not see the sign).
+    const bool negated = right == 0 && curve.options().spline.negate_on_wrap;
+    j.value_jump = geodesic_distance(a.q, negated ? -b.q : b.q);
     j.velocity_jump = norm(a.velocity - b.velocity);
     j.acceleration_jump = norm(a.acceleration - b.acceleration);
     r.max_value_jump = std::max(r.max_value_jump, j.value_jump);

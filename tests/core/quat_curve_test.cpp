@@ -252,6 +252,26 @@ TEST(QuatCurve, SignsAreUnflippedUnlessKept) {
   EXPECT_THROW(QuatCurve<double>(zero, o), Error);
 }
 
+// A loop of rotations whose quaternions come back as −q_0 (three keys a third of a turn apart
+// about z): the closed curve wraps through −q_0, so it is the uniform turn about z everywhere,
+// the closing segment included, and the joint there is continuous.
+TEST(QuatCurve, ClosedLoopsThroughTheAntipode) {
+  const Vec3<double> z{{0, 0, 1}};
+  std::vector<Quatd> keys;
+  for (int k = 0; k < 3; ++k) keys.push_back(from_axis_angle(z, 2 * std::numbers::pi * k / 3));
+  for (SplineScheme scheme : {SplineScheme::kSlerp, SplineScheme::kCatmullRom, SplineScheme::kBSpline,
+                              SplineScheme::kSquad, SplineScheme::kKochanekBartels, SplineScheme::kMinAccel}) {
+    for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap}) {
+      const QuatCurve<double> loop(keys, options(scheme, space, SplineEnds::kClosed));
+      EXPECT_TRUE(loop.options().spline.negate_on_wrap);
+      for (double u = 0; u <= 3.0; u += 0.125)
+        EXPECT_LE(rotation_angle(loop(u), from_axis_angle(z, 2 * std::numbers::pi * u / 3)), 1e-9)
+            << to_string(scheme) << " " << to_string(space) << " u=" << u;
+      EXPECT_LE(continuity_report(loop).max_value_jump, 1e-12) << to_string(scheme);
+    }
+  }
+}
+
 TEST(QuatCurve, FloatCurvesWork) {
   std::vector<Quatf> keys;
   for (const Quatd& q : walk(8, 0.6, 107)) keys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});

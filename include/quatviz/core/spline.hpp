@@ -76,6 +76,10 @@ struct SplineOptions {
   /// Closed curves built with times: the duration of the whole loop, so the last key's segment
   /// back to the first ends at times[0] + period. Must exceed times.back() − times.front().
   T period = 0;
+  /// Closed curves: each time the indices wrap around, the points come back negated. A loop of
+  /// rotations whose sign-continuous quaternions end at −q_0 closes this way on S^3 (QuatCurve
+  /// sets it when it unflips such a loop).
+  bool negate_on_wrap = false;
 };
 
 namespace detail {
@@ -242,7 +246,10 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
   // Extended points p(i) for i in [−1, n]: the phantom ends of each end condition.
   auto ext = [&](std::ptrdiff_t i) -> P {
     if (i >= 0 && i < sn) return points[std::size_t(i)];
-    if (ends == SplineEnds::kClosed) return points[mod(i)];
+    if (ends == SplineEnds::kClosed) {
+      const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
+      return options_.negate_on_wrap && wraps % 2 != 0 ? -points[mod(i)] : points[mod(i)];
+    }
     if (ends == SplineEnds::kClamp) return i < 0 ? points[0] : points[n - 1];
     return i < 0 ? interp_(points[0], points[1], T(-1)) : interp_(points[n - 2], points[n - 1], T(2));
   };
@@ -323,34 +330,37 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
         using V = typename L::Tangent;
         const bool kb = scheme == SplineScheme::kKochanekBartels;
         const T te = kb ? options_.tension : T(0), co = kb ? options_.continuity : T(0), bi = kb ? options_.bias : T(0);
-        std::vector<V> out_tangent(n), in_tangent(n), d_out(n), d_in(n);
-        for (std::size_t i = 0; i < n; ++i) {
-          const auto si = std::ptrdiff_t(i);
-          const P q = points[i];
-          // Both chords as vectors at q: toward the next key, and from the previous one.
-          d_out[i] = interp_.tangent(q, ext(si + 1));
-          d_in[i] = interp_.tangent(q, ext(si - 1)) * T(-1);
-          const T h_before = timed_ ? ext_time(si) - ext_time(si - 1) : T(1);
-          const T h_after = timed_ ? ext_time(si + 1) - ext_time(si) : T(1);
-          // Kochanek and Bartels (SIGGRAPH 1984), with their adjustment for uneven key spacing.
+        struct KeyTangents {
+          V out, in, d_out, d_in;
+        };
+        // The tangents at key q with neighbours `before` and `after` (both chords as vectors at q),
+        // by Kochanek and Bartels (SIGGRAPH 1984) with their adjustment for uneven key spacing.
+        auto tangents_at = [&](const P& q, const P& before, const P& after, T h_before, T h_after) {
+          KeyTangents k{};
+          k.d_out = interp_.tangent(q, after);
+          k.d_in = interp_.tangent(q, before) * T(-1);
           const T out_scale = T(2) * h_after / (h_before + h_after), in_scale = T(2) * h_before / (h_before + h_after);
-          out_tangent[i] = (d_in[i] * ((1 - te) * (1 + bi) * (1 + co) / 2) + d_out[i] * ((1 - te) * (1 - bi) * (1 - co) / 2)) * out_scale;
-          in_tangent[i] = (d_in[i] * ((1 - te) * (1 + bi) * (1 - co) / 2) + d_out[i] * ((1 - te) * (1 - bi) * (1 + co) / 2)) * in_scale;
-        }
+          k.out = (k.d_in * ((1 - te) * (1 + bi) * (1 + co) / 2) + k.d_out * ((1 - te) * (1 - bi) * (1 - co) / 2)) * out_scale;
+          k.in = (k.d_in * ((1 - te) * (1 + bi) * (1 - co) / 2) + k.d_out * ((1 - te) * (1 - bi) * (1 + co) / 2)) * in_scale;
+          return k;
+        };
+        auto h = [&](std::ptrdiff_t i) { return timed_ ? ext_time(i + 1) - ext_time(i) : T(1); };
         for (std::size_t k = 0; k < segments; ++k) {
-          const std::size_t j = (k + 1) % n;
-          const auto [x0, x1] = span_of(k, std::ptrdiff_t(k), std::ptrdiff_t(k) + 1);
-          const P a = points[k], b = points[j];
+          const auto sk = std::ptrdiff_t(k);
+          const auto [x0, x1] = span_of(k, sk, sk + 1);
+          // Every point as the extended sequence has it (negated past a negated wrap).
+          const P before = ext(sk - 1), a = ext(sk), b = ext(sk + 1), after = ext(sk + 2);
+          const KeyTangents ta = tangents_at(a, before, b, h(sk - 1), h(sk));
+          const KeyTangents tb = tangents_at(b, a, after, h(sk), h(sk + 1));
           if (kb) {
             // The Hermite segment as a cubic Bezier: handles a third of each tangent away.
-            add_segment({a, interp_.offset(a, out_tangent[k] * (T(1) / 3)), interp_.offset(b, in_tangent[j] * (T(-1) / 3)), b},
+            add_segment({a, interp_.offset(a, ta.out * (T(1) / 3)), interp_.offset(b, tb.in * (T(-1) / 3)), b},
                         Pyramid<T>::bernstein(3, x0, x1), x0, x1);
           } else {
             // Squad's inner points: its derivative at a key is d_out + 2 log(q⁻¹ s) (Shoemake),
             // so s is placed to make that the tangent; even keys give Shoemake's
             // s_i = q_i exp(−(log(q_i⁻¹ q_{i+1}) + log(q_i⁻¹ q_{i−1}))/4).
-            add_segment({a, interp_.offset(a, (out_tangent[k] - d_out[k]) * T(0.5)),
-                         interp_.offset(b, (d_in[j] - in_tangent[j]) * T(0.5)), b},
+            add_segment({a, interp_.offset(a, (ta.out - ta.d_out) * T(0.5)), interp_.offset(b, (tb.d_in - tb.in) * T(0.5)), b},
                         Pyramid<T>::squad(x0, x1), x0, x1);
           }
         }
