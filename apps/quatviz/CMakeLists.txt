@@ -1,5 +1,9 @@
 add_executable(quatviz
   continuity.cpp
+  convert.cpp
+  frames.cpp
+  csv.cpp
+  interp.cpp
   main.cpp
   mesh.cpp
   tour.cpp)

@@ -10,5 +10,9 @@ namespace qv::app {
 int run_tour(std::span<const std::string_view> args);
 int run_continuity(std::span<const std::string_view> args);
 int run_mesh(std::span<const std::string_view> args);
+int run_interp(std::span<const std::string_view> args);
+int run_convert(std::span<const std::string_view> args);
+int run_project(std::span<const std::string_view> args);
+int run_frames(std::span<const std::string_view> args);
 
 }  // namespace qv::app

@@ -20,6 +20,11 @@ struct Command {
 constexpr Command kCommands[] = {
     {"tour", "print a short tour: a rotation as a quaternion, its frame, its projections", qv::app::run_tour},
     {"continuity", "measure the continuity of every spline scheme in every space", qv::app::run_continuity},
+    {"interp", "interpolate quaternions from a CSV file with any scheme, space and ends", qv::app::run_interp},
+    {"frames", "write the Frenet, parallel-transport or rotation-minimizing frames of a curve", qv::app::run_frames},
+    {"convert", "convert rotations between quaternions, matrices, axis-angle, rotation vectors, Euler angles",
+     qv::app::run_convert},
+    {"project", "project quaternions to R^3 by the parallel or the polar projection", qv::app::run_project},
     {"mesh", "write a curve's framed tube or ribbon, or the joint surface, as OBJ or PLY", qv::app::run_mesh},
 };
 

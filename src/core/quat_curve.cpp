@@ -68,7 +68,7 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
   } else if (space == CurveSpace::kEuclid) {
     euclid_.emplace(std::span<const Quat<T>>(points_), so, Lerp<Quat<T>>{}, times);
   } else {
-    base_point_ = points_.front();
+    base_point_ = options_.base_point ? normalized(*options_.base_point) : points_.front();
     std::vector<Vec3<T>> logs;
     logs.reserve(points_.size());
     for (const Quat<T>& q : points_) logs.push_back(log_map(conjugate(base_point_) * q));

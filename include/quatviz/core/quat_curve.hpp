@@ -59,6 +59,9 @@ struct QuatCurveOptions {
   bool keep_signs = false;
   OutsideRange outside = OutsideRange::kClamp;
   int min_accel_samples_per_segment = 16;  ///< the optimizing spline's discretisation
+  /// expmap-base: the base point p_0 of v_i = log(p_0⁻¹ p_i); default the first control point.
+  /// (A curve evaluated in windows passes the whole curve's first point.)
+  std::optional<Quat<T>> base_point;
   int min_accel_max_iterations = 50;
 };
 
