@@ -303,9 +303,12 @@ int run_interp(std::span<const std::string_view> argv) {
   }
   // The domain: [0, S], or the span of the times the segments cover.
   double begin = 0, end = double(segments);
-  if (s.times) {
-    begin = whole ? whole->domain_begin() : windows->span(0).first;
-    end = whole ? whole->domain_end() : windows->span(segments - 1).second;
+  if (whole) {
+    begin = whole->domain_begin();
+    end = whole->domain_end();
+  } else if (s.times) {
+    begin = windows->span(0).first;
+    end = windows->span(segments - 1).second;
   }
 
   CsvWriter out(std::string(args.text("--out", "")), header, precision);
@@ -318,7 +321,8 @@ int run_interp(std::span<const std::string_view> argv) {
       c = whole->evaluate(x, order);
     } else {
       if (s.times) {
-        while (k + 1 < segments && x > windows->span(k).second) ++k;
+        // A joint belongs to the segment after it, as in QuatCurve::locate.
+        while (k + 1 < segments && x >= windows->span(k).second) ++k;
       } else {
         k = std::min(std::size_t(std::max(0.0, std::floor(x))), segments - 1);
       }

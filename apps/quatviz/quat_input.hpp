@@ -52,12 +52,13 @@ class QuatInput {
     if (off > kFarFromUnit || (strict_ && off > kStrictUnit))
       throw Error(reader_.where() + ": the quaternion " + to_string(r.q) + " has norm " + detail::format_number(n) +
                   (strict_ ? " (--strict allows no deviation from 1)" : ", too far from unit length to be a rotation"));
+    // Within round-off of unit length the data are kept exactly as given.
     if (off > kStrictUnit) {
       if (normalized_ == 0) first_normalized_ = reader_.where();
       ++normalized_;
       worst_ = std::max(worst_, off);
+      r.q = r.q * (1 / n);
     }
-    r.q = r.q * (1 / n);
     if (times_) {
       r.t = v[0];
       if (count_ > 0 && !(r.t > previous_t_))

@@ -1,0 +1,350 @@
+// End-to-end tests of the quatviz data tools: the real binary on real files, checked against
+// the library's own evaluation, with the error cases' messages and exit statuses, and a
+// 10^6-row streaming run whose peak memory is measured.
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "quatviz/core/core.hpp"
+
+namespace qv {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status = -1;
+  std::string err;
+  long max_rss_kib = 0;
+};
+
+fs::path scratch() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("quatviz_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// Runs quatviz with the arguments, standard error captured; the exit status and peak RSS.
+Outcome quatviz(std::vector<std::string> args) {
+  const fs::path err_path = scratch() / "stderr.txt";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::FILE* e = std::freopen(err_path.c_str(), "w", stderr);
+    (void)e;
+    std::vector<char*> argv{const_cast<char*>(QUATVIZ_EXE)};
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(QUATVIZ_EXE, argv.data());
+    std::_Exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  Outcome r;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.max_rss_kib = usage.ru_maxrss;
+  std::ifstream in(err_path);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return r;
+}
+
+std::vector<std::vector<double>> read_csv(const fs::path& path, std::vector<std::string>* header = nullptr) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  if (header) {
+    header->clear();
+    std::stringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) header->push_back(c);
+  }
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream s(line);
+    std::string c;
+    while (std::getline(s, c, ',')) row.push_back(std::stod(c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<Quatd> walk(std::size_t n, double step, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<Quatd> q{normalized(Quatd{g(rng), g(rng), g(rng), g(rng)})};
+  while (q.size() < n) q.push_back(q.back() * from_axis_angle(Vec3<double>{{g(rng), g(rng), g(rng)}}, step));
+  // Flip some signs: the tools must unflip them by default.
+  for (std::size_t i = 3; i < q.size(); i += 5) q[i] = -q[i];
+  return q;
+}
+
+void write_keys(const fs::path& path, const std::vector<Quatd>& q, const std::vector<double>* t = nullptr) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << (t ? "t," : "") << "w,x,y,z\n";
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (t) out << (*t)[i] << ',';
+    out << q[i].w << ',' << q[i].x << ',' << q[i].y << ',' << q[i].z << '\n';
+  }
+}
+
+struct InterpCase {
+  const char* scheme;
+  const char* ends;
+  std::size_t keys;
+};
+
+// Every scheme and space against the library, uniform and timed, with velocity and
+// acceleration; windows of 3 segments so that the windowed path is what is tested.
+TEST(Cli, InterpMatchesTheLibrary) {
+  const InterpCase cases[] = {{"slerp", "open", 9},        {"slerp", "closed", 9},         {"bezier", "open", 10},
+                              {"catmull-rom", "open", 9},  {"catmull-rom", "extrapolate", 9}, {"catmull-rom", "clamp", 9},
+                              {"catmull-rom", "closed", 9}, {"bspline", "open", 9},        {"bspline", "closed", 9},
+                              {"decasteljau", "open", 6},  {"squad", "open", 9},           {"kochanek-bartels", "clamp", 9},
+                              {"min-accel", "open", 7}};
+  for (bool timed : {false, true}) {
+    for (const InterpCase& c : cases) {
+      for (const char* space : {"sphere", "euclid", "expmap", "expmap-base"}) {
+        if (std::string(c.scheme) == "min-accel" && std::string(space) != "sphere") continue;
+        const auto keys = walk(c.keys, 0.6, 7);
+        std::vector<double> times;
+        for (std::size_t i = 0; i < keys.size(); ++i) times.push_back(0.3 * double(i) + 0.1 * double(i * i % 3));
+        const fs::path in = scratch() / "keys.csv", out = scratch() / "out.csv";
+        write_keys(in, keys, timed ? &times : nullptr);
+        std::vector<std::string> args{"interp", "--in", in, "--out", out, "--scheme", c.scheme, "--space", space,
+                                      "--ends", c.ends, "--samples", "37", "--velocity", "--acceleration",
+                                      "--chunk-segments", "3"};
+        const bool closed = std::string(c.ends) == "closed";
+        if (timed) args.push_back("--times");
+        if (timed && closed) args.insert(args.end(), {"--period", "4"});
+        const Outcome r = quatviz(args);
+        ASSERT_EQ(r.status, 0) << r.err << c.scheme << " " << space;
+        QuatCurveOptions<double> o;
+        o.spline.scheme = parse_spline_scheme(c.scheme);
+        o.spline.ends = parse_spline_ends(c.ends);
+        o.spline.period = 4;
+        o.space = parse_curve_space(space);
+        const QuatCurve<double> curve(keys, o, timed ? std::span<const double>(times) : std::span<const double>());
+        std::vector<std::string> header;
+        const auto rows = read_csv(out, &header);
+        ASSERT_EQ(rows.size(), 37u);
+        EXPECT_EQ(header[0], timed ? "t" : "u");
+        EXPECT_EQ(header.size(), 11u);
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+          const double x = rows[i][0];
+          const double expected_x = curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * double(i) / 36.0;
+          EXPECT_NEAR(x, expected_x, 1e-12) << c.scheme << " " << c.ends << " " << space << " timed=" << timed;
+          const CurveSample<double> s = curve.evaluate(x);
+          const Quatd q{rows[i][1], rows[i][2], rows[i][3], rows[i][4]};
+          EXPECT_LE(geodesic_distance(q, s.q), 1e-12) << c.scheme << " " << c.ends << " " << space << " timed=" << timed << " x=" << x;
+          const double vs = std::max(1.0, norm(s.velocity)), as = std::max(1.0, norm(s.acceleration));
+          EXPECT_LE(norm(Vec3<double>{{rows[i][5], rows[i][6], rows[i][7]}} - s.velocity), 1e-7 * vs) << c.scheme << " " << space;
+          EXPECT_LE(norm(Vec3<double>{{rows[i][8], rows[i][9], rows[i][10]}} - s.acceleration), 1e-5 * as) << c.scheme << " " << space;
+        }
+      }
+    }
+  }
+}
+
+TEST(Cli, InterpOptions) {
+  const auto keys = walk(8, 0.5, 8);
+  const fs::path in = scratch() / "keys.csv", out = scratch() / "out.csv";
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    f << "x,y,z,w\n";
+    for (const Quatd& q : keys) f << q.x << ',' << q.y << ',' << q.z << ',' << q.w << '\n';
+  }
+  ASSERT_EQ(quatviz({"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "8", "--scalar-last", "--keep-signs"}).status, 0);
+  std::vector<std::string> header;
+  const auto rows = read_csv(out, &header);
+  EXPECT_EQ(header, (std::vector<std::string>{"u", "x", "y", "z", "w"}));
+  // --keep-signs: the samples at the keys are the keys exactly as given, signs and all.
+  for (std::size_t i = 0; i < 8; ++i) {
+    EXPECT_NEAR(rows[i][4], keys[i].w, 1e-15);
+    EXPECT_NEAR(rows[i][1], keys[i].x, 1e-15);
+  }
+  // Without --keep-signs the flipped keys come back unflipped.
+  ASSERT_EQ(quatviz({"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "8", "--scalar-last"}).status, 0);
+  const auto unflipped = read_csv(out);
+  for (std::size_t i = 1; i < 8; ++i) {
+    const Quatd a{unflipped[i - 1][4], unflipped[i - 1][1], unflipped[i - 1][2], unflipped[i - 1][3]};
+    const Quatd b{unflipped[i][4], unflipped[i][1], unflipped[i][2], unflipped[i][3]};
+    EXPECT_GE(dot(a, b), 0.0);
+  }
+  // Kochanek–Bartels parameters reach the curve: tension 1 stops it at every key.
+  write_keys(in, keys);
+  ASSERT_EQ(quatviz({"interp", "--in", in, "--out", out, "--scheme", "kochanek-bartels", "--tension", "1", "--samples", "8",
+                     "--velocity"}).status,
+            0);
+  for (const auto& row : read_csv(out)) EXPECT_LE(std::hypot(row[5], row[6], row[7]), 1e-9);
+}
+
+// Every representation round-trips through convert (as a rotation), all 24 Euler conventions.
+TEST(Cli, ConvertRoundTrips) {
+  const auto keys = walk(50, 0.9, 9);
+  const fs::path in = scratch() / "quats.csv", mid = scratch() / "mid.csv", back = scratch() / "back.csv";
+  write_keys(in, keys);
+  std::vector<std::string> reps{"quat", "quat-xyzw", "matrix", "axis-angle", "rotvec"};
+  for (const EulerSequence& e : all_euler_sequences()) reps.push_back("euler:" + e.name());
+  for (const std::string& rep : reps) {
+    ASSERT_EQ(quatviz({"convert", "--from", "quat", "--to", rep, "--in", in, "--out", mid}).status, 0) << rep;
+    const Outcome r = quatviz({"convert", "--from", rep, "--to", "quat", "--in", mid, "--out", back});
+    ASSERT_EQ(r.status, 0) << rep << r.err;
+    const auto rows = read_csv(back);
+    ASSERT_EQ(rows.size(), keys.size());
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      EXPECT_LE(rotation_angle(Quatd{rows[i][0], rows[i][1], rows[i][2], rows[i][3]}, keys[i]), 1e-12) << rep << " row " << i;
+  }
+  ASSERT_EQ(quatviz({"convert", "--from", "quat", "--to", "matrix", "--in", in, "--out", mid}).status, 0);
+  const auto m = read_csv(mid);
+  const Mat3<double> expected = to_matrix(keys[4]);
+  for (std::size_t k = 0; k < 9; ++k) EXPECT_NEAR(m[4][k], expected.e[k], 1e-15);
+}
+
+TEST(Cli, ProjectMatchesTheLibrary) {
+  const auto keys = walk(40, 0.7, 10);
+  const fs::path in = scratch() / "quats.csv", out = scratch() / "points.csv";
+  write_keys(in, keys);
+  ASSERT_EQ(quatviz({"project", "--mode", "parallel", "--in", in, "--out", out}).status, 0);
+  auto rows = read_csv(out);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    EXPECT_EQ(rows[i][0], keys[i].x);
+    EXPECT_EQ(rows[i][3], keys[i].w >= 0 ? 1.0 : -1.0);  // signs kept: project does not unflip
+  }
+  ASSERT_EQ(quatviz({"project", "--mode", "polar", "--in", in, "--out", out}).status, 0);
+  rows = read_csv(out);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const auto p = stereographic_project(keys[i]);
+    EXPECT_NEAR(rows[i][2], p.point[2], 1e-15 * std::max(1.0, norm(p.point)));
+  }
+}
+
+TEST(Cli, FramesMatchTheLibrary) {
+  const fs::path out = scratch() / "frames.csv";
+  const Outcome r = quatviz({"frames", "--curve", "trefoil", "--frame", "frenet", "--samples", "300", "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("quaternion curve ends at -q0"), std::string::npos) << r.err;
+  const auto family = compute_frames(sample_curve(*make_trefoil<double>(), 300), FrameKind::kFrenet);
+  const auto rows = read_csv(out);
+  ASSERT_EQ(rows.size(), 300u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][0], double(i));
+    EXPECT_LE(geodesic_distance(Quatd{rows[i][4], rows[i][5], rows[i][6], rows[i][7]}, family.frames[i].q), 1e-15);
+  }
+  // A polyline from a file, closed by repeating its first point: the circle.
+  const fs::path circle = scratch() / "circle.csv";
+  {
+    std::ofstream f(circle);
+    f.precision(17);
+    f << "x,y,z\n";
+    for (int i = 0; i <= 64; ++i) {
+      const double a = 2 * std::numbers::pi * (i % 64) / 64;
+      f << std::cos(a) << ',' << std::sin(a) << ",0\n";
+    }
+  }
+  const Outcome c = quatviz({"frames", "--in", circle, "--frame", "parallel", "--out", out});
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(read_csv(out).size(), 64u);
+  EXPECT_NE(c.err.find("quaternion curve ends at -q0"), std::string::npos) << c.err;
+}
+
+// The error cases: one line naming file, line and column; a non-zero status; no output file.
+TEST(Cli, BadInputIsNamedAndLeavesNoOutput) {
+  const fs::path in = scratch() / "bad.csv", out = scratch() / "never.csv";
+  auto expect_error = [&](const std::string& content, std::vector<std::string> args, const std::string& message) {
+    {
+      std::ofstream f(in);
+      f << content;
+    }
+    fs::remove(out);
+    const Outcome r = quatviz(args);
+    EXPECT_NE(r.status, 0) << message;
+    EXPECT_NE(r.err.find(message), std::string::npos) << "expected: " << message << "\ngot: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << message;
+    EXPECT_FALSE(fs::exists(out.string() + ".partial")) << message;
+  };
+  const std::vector<std::string> interp{"interp", "--in", in, "--out", out, "--scheme", "catmull-rom", "--samples", "5"};
+  const std::string f = in.string();
+  expect_error("w,x,y\n1,0,0\n", interp, f + ":1: missing column 'z'");
+  expect_error("w,x,y,z,q\n1,0,0,0,0\n", interp, f + ":1:5: unknown column 'q' (expected w, x, y, z)");
+  expect_error("w,x,y,z\n1,0,0,0\n1,0,zero,0\n", interp, f + ":3:3 (y): 'zero' is not a number");
+  expect_error("w,x,y,z\n1,0,0,0\nnan,0,0,0\n", interp, f + ":3:1 (w): 'nan' is not finite");
+  expect_error("w,x,y,z\n1,0,0,0\ninf,0,0,0\n", interp, f + ":3:1 (w): 'inf' is not finite");
+  expect_error("w,x,y,z\n1,0,0,0\n2,0,0,0\n", interp, f + ":3: the quaternion (2, 0, 0, 0) has norm 2, too far from unit length");
+  std::vector<std::string> strict = interp;
+  strict.push_back("--strict");
+  expect_error("w,x,y,z\n1.001,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", strict, f + ":2: the quaternion (1.0009999999999999, 0, 0, 0) has norm");
+  expect_error("w,x,y,z\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", interp, f + ": catmull-rom with ends 'open' needs at least 4 control points, got 3");
+  const std::vector<std::string> bezier{"interp", "--in", in, "--out", out, "--scheme", "bezier", "--samples", "5"};
+  expect_error("w,x,y,z\n1,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", bezier,
+               f + ": bezier with ends 'open' needs 3m + 1 control points (4, 7, 10, ...), got 5");
+  std::vector<std::string> timed = interp;
+  timed.push_back("--times");
+  expect_error("t,w,x,y,z\n0,1,0,0,0\n1,1,0,0,0\n1,1,0,0,0\n2,1,0,0,0\n", timed,
+               f + ":4:1 (t): times must increase strictly, but 1 follows 1 on line 3");
+  expect_error("w,x,y,z\n1,0,0,0,7\n", interp, f + ":2: 5 fields, but the header names 4 columns");
+  expect_error("w,x,y,z\n1,0,0,0\n", {"interp", "--in", in, "--out", out, "--scheme", "cubic", "--samples", "5"},
+               "unknown scheme 'cubic'");
+  expect_error("w,x,y,z\n1,0,0,0\n", {"interp", "--in", in, "--out", out, "--scheme", "slerp"}, "--samples is required");
+  expect_error("w,x,y,z\n1,0,0,0\n", {"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "x"},
+               "--samples: 'x' is not an integer");
+  expect_error("m00,m01,m02,m10,m11,m12,m20,m21,m22\n1,0,0,0,1,0,0,0,-1\n",
+               {"convert", "--from", "matrix", "--to", "quat", "--in", in, "--out", out},
+               f + ":2: from_matrix: the matrix has determinant -1 < 0 (a reflection, not a rotation)");
+  expect_error("w,x,y,z\n-1,0,0,0\n", {"convert", "--from", "quat", "--to", "euler:XXY", "--in", in, "--out", out},
+               "unknown Euler sequence \"XXY\"");
+  expect_error("w,x,y,z\n-1,0,0,0\n", {"project", "--mode", "polar", "--in", in, "--out", out},
+               f + ":2: the quaternion (-1, 0, 0, 0) is at the south pole");
+  expect_error("x,y,z\n0,0,0\n0,0,0\n1,0,0\n", {"frames", "--in", in, "--frame", "rmf", "--out", out},
+               f + ": polyline: points 0 and 1 are equal");
+  const Outcome missing = quatviz({"interp", "--in", (scratch() / "nope.csv").string(), "--out", out, "--scheme", "slerp", "--samples", "2"});
+  EXPECT_NE(missing.err.find("cannot read"), std::string::npos);
+}
+
+// 10^6 rows in, 10^6 samples out, in bounded memory: the peak RSS of the run is measured and
+// must stay under 64 MiB (holding the curve whole would take about 300 MiB).
+TEST(Cli, StreamsAMillionRowsInBoundedMemory) {
+  const fs::path in = scratch() / "million.csv", out = scratch() / "million_out.csv";
+  {
+    std::FILE* f = std::fopen(in.c_str(), "w");
+    std::fputs("w,x,y,z\n", f);
+    for (int i = 0; i < 1000000; ++i) {
+      const double a = 0.001 * i, b = 0.0007 * i;
+      const Quatd q = from_axis_angle(Vec3<double>{{std::cos(b), std::sin(b), 0.5}}, a);
+      std::fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", q.w, q.x, q.y, q.z);
+    }
+    std::fclose(f);
+  }
+  const Outcome r = quatviz({"interp", "--in", in, "--out", out, "--scheme", "catmull-rom", "--space", "expmap", "--samples",
+                             "1000000", "--precision", "9"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream result(out);
+  std::size_t lines = 0;
+  std::string line;
+  while (std::getline(result, line)) ++lines;
+  EXPECT_EQ(lines, 1000001u);
+  EXPECT_LT(r.max_rss_kib, 64 * 1024) << "peak RSS " << r.max_rss_kib << " KiB";
+  RecordProperty("peak_rss_kib", std::to_string(r.max_rss_kib));
+  fs::remove(in);
+  fs::remove(out);
+}
+
+}  // namespace
+}  // namespace qv
