@@ -6,6 +6,7 @@ project(quatviz
 
 option(QUATVIZ_BUILD_TESTS "Build the tests (GoogleTest; Eigen 3.4 as a peer)" ${PROJECT_IS_TOP_LEVEL})
 option(QUATVIZ_BUILD_APPS "Build the quatviz executable" ${PROJECT_IS_TOP_LEVEL})
+option(QUATVIZ_BUILD_FUZZERS "Build the libFuzzer targets of the quatviz data tools (clang)" OFF)
 option(QUATVIZ_BUILD_BENCH "Build the Google Benchmark suites in bench/" OFF)
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(QUATVIZ_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for every target (e.g. address,undefined)")

@@ -10,9 +10,15 @@ namespace qv::app {
 int run_tour(std::span<const std::string_view> args);
 int run_continuity(std::span<const std::string_view> args);
 int run_mesh(std::span<const std::string_view> args);
+// The data tools. With parse_only, a command validates its arguments (throwing qv::Error as it
+// would) and returns 0 before touching any file: the seam the argument fuzzers use.
 int run_interp(std::span<const std::string_view> args);
+int run_interp(std::span<const std::string_view> args, bool parse_only);
 int run_convert(std::span<const std::string_view> args);
+int run_convert(std::span<const std::string_view> args, bool parse_only);
 int run_project(std::span<const std::string_view> args);
+int run_project(std::span<const std::string_view> args, bool parse_only);
 int run_frames(std::span<const std::string_view> args);
+int run_frames(std::span<const std::string_view> args, bool parse_only);
 
 }  // namespace qv::app

@@ -77,7 +77,7 @@ std::vector<std::string_view> columns_of(const Rep& r) {
 
 }  // namespace
 
-int run_convert(std::span<const std::string_view> argv) {
+int run_convert(std::span<const std::string_view> argv, bool parse_only) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
     std::fputs(kConvertHelp, stdout);
     return 0;
@@ -90,6 +90,7 @@ int run_convert(std::span<const std::string_view> argv) {
   const MatrixRepair repair = args.has("--nearest-rotation") ? MatrixRepair::kNearestRotation : MatrixRepair::kReject;
   const int precision = int(args.integer("--precision", 17, 1, 17));
 
+  if (parse_only) return 0;  // the arguments are valid; no file is touched
   const bool quat_in = from.kind == Rep::kQuat || from.kind == Rep::kQuatXyzw;
   std::optional<QuatInput> quats;
   std::optional<CsvReader> table;
@@ -161,7 +162,7 @@ int run_convert(std::span<const std::string_view> argv) {
   return 0;
 }
 
-int run_project(std::span<const std::string_view> argv) {
+int run_project(std::span<const std::string_view> argv, bool parse_only) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
     std::fputs(kProjectHelp, stdout);
     return 0;
@@ -172,10 +173,12 @@ int run_project(std::span<const std::string_view> argv) {
   const std::string_view mode = args.text("--mode", "");
   if (mode != "parallel" && mode != "polar") throw Error("--mode: '" + std::string(mode) + "' is not parallel or polar");
   const bool parallel = mode == "parallel";
+  const int precision = int(args.integer("--precision", 17, 1, 17));
+  if (parse_only) return 0;  // the arguments are valid; no file is touched
   QuatInput in(std::string(args.text("--in", "")), false, args.has("--strict"), false, false);
   std::vector<std::string> header{"x", "y", "z"};
   if (parallel) header.emplace_back("hemisphere");
-  CsvWriter out(std::string(args.text("--out", "")), header, int(args.integer("--precision", 17, 1, 17)));
+  CsvWriter out(std::string(args.text("--out", "")), header, precision);
   std::vector<double> row(header.size());
   while (const auto r = in.next()) {
     if (parallel) {
@@ -194,5 +197,9 @@ int run_project(std::span<const std::string_view> argv) {
   in.report_normalized();
   return 0;
 }
+
+int run_convert(std::span<const std::string_view> argv) { return run_convert(argv, false); }
+
+int run_project(std::span<const std::string_view> argv) { return run_project(argv, false); }
 
 }  // namespace qv::app

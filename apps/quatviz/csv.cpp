@@ -38,6 +38,12 @@ CsvReader::CsvReader(const std::string& path) : path_(path == "-" ? "<stdin>" : 
     if (!file_) throw Error("cannot read " + path + ": " + std::strerror(errno));
     owns_ = true;
   }
+  read_header();
+}
+
+CsvReader::CsvReader(std::FILE* file, const std::string& name) : path_(name), file_(file) { read_header(); }
+
+void CsvReader::read_header() {
   do {
     if (!read_line()) throw Error(path_ + ": empty input (a header row naming the columns is needed)");
   } while (trim(text_).empty());

@@ -20,6 +20,8 @@ class CsvReader {
   // Opens `path` ('-': standard input) and reads its header row. Errors: a file that cannot be
   // opened, an empty file, an empty or repeated column name.
   explicit CsvReader(const std::string& path);
+  // Reads an already open stream (not closed here); `name` stands for it in messages.
+  CsvReader(std::FILE* file, const std::string& name);
   ~CsvReader();
   CsvReader(const CsvReader&) = delete;
   CsvReader& operator=(const CsvReader&) = delete;
@@ -48,6 +50,7 @@ class CsvReader {
 
  private:
   bool read_line();
+  void read_header();
 
   std::string path_;
   std::FILE* file_ = nullptr;

@@ -2,6 +2,7 @@
 // points and sign-continuous unit quaternions.
 
 #include <cstdio>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
@@ -34,7 +35,7 @@ example: quatviz frames --curve trefoil --frame frenet --samples 400 --out trefo
 
 }  // namespace
 
-int run_frames(std::span<const std::string_view> argv) {
+int run_frames(std::span<const std::string_view> argv, bool parse_only) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -47,14 +48,21 @@ int run_frames(std::span<const std::string_view> argv) {
   for (const char* required : {"--frame", "--out"})
     if (!args.has(required)) throw Error(std::string(required) + " is required (see 'quatviz frames --help')");
   const FrameKind kind = parse_frame_kind(args.text("--frame", ""));
-  CurveSamples<double> samples;
+  const int precision = int(args.integer("--precision", 17, 1, 17));
+  std::unique_ptr<AnalyticCurve<double>> curve;
+  std::size_t count = 0;
   if (args.has("--curve")) {
     if (!args.has("--samples")) throw Error("--samples is required with --curve");
-    const auto curve = make_curve<double>(std::string(args.text("--curve", "")), int(args.integer("--p", 2, 1, 1000)),
-                                          int(args.integer("--q", 3, 1, 1000)), args.number("--radius", 1.0),
-                                          args.number("--minor-radius", 0.4), args.number("--pitch", 1.0),
-                                          args.number("--turns", 2.0));
-    samples = sample_curve(*curve, std::size_t(args.integer("--samples", 0, 2, 1L << 40)));
+    curve = make_curve<double>(std::string(args.text("--curve", "")), int(args.integer("--p", 2, 1, 1000)),
+                               int(args.integer("--q", 3, 1, 1000)), args.number("--radius", 1.0),
+                               args.number("--minor-radius", 0.4), args.number("--pitch", 1.0), args.number("--turns", 2.0));
+    // The frames are held in memory, about 150 bytes a sample.
+    count = std::size_t(args.integer("--samples", 0, 2, 10000000));
+  }
+  if (parse_only) return 0;  // the arguments are valid; no file is touched
+  CurveSamples<double> samples;
+  if (curve) {
+    samples = sample_curve(*curve, count);
   } else {
     CsvReader in{std::string(args.text("--in", ""))};
     const std::string_view cols[] = {"x", "y", "z"};
@@ -74,7 +82,7 @@ int run_frames(std::span<const std::string_view> argv) {
   options.close = args.has("--close");
   const FrameFamily<double> family = compute_frames(samples, kind, options);
   const std::vector<std::string> header{"i", "px", "py", "pz", "w", "x", "y", "z"};
-  CsvWriter out(std::string(args.text("--out", "")), header, int(args.integer("--precision", 17, 1, 17)));
+  CsvWriter out(std::string(args.text("--out", "")), header, precision);
   for (std::size_t i = 0; i < family.frames.size(); ++i) {
     const FrameSample<double>& f = family.frames[i];
     const double row[] = {double(i), f.position[0], f.position[1], f.position[2], f.q.w, f.q.x, f.q.y, f.q.z};
@@ -92,5 +100,7 @@ int run_frames(std::span<const std::string_view> argv) {
                                                                       : "is open");
   return 0;
 }
+
+int run_frames(std::span<const std::string_view> argv) { return run_frames(argv, false); }
 
 }  // namespace qv::app

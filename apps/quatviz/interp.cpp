@@ -223,7 +223,7 @@ class WindowedCurve {
 
 }  // namespace
 
-int run_interp(std::span<const std::string_view> argv) {
+int run_interp(std::span<const std::string_view> argv, bool parse_only) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -262,6 +262,7 @@ int run_interp(std::span<const std::string_view> argv) {
   if (s.curve.spline.spacing != KnotSpacing::kUniform && s.times)
     throw Error("--knots applies without --times (with times, the times are the knots)");
 
+  if (parse_only) return 0;  // the arguments are valid; no file is touched
   const Spool spool(std::string(args.text("--in", "")));
   const Survey v = survey(spool.path(), s);
   try {
@@ -344,5 +345,7 @@ int run_interp(std::span<const std::string_view> argv) {
   out.finish();
   return 0;
 }
+
+int run_interp(std::span<const std::string_view> argv) { return run_interp(argv, false); }
 
 }  // namespace qv::app

@@ -1,0 +1,10 @@
+# libFuzzer targets (clang only): the CSV reader, and the argument parsing of every data tool.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "QUATVIZ_BUILD_FUZZERS needs clang (libFuzzer): configure with the 'fuzz' preset")
+endif()
+foreach(name csv_reader_fuzz arguments_fuzz)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE quatviz_app quatviz_build_flags)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
