@@ -2,6 +2,7 @@
 // sampled into a CSV file, in bounded memory: local schemes are evaluated in windows of
 // --chunk-segments segments built from a sliding window of the input, read in a second pass.
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -275,9 +276,8 @@ int run_interp(std::span<const std::string_view> argv, bool parse_only) {
   }
 
   std::vector<std::string> header{s.times ? "t" : "u"};
-  for (const char* c : s.scalar_last ? std::initializer_list<const char*>{"x", "y", "z", "w"}
-                                     : std::initializer_list<const char*>{"w", "x", "y", "z"})
-    header.emplace_back(c);
+  static constexpr std::array<const char*, 4> kScalarFirst{"w", "x", "y", "z"}, kScalarLast{"x", "y", "z", "w"};
+  for (const char* c : s.scalar_last ? kScalarLast : kScalarFirst) header.emplace_back(c);
   if (s.velocity) header.insert(header.end(), {"wx", "wy", "wz"});
   if (s.acceleration) header.insert(header.end(), {"ax", "ay", "az"});
   const int order = s.acceleration ? 2 : s.velocity ? 1 : 0;
