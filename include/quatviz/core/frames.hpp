@@ -14,6 +14,7 @@
 /// end at −q_0 (the notes' "twice around").
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -88,6 +89,40 @@ struct FrameOptions {
 template <class T>
 FrameFamily<T> compute_frames(const CurveSamples<T>& curve, FrameKind kind, const FrameOptions<T>& options = {});
 
+/// One sample of a curve, as the frame computation reads it.
+template <class T>
+struct CurvePoint {
+  Vec3<T> position{}, tangent{}, normal{};  ///< tangent unit; normal unit, or 0 where undefined
+  T curvature = 0;
+};
+
+/// Samples given one at a time, for curves too long to hold: at(i), i in [0, count), is asked
+/// in increasing order within a pass, with a few neighbours either side (wrapping on closed
+/// curves); a second pass starts again from 0 when the holonomy is to be spread.
+template <class T>
+struct FrameSource {
+  std::size_t count = 0;
+  bool closed = false;
+  std::function<CurvePoint<T>(std::size_t)> at;
+};
+
+/// What a streamed frame computation reports at its end (as FrameFamily's fields).
+template <class T>
+struct FrameSummary {
+  Quat<T> first_frame{}, end_frame{};
+  T holonomy = 0;
+  bool holonomy_corrected = false;
+  QuaternionClosure closure = QuaternionClosure::kOpen;
+  std::size_t undefined_count = 0, normal_flips = 0;
+};
+
+/// The frames of `kind` along the samples of `source`, handed to emit(i, frame) in order and not
+/// kept: memory does not grow with the curve. The same frames as compute_frames, which is this
+/// over samples in memory. Errors as compute_frames.
+template <class T>
+FrameSummary<T> stream_frames(const FrameSource<T>& source, FrameKind kind, const FrameOptions<T>& options,
+                              const std::function<void(std::size_t, const FrameSample<T>&)>& emit);
+
 /// Measures of a frame family.
 template <class T>
 struct FrameMeasures {
@@ -101,6 +136,10 @@ struct FrameMeasures {
 template <class T>
 FrameMeasures<T> measure_frames(const FrameFamily<T>& family, const CurveSamples<T>& curve);
 
+extern template FrameSummary<float> stream_frames(const FrameSource<float>&, FrameKind, const FrameOptions<float>&,
+                                                 const std::function<void(std::size_t, const FrameSample<float>&)>&);
+extern template FrameSummary<double> stream_frames(const FrameSource<double>&, FrameKind, const FrameOptions<double>&,
+                                                  const std::function<void(std::size_t, const FrameSample<double>&)>&);
 extern template FrameFamily<float> compute_frames(const CurveSamples<float>&, FrameKind, const FrameOptions<float>&);
 extern template FrameFamily<double> compute_frames(const CurveSamples<double>&, FrameKind, const FrameOptions<double>&);
 extern template FrameMeasures<float> measure_frames(const FrameFamily<float>&, const CurveSamples<float>&);
