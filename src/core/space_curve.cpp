@@ -124,7 +124,7 @@ template <class T>
 void clear_small_curvature(CurveSamples<T>& c, T threshold) {
   const T size = bounding_diagonal(c.position);
   for (std::size_t i = 0; i < c.position.size(); ++i)
-    if (!(c.curvature[i] * size > threshold)) c.normal[i] = Vec3<T>{};
+    if (!(c.curvature[i] * size > threshold)) c.normal[i] = Vec3<T>{};  // as apply_curvature_threshold
 }
 
 }  // namespace
@@ -177,6 +177,58 @@ std::unique_ptr<AnalyticCurve<T>> make_curve(const std::string& name, int p, int
 }
 
 template <class T>
+CurvePoint<T> analytic_point(const AnalyticCurve<T>& curve, T s) {
+  const CurveJet<T> j = curve.jet(s);
+  const T speed = norm(j.d1);
+  if (!(speed > T(0))) throw Error(curve.name() + ": the curve stops (x' = 0) at s = " + detail::format_number(double(s)));
+  const Vec3<T> bend = cross(j.d1, j.d2);
+  const Vec3<T> nv = cross(bend, j.d1);
+  const T nn = norm(nv);
+  return CurvePoint<T>{j.position, j.d1 / speed, nn > T(0) ? nv / nn : Vec3<T>{}, norm(bend) / (speed * speed * speed)};
+}
+
+template <class T>
+CurvePoint<T> polyline_point(const Vec3<T>* prev, const Vec3<T>& cur, const Vec3<T>* next) {
+  CurvePoint<T> p;
+  p.position = cur;
+  if (!prev || !next) {
+    p.tangent = normalized(next ? *next - cur : cur - *prev);
+    return p;
+  }
+  const Vec3<T> a = cur - *prev, b = *next - cur;
+  const T la = norm(a), lb = norm(b);
+  // The tangent of the circle through the three points: exact for unevenly sampled circles.
+  const Vec3<T> sum = a * (lb / la) + b * (la / lb);
+  if (!(norm(sum) > T(16) * std::numeric_limits<T>::epsilon() * (la + lb))) {
+    p.tangent = a / la;
+    p.curvature = std::numeric_limits<T>::infinity();
+    return p;
+  }
+  p.tangent = normalized(sum);
+  const Vec3<T> ua = a / la, ub = b / lb;
+  const T turn = std::atan2(norm(cross(ua, ub)), dot(ua, ub));
+  p.curvature = T(2) * std::sin(turn) / norm(a + b);
+  Vec3<T> nv = ub - ua;
+  nv = nv - p.tangent * dot(nv, p.tangent);
+  const T nn = norm(nv);
+  if (nn > T(0)) p.normal = nv / nn;
+  return p;
+}
+
+template <class T>
+void inherit_end(CurvePoint<T>& end, const CurvePoint<T>& neighbour) {
+  end.curvature = neighbour.curvature;
+  const Vec3<T> nv = neighbour.normal - end.tangent * dot(neighbour.normal, end.tangent);
+  const T nn = norm(nv);
+  end.normal = nn > T(0) ? nv / nn : Vec3<T>{};
+}
+
+template <class T>
+void apply_curvature_threshold(CurvePoint<T>& point, T size, T threshold) {
+  if (!(point.curvature * size > threshold)) point.normal = Vec3<T>{};
+}
+
+template <class T>
 CurveSamples<T> sample_curve(const AnalyticCurve<T>& curve, std::size_t n, T curvature_threshold) {
   const bool closed = curve.closed();
   if (n < (closed ? 3u : 2u))
@@ -187,17 +239,12 @@ CurveSamples<T> sample_curve(const AnalyticCurve<T>& curve, std::size_t n, T cur
   const std::size_t steps = closed ? n : n - 1;
   for (std::size_t i = 0; i < n; ++i) {
     const T s = i + 1 == n && !closed ? b : a + (b - a) * T(i) / T(steps);
-    const CurveJet<T> j = curve.jet(s);
-    const T speed = norm(j.d1);
-    if (!(speed > T(0))) throw Error(curve.name() + ": the curve stops (x' = 0) at s = " + detail::format_number(double(s)));
-    const Vec3<T> bend = cross(j.d1, j.d2);
+    const CurvePoint<T> p = analytic_point(curve, s);
     c.s.push_back(s);
-    c.position.push_back(j.position);
-    c.tangent.push_back(j.d1 / speed);
-    c.curvature.push_back(norm(bend) / (speed * speed * speed));
-    const Vec3<T> nv = cross(bend, j.d1);
-    const T nn = norm(nv);
-    c.normal.push_back(nn > T(0) ? nv / nn : Vec3<T>{});
+    c.position.push_back(p.position);
+    c.tangent.push_back(p.tangent);
+    c.normal.push_back(p.normal);
+    c.curvature.push_back(p.curvature);
   }
   clear_small_curvature(c, curvature_threshold);
   return c;
@@ -211,61 +258,32 @@ CurveSamples<T> sample_polyline(std::span<const Vec3<T>> points, bool closed, T 
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < 3; ++k)
       if (!std::isfinite(points[i][k])) throw Error("polyline: point " + std::to_string(i) + " is not finite");
-  CurveSamples<T> c;
-  c.closed = closed;
-  c.position.assign(points.begin(), points.end());
-  auto chord = [&](std::size_t i) {  // points[i] → points[i + 1] (wrapping when closed)
-    const Vec3<T> d = points[(i + 1) % n] - points[i];
-    if (!(norm(d) > T(0)))
+  const std::size_t chords = closed ? n : n - 1;
+  for (std::size_t i = 0; i < chords; ++i)
+    if (!(norm(points[(i + 1) % n] - points[i]) > T(0)))
       throw Error("polyline: points " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
                   " are equal, so there is no tangent between them");
-    return d;
-  };
-  const std::size_t chords = closed ? n : n - 1;
-  std::vector<Vec3<T>> d(chords);
-  for (std::size_t i = 0; i < chords; ++i) d[i] = chord(i);
+  CurveSamples<T> c;
+  c.closed = closed;
   T s = 0;
-  c.tangent.resize(n);
-  c.normal.assign(n, Vec3<T>{});
-  c.curvature.assign(n, T(0));
   for (std::size_t i = 0; i < n; ++i) {
+    const Vec3<T>* prev = closed || i > 0 ? &points[(i + n - 1) % n] : nullptr;
+    const Vec3<T>* next = closed || i + 1 < n ? &points[(i + 1) % n] : nullptr;
+    const CurvePoint<T> p = polyline_point(prev, points[i], next);
     c.s.push_back(s);
-    if (i < chords) s += norm(d[i]);
-    const bool interior = closed || (i > 0 && i + 1 < n);
-    if (!interior) {
-      c.tangent[i] = normalized(i == 0 ? d[0] : d[chords - 1]);
-      continue;
-    }
-    const Vec3<T> a = d[(i + chords - 1) % chords], b = d[i % chords];
-    const T la = norm(a), lb = norm(b);
-    // The tangent of the circle through the three points: exact for unevenly sampled circles.
-    const Vec3<T> sum = a * (lb / la) + b * (la / lb);
-    if (!(norm(sum) > T(16) * std::numeric_limits<T>::epsilon() * (la + lb))) {
-      // The polyline turns back on itself: a cusp, with the incoming direction, infinite
-      // curvature and no normal.
-      c.tangent[i] = a / la;
-      c.curvature[i] = std::numeric_limits<T>::infinity();
-      continue;
-    }
-    const Vec3<T> t = normalized(sum);
-    c.tangent[i] = t;
-    const Vec3<T> ua = a / la, ub = b / lb;
-    const T turn = std::atan2(norm(cross(ua, ub)), dot(ua, ub));
-    c.curvature[i] = T(2) * std::sin(turn) / norm(a + b);
-    Vec3<T> nv = ub - ua;
-    nv = nv - t * dot(nv, t);
-    const T nn = norm(nv);
-    if (nn > T(0)) c.normal[i] = nv / nn;
+    if (i < chords) s += norm(points[(i + 1) % n] - points[i]);
+    c.position.push_back(p.position);
+    c.tangent.push_back(p.tangent);
+    c.normal.push_back(p.normal);
+    c.curvature.push_back(p.curvature);
   }
-  if (!closed) {
-    // The ends take their neighbour's curvature and normal, made perpendicular to their tangent.
+  if (!closed && n >= 3) {
     for (std::size_t e : {std::size_t(0), n - 1}) {
-      const std::size_t from = e == 0 ? std::min<std::size_t>(1, n - 1) : (n >= 2 ? n - 2 : 0);
-      if (n < 3) break;
-      c.curvature[e] = c.curvature[from];
-      Vec3<T> nv = c.normal[from] - c.tangent[e] * dot(c.normal[from], c.tangent[e]);
-      const T nn = norm(nv);
-      c.normal[e] = nn > T(0) ? nv / nn : Vec3<T>{};
+      const std::size_t from = e == 0 ? 1 : n - 2;
+      CurvePoint<T> end{c.position[e], c.tangent[e], c.normal[e], c.curvature[e]};
+      inherit_end(end, CurvePoint<T>{c.position[from], c.tangent[from], c.normal[from], c.curvature[from]});
+      c.normal[e] = end.normal;
+      c.curvature[e] = end.curvature;
     }
   }
   clear_small_curvature(c, curvature_threshold);
@@ -279,6 +297,10 @@ CurveSamples<T> sample_polyline(std::span<const Vec3<T>> points, bool closed, T 
   template std::unique_ptr<AnalyticCurve<T>> make_trefoil();                                             \
   template std::unique_ptr<AnalyticCurve<T>> make_inflection_curve();                                    \
   template std::unique_ptr<AnalyticCurve<T>> make_curve(const std::string&, int, int, T, T, T, T);       \
+  template CurvePoint<T> analytic_point(const AnalyticCurve<T>&, T);                                     \
+  template CurvePoint<T> polyline_point(const Vec3<T>*, const Vec3<T>&, const Vec3<T>*);                 \
+  template void inherit_end(CurvePoint<T>&, const CurvePoint<T>&);                                       \
+  template void apply_curvature_threshold(CurvePoint<T>&, T, T);                                         \
   template CurveSamples<T> sample_curve(const AnalyticCurve<T>&, std::size_t, T);                        \
   template CurveSamples<T> sample_polyline(std::span<const Vec3<T>>, bool, T);
 QV_INSTANTIATE_SPACE_CURVE(float)

@@ -263,6 +263,34 @@ TEST(Cli, FramesMatchTheLibrary) {
   ASSERT_EQ(c.status, 0) << c.err;
   EXPECT_EQ(read_csv(out).size(), 64u);
   EXPECT_NE(c.err.find("quaternion curve ends at -q0"), std::string::npos) << c.err;
+  // A knotted polyline read from a file, streamed in two passes to spread its holonomy, gives
+  // the library's frames.
+  const fs::path knot = scratch() / "knot.csv";
+  const auto samples = sample_curve(*make_torus_knot<double>(3, 2, 1.0, 0.3), 500);
+  {
+    std::ofstream k(knot);
+    k.precision(17);
+    k << "x,y,z\n";
+    for (std::size_t i = 0; i <= samples.position.size(); ++i) {
+      const auto& p = samples.position[i % samples.position.size()];
+      k << p[0] << ',' << p[1] << ',' << p[2] << '\n';
+    }
+  }
+  for (const char* frame : {"frenet", "parallel", "rmf"}) {
+    const Outcome k = quatviz({"frames", "--in", knot, "--frame", frame, "--close", "--out", out});
+    ASSERT_EQ(k.status, 0) << k.err;
+    FrameOptions<double> close;
+    close.close = true;
+    const auto expected = compute_frames(sample_polyline(std::span<const Vec3<double>>(samples.position), true),
+                                         parse_frame_kind(frame), close);
+    const auto got = read_csv(out);
+    ASSERT_EQ(got.size(), expected.frames.size());
+    for (std::size_t i = 0; i < got.size(); ++i)
+      EXPECT_LE(geodesic_distance(Quatd{got[i][4], got[i][5], got[i][6], got[i][7]}, expected.frames[i].q), 1e-14) << frame << " " << i;
+    EXPECT_NE(k.err.find(std::string("quaternion curve ") + (expected.closure == QuaternionClosure::kCloses ? "closes" : "ends at -q0")),
+              std::string::npos)
+        << k.err;
+  }
 }
 
 // The error cases: one line naming file, line and column; a non-zero status; no output file.
@@ -313,9 +341,22 @@ TEST(Cli, BadInputIsNamedAndLeavesNoOutput) {
   expect_error("w,x,y,z\n-1,0,0,0\n", {"project", "--mode", "polar", "--in", in, "--out", out},
                f + ":2: the quaternion (-1, 0, 0, 0) is at the south pole");
   expect_error("x,y,z\n0,0,0\n0,0,0\n1,0,0\n", {"frames", "--in", in, "--frame", "rmf", "--out", out},
-               f + ": polyline: points 0 and 1 are equal");
+               f + ":3: the point repeats the one on line 2, so there is no tangent between them");
   const Outcome missing = quatviz({"interp", "--in", (scratch() / "nope.csv").string(), "--out", out, "--scheme", "slerp", "--samples", "2"});
   EXPECT_NE(missing.err.find("cannot read"), std::string::npos);
+}
+
+// Frames are streamed too: 10^6 samples of a knot with the holonomy spread (two passes) stay
+// under 64 MiB (holding them would take about 150 MiB).
+TEST(Cli, FramesStreamInBoundedMemory) {
+  const fs::path out = scratch() / "million_frames.csv";
+  const Outcome r = quatviz({"frames", "--curve", "trefoil", "--frame", "parallel", "--close", "--samples", "1000000",
+                             "--precision", "9", "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("quaternion curve closes"), std::string::npos) << r.err;
+  EXPECT_LT(r.max_rss_kib, 64 * 1024) << "peak RSS " << r.max_rss_kib << " KiB";
+  RecordProperty("peak_rss_kib", std::to_string(r.max_rss_kib));
+  fs::remove(out);
 }
 
 // 10^6 rows in, 10^6 samples out, in bounded memory: the peak RSS of the run is measured and

@@ -89,13 +89,6 @@ struct FrameOptions {
 template <class T>
 FrameFamily<T> compute_frames(const CurveSamples<T>& curve, FrameKind kind, const FrameOptions<T>& options = {});
 
-/// One sample of a curve, as the frame computation reads it.
-template <class T>
-struct CurvePoint {
-  Vec3<T> position{}, tangent{}, normal{};  ///< tangent unit; normal unit, or 0 where undefined
-  T curvature = 0;
-};
-
 /// Samples given one at a time, for curves too long to hold: at(i), i in [0, count), is asked
 /// in increasing order within a pass, with a few neighbours either side (wrapping on closed
 /// curves); a second pass starts again from 0 when the holonomy is to be spread.

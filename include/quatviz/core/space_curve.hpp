@@ -80,6 +80,35 @@ struct CurveSamples {
   bool closed = false;
 };
 
+/// One sample of a curve, as the frame computations read it.
+template <class T>
+struct CurvePoint {
+  Vec3<T> position{}, tangent{}, normal{};  ///< tangent unit; normal unit, or 0 where undefined
+  T curvature = 0;
+};
+
+/// The exact sample of an analytic curve at parameter s: T = x'/|x'|, κ = |x' × x''|/|x'|³,
+/// N = ((x' × x'') × x')/|…| (0 where x' × x'' = 0). Errors: x'(s) = 0 (naming s).
+template <class T>
+CurvePoint<T> analytic_point(const AnalyticCurve<T>& curve, T s);
+
+/// The sample at polyline vertex `cur` between `prev` and `next` (nullptr at an open end, where
+/// the tangent is the one chord's and the curvature and normal are left 0: see inherit_end).
+/// Tangent: the circle's through the three points (exact for unevenly sampled circles);
+/// curvature 2 sin(turn)/|next − prev|; a vertex where the polyline turns straight back is a cusp
+/// (the incoming direction, infinite curvature, no normal). Precondition: no chord of length 0.
+template <class T>
+CurvePoint<T> polyline_point(const Vec3<T>* prev, const Vec3<T>& cur, const Vec3<T>* next);
+
+/// An open polyline's end takes its neighbour's curvature and normal (made perpendicular to its
+/// own tangent).
+template <class T>
+void inherit_end(CurvePoint<T>& end, const CurvePoint<T>& neighbour);
+
+/// Makes the normal undefined (0) where κ · size does not exceed the threshold.
+template <class T>
+void apply_curvature_threshold(CurvePoint<T>& point, T size, T threshold);
+
 /// The default threshold on κ · size (size: the curve's bounding-box diagonal, so the test is
 /// scale-free) below which the principal normal, and so the Frenet frame, is undefined:
 /// 1e-7 in double, 1e-4 in float.
@@ -116,6 +145,14 @@ extern template std::unique_ptr<AnalyticCurve<double>> make_inflection_curve();
 extern template std::unique_ptr<AnalyticCurve<float>> make_curve(const std::string&, int, int, float, float, float, float);
 extern template std::unique_ptr<AnalyticCurve<double>> make_curve(const std::string&, int, int, double, double, double,
                                                                   double);
+extern template CurvePoint<float> analytic_point(const AnalyticCurve<float>&, float);
+extern template CurvePoint<double> analytic_point(const AnalyticCurve<double>&, double);
+extern template CurvePoint<float> polyline_point(const Vec3<float>*, const Vec3<float>&, const Vec3<float>*);
+extern template CurvePoint<double> polyline_point(const Vec3<double>*, const Vec3<double>&, const Vec3<double>*);
+extern template void inherit_end(CurvePoint<float>&, const CurvePoint<float>&);
+extern template void inherit_end(CurvePoint<double>&, const CurvePoint<double>&);
+extern template void apply_curvature_threshold(CurvePoint<float>&, float, float);
+extern template void apply_curvature_threshold(CurvePoint<double>&, double, double);
 extern template CurveSamples<float> sample_curve(const AnalyticCurve<float>&, std::size_t, float);
 extern template CurveSamples<double> sample_curve(const AnalyticCurve<double>&, std::size_t, double);
 extern template CurveSamples<float> sample_polyline(std::span<const Vec3<float>>, bool, float);
