@@ -170,8 +170,7 @@ int run_frames(std::span<const std::string_view> argv, bool parse_only) {
     curve = make_curve<double>(std::string(args.text("--curve", "")), int(args.integer("--p", 2, 1, 1000)),
                                int(args.integer("--q", 3, 1, 1000)), args.number("--radius", 1.0),
                                args.number("--minor-radius", 0.4), args.number("--pitch", 1.0), args.number("--turns", 2.0));
-    // The frames are held in memory, about 150 bytes a sample.
-    count = std::size_t(args.integer("--samples", 0, 2, 10000000));
+    count = std::size_t(args.integer("--samples", 0, 2, 1000000000));
   }
   if (parse_only) return 0;  // the arguments are valid; no file is touched
   FrameOptions<double> options;
