@@ -2,3 +2,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(quatviz_curves_bench curves_bench.cpp)
 target_link_libraries(quatviz_curves_bench PRIVATE quatviz::core benchmark::benchmark quatviz_build_flags)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+add_executable(quatviz_kernels_bench kernels_bench.cpp)
+target_link_libraries(quatviz_kernels_bench PRIVATE quatviz::core benchmark::benchmark Eigen3::Eigen glm::glm quatviz_build_flags)

@@ -1,0 +1,193 @@
+// Batched kernels against their peers on identical inputs: slerp (float, double; QuatViz exact
+// and fast, Eigen 3.4, GLM), vector rotation and quaternion products. Cache-resident batches of
+// 4096; each benchmark reports ns per element (time / items) and, for slerp, its largest error
+// in radians against a long-double evaluation of the same inputs (counter max_err_rad).
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <glm/gtc/quaternion.hpp>
+#include <random>
+#include <vector>
+
+#include "quatviz/core/batch.hpp"
+#include "quatviz/core/core.hpp"
+
+namespace {
+
+using namespace qv;
+constexpr std::size_t kN = 4096;
+
+template <class T>
+struct Data {
+  std::vector<Quat<T>> a, b, out;
+  std::vector<T> t;
+  std::vector<Vec3<T>> v, rv;
+  Data() : a(kN), b(kN), out(kN), t(kN), v(kN), rv(kN) {
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> g;
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::size_t i = 0; i < kN; ++i) {
+      auto unit = [&] {
+        Quat<double> q{g(rng), g(rng), g(rng), g(rng)};
+        q = normalized(q);
+        return Quat<T>{T(q.w), T(q.x), T(q.y), T(q.z)};
+      };
+      a[i] = unit();
+      b[i] = unit();
+      t[i] = T(u(rng));
+      v[i] = Vec3<T>{{T(g(rng)), T(g(rng)), T(g(rng))}};
+    }
+  }
+};
+
+template <class T>
+Data<T>& data() {
+  static Data<T> d;
+  return d;
+}
+
+// The largest rotation-angle error of `out` against long-double shortest-path slerp.
+template <class T>
+double max_error(const Data<T>& d, const std::vector<Quat<T>>& out) {
+  long double worst = 0;
+  for (std::size_t i = 0; i < kN; ++i) {
+    const Quat<long double> a{d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z}, b{d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z};
+    const Quat<long double> want = slerp(a, b, (long double)d.t[i], QuatPath::kShortest);
+    const Quat<long double> got{out[i].w, out[i].x, out[i].y, out[i].z};
+    worst = std::max(worst, rotation_angle(normalized(got), want));
+  }
+  return double(worst);
+}
+
+template <class T>
+void quatviz_slerp(benchmark::State& state, SlerpMode mode) {
+  auto& d = data<T>();
+  for (auto _ : state) {
+    slerp(std::span<const Quat<T>>(d.a), std::span<const Quat<T>>(d.b), std::span<const T>(d.t), std::span<Quat<T>>(d.out),
+          QuatPath::kShortest, mode);
+    benchmark::DoNotOptimize(d.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  state.counters["max_err_rad"] = max_error(d, d.out);
+}
+
+template <class T>
+void eigen_slerp(benchmark::State& state) {
+  auto& d = data<T>();
+  using Q = Eigen::Quaternion<T>;
+  std::vector<Q> a(kN), b(kN), out(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
+    b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
+  }
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = a[i].slerp(d.t[i], b[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  std::vector<Quat<T>> back(kN);
+  for (std::size_t i = 0; i < kN; ++i) back[i] = Quat<T>{out[i].w(), out[i].x(), out[i].y(), out[i].z()};
+  state.counters["max_err_rad"] = max_error(d, back);
+}
+
+template <class T>
+void glm_slerp(benchmark::State& state) {
+  auto& d = data<T>();
+  using Q = glm::qua<T, glm::defaultp>;
+  std::vector<Q> a(kN), b(kN), out(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
+    b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
+  }
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = glm::slerp(a[i], b[i], d.t[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  std::vector<Quat<T>> back(kN);
+  for (std::size_t i = 0; i < kN; ++i) back[i] = Quat<T>{out[i].w, out[i].x, out[i].y, out[i].z};
+  state.counters["max_err_rad"] = max_error(d, back);
+}
+
+template <class T>
+void quatviz_rotate(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state) {
+    rotate(std::span<const Quat<T>>(d.a), std::span<const Vec3<T>>(d.v), std::span<Vec3<T>>(d.rv));
+    benchmark::DoNotOptimize(d.rv.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+}
+
+template <class T>
+void eigen_rotate(benchmark::State& state) {
+  auto& d = data<T>();
+  using Q = Eigen::Quaternion<T>;
+  using V = Eigen::Matrix<T, 3, 1>;
+  std::vector<Q> q(kN);
+  std::vector<V> v(kN), out(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    q[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
+    v[i] = V(d.v[i][0], d.v[i][1], d.v[i][2]);
+  }
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = q[i] * v[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+}
+
+template <class T>
+void quatviz_multiply(benchmark::State& state) {
+  auto& d = data<T>();
+  for (auto _ : state) {
+    multiply(std::span<const Quat<T>>(d.a), std::span<const Quat<T>>(d.b), std::span<Quat<T>>(d.out));
+    benchmark::DoNotOptimize(d.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+}
+
+template <class T>
+void eigen_multiply(benchmark::State& state) {
+  auto& d = data<T>();
+  using Q = Eigen::Quaternion<T>;
+  std::vector<Q> a(kN), b(kN), out(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
+    b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
+  }
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = a[i] * b[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+}
+
+void slerp_float_exact(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kExact); }
+void slerp_float_fast(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kFast); }
+void slerp_double_exact(benchmark::State& s) { quatviz_slerp<double>(s, SlerpMode::kExact); }
+void slerp_double_fast(benchmark::State& s) { quatviz_slerp<double>(s, SlerpMode::kFast); }
+BENCHMARK(slerp_float_exact)->Name("slerp/float/quatviz_exact");
+BENCHMARK(slerp_float_fast)->Name("slerp/float/quatviz_fast");
+BENCHMARK(eigen_slerp<float>)->Name("slerp/float/eigen");
+BENCHMARK(glm_slerp<float>)->Name("slerp/float/glm");
+BENCHMARK(slerp_double_exact)->Name("slerp/double/quatviz_exact");
+BENCHMARK(slerp_double_fast)->Name("slerp/double/quatviz_fast");
+BENCHMARK(eigen_slerp<double>)->Name("slerp/double/eigen");
+BENCHMARK(glm_slerp<double>)->Name("slerp/double/glm");
+BENCHMARK(quatviz_rotate<float>)->Name("rotate/float/quatviz");
+BENCHMARK(eigen_rotate<float>)->Name("rotate/float/eigen");
+BENCHMARK(quatviz_multiply<float>)->Name("multiply/float/quatviz");
+BENCHMARK(eigen_multiply<float>)->Name("multiply/float/eigen");
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// Batched kernels over spans, behind the same names as the scalar code: slerp of many pairs,
+/// rotation of many vectors, many quaternion products. The hot loops are compiled for AVX-512,
+/// AVX2 and baseline x86-64 and chosen at run time (GCC function multiversioning), so a default
+/// build with no -march flag still runs the wide code where the processor has it.
+///
+/// Slerp modes:
+///  - kExact: the scalar slerp of sphere.hpp element by element (a few ulps at every angle).
+///  - kFast: Eberly's polynomial ("A Fast and Accurate Algorithm for Computing SLERP", JGT 2011):
+///    sin(tθ)/sin θ as t(1 + b₀(1 + b₁(… (1 + b₇)))), b_i = (u_i t² − v_i)(cos θ − 1),
+///    u_i = 1/(i(2i+1)), v_i = i/(2i+1) (i = 1…8, the last two scaled by μ = 1.85298109240830),
+///    applied to each half of the arc split at its exact midpoint (a + b)/|a + b|, where θ/2 ≤ π/4
+///    and the polynomial is good to 1.4e-8 (over a quarter circle it is only good to 1.9e-5).
+///    Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator,
+///    extrapolation) fall back to kExact. Error bounds: tests/core/batch_test.cpp.
+
+#include <span>
+
+#include "quatviz/core/quat.hpp"
+#include "quatviz/core/sphere.hpp"
+#include "quatviz/core/vec.hpp"
+
+namespace qv {
+
+/// How batched slerp evaluates.
+enum class SlerpMode { kExact, kFast };
+
+/// out[i] = slerp(a[i], b[i], t[i], path). All four spans the same size (qv::Error otherwise);
+/// out may not overlap the inputs. Preconditions: unit inputs.
+void slerp(std::span<const Quatf> a, std::span<const Quatf> b, std::span<const float> t, std::span<Quatf> out,
+           QuatPath path, SlerpMode mode = SlerpMode::kExact);
+/// The double overload.
+void slerp(std::span<const Quatd> a, std::span<const Quatd> b, std::span<const double> t, std::span<Quatd> out,
+           QuatPath path, SlerpMode mode = SlerpMode::kExact);
+
+/// out[i] = rotate(q[i], v[i]) (the 15-multiply form); spans of one size. Precondition: unit q.
+void rotate(std::span<const Quatf> q, std::span<const Vec3<float>> v, std::span<Vec3<float>> out);
+/// The double overload.
+void rotate(std::span<const Quatd> q, std::span<const Vec3<double>> v, std::span<Vec3<double>> out);
+
+/// out[i] = a[i] * b[i] (Hamilton); spans of one size.
+void multiply(std::span<const Quatf> a, std::span<const Quatf> b, std::span<Quatf> out);
+/// The double overload.
+void multiply(std::span<const Quatd> a, std::span<const Quatd> b, std::span<Quatd> out);
+
+}  // namespace qv
