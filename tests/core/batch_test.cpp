@@ -85,7 +85,11 @@ TYPED_TEST(BatchTest, FastModeHoldsItsBounds) {
   long double worst = 0;
   for (std::size_t i = 0; i < out.size(); ++i) {
     const Quat<long double> want = slerp(widen(in.a[i]), widen(in.b[i]), (long double)in.t[i], QuatPath::kShortest);
-    const long double e = error_angle(out[i], want);
+    long double e = error_angle(out[i], want);
+    // At a·b = 0 both arcs are shortest; which one is taken rests on the rounding of the dot
+    // (fused or not), so either is right.
+    if (std::abs(dot(in.a[i], in.b[i])) <= 8 * test::kEps<T>)
+      e = std::min(e, error_angle(out[i], slerp(widen(in.a[i]), -widen(in.b[i]), (long double)in.t[i], QuatPath::kRaw)));
     worst = std::max(worst, e);
     EXPECT_LE(e, bound) << i;
     EXPECT_NEAR(double(norm(out[i])), 1.0, double(bound));
@@ -98,7 +102,9 @@ TYPED_TEST(BatchTest, FastModeHoldsItsBounds) {
   slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(in.t), std::span<Quat<T>>(out),
         QuatPath::kRaw, SlerpMode::kFast);
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const bool outside = in.t[i] > T(1) || dot(in.a[i], in.b[i]) < T(0);
+    const T d = dot(in.a[i], in.b[i]);
+    if (std::abs(d) <= 8 * test::kEps<T>) continue;  // which side of the equator is rounding
+    const bool outside = in.t[i] > T(1) || d < T(0);
     if (outside) {
       EXPECT_EQ(out[i], slerp(in.a[i], in.b[i], in.t[i], QuatPath::kRaw)) << i;
     } else {
