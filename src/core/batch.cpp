@@ -24,70 +24,95 @@ void check_sizes(const char* what, std::size_t a, std::size_t b, std::size_t c, 
                 std::to_string(c) + ", " + std::to_string(d) + ")");
 }
 
-// Eberly's coefficient c(t) ≈ sin(tθ)/sin θ from xm1 = cos θ − 1 ≤ 0, Horner's scheme written
-// out (a loop here would stop the outer loop from vectorizing).
-template <class T>
+// The series sin(tθ)/sin θ = t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (t²/(i(2i+1)) − i/(2i+1))(cos θ − 1)
+// (Eberly 2011), Horner's scheme written out (a loop here would keep the outer loop from
+// vectorizing). With N = 8 the last term is scaled by Eberly's μ = 1.85298109240830, which
+// balances the truncation error.
+template <class T, int N>
 [[gnu::always_inline]] inline T eberly(T t, T xm1) {
-  constexpr T kMu = T(1.85298109240830);
   const T t2 = t * t;
-  auto b = [&](T u, T v) { return (u * t2 - v) * xm1; };
-  T c = T(1) + b(kMu / (8 * 17), kMu * 8 / 17);
-  c = T(1) + b(T(1) / (7 * 15), T(7) / 15) * c;
-  c = T(1) + b(T(1) / (6 * 13), T(6) / 13) * c;
-  c = T(1) + b(T(1) / (5 * 11), T(5) / 11) * c;
-  c = T(1) + b(T(1) / (4 * 9), T(4) / 9) * c;
-  c = T(1) + b(T(1) / (3 * 7), T(3) / 7) * c;
-  c = T(1) + b(T(1) / (2 * 5), T(2) / 5) * c;
-  c = T(1) + b(T(1) / (1 * 3), T(1) / 3) * c;
+  auto b = [&](int i) {
+    const T scale = (N == 8 && i == N) ? T(1.85298109240830) : T(1);
+    return (scale / T(i * (2 * i + 1)) * t2 - scale * T(i) / T(2 * i + 1)) * xm1;
+  };
+  T c = T(1);
+  if constexpr (N >= 10) {
+    c = T(1) + b(10) * c;
+    c = T(1) + b(9) * c;
+  }
+  c = T(1) + b(8) * c;
+  c = T(1) + b(7) * c;
+  c = T(1) + b(6) * c;
+  c = T(1) + b(5) * c;
+  c = T(1) + b(4) * c;
+  c = T(1) + b(3) * c;
+  c = T(1) + b(2) * c;
+  c = T(1) + b(1) * c;
   return t * c;
 }
 
-// The vector loop of the fast mode. The arc is split at its midpoint m = (a + b)/|a + b| (exact:
-// the bisector of a and b on the great circle), so each half spans θ/2 ≤ π/4, where the
-// polynomial is good to 1.4e-8 (over the whole quarter circle it would be 1.9e-5). Elements it
-// cannot do are marked in `fallback`.
-template <class T>
-[[gnu::always_inline]] inline void fast_slerp_loop(const Quat<T>* a, const Quat<T>* b, const T* t, Quat<T>* out, std::size_t n, bool shortest,
-                            unsigned char* fallback) {
-  // Written component by component with selects, no branches and no struct copies, so that the
-  // loop if-converts and vectorizes.
+// The polynomial slerp loop. The arc from a to b (θ ≤ π/2 after the shortest-path flip) is cut
+// at exact midpoints `Splits` times — m = (e₀ + e₁)/(2 cos(φ/2)) bisects an arc of angle φ on
+// its great circle — and the series of N terms is applied on the piece holding t. Pieces of
+// θ/2 ≤ π/4 make 8 terms good to 1.4e-8, pieces of θ/4 ≤ π/8 make 10 terms good to 2e-17, over
+// a whole quarter circle 8 terms are good to 1.9e-5 (measured in long double). Elements the
+// series cannot do (a raw path across the equator, t outside [0, 1]) are marked in `fallback`.
+// Written component by component with selects, no branches and no struct copies, so that the
+// loop if-converts and vectorizes.
+template <class T, int Splits, int N>
+[[gnu::always_inline]] inline void polynomial_slerp_loop(const Quat<T>* a, const Quat<T>* b, const T* t, Quat<T>* out,
+                                                         std::size_t n, bool shortest, unsigned char* fallback) {
   const T flip = shortest ? T(-1) : T(1);
   for (std::size_t i = 0; i < n; ++i) {
-    const T pw = a[i].w, px = a[i].x, py = a[i].y, pz = a[i].z;
-    T qw = b[i].w, qx = b[i].x, qy = b[i].y, qz = b[i].z;
-    const T ti = t[i];
-    T d = pw * qw + px * qx + py * qy + pz * qz;
+    T w0 = a[i].w, x0 = a[i].x, y0 = a[i].y, z0 = a[i].z;
+    T w1 = b[i].w, x1 = b[i].x, y1 = b[i].y, z1 = b[i].z;
+    T s = t[i];
+    T d = w0 * w1 + x0 * x1 + y0 * y1 + z0 * z1;
     const T sign = d < T(0) ? flip : T(1);
     d *= sign;
-    qw *= sign;
-    qx *= sign;
-    qy *= sign;
-    qz *= sign;
-    fallback[i] = (d < T(0)) | (ti < T(0)) | (ti > T(1));
-    d = d < T(0) ? T(0) : (d > T(1) ? T(1) : d);
-    // cos(θ/2) = sqrt((1 + d)/2), and cos(θ/2) − 1 without cancellation.
-    const T half = std::sqrt((T(1) + d) * T(0.5));
-    const T xm1 = (d - T(1)) * T(0.5) / (half + T(1));
-    const T inv = T(0.5) / half;
-    const T mw = (pw + qw) * inv, mx = (px + qx) * inv, my = (py + qy) * inv, mz = (pz + qz) * inv;
-    const bool first = ti < T(0.5);
-    const T s = first ? T(2) * ti : T(2) * ti - T(1);
-    const T c1 = eberly(s, xm1), c0 = eberly(T(1) - s, xm1);
-    out[i].w = c0 * (first ? pw : mw) + c1 * (first ? mw : qw);
-    out[i].x = c0 * (first ? px : mx) + c1 * (first ? mx : qx);
-    out[i].y = c0 * (first ? py : my) + c1 * (first ? my : qy);
-    out[i].z = c0 * (first ? pz : mz) + c1 * (first ? mz : qz);
+    w1 *= sign;
+    x1 *= sign;
+    y1 *= sign;
+    z1 *= sign;
+    fallback[i] = (d < T(0)) | (s < T(0)) | (s > T(1));
+    T c = d < T(0) ? T(0) : (d > T(1) ? T(1) : d);  // cos of the current piece
+    T xm1 = c - T(1);
+    for (int k = 0; k < Splits; ++k) {
+      // cos(φ/2) = sqrt((1 + cos φ)/2), and cos(φ/2) − 1 without cancellation.
+      const T half = std::sqrt((T(1) + c) * T(0.5));
+      xm1 = xm1 * T(0.5) / (half + T(1));
+      c = half;
+      const T inv = T(0.5) / half;
+      const T mw = (w0 + w1) * inv, mx = (x0 + x1) * inv, my = (y0 + y1) * inv, mz = (z0 + z1) * inv;
+      const bool lower = s < T(0.5);
+      w0 = lower ? w0 : mw, x0 = lower ? x0 : mx, y0 = lower ? y0 : my, z0 = lower ? z0 : mz;
+      w1 = lower ? mw : w1, x1 = lower ? mx : x1, y1 = lower ? my : y1, z1 = lower ? mz : z1;
+      s = lower ? T(2) * s : T(2) * s - T(1);
+    }
+    const T c1 = eberly<T, N>(s, xm1), c0 = eberly<T, N>(T(1) - s, xm1);
+    out[i].w = c0 * w0 + c1 * w1;
+    out[i].x = c0 * x0 + c1 * x1;
+    out[i].y = c0 * y0 + c1 * y1;
+    out[i].z = c0 * z0 + c1 * z1;
   }
 }
 
+// Exact: float one split and 8 terms, double two splits and 10 terms; fast: no split, 8 terms.
+QV_MULTIVERSION void exact_slerp_f(const Quatf* a, const Quatf* b, const float* t, Quatf* out, std::size_t n, bool shortest,
+                                   unsigned char* fallback) {
+  polynomial_slerp_loop<float, 1, 8>(a, b, t, out, n, shortest, fallback);
+}
+QV_MULTIVERSION void exact_slerp_d(const Quatd* a, const Quatd* b, const double* t, Quatd* out, std::size_t n, bool shortest,
+                                   unsigned char* fallback) {
+  polynomial_slerp_loop<double, 2, 10>(a, b, t, out, n, shortest, fallback);
+}
 QV_MULTIVERSION void fast_slerp_f(const Quatf* a, const Quatf* b, const float* t, Quatf* out, std::size_t n, bool shortest,
                                   unsigned char* fallback) {
-  fast_slerp_loop(a, b, t, out, n, shortest, fallback);
+  polynomial_slerp_loop<float, 0, 8>(a, b, t, out, n, shortest, fallback);
 }
-
 QV_MULTIVERSION void fast_slerp_d(const Quatd* a, const Quatd* b, const double* t, Quatd* out, std::size_t n, bool shortest,
                                   unsigned char* fallback) {
-  fast_slerp_loop(a, b, t, out, n, shortest, fallback);
+  polynomial_slerp_loop<double, 0, 8>(a, b, t, out, n, shortest, fallback);
 }
 
 template <class T>
@@ -95,23 +120,25 @@ void slerp_batch(std::span<const Quat<T>> a, std::span<const Quat<T>> b, std::sp
                  QuatPath path, SlerpMode mode) {
   check_sizes("slerp", a.size(), b.size(), t.size(), out.size());
   const std::size_t n = a.size();
-  if (mode == SlerpMode::kExact) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = slerp(a[i], b[i], t[i], path);
-    return;
-  }
+  const bool shortest = path == QuatPath::kShortest;
   // Blocks keep the fallback flags in a small stack buffer.
   constexpr std::size_t kBlock = 1024;
   unsigned char fallback[kBlock];
   for (std::size_t start = 0; start < n; start += kBlock) {
     const std::size_t m = std::min(kBlock, n - start);
-    if constexpr (sizeof(T) == 4)
-      fast_slerp_f(a.data() + start, b.data() + start, t.data() + start, out.data() + start, m, path == QuatPath::kShortest,
-                   fallback);
-    else
-      fast_slerp_d(a.data() + start, b.data() + start, t.data() + start, out.data() + start, m, path == QuatPath::kShortest,
-                   fallback);
+    const Quat<T>* pa = a.data() + start;
+    const Quat<T>* pb = b.data() + start;
+    const T* pt = t.data() + start;
+    Quat<T>* po = out.data() + start;
+    if constexpr (sizeof(T) == 4) {
+      if (mode == SlerpMode::kExact) exact_slerp_f(pa, pb, pt, po, m, shortest, fallback);
+      else fast_slerp_f(pa, pb, pt, po, m, shortest, fallback);
+    } else {
+      if (mode == SlerpMode::kExact) exact_slerp_d(pa, pb, pt, po, m, shortest, fallback);
+      else fast_slerp_d(pa, pb, pt, po, m, shortest, fallback);
+    }
     for (std::size_t i = 0; i < m; ++i)
-      if (fallback[i]) out[start + i] = slerp(a[start + i], b[start + i], t[start + i], path);
+      if (fallback[i]) po[i] = slerp(pa[i], pb[i], pt[i], path);
   }
 }
 

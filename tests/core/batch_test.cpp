@@ -61,27 +61,13 @@ Inputs<T> inputs() {
   return in;
 }
 
-TYPED_TEST(BatchTest, ExactModeIsTheScalarSlerp) {
-  using T = TypeParam;
-  const Inputs<T> in = inputs<T>();
-  std::vector<Quat<T>> out(in.a.size());
-  for (QuatPath path : {QuatPath::kRaw, QuatPath::kShortest}) {
-    slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(in.t), std::span<Quat<T>>(out), path);
-    for (std::size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i], slerp(in.a[i], in.b[i], in.t[i], path));
-  }
-}
-
-// The fast mode's error against long double: within 1e-6 rad in float (float round-off over the
-// split arc; measured 3.2e-7) and 3e-8 rad in double (the polynomial's 1.4e-8 on each half arc;
-// measured 7e-9), never NaN, unit to the same bound; the elements it cannot do (raw path across
-// the equator, t outside [0, 1]) are the exact slerp.
-TYPED_TEST(BatchTest, FastModeHoldsItsBounds) {
-  using T = TypeParam;
-  const long double bound = sizeof(T) == 4 ? 1e-6L : 3e-8L;
-  Inputs<T> in = inputs<T>();
+// The largest error of one mode against long double over the inputs, checking every element's
+// angle against `bound` and its norm against 1 ± norm_bound.
+template <class T>
+long double check_mode(const Inputs<T>& in, SlerpMode mode, long double bound, long double norm_bound) {
   std::vector<Quat<T>> out(in.a.size());
   slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(in.t), std::span<Quat<T>>(out),
-        QuatPath::kShortest, SlerpMode::kFast);
+        QuatPath::kShortest, mode);
   long double worst = 0;
   for (std::size_t i = 0; i < out.size(); ++i) {
     const Quat<long double> want = slerp(widen(in.a[i]), widen(in.b[i]), (long double)in.t[i], QuatPath::kShortest);
@@ -92,23 +78,42 @@ TYPED_TEST(BatchTest, FastModeHoldsItsBounds) {
       e = std::min(e, error_angle(out[i], slerp(widen(in.a[i]), -widen(in.b[i]), (long double)in.t[i], QuatPath::kRaw)));
     worst = std::max(worst, e);
     EXPECT_LE(e, bound) << i;
-    EXPECT_NEAR(double(norm(out[i])), 1.0, double(bound));
+    EXPECT_NEAR(double(norm(out[i])), 1.0, double(norm_bound));
   }
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", double(worst));
+  return worst;
+}
+
+// The error bounds, against long double on random pairs, small angles (1e-6 to 0.5 rad) and
+// identical pairs: exact within 4e-7 rad in float (one midpoint split, 8 terms; measured about
+// 2e-7) and 2e-15 rad in double (two splits, 10 terms), unit to the same bound plus 4 eps; fast
+// within 2e-5 rad (no split: the polynomial's 1.9e-5 over a quarter circle), its two
+// coefficients' errors adding up in the norm, which stays within 4e-5 of 1.
+TYPED_TEST(BatchTest, SlerpModesHoldTheirBounds) {
+  using T = TypeParam;
+  const Inputs<T> in = inputs<T>();
+  const long double exact_bound = sizeof(T) == 4 ? 4e-7L : 2e-15L;
+  const long double exact = check_mode(in, SlerpMode::kExact, exact_bound, exact_bound + 4 * test::kEps<T>);
+  const long double fast = check_mode(in, SlerpMode::kFast, 2e-5L, 4e-5L);
+  char text[64];
+  std::snprintf(text, sizeof text, "exact %.3g, fast %.3g", double(exact), double(fast));
   this->RecordProperty("worst_error_rad", text);
-  // Fallbacks: t outside [0, 1] and the raw path across the equator are exact.
+}
+
+// The elements the polynomial cannot do — a raw path across the equator, t outside [0, 1] —
+// are the scalar slerp, bit for bit, in both modes.
+TYPED_TEST(BatchTest, OutsideThePolynomialIsTheScalarSlerp) {
+  using T = TypeParam;
+  Inputs<T> in = inputs<T>();
   for (std::size_t i = 0; i < in.t.size(); i += 3) in.t[i] = T(1.5);
-  slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(in.t), std::span<Quat<T>>(out),
-        QuatPath::kRaw, SlerpMode::kFast);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const T d = dot(in.a[i], in.b[i]);
-    if (std::abs(d) <= 8 * test::kEps<T>) continue;  // which side of the equator is rounding
-    const bool outside = in.t[i] > T(1) || d < T(0);
-    if (outside) {
-      EXPECT_EQ(out[i], slerp(in.a[i], in.b[i], in.t[i], QuatPath::kRaw)) << i;
-    } else {
-      EXPECT_LE(error_angle(out[i], slerp(widen(in.a[i]), widen(in.b[i]), (long double)in.t[i], QuatPath::kRaw)), bound);
+  std::vector<Quat<T>> out(in.a.size());
+  for (SlerpMode mode : {SlerpMode::kExact, SlerpMode::kFast}) {
+    slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(in.t), std::span<Quat<T>>(out),
+          QuatPath::kRaw, mode);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const T d = dot(in.a[i], in.b[i]);
+      if (in.t[i] > T(1) || d < -8 * test::kEps<T>) {
+        EXPECT_EQ(out[i], slerp(in.a[i], in.b[i], in.t[i], QuatPath::kRaw)) << i;
+      }
     }
   }
 }

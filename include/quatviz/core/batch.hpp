@@ -5,16 +5,15 @@
 /// AVX2 and baseline x86-64 and chosen at run time (GCC function multiversioning), so a default
 /// build with no -march flag still runs the wide code where the processor has it.
 ///
-/// Slerp modes:
-///  - kExact: the scalar slerp of sphere.hpp element by element (a few ulps at every angle).
-///  - kFast: Eberly's polynomial ("A Fast and Accurate Algorithm for Computing SLERP", JGT 2011):
-///    sin(tθ)/sin θ as t(1 + b₀(1 + b₁(… (1 + b₇)))), b_i = (u_i t² − v_i)(cos θ − 1),
-///    u_i = 1/(i(2i+1)), v_i = i/(2i+1) (i = 1…8, the last two scaled by μ = 1.85298109240830),
-///    applied to each half of the arc split at its exact midpoint (a + b)/|a + b|, where θ/2 ≤ π/4
-///    and the polynomial is good to 1.4e-8 (over a quarter circle it is only good to 1.9e-5).
-///    Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator,
-///    extrapolation) fall back to kExact. Error bounds: tests/core/batch_test.cpp.
-
+/// Slerp, both modes Eberly's polynomial ("A Fast and Accurate Algorithm for Computing SLERP",
+/// JGT 2011): sin(tθ)/sin θ = t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (t²/(i(2i+1)) − i/(2i+1))(cos θ − 1),
+/// q = c(1−t) a + c(t) b, on pieces of the arc cut at exact midpoints (e₀ + e₁)/(2 cos(φ/2)):
+///  - kExact: float one cut and 8 terms (≤ 4e-7 rad), double two cuts and 10 terms (≤ 2e-15 rad);
+///  - kFast: no cut, 8 terms with Eberly's μ (≤ 2e-5 rad).
+/// Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator,
+/// extrapolation) are computed by the scalar slerp of sphere.hpp. Bounds measured against long
+/// double in tests/core/batch_test.cpp.
+///
 #include <span>
 
 #include "quatviz/core/quat.hpp"
