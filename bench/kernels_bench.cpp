@@ -171,6 +171,18 @@ void eigen_multiply(benchmark::State& state) {
   state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
 }
 
+// The same kernels forced onto the baseline (SSE2, no FMA) path: what a processor without AVX2 gets.
+template <class T>
+void quatviz_slerp_baseline(benchmark::State& state, SlerpMode mode) {
+  const BatchIsa saved = batch_isa();
+  set_batch_isa(BatchIsa::kBaseline);
+  quatviz_slerp<T>(state, mode);
+  set_batch_isa(saved);
+}
+void slerp_float_exact_baseline(benchmark::State& s) { quatviz_slerp_baseline<float>(s, SlerpMode::kExact); }
+void slerp_double_exact_baseline(benchmark::State& s) { quatviz_slerp_baseline<double>(s, SlerpMode::kExact); }
+BENCHMARK(slerp_float_exact_baseline)->Name("slerp/float/quatviz_exact_sse2");
+BENCHMARK(slerp_double_exact_baseline)->Name("slerp/double/quatviz_exact_sse2");
 void slerp_float_exact(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kExact); }
 void slerp_float_fast(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kFast); }
 void slerp_double_exact(benchmark::State& s) { quatviz_slerp<double>(s, SlerpMode::kExact); }

@@ -1,22 +1,59 @@
 #include "quatviz/core/batch.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <string>
 
 #include "quatviz/core/error.hpp"
 
-#include <cmath>
-
-// Function multiversioning: each hot loop is compiled for these targets and picked at load time.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define QV_MULTIVERSION __attribute__((target_clones("avx512f", "avx2", "default")))
+// Each hot loop is compiled three times — baseline x86-64 (SSE2, no fused multiply-add), AVX2 with
+// FMA, AVX-512 with FMA — and the widest the processor has is chosen at run time (or forced with
+// set_batch_isa, for tests and benchmarks).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define QV_HAVE_ISA_VARIANTS 1
+#define QV_TARGET_AVX2 __attribute__((target("avx2,fma")))
+#define QV_TARGET_AVX512 __attribute__((target("avx512f,fma")))
 #else
-#define QV_MULTIVERSION
+#define QV_HAVE_ISA_VARIANTS 0
+#define QV_TARGET_AVX2
+#define QV_TARGET_AVX512
 #endif
+
+// Defines name_baseline, name_avx2, name_avx512 with the same body, and `name` dispatching on the
+// active instruction set.
+#define QV_DISPATCHED(name, params, args, ...)                      \
+  void name##_baseline params { __VA_ARGS__ }                        \
+  QV_TARGET_AVX2 void name##_avx2 params { __VA_ARGS__ }             \
+  QV_TARGET_AVX512 void name##_avx512 params { __VA_ARGS__ }         \
+  void name params {                                                \
+    switch (active_isa()) {                                         \
+      case BatchIsa::kAvx512: return name##_avx512 args;            \
+      case BatchIsa::kAvx2: return name##_avx2 args;                \
+      case BatchIsa::kBaseline: break;                              \
+    }                                                               \
+    name##_baseline args;                                           \
+  }
 
 namespace qv {
 
 namespace {
+
+BatchIsa detect_isa() noexcept {
+#if QV_HAVE_ISA_VARIANTS
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma")) return BatchIsa::kAvx512;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return BatchIsa::kAvx2;
+#endif
+  return BatchIsa::kBaseline;
+}
+
+std::atomic<BatchIsa>& isa_slot() {
+  static std::atomic<BatchIsa> slot{detect_isa()};
+  return slot;
+}
+
+BatchIsa active_isa() noexcept { return isa_slot().load(std::memory_order_relaxed); }
 
 void check_sizes(const char* what, std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
   if (a != b || a != c || a != d)
@@ -98,22 +135,16 @@ template <class T, int Splits, int N>
 }
 
 // Exact: float one split and 8 terms, double two splits and 10 terms; fast: no split, 8 terms.
-QV_MULTIVERSION void exact_slerp_f(const Quatf* a, const Quatf* b, const float* t, Quatf* out, std::size_t n, bool shortest,
-                                   unsigned char* fallback) {
-  polynomial_slerp_loop<float, 1, 8>(a, b, t, out, n, shortest, fallback);
-}
-QV_MULTIVERSION void exact_slerp_d(const Quatd* a, const Quatd* b, const double* t, Quatd* out, std::size_t n, bool shortest,
-                                   unsigned char* fallback) {
-  polynomial_slerp_loop<double, 2, 10>(a, b, t, out, n, shortest, fallback);
-}
-QV_MULTIVERSION void fast_slerp_f(const Quatf* a, const Quatf* b, const float* t, Quatf* out, std::size_t n, bool shortest,
-                                  unsigned char* fallback) {
-  polynomial_slerp_loop<float, 0, 8>(a, b, t, out, n, shortest, fallback);
-}
-QV_MULTIVERSION void fast_slerp_d(const Quatd* a, const Quatd* b, const double* t, Quatd* out, std::size_t n, bool shortest,
-                                  unsigned char* fallback) {
-  polynomial_slerp_loop<double, 0, 8>(a, b, t, out, n, shortest, fallback);
-}
+#define QV_SLERP_PARAMS(T) (const Quat<T>* a, const Quat<T>* b, const T* t, Quat<T>* out, std::size_t n, bool shortest, unsigned char* fallback)
+QV_DISPATCHED(exact_slerp_f, QV_SLERP_PARAMS(float), (a, b, t, out, n, shortest, fallback),
+              polynomial_slerp_loop<float, 1, 8>(a, b, t, out, n, shortest, fallback);)
+QV_DISPATCHED(exact_slerp_d, QV_SLERP_PARAMS(double), (a, b, t, out, n, shortest, fallback),
+              polynomial_slerp_loop<double, 2, 10>(a, b, t, out, n, shortest, fallback);)
+QV_DISPATCHED(fast_slerp_f, QV_SLERP_PARAMS(float), (a, b, t, out, n, shortest, fallback),
+              polynomial_slerp_loop<float, 0, 8>(a, b, t, out, n, shortest, fallback);)
+QV_DISPATCHED(fast_slerp_d, QV_SLERP_PARAMS(double), (a, b, t, out, n, shortest, fallback),
+              polynomial_slerp_loop<double, 0, 8>(a, b, t, out, n, shortest, fallback);)
+#undef QV_SLERP_PARAMS
 
 template <class T>
 void slerp_batch(std::span<const Quat<T>> a, std::span<const Quat<T>> b, std::span<const T> t, std::span<Quat<T>> out,
@@ -146,17 +177,40 @@ template <class T>
 [[gnu::always_inline]] inline void rotate_loop(const Quat<T>* q, const Vec3<T>* v, Vec3<T>* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = rotate(q[i], v[i]);
 }
-QV_MULTIVERSION void rotate_f(const Quatf* q, const Vec3<float>* v, Vec3<float>* out, std::size_t n) { rotate_loop(q, v, out, n); }
-QV_MULTIVERSION void rotate_d(const Quatd* q, const Vec3<double>* v, Vec3<double>* out, std::size_t n) { rotate_loop(q, v, out, n); }
+QV_DISPATCHED(rotate_f, (const Quatf* q, const Vec3<float>* v, Vec3<float>* out, std::size_t n), (q, v, out, n),
+              rotate_loop(q, v, out, n);)
+QV_DISPATCHED(rotate_d, (const Quatd* q, const Vec3<double>* v, Vec3<double>* out, std::size_t n), (q, v, out, n),
+              rotate_loop(q, v, out, n);)
 
 template <class T>
 [[gnu::always_inline]] inline void multiply_loop(const Quat<T>* a, const Quat<T>* b, Quat<T>* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
 }
-QV_MULTIVERSION void multiply_f(const Quatf* a, const Quatf* b, Quatf* out, std::size_t n) { multiply_loop(a, b, out, n); }
-QV_MULTIVERSION void multiply_d(const Quatd* a, const Quatd* b, Quatd* out, std::size_t n) { multiply_loop(a, b, out, n); }
+QV_DISPATCHED(multiply_f, (const Quatf* a, const Quatf* b, Quatf* out, std::size_t n), (a, b, out, n),
+              multiply_loop(a, b, out, n);)
+QV_DISPATCHED(multiply_d, (const Quatd* a, const Quatd* b, Quatd* out, std::size_t n), (a, b, out, n),
+              multiply_loop(a, b, out, n);)
 
 }  // namespace
+
+BatchIsa batch_isa() noexcept { return active_isa(); }
+
+BatchIsa best_batch_isa() noexcept { return detect_isa(); }
+
+void set_batch_isa(BatchIsa isa) {
+  if (int(isa) > int(detect_isa()))
+    throw Error(std::string("set_batch_isa: this processor has no ") + (isa == BatchIsa::kAvx512 ? "AVX-512" : "AVX2 with FMA"));
+  isa_slot().store(isa, std::memory_order_relaxed);
+}
+
+std::string_view to_string(BatchIsa isa) noexcept {
+  switch (isa) {
+    case BatchIsa::kAvx512: return "avx512";
+    case BatchIsa::kAvx2: return "avx2";
+    case BatchIsa::kBaseline: break;
+  }
+  return "baseline";
+}
 
 void slerp(std::span<const Quatf> a, std::span<const Quatf> b, std::span<const float> t, std::span<Quatf> out, QuatPath path,
            SlerpMode mode) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "../support/generators.hpp"
@@ -16,6 +17,20 @@ namespace qv {
 namespace {
 
 QV_FLOATING_TEST_SUITE(BatchTest);
+
+// Runs f once per instruction set this processor has (baseline without FMA, AVX2 and AVX-512
+// with it), so every compiled path is held to the same bounds.
+template <class F>
+void for_each_isa(F&& f) {
+  const BatchIsa saved = batch_isa();
+  for (BatchIsa isa : {BatchIsa::kBaseline, BatchIsa::kAvx2, BatchIsa::kAvx512}) {
+    if (int(isa) > int(best_batch_isa())) continue;
+    set_batch_isa(isa);
+    SCOPED_TRACE(std::string(to_string(isa)));
+    f();
+  }
+  set_batch_isa(saved);
+}
 
 template <class T>
 Quat<long double> widen(const Quat<T>& q) {
@@ -92,11 +107,16 @@ TYPED_TEST(BatchTest, SlerpModesHoldTheirBounds) {
   using T = TypeParam;
   const Inputs<T> in = inputs<T>();
   const long double exact_bound = sizeof(T) == 4 ? 4e-7L : 2e-15L;
-  const long double exact = check_mode(in, SlerpMode::kExact, exact_bound, exact_bound + 4 * test::kEps<T>);
-  const long double fast = check_mode(in, SlerpMode::kFast, 2e-5L, 4e-5L);
-  char text[64];
-  std::snprintf(text, sizeof text, "exact %.3g, fast %.3g", double(exact), double(fast));
-  this->RecordProperty("worst_error_rad", text);
+  std::string report;
+  for_each_isa([&] {
+    const long double exact = check_mode(in, SlerpMode::kExact, exact_bound, exact_bound + 4 * test::kEps<T>);
+    const long double fast = check_mode(in, SlerpMode::kFast, 2e-5L, 4e-5L);
+    char text[96];
+    std::snprintf(text, sizeof text, "%s: exact %.3g, fast %.3g; ", std::string(to_string(batch_isa())).c_str(),
+                  double(exact), double(fast));
+    report += text;
+  });
+  this->RecordProperty("worst_error_rad", report);
 }
 
 // The elements the polynomial cannot do — a raw path across the equator, t outside [0, 1] —
@@ -106,6 +126,7 @@ TYPED_TEST(BatchTest, OutsideThePolynomialIsTheScalarSlerp) {
   Inputs<T> in = inputs<T>();
   for (std::size_t i = 0; i < in.t.size(); i += 3) in.t[i] = T(1.5);
   std::vector<Quat<T>> out(in.a.size());
+  for_each_isa([&] {
   for (SlerpMode mode : {SlerpMode::kExact, SlerpMode::kFast}) {
     slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(in.t), std::span<Quat<T>>(out),
           QuatPath::kRaw, mode);
@@ -116,6 +137,7 @@ TYPED_TEST(BatchTest, OutsideThePolynomialIsTheScalarSlerp) {
       }
     }
   }
+  });
 }
 
 TYPED_TEST(BatchTest, RotateAndMultiplyAreTheScalarOnes) {
@@ -128,15 +150,34 @@ TYPED_TEST(BatchTest, RotateAndMultiplyAreTheScalarOnes) {
     b[i] = test::random_unit<T>(rng);
     v[i] = test::random_unit_vec3<T>(rng);
   }
-  multiply(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<Quat<T>>(ab));
-  rotate(std::span<const Quat<T>>(a), std::span<const Vec3<T>>(v), std::span<Vec3<T>>(rv));
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    // Vector code may contract to fused multiply-adds: agreement within a few ulps.
-    EXPECT_LE(test::max_abs_diff(ab[i], a[i] * b[i]), 8 * test::kEps<T>);
-    EXPECT_LE(test::max_abs_diff(rv[i], rotate(a[i], v[i])), 8 * test::kEps<T>);
-  }
+  for_each_isa([&] {
+    multiply(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<Quat<T>>(ab));
+    rotate(std::span<const Quat<T>>(a), std::span<const Vec3<T>>(v), std::span<Vec3<T>>(rv));
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      // Vector code may contract to fused multiply-adds: agreement within a few ulps.
+      EXPECT_LE(test::max_abs_diff(ab[i], a[i] * b[i]), 8 * test::kEps<T>);
+      EXPECT_LE(test::max_abs_diff(rv[i], rotate(a[i], v[i])), 8 * test::kEps<T>);
+    }
+  });
   std::vector<Quat<T>> short_out(999);
   EXPECT_THROW(multiply(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<Quat<T>>(short_out)), Error);
+}
+
+}  // namespace
+}  // namespace qv
+
+namespace qv {
+namespace {
+
+TEST(BatchIsa, DispatchReportsAndRefusesWhatTheProcessorLacks) {
+  EXPECT_EQ(batch_isa(), best_batch_isa());
+  EXPECT_EQ(to_string(BatchIsa::kAvx2), "avx2");
+  set_batch_isa(BatchIsa::kBaseline);
+  EXPECT_EQ(batch_isa(), BatchIsa::kBaseline);
+  set_batch_isa(best_batch_isa());
+  if (best_batch_isa() != BatchIsa::kAvx512) {
+    EXPECT_THROW(set_batch_isa(BatchIsa::kAvx512), Error);
+  }
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// Batched kernels over spans, behind the same names as the scalar code: slerp of many pairs,
-/// rotation of many vectors, many quaternion products. The hot loops are compiled for AVX-512,
-/// AVX2 and baseline x86-64 and chosen at run time (GCC function multiversioning), so a default
-/// build with no -march flag still runs the wide code where the processor has it.
+/// rotation of many vectors, many quaternion products. The hot loops are compiled for AVX-512
+/// (with FMA), AVX2 (with FMA) and baseline x86-64 (SSE2, no FMA) and the widest the processor
+/// has is chosen at run time, so a default build with no -march flag still runs the wide code;
+/// set_batch_isa forces a narrower one (tests run every path, benchmarks compare them).
 ///
 /// Slerp, both modes Eberly's polynomial ("A Fast and Accurate Algorithm for Computing SLERP",
 /// JGT 2011): sin(tθ)/sin θ = t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (t²/(i(2i+1)) − i/(2i+1))(cos θ − 1),
@@ -15,12 +16,25 @@
 /// double in tests/core/batch_test.cpp.
 ///
 #include <span>
+#include <string_view>
 
 #include "quatviz/core/quat.hpp"
 #include "quatviz/core/sphere.hpp"
 #include "quatviz/core/vec.hpp"
 
 namespace qv {
+
+/// The instruction sets the kernels are compiled for.
+enum class BatchIsa { kBaseline, kAvx2, kAvx512 };
+
+/// The instruction set the kernels use now.
+BatchIsa batch_isa() noexcept;
+/// The widest this processor has.
+BatchIsa best_batch_isa() noexcept;
+/// Uses `isa` from now on (process-wide). Errors (qv::Error): one the processor does not have.
+void set_batch_isa(BatchIsa isa);
+/// "baseline", "avx2", "avx512".
+std::string_view to_string(BatchIsa isa) noexcept;
 
 /// How batched slerp evaluates.
 enum class SlerpMode { kExact, kFast };
