@@ -40,12 +40,16 @@ fs::path scratch() {
 }
 
 // Runs quatviz with the arguments, standard error captured; the exit status and peak RSS.
-Outcome quatviz(std::vector<std::string> args) {
+Outcome quatviz(std::vector<std::string> args, const fs::path& input = {}) {
   const fs::path err_path = scratch() / "stderr.txt";
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::FILE* e = std::freopen(err_path.c_str(), "w", stderr);
     (void)e;
+    if (!input.empty()) {
+      std::FILE* i = std::freopen(input.c_str(), "r", stdin);
+      (void)i;
+    }
     std::vector<char*> argv{const_cast<char*>(QUATVIZ_EXE)};
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -194,6 +198,11 @@ TEST(Cli, InterpOptions) {
                      "--velocity"}).status,
             0);
   for (const auto& row : read_csv(out)) EXPECT_LE(std::hypot(row[5], row[6], row[7]), 1e-9);
+  // Standard input gives what the file gives (it is spooled to a temporary file and read twice).
+  const fs::path from_stdin = scratch() / "from_stdin.csv";
+  ASSERT_EQ(quatviz({"interp", "--in", in, "--out", out, "--scheme", "catmull-rom", "--samples", "20"}).status, 0);
+  ASSERT_EQ(quatviz({"interp", "--in", "-", "--out", from_stdin, "--scheme", "catmull-rom", "--samples", "20"}, in).status, 0);
+  EXPECT_EQ(read_csv(out), read_csv(from_stdin));
 }
 
 // Every representation round-trips through convert (as a rotation), all 24 Euler conventions.
