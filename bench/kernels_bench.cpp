@@ -195,6 +195,74 @@ BENCHMARK(slerp_double_exact)->Name("slerp/double/quatviz_exact");
 BENCHMARK(slerp_double_fast)->Name("slerp/double/quatviz_fast");
 BENCHMARK(eigen_slerp<double>)->Name("slerp/double/eigen");
 BENCHMARK(glm_slerp<double>)->Name("slerp/double/glm");
+// Streaming: batches of 10^7 elements, far beyond the caches, against a copy of the same bytes
+// measured in the same run (the bandwidth a kernel that reads a, b, t and writes out can reach).
+constexpr std::size_t kStream = 10000000;
+
+struct StreamData {
+  std::vector<Quatf> a, b, out;
+  std::vector<float> t;
+  StreamData() : a(kStream), b(kStream), out(kStream), t(kStream) {
+    const auto& d = data<float>();
+    for (std::size_t i = 0; i < kStream; ++i) {
+      a[i] = d.a[i % kN];
+      b[i] = d.b[(i * 7) % kN];
+      t[i] = d.t[(i * 13) % kN];
+    }
+  }
+};
+StreamData& stream_data() {
+  static StreamData d;
+  return d;
+}
+
+// Copies the bytes the streaming slerp moves: reads a, b and t, writes out.
+void stream_copy(benchmark::State& state) {
+  auto& d = stream_data();
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kStream; ++i) {
+      const Quatf x = d.a[i], y = d.b[i];
+      d.out[i] = Quatf{x.w + y.w, x.x + y.x, x.y + y.y, x.z + d.t[i]};
+    }
+    benchmark::DoNotOptimize(d.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kStream));
+  state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quatf) + sizeof(float))));
+}
+BENCHMARK(stream_copy)->Name("stream/float/copy_same_bytes")->Unit(benchmark::kMillisecond);
+
+void stream_slerp(benchmark::State& state) {
+  auto& d = stream_data();
+  for (auto _ : state) {
+    slerp(std::span<const Quatf>(d.a), std::span<const Quatf>(d.b), std::span<const float>(d.t), std::span<Quatf>(d.out),
+          QuatPath::kShortest, SlerpMode::kExact);
+    benchmark::DoNotOptimize(d.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kStream));
+  state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quatf) + sizeof(float))));
+}
+BENCHMARK(stream_slerp)->Name("stream/float/quatviz_exact")->Unit(benchmark::kMillisecond);
+
+void stream_eigen(benchmark::State& state) {
+  auto& d = stream_data();
+  const auto* a = reinterpret_cast<const Eigen::Quaternionf*>(d.a.data());  // both are 4 floats;
+  (void)a;  // Eigen stores x, y, z, w: convert once, outside the timing
+  std::vector<Eigen::Quaternionf> ea(kStream), eb(kStream), eo(kStream);
+  for (std::size_t i = 0; i < kStream; ++i) {
+    ea[i] = Eigen::Quaternionf(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
+    eb[i] = Eigen::Quaternionf(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
+  }
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kStream; ++i) eo[i] = ea[i].slerp(d.t[i], eb[i]);
+    benchmark::DoNotOptimize(eo.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kStream));
+}
+BENCHMARK(stream_eigen)->Name("stream/float/eigen")->Unit(benchmark::kMillisecond);
+
 BENCHMARK(quatviz_rotate<float>)->Name("rotate/float/quatviz");
 BENCHMARK(eigen_rotate<float>)->Name("rotate/float/eigen");
 BENCHMARK(quatviz_multiply<float>)->Name("multiply/float/quatviz");
