@@ -263,6 +263,72 @@ void stream_eigen(benchmark::State& state) {
 }
 BENCHMARK(stream_eigen)->Name("stream/float/eigen")->Unit(benchmark::kMillisecond);
 
+// A uniform Catmull-Rom on S^3 through 31 keys, 4096 sorted samples: the batched sampling, the
+// per-sample evaluation, and the notes' Schlag construction written with six Eigen slerps.
+struct CubicData {
+  std::vector<Quatf> keys;
+  std::vector<float> xs;
+  std::vector<Quatf> out;
+  CubicData() : xs(kN), out(kN) {
+    const auto& d = data<float>();
+    Quatf q = Quatf::identity();
+    for (int i = 0; i < 31; ++i) {
+      keys.push_back(q);
+      q = normalized(q * normalized(Quatf{1.0f, 0.2f * d.a[std::size_t(i)].x, 0.2f * d.a[std::size_t(i)].y, 0.2f * d.a[std::size_t(i)].z}));
+    }
+    for (std::size_t i = 0; i < kN; ++i) xs[i] = 28.0f * float(i) / float(kN);
+  }
+};
+CubicData& cubic_data() {
+  static CubicData d;
+  return d;
+}
+
+void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode) {
+  auto& d = cubic_data();
+  QuatCurveOptions<float> o;
+  o.spline.scheme = SplineScheme::kCatmullRom;
+  const QuatCurve<float> curve(d.keys, o);
+  for (auto _ : state) {
+    if (batched) curve.sample_batched(d.xs, d.out, mode);
+    else curve.sample(std::span<const float>(d.xs), std::span<Quatf>(d.out));
+    benchmark::DoNotOptimize(d.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+}
+void cubic_batched_exact(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact); }
+void cubic_batched_fast(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kFast); }
+void cubic_scalar(benchmark::State& s) { cubic_quatviz(s, false, SlerpMode::kExact); }
+BENCHMARK(cubic_batched_exact)->Name("cubic/float/quatviz_exact");
+BENCHMARK(cubic_batched_fast)->Name("cubic/float/quatviz_fast");
+BENCHMARK(cubic_scalar)->Name("cubic/float/quatviz_per_sample");
+
+void cubic_eigen(benchmark::State& state) {
+  auto& d = cubic_data();
+  using Q = Eigen::Quaternionf;
+  std::vector<Q> k;
+  for (const Quatf& q : d.keys) k.emplace_back(q.w, q.x, q.y, q.z);
+  std::vector<Q> out(kN);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < kN; ++i) {
+      const float u = d.xs[i];
+      const std::size_t s = std::min<std::size_t>(std::size_t(u), 27);
+      const float t = u - float(s);
+      const Q& x1 = k[s];
+      const Q& x2 = k[s + 1];
+      const Q& x3 = k[s + 2];
+      const Q& x4 = k[s + 3];
+      const Q l23 = x2.slerp(t, x3);
+      out[i] = x1.slerp(t + 1, x2).slerp((t + 1) / 2, l23).slerp(t, l23.slerp(t / 2, x3.slerp(t - 1, x4)));
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+}
+BENCHMARK(cubic_eigen)->Name("cubic/float/eigen");
+
 BENCHMARK(quatviz_rotate<float>)->Name("rotate/float/quatviz");
 BENCHMARK(eigen_rotate<float>)->Name("rotate/float/eigen");
 BENCHMARK(quatviz_multiply<float>)->Name("multiply/float/quatviz");

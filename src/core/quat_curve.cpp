@@ -1,5 +1,6 @@
 #include "quatviz/core/quat_curve.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -75,6 +76,31 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     base_.emplace(std::span<const Vec3<T>>(logs), so, Lerp<Vec3<T>>{}, times);
   }
   analytic_ = space == CurveSpace::kExpMap || (space == CurveSpace::kSphere && so.scheme == SplineScheme::kSlerp);
+  if (space == CurveSpace::kSphere && so.scheme != SplineScheme::kMinAccel) {
+    // Precompute the level-1 nodes of cubic slerp pyramids for sample_batched: a node whose f
+    // stays in [m, m + 1] over its segment is the slerp between the points at f = m and m + 1.
+    const auto& spline = *sphere_;
+    bool cubic = true;
+    std::vector<std::array<LevelOneNode, 3>> nodes(spline.segment_count());
+    for (std::size_t k = 0; k < spline.segment_count() && cubic; ++k) {
+      const auto& pyr = spline.segment(k).pyramid;
+      if (pyr.kind() != Pyramid<T>::Kind::kTriangle || pyr.degree() != 3) {
+        cubic = false;
+        break;
+      }
+      const auto pts = spline.segment_points(k);
+      for (int j = 0; j < 3 && cubic; ++j) {
+        const auto n = pyr.node(1, j);
+        const T f_lo = (pyr.lo() - n.a) / (n.b - n.a), f_hi = (pyr.hi() - n.a) / (n.b - n.a);
+        const T m = std::floor(std::min(f_lo, f_hi) + T(1e-9));
+        if (std::max(f_lo, f_hi) > m + T(1) + T(1e-9)) cubic = false;
+        const Slerp<Quat<T>>& L = spline.interpolator();
+        nodes[k][std::size_t(j)] = LevelOneNode{L(pts[std::size_t(j)], pts[std::size_t(j) + 1], m),
+                                                L(pts[std::size_t(j)], pts[std::size_t(j) + 1], m + T(1)), m};
+      }
+    }
+    if (cubic) level_one_ = std::move(nodes);
+  }
   if (analytic_) {
     const auto& s = *sphere_;
     const auto& last = s.segment(s.segment_count() - 1);
@@ -217,6 +243,63 @@ void QuatCurve<T>::sample(std::span<const T> xs, std::span<CurveSample<T>> out, 
     throw Error("QuatCurve::sample: " + std::to_string(xs.size()) + " parameters but room for " +
                 std::to_string(out.size()) + " samples");
   for (std::size_t i = 0; i < xs.size(); ++i) out[i] = evaluate(xs[i], order);
+}
+
+template <class T>
+void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode) const {
+  if (xs.size() != out.size())
+    throw Error("QuatCurve::sample_batched: " + std::to_string(xs.size()) + " parameters but room for " +
+                std::to_string(out.size()) + " samples");
+  if (level_one_.empty()) {
+    for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
+    return;
+  }
+  const auto& spline = *sphere_;
+  const QuatPath path = spline.interpolator().path;
+  constexpr std::size_t kBlock = 512;
+  // Per block: the end points and parameters of each level, then six batched slerps.
+  std::vector<Quat<T>> e0(kBlock), e1(kBlock), l1[3], l2[2];
+  for (auto& v : l1) v.resize(kBlock);
+  for (auto& v : l2) v.resize(kBlock);
+  std::vector<T> f(kBlock), f123(kBlock), f234(kBlock), f_top(kBlock);
+  std::vector<std::size_t> seg(kBlock);
+  std::vector<T> s_param(kBlock);
+  const T a = domain_begin(), b = domain_end();
+  for (std::size_t start = 0; start < xs.size(); start += kBlock) {
+    const std::size_t m = std::min(kBlock, xs.size() - start);
+    for (std::size_t i = 0; i < m; ++i) {
+      T x = xs[start + i];
+      if (options_.outside == OutsideRange::kClamp) x = std::clamp(x, a, b);
+      const auto at = spline.locate(x);
+      seg[i] = at.segment;
+      s_param[i] = at.s;
+    }
+    auto node_f = [&](std::size_t i, int level, int j) {
+      const auto n = spline.segment(seg[i]).pyramid.node(level, j);
+      return (s_param[i] - n.a) / (n.b - n.a);
+    };
+    for (int j = 0; j < 3; ++j) {
+      for (std::size_t i = 0; i < m; ++i) {
+        const LevelOneNode& node = level_one_[seg[i]][std::size_t(j)];
+        e0[i] = node.start;
+        e1[i] = node.end;
+        f[i] = node_f(i, 1, j) - node.offset;
+      }
+      slerp(std::span<const Quat<T>>(e0.data(), m), std::span<const Quat<T>>(e1.data(), m), std::span<const T>(f.data(), m),
+            std::span<Quat<T>>(l1[j].data(), m), path, mode);
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      f123[i] = node_f(i, 2, 0);
+      f234[i] = node_f(i, 2, 1);
+      f_top[i] = node_f(i, 3, 0);
+    }
+    slerp(std::span<const Quat<T>>(l1[0].data(), m), std::span<const Quat<T>>(l1[1].data(), m),
+          std::span<const T>(f123.data(), m), std::span<Quat<T>>(l2[0].data(), m), path, mode);
+    slerp(std::span<const Quat<T>>(l1[1].data(), m), std::span<const Quat<T>>(l1[2].data(), m),
+          std::span<const T>(f234.data(), m), std::span<Quat<T>>(l2[1].data(), m), path, mode);
+    slerp(std::span<const Quat<T>>(l2[0].data(), m), std::span<const Quat<T>>(l2[1].data(), m),
+          std::span<const T>(f_top.data(), m), out.subspan(start, m), path, mode);
+  }
 }
 
 template <class T>

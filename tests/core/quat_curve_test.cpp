@@ -288,3 +288,68 @@ TEST(QuatCurve, FloatCurvesWork) {
 
 }  // namespace
 }  // namespace qv
+
+namespace qv {
+namespace {
+
+// The batched sampling of cubic slerp pyramids agrees with evaluate(): within 1e-14 rad (exact,
+// double), 2e-6 rad (exact, float) and 1e-4 rad (fast) — six kernel slerps, each within its
+// bound — for every cubic family, end condition, knot spacing and timed keys.
+TEST(QuatCurve, BatchedSamplingMatchesEvaluate) {
+  const auto keys = walk(13, 0.7, 131);
+  std::vector<double> times;
+  for (std::size_t i = 0; i < keys.size(); ++i) times.push_back(0.4 * double(i) + 0.15 * double(i % 3));
+  struct BatchCase {
+    SplineScheme scheme;
+    SplineEnds ends;
+    KnotSpacing spacing;
+    bool timed;
+  };
+  const BatchCase cases[] = {{SplineScheme::kCatmullRom, SplineEnds::kOpen, KnotSpacing::kUniform, false},
+                        {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, KnotSpacing::kUniform, false},
+                        {SplineScheme::kCatmullRom, SplineEnds::kClamp, KnotSpacing::kCentripetal, false},
+                        {SplineScheme::kCatmullRom, SplineEnds::kClosed, KnotSpacing::kUniform, false},
+                        {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, KnotSpacing::kUniform, true},
+                        {SplineScheme::kBSpline, SplineEnds::kOpen, KnotSpacing::kUniform, false},
+                        {SplineScheme::kBSpline, SplineEnds::kClosed, KnotSpacing::kUniform, true},
+                        {SplineScheme::kBezier, SplineEnds::kOpen, KnotSpacing::kUniform, false},
+                        {SplineScheme::kKochanekBartels, SplineEnds::kOpen, KnotSpacing::kUniform, true}};
+  for (const BatchCase& c : cases) {
+    auto o = options(c.scheme, CurveSpace::kSphere, c.ends);
+    o.spline.spacing = c.spacing;
+    o.spline.period = 6.5;
+    const std::vector<Quatd> pts(keys.begin(), keys.begin() + (c.scheme == SplineScheme::kBezier ? 13 : 13));
+    const QuatCurve<double> curve(pts, o, c.timed ? std::span<const double>(times) : std::span<const double>());
+    std::vector<double> xs;
+    for (int i = 0; i <= 700; ++i) xs.push_back(curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * i / 700.0);
+    std::vector<Quatd> exact(xs.size()), fast(xs.size());
+    curve.sample_batched(xs, exact, SlerpMode::kExact);
+    curve.sample_batched(xs, fast, SlerpMode::kFast);
+    double worst_exact = 0, worst_fast = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      worst_exact = std::max(worst_exact, rotation_angle(exact[i], curve(xs[i])));
+      worst_fast = std::max(worst_fast, rotation_angle(fast[i], curve(xs[i])));
+    }
+    EXPECT_LE(worst_exact, 1e-14) << to_string(c.scheme) << " " << to_string(c.ends);
+    EXPECT_LE(worst_fast, 1e-4) << to_string(c.scheme) << " " << to_string(c.ends);
+  }
+  // Float, and a construction that is not a cubic slerp pyramid (squad) falling back.
+  std::vector<Quatf> fkeys;
+  for (const Quatd& q : keys) fkeys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  QuatCurveOptions<float> fo;
+  fo.spline.ends = SplineEnds::kExtrapolate;
+  const QuatCurve<float> fcurve(fkeys, fo);
+  std::vector<float> fx;
+  for (int i = 0; i <= 500; ++i) fx.push_back(12.0f * float(i) / 500.0f);
+  std::vector<Quatf> fout(fx.size());
+  fcurve.sample_batched(fx, fout);
+  for (std::size_t i = 0; i < fx.size(); ++i) EXPECT_LE(rotation_angle(fout[i], fcurve(fx[i])), 2e-6f);
+  const QuatCurve<double> squad(keys, options(SplineScheme::kSquad, CurveSpace::kSphere));
+  std::vector<double> sx{0.0, 1.5, 7.25};
+  std::vector<Quatd> sout(3);
+  squad.sample_batched(sx, sout);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(sout[i], squad(sx[i]));
+}
+
+}  // namespace
+}  // namespace qv

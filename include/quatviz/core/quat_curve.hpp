@@ -22,12 +22,14 @@
 /// h₁ = eps^(1/3) · span, α from q(x), q(x ± h₂) with h₂ = eps^(1/4) · span, span the segment's
 /// length in x — about 1e-10 (ω) and 1e-8 (α) relative error in double, 1e-5 and 1e-4 in float.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
 
+#include "quatviz/core/batch.hpp"
 #include "quatviz/core/interpolators.hpp"
 #include "quatviz/core/quat.hpp"
 #include "quatviz/core/spline.hpp"
@@ -108,6 +110,13 @@ class QuatCurve {
   void sample(std::span<const T> xs, std::span<CurveSample<T>> out, int order = 2) const;
   /// N samples at x = begin + (end − begin) k / (N − 1), k = 0 … N − 1.
   void sample_uniform(std::span<Quat<T>> out) const;
+  /// The curve at each x of xs into out, through the batched slerp kernels (batch.hpp) where the
+  /// construction is a cubic pyramid of slerps (the sphere space: Bezier, Catmull-Rom, B-spline,
+  /// Kochanek–Bartels, any knots): the six slerps of each sample run as six vectorized batches
+  /// over blocks of samples, level-1 nodes that extrapolate (Catmull-Rom's t ± 1) rewritten once
+  /// per segment as interpolations between extrapolated end points. Other constructions fall
+  /// back to evaluate(). Accuracy: the kernel's bound per slerp (batch.hpp) on top of the curve's.
+  void sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
 
  private:
   // Calls f with whichever spline this curve evaluates through (they share segment structure).
@@ -131,6 +140,14 @@ class QuatCurve {
   Quat<T> base_point_{};
   std::vector<Vec3<T>> omegas_;  // expmap: log(x_{j−1}⁻¹ x_j) at each segment point j ≥ 1
   bool analytic_ = false;
+  // sample_batched: for each segment, its three level-1 nodes as (start, end, f offset) so that
+  // node j at parameter f is slerp(start, end, f − offset) with f − offset ∈ [0, 1]; empty when
+  // the curve is not a cubic pyramid of slerps.
+  struct LevelOneNode {
+    Quat<T> start{}, end{};
+    T offset = 0;
+  };
+  std::vector<std::array<LevelOneNode, 3>> level_one_;
 };
 
 /// A keyframe: a time and an orientation.
