@@ -77,29 +77,39 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
   }
   analytic_ = space == CurveSpace::kExpMap || (space == CurveSpace::kSphere && so.scheme == SplineScheme::kSlerp);
   if (space == CurveSpace::kSphere && so.scheme != SplineScheme::kMinAccel) {
-    // Precompute the level-1 nodes of cubic slerp pyramids for sample_batched: a node whose f
-    // stays in [m, m + 1] over its segment is the slerp between the points at f = m and m + 1.
+    // Precompute cubic slerp pyramids for sample_batched: a level-1 node whose f stays in
+    // [m, m + 1] over its segment is the slerp between its points at f = m and m + 1.
     const auto& spline = *sphere_;
+    std::vector<BatchedSegment> segments(spline.segment_count());
     bool cubic = true;
-    std::vector<std::array<LevelOneNode, 3>> nodes(spline.segment_count());
     for (std::size_t k = 0; k < spline.segment_count() && cubic; ++k) {
-      const auto& pyr = spline.segment(k).pyramid;
+      const auto& g = spline.segment(k);
+      const auto& pyr = g.pyramid;
       if (pyr.kind() != Pyramid<T>::Kind::kTriangle || pyr.degree() != 3) {
         cubic = false;
         break;
       }
       const auto pts = spline.segment_points(k);
-      for (int j = 0; j < 3 && cubic; ++j) {
-        const auto n = pyr.node(1, j);
-        const T f_lo = (pyr.lo() - n.a) / (n.b - n.a), f_hi = (pyr.hi() - n.a) / (n.b - n.a);
-        const T m = std::floor(std::min(f_lo, f_hi) + T(1e-9));
-        if (std::max(f_lo, f_hi) > m + T(1) + T(1e-9)) cubic = false;
-        const Slerp<Quat<T>>& L = spline.interpolator();
-        nodes[k][std::size_t(j)] = LevelOneNode{L(pts[std::size_t(j)], pts[std::size_t(j) + 1], m),
-                                                L(pts[std::size_t(j)], pts[std::size_t(j) + 1], m + T(1)), m};
+      BatchedSegment& b = segments[k];
+      const int levels[6][2] = {{1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {3, 0}};
+      for (std::size_t j = 0; j < 6; ++j) {
+        // f = (s − a)/(b − a) with s = s_begin + (x − x_begin)·s_per_x, as x·scale + shift.
+        const auto n = pyr.node(levels[j][0], levels[j][1]);
+        const T inv = T(1) / (n.b - n.a);
+        b.scale[j] = g.s_per_x * inv;
+        b.shift[j] = (g.s_begin - g.x_begin * g.s_per_x - n.a) * inv;
+        if (j < 3) {
+          const T f_lo = (pyr.lo() - n.a) * inv, f_hi = (pyr.hi() - n.a) * inv;
+          const T m = std::floor(std::min(f_lo, f_hi) + T(1e-9));
+          if (std::max(f_lo, f_hi) > m + T(1) + T(1e-9)) cubic = false;
+          const Slerp<Quat<T>>& L = spline.interpolator();
+          b.start[j] = L(pts[j], pts[j + 1], m);
+          b.end[j] = L(pts[j], pts[j + 1], m + T(1));
+          b.shift[j] -= m;
+        }
       }
     }
-    if (cubic) level_one_ = std::move(nodes);
+    if (cubic) batched_ = std::move(segments);
   }
   if (analytic_) {
     const auto& s = *sphere_;
@@ -250,7 +260,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   if (xs.size() != out.size())
     throw Error("QuatCurve::sample_batched: " + std::to_string(xs.size()) + " parameters but room for " +
                 std::to_string(out.size()) + " samples");
-  if (level_one_.empty()) {
+  if (batched_.empty()) {
     for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
     return;
   }
@@ -258,47 +268,33 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   const QuatPath path = spline.interpolator().path;
   constexpr std::size_t kBlock = 512;
   // Per block: the end points and parameters of each level, then six batched slerps.
-  std::vector<Quat<T>> e0(kBlock), e1(kBlock), l1[3], l2[2];
-  for (auto& v : l1) v.resize(kBlock);
-  for (auto& v : l2) v.resize(kBlock);
-  std::vector<T> f(kBlock), f123(kBlock), f234(kBlock), f_top(kBlock);
-  std::vector<std::size_t> seg(kBlock);
-  std::vector<T> s_param(kBlock);
+  // On the heap: for double the block's arrays are about 140 KB, too much for small thread stacks.
+  std::vector<std::vector<Quat<T>>> ends(2, std::vector<Quat<T>>(kBlock)), l1(3, std::vector<Quat<T>>(kBlock)),
+      l2(2, std::vector<Quat<T>>(kBlock));
+  std::vector<std::vector<T>> f(6, std::vector<T>(kBlock));
+  std::vector<const BatchedSegment*> seg(kBlock);
   const T a = domain_begin(), b = domain_end();
+  auto span_of = [](auto& arr, std::size_t m) { return std::span(arr.data(), m); };
+  auto cspan_of = [](const auto& arr, std::size_t m) { return std::span(arr.data(), m); };
   for (std::size_t start = 0; start < xs.size(); start += kBlock) {
     const std::size_t m = std::min(kBlock, xs.size() - start);
     for (std::size_t i = 0; i < m; ++i) {
       T x = xs[start + i];
       if (options_.outside == OutsideRange::kClamp) x = std::clamp(x, a, b);
-      const auto at = spline.locate(x);
-      seg[i] = at.segment;
-      s_param[i] = at.s;
+      const BatchedSegment& g = batched_[spline.locate(x).segment];
+      seg[i] = &g;
+      for (std::size_t j = 0; j < 6; ++j) f[j][i] = x * g.scale[j] + g.shift[j];
     }
-    auto node_f = [&](std::size_t i, int level, int j) {
-      const auto n = spline.segment(seg[i]).pyramid.node(level, j);
-      return (s_param[i] - n.a) / (n.b - n.a);
-    };
-    for (int j = 0; j < 3; ++j) {
+    for (std::size_t j = 0; j < 3; ++j) {
       for (std::size_t i = 0; i < m; ++i) {
-        const LevelOneNode& node = level_one_[seg[i]][std::size_t(j)];
-        e0[i] = node.start;
-        e1[i] = node.end;
-        f[i] = node_f(i, 1, j) - node.offset;
+        ends[0][i] = seg[i]->start[j];
+        ends[1][i] = seg[i]->end[j];
       }
-      slerp(std::span<const Quat<T>>(e0.data(), m), std::span<const Quat<T>>(e1.data(), m), std::span<const T>(f.data(), m),
-            std::span<Quat<T>>(l1[j].data(), m), path, mode);
+      slerp(cspan_of(ends[0], m), cspan_of(ends[1], m), cspan_of(f[j], m), span_of(l1[j], m), path, mode);
     }
-    for (std::size_t i = 0; i < m; ++i) {
-      f123[i] = node_f(i, 2, 0);
-      f234[i] = node_f(i, 2, 1);
-      f_top[i] = node_f(i, 3, 0);
-    }
-    slerp(std::span<const Quat<T>>(l1[0].data(), m), std::span<const Quat<T>>(l1[1].data(), m),
-          std::span<const T>(f123.data(), m), std::span<Quat<T>>(l2[0].data(), m), path, mode);
-    slerp(std::span<const Quat<T>>(l1[1].data(), m), std::span<const Quat<T>>(l1[2].data(), m),
-          std::span<const T>(f234.data(), m), std::span<Quat<T>>(l2[1].data(), m), path, mode);
-    slerp(std::span<const Quat<T>>(l2[0].data(), m), std::span<const Quat<T>>(l2[1].data(), m),
-          std::span<const T>(f_top.data(), m), out.subspan(start, m), path, mode);
+    slerp(cspan_of(l1[0], m), cspan_of(l1[1], m), cspan_of(f[3], m), span_of(l2[0], m), path, mode);
+    slerp(cspan_of(l1[1], m), cspan_of(l1[2], m), cspan_of(f[4], m), span_of(l2[1], m), path, mode);
+    slerp(cspan_of(l2[0], m), cspan_of(l2[1], m), cspan_of(f[5], m), out.subspan(start, m), path, mode);
   }
 }
 

@@ -140,14 +140,15 @@ class QuatCurve {
   Quat<T> base_point_{};
   std::vector<Vec3<T>> omegas_;  // expmap: log(x_{j−1}⁻¹ x_j) at each segment point j ≥ 1
   bool analytic_ = false;
-  // sample_batched: for each segment, its three level-1 nodes as (start, end, f offset) so that
-  // node j at parameter f is slerp(start, end, f − offset) with f − offset ∈ [0, 1]; empty when
-  // the curve is not a cubic pyramid of slerps.
-  struct LevelOneNode {
-    Quat<T> start{}, end{};
-    T offset = 0;
+  // sample_batched: for each segment of a cubic pyramid of slerps, its three level-1 nodes as
+  // slerps between fixed end points, and every node's parameter as an affine function of the
+  // global parameter x (f = x·scale + shift, the level-1 ones already reduced to [0, 1]). Empty
+  // when the curve is not such a pyramid.
+  struct BatchedSegment {
+    std::array<Quat<T>, 3> start{}, end{};
+    std::array<T, 6> scale{}, shift{};  // nodes (1,0), (1,1), (1,2), (2,0), (2,1), (3,0)
   };
-  std::vector<std::array<LevelOneNode, 3>> level_one_;
+  std::vector<BatchedSegment> batched_;
 };
 
 /// A keyframe: a time and an orientation.
