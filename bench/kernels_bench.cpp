@@ -41,6 +41,16 @@ struct Data {
   }
 };
 
+// Times `body` (one batch of n elements) and reports items per second.
+template <class F>
+void run_batch(benchmark::State& state, std::size_t n, F&& body) {
+  for (auto _ : state) {
+    body();
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * n));
+}
+
 template <class T>
 Data<T>& data() {
   static Data<T> d;
@@ -63,13 +73,11 @@ double max_error(const Data<T>& d, const std::vector<Quat<T>>& out) {
 template <class T>
 void quatviz_slerp(benchmark::State& state, SlerpMode mode) {
   auto& d = data<T>();
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     slerp(std::span<const Quat<T>>(d.a), std::span<const Quat<T>>(d.b), std::span<const T>(d.t), std::span<Quat<T>>(d.out),
           QuatPath::kShortest, mode);
     benchmark::DoNotOptimize(d.out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
   state.counters["max_err_rad"] = max_error(d, d.out);
 }
 
@@ -82,12 +90,10 @@ void eigen_slerp(benchmark::State& state) {
     a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
     b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
   }
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) out[i] = a[i].slerp(d.t[i], b[i]);
     benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
   std::vector<Quat<T>> back(kN);
   for (std::size_t i = 0; i < kN; ++i) back[i] = Quat<T>{out[i].w(), out[i].x(), out[i].y(), out[i].z()};
   state.counters["max_err_rad"] = max_error(d, back);
@@ -102,12 +108,10 @@ void glm_slerp(benchmark::State& state) {
     a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
     b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
   }
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) out[i] = glm::slerp(a[i], b[i], d.t[i]);
     benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
   std::vector<Quat<T>> back(kN);
   for (std::size_t i = 0; i < kN; ++i) back[i] = Quat<T>{out[i].w, out[i].x, out[i].y, out[i].z};
   state.counters["max_err_rad"] = max_error(d, back);
@@ -116,12 +120,10 @@ void glm_slerp(benchmark::State& state) {
 template <class T>
 void quatviz_rotate(benchmark::State& state) {
   auto& d = data<T>();
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     rotate(std::span<const Quat<T>>(d.a), std::span<const Vec3<T>>(d.v), std::span<Vec3<T>>(d.rv));
     benchmark::DoNotOptimize(d.rv.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
 }
 
 template <class T>
@@ -135,23 +137,19 @@ void eigen_rotate(benchmark::State& state) {
     q[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
     v[i] = V(d.v[i][0], d.v[i][1], d.v[i][2]);
   }
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) out[i] = q[i] * v[i];
     benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
 }
 
 template <class T>
 void quatviz_multiply(benchmark::State& state) {
   auto& d = data<T>();
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     multiply(std::span<const Quat<T>>(d.a), std::span<const Quat<T>>(d.b), std::span<Quat<T>>(d.out));
     benchmark::DoNotOptimize(d.out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
 }
 
 template <class T>
@@ -163,12 +161,10 @@ void eigen_multiply(benchmark::State& state) {
     a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
     b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
   }
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) out[i] = a[i] * b[i];
     benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
 }
 
 // The same kernels forced onto the baseline (SSE2, no FMA) path: what a processor without AVX2 gets.
@@ -219,28 +215,24 @@ StreamData& stream_data() {
 // Copies the bytes the streaming slerp moves: reads a, b and t, writes out.
 void stream_copy(benchmark::State& state) {
   auto& d = stream_data();
-  for (auto _ : state) {
+  run_batch(state, kStream, [&] {
     for (std::size_t i = 0; i < kStream; ++i) {
       const Quatf x = d.a[i], y = d.b[i];
       d.out[i] = Quatf{x.w + y.w, x.x + y.x, x.y + y.y, x.z + d.t[i]};
     }
     benchmark::DoNotOptimize(d.out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kStream));
+  });
   state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quatf) + sizeof(float))));
 }
 BENCHMARK(stream_copy)->Name("stream/float/copy_same_bytes")->Unit(benchmark::kMillisecond);
 
 void stream_slerp(benchmark::State& state) {
   auto& d = stream_data();
-  for (auto _ : state) {
+  run_batch(state, kStream, [&] {
     slerp(std::span<const Quatf>(d.a), std::span<const Quatf>(d.b), std::span<const float>(d.t), std::span<Quatf>(d.out),
           QuatPath::kShortest, SlerpMode::kExact);
     benchmark::DoNotOptimize(d.out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kStream));
+  });
   state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quatf) + sizeof(float))));
 }
 BENCHMARK(stream_slerp)->Name("stream/float/quatviz_exact")->Unit(benchmark::kMillisecond);
@@ -254,12 +246,10 @@ void stream_eigen(benchmark::State& state) {
     ea[i] = Eigen::Quaternionf(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
     eb[i] = Eigen::Quaternionf(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
   }
-  for (auto _ : state) {
+  run_batch(state, kStream, [&] {
     for (std::size_t i = 0; i < kStream; ++i) eo[i] = ea[i].slerp(d.t[i], eb[i]);
     benchmark::DoNotOptimize(eo.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kStream));
+  });
 }
 BENCHMARK(stream_eigen)->Name("stream/float/eigen")->Unit(benchmark::kMillisecond);
 
@@ -289,13 +279,11 @@ void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode) {
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
   const QuatCurve<float> curve(d.keys, o);
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     if (batched) curve.sample_batched(d.xs, d.out, mode);
     else curve.sample(std::span<const float>(d.xs), std::span<Quatf>(d.out));
     benchmark::DoNotOptimize(d.out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
 }
 void cubic_batched_exact(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact); }
 void cubic_batched_fast(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kFast); }
@@ -310,7 +298,7 @@ void cubic_eigen(benchmark::State& state) {
   std::vector<Q> k;
   for (const Quatf& q : d.keys) k.emplace_back(q.w, q.x, q.y, q.z);
   std::vector<Q> out(kN);
-  for (auto _ : state) {
+  run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) {
       const float u = d.xs[i];
       const std::size_t s = std::min<std::size_t>(std::size_t(u), 27);
@@ -323,9 +311,7 @@ void cubic_eigen(benchmark::State& state) {
       out[i] = x1.slerp(t + 1, x2).slerp((t + 1) / 2, l23).slerp(t, l23.slerp(t / 2, x3.slerp(t - 1, x4)));
     }
     benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  });
 }
 BENCHMARK(cubic_eigen)->Name("cubic/float/eigen");
 
