@@ -24,6 +24,14 @@ std::string format_number(double v) {
   return buf;
 }
 
+std::size_t parse_name(std::span<const std::string_view> names, std::string_view name, const char* what) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
+  std::string list;
+  for (std::string_view n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+  throw Error("unknown " + std::string(what) + " '" + std::string(name) + "' (use one of " + list + ")");
+}
+
 void throw_not_invertible(const char* what, double w, double x, double y, double z) {
   throw Error(std::string("cannot ") + what + " the quaternion " + to_string(Quat<double>{w, x, y, z}) +
               ": its norm is zero or not finite");

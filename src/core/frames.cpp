@@ -245,11 +245,7 @@ FrameSource<T> memory_source(const CurveSamples<T>& c) {
 
 std::string_view to_string(FrameKind kind) noexcept { return kFrameNames[std::size_t(kind)]; }
 
-FrameKind parse_frame_kind(std::string_view name) {
-  for (std::size_t i = 0; i < kFrameNames.size(); ++i)
-    if (kFrameNames[i] == name) return FrameKind(i);
-  throw Error("unknown frame '" + std::string(name) + "' (use one of frenet, parallel, rmf)");
-}
+FrameKind parse_frame_kind(std::string_view name) { return FrameKind(detail::parse_name(kFrameNames, name, "frame")); }
 
 std::string_view to_string(QuaternionClosure closure) noexcept {
   switch (closure) {

@@ -19,11 +19,7 @@ constexpr std::array<std::string_view, 4> kSpaceNames{"sphere", "euclid", "expma
 
 std::string_view to_string(CurveSpace space) noexcept { return kSpaceNames[std::size_t(space)]; }
 
-CurveSpace parse_curve_space(std::string_view name) {
-  for (std::size_t i = 0; i < kSpaceNames.size(); ++i)
-    if (kSpaceNames[i] == name) return CurveSpace(i);
-  throw Error("unknown space '" + std::string(name) + "' (use one of sphere, euclid, expmap, expmap-base)");
-}
+CurveSpace parse_curve_space(std::string_view name) { return CurveSpace(detail::parse_name(kSpaceNames, name, "space")); }
 
 
 template <class T>
@@ -76,41 +72,9 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     base_.emplace(std::span<const Vec3<T>>(logs), so, Lerp<Vec3<T>>{}, times);
   }
   analytic_ = space == CurveSpace::kExpMap || (space == CurveSpace::kSphere && so.scheme == SplineScheme::kSlerp);
-  if (space == CurveSpace::kSphere && so.scheme != SplineScheme::kMinAccel) {
-    // Precompute cubic slerp pyramids for sample_batched: a level-1 node whose f stays in
-    // [m, m + 1] over its segment is the slerp between its points at f = m and m + 1.
-    const auto& spline = *sphere_;
-    std::vector<BatchedSegment> segments(spline.segment_count());
-    bool cubic = true;
-    for (std::size_t k = 0; k < spline.segment_count() && cubic; ++k) {
-      const auto& g = spline.segment(k);
-      const auto& pyr = g.pyramid;
-      if (pyr.kind() != Pyramid<T>::Kind::kTriangle || pyr.degree() != 3) {
-        cubic = false;
-        break;
-      }
-      const auto pts = spline.segment_points(k);
-      BatchedSegment& b = segments[k];
-      const int levels[6][2] = {{1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {3, 0}};
-      for (std::size_t j = 0; j < 6; ++j) {
-        // f = (s − a)/(b − a) with s = s_begin + (x − x_begin)·s_per_x, as x·scale + shift.
-        const auto n = pyr.node(levels[j][0], levels[j][1]);
-        const T inv = T(1) / (n.b - n.a);
-        b.scale[j] = g.s_per_x * inv;
-        b.shift[j] = (g.s_begin - g.x_begin * g.s_per_x - n.a) * inv;
-        if (j < 3) {
-          const T f_lo = (pyr.lo() - n.a) * inv, f_hi = (pyr.hi() - n.a) * inv;
-          const T m = std::floor(std::min(f_lo, f_hi) + T(1e-9));
-          if (std::max(f_lo, f_hi) > m + T(1) + T(1e-9)) cubic = false;
-          const Slerp<Quat<T>>& L = spline.interpolator();
-          b.start[j] = L(pts[j], pts[j + 1], m);
-          b.end[j] = L(pts[j], pts[j + 1], m + T(1));
-          b.shift[j] -= m;
-        }
-      }
-    }
-    if (cubic) batched_ = std::move(segments);
-  }
+  batched_ = space == CurveSpace::kSphere &&
+             (so.scheme == SplineScheme::kBezier || so.scheme == SplineScheme::kCatmullRom ||
+              so.scheme == SplineScheme::kBSpline || so.scheme == SplineScheme::kKochanekBartels);
   if (analytic_) {
     const auto& s = *sphere_;
     const auto& last = s.segment(s.segment_count() - 1);
@@ -256,45 +220,87 @@ void QuatCurve<T>::sample(std::span<const T> xs, std::span<CurveSample<T>> out, 
 }
 
 template <class T>
+typename QuatCurve<T>::BatchedSegment QuatCurve<T>::batched_segment(std::size_t k) const {
+  const auto& spline = *sphere_;
+  const auto& g = spline.segment(k);
+  const auto& pyr = g.pyramid;
+  const auto pts = spline.segment_points(k);
+  BatchedSegment b;
+  b.usable = true;
+  const int levels[6][2] = {{1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {3, 0}};
+  for (std::size_t j = 0; j < 6; ++j) {
+    // f = (s − a)/(b − a) with s = s_begin + (x − x_begin)·s_per_x, as x·scale + shift.
+    const auto n = pyr.node(levels[j][0], levels[j][1]);
+    const T inv = T(1) / (n.b - n.a);
+    b.scale[j] = g.s_per_x * inv;
+    b.shift[j] = (g.s_begin - g.x_begin * g.s_per_x - n.a) * inv;
+    if (j < 3) {
+      // A level-1 node whose f stays in [m, m + 1] over the segment is the slerp between its
+      // points at f = m and m + 1 (Catmull-Rom's t ± 1 become interpolations).
+      const T f_lo = (pyr.lo() - n.a) * inv, f_hi = (pyr.hi() - n.a) * inv;
+      const T m = std::floor(std::min(f_lo, f_hi) + T(1e-9));
+      if (std::max(f_lo, f_hi) > m + T(1) + T(1e-9)) b.usable = false;
+      const Slerp<Quat<T>>& L = spline.interpolator();
+      b.start[j] = L(pts[j], pts[j + 1], m);
+      b.end[j] = L(pts[j], pts[j + 1], m + T(1));
+      b.shift[j] -= m;
+    }
+  }
+  return b;
+}
+
+template <class T>
 void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode) const {
   if (xs.size() != out.size())
     throw Error("QuatCurve::sample_batched: " + std::to_string(xs.size()) + " parameters but room for " +
                 std::to_string(out.size()) + " samples");
-  if (batched_.empty()) {
+  if (!batched_) {
     for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
     return;
   }
   const auto& spline = *sphere_;
   const QuatPath path = spline.interpolator().path;
   constexpr std::size_t kBlock = 512;
-  // Per block: the end points and parameters of each level, then six batched slerps.
   // On the heap: for double the block's arrays are about 140 KB, too much for small thread stacks.
   std::vector<std::vector<Quat<T>>> ends(2, std::vector<Quat<T>>(kBlock)), l1(3, std::vector<Quat<T>>(kBlock)),
       l2(2, std::vector<Quat<T>>(kBlock));
   std::vector<std::vector<T>> f(6, std::vector<T>(kBlock));
-  std::vector<const BatchedSegment*> seg(kBlock);
+  std::vector<std::size_t> seg(kBlock);
+  // The segments the samples fall in, built as they are met (sorted samples build each once).
+  std::vector<BatchedSegment> built;
+  std::vector<std::size_t> built_index;
   const T a = domain_begin(), b = domain_end();
-  auto span_of = [](auto& arr, std::size_t m) { return std::span(arr.data(), m); };
-  auto cspan_of = [](const auto& arr, std::size_t m) { return std::span(arr.data(), m); };
+  auto span_of = [](auto& v, std::size_t m) { return std::span(v.data(), m); };
+  auto cspan_of = [](const auto& v, std::size_t m) { return std::span<const typename std::decay_t<decltype(v)>::value_type>(v.data(), m); };
   for (std::size_t start = 0; start < xs.size(); start += kBlock) {
     const std::size_t m = std::min(kBlock, xs.size() - start);
+    built.clear();
+    built_index.clear();
     for (std::size_t i = 0; i < m; ++i) {
       T x = xs[start + i];
       if (options_.outside == OutsideRange::kClamp) x = std::clamp(x, a, b);
-      const BatchedSegment& g = batched_[spline.locate(x).segment];
-      seg[i] = &g;
+      const std::size_t k = spline.locate(x).segment;
+      if (built_index.empty() || built_index.back() != k) {
+        built.push_back(batched_segment(k));
+        built_index.push_back(k);
+      }
+      seg[i] = built.size() - 1;
+      const BatchedSegment& g = built.back();
       for (std::size_t j = 0; j < 6; ++j) f[j][i] = x * g.scale[j] + g.shift[j];
     }
     for (std::size_t j = 0; j < 3; ++j) {
       for (std::size_t i = 0; i < m; ++i) {
-        ends[0][i] = seg[i]->start[j];
-        ends[1][i] = seg[i]->end[j];
+        ends[0][i] = built[seg[i]].start[j];
+        ends[1][i] = built[seg[i]].end[j];
       }
       slerp(cspan_of(ends[0], m), cspan_of(ends[1], m), cspan_of(f[j], m), span_of(l1[j], m), path, mode);
     }
     slerp(cspan_of(l1[0], m), cspan_of(l1[1], m), cspan_of(f[3], m), span_of(l2[0], m), path, mode);
     slerp(cspan_of(l1[1], m), cspan_of(l1[2], m), cspan_of(f[4], m), span_of(l2[1], m), path, mode);
     slerp(cspan_of(l2[0], m), cspan_of(l2[1], m), cspan_of(f[5], m), out.subspan(start, m), path, mode);
+    // Segments whose level-1 nodes extrapolate beyond one step (extreme knots) are done directly.
+    for (std::size_t i = 0; i < m; ++i)
+      if (!built[seg[i]].usable) out[start + i] = (*this)(xs[start + i]);
   }
 }
 

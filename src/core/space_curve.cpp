@@ -120,11 +120,17 @@ T bounding_diagonal(const std::vector<Vec3<T>>& p) {
 }
 
 // Principal normals where κ · size clears the threshold; zero (undefined) elsewhere.
+// The one rule for where the principal normal exists: κ · size above the threshold.
+template <class T>
+bool normal_defined(T curvature, T size, T threshold) {
+  return curvature * size > threshold;
+}
+
 template <class T>
 void clear_small_curvature(CurveSamples<T>& c, T threshold) {
   const T size = bounding_diagonal(c.position);
   for (std::size_t i = 0; i < c.position.size(); ++i)
-    if (!(c.curvature[i] * size > threshold)) c.normal[i] = Vec3<T>{};  // as apply_curvature_threshold
+    if (!normal_defined(c.curvature[i], size, threshold)) c.normal[i] = Vec3<T>{};
 }
 
 }  // namespace
@@ -225,7 +231,7 @@ void inherit_end(CurvePoint<T>& end, const CurvePoint<T>& neighbour) {
 
 template <class T>
 void apply_curvature_threshold(CurvePoint<T>& point, T size, T threshold) {
-  if (!(point.curvature * size > threshold)) point.normal = Vec3<T>{};
+  if (!normal_defined(point.curvature, size, threshold)) point.normal = Vec3<T>{};
 }
 
 template <class T>

@@ -7,31 +7,11 @@ namespace qv {
 
 namespace {
 
-struct SchemeName {
-  SplineScheme scheme;
-  std::string_view name;
-};
-constexpr std::array<SchemeName, 8> kSchemeNames{{{SplineScheme::kSlerp, "slerp"},
-                                                  {SplineScheme::kBezier, "bezier"},
-                                                  {SplineScheme::kCatmullRom, "catmull-rom"},
-                                                  {SplineScheme::kBSpline, "bspline"},
-                                                  {SplineScheme::kDeCasteljau, "decasteljau"},
-                                                  {SplineScheme::kSquad, "squad"},
-                                                  {SplineScheme::kKochanekBartels, "kochanek-bartels"},
-                                                  {SplineScheme::kMinAccel, "min-accel"}}};
+// In the order of the enumerations.
+constexpr std::array<std::string_view, 8> kSchemeNames{"slerp",  "bezier", "catmull-rom",      "bspline",
+                                                       "decasteljau", "squad", "kochanek-bartels", "min-accel"};
 constexpr std::array<std::string_view, 4> kEndsNames{"open", "extrapolate", "clamp", "closed"};
 constexpr std::array<std::string_view, 3> kSpacingNames{"uniform", "centripetal", "chordal"};
-
-template <class Names>
-std::string list_of(const Names& names) {
-  std::string s;
-  for (const auto& n : names) {
-    if (!s.empty()) s += ", ";
-    if constexpr (std::is_same_v<std::decay_t<decltype(n)>, SchemeName>) s += n.name;
-    else s += n;
-  }
-  return s;
-}
 
 [[noreturn]] void throw_points(SplineScheme scheme, SplineEnds ends, const std::string& need, std::size_t n) {
   throw Error(std::string(to_string(scheme)) + " with ends '" + std::string(to_string(ends)) + "' needs " + need +
@@ -45,31 +25,14 @@ std::string list_of(const Names& names) {
 
 }  // namespace
 
-std::string_view to_string(SplineScheme scheme) noexcept {
-  for (const SchemeName& n : kSchemeNames)
-    if (n.scheme == scheme) return n.name;
-  return "?";
-}
-
+std::string_view to_string(SplineScheme scheme) noexcept { return kSchemeNames[std::size_t(scheme)]; }
 std::string_view to_string(SplineEnds ends) noexcept { return kEndsNames[std::size_t(ends)]; }
 std::string_view to_string(KnotSpacing spacing) noexcept { return kSpacingNames[std::size_t(spacing)]; }
 
-SplineScheme parse_spline_scheme(std::string_view name) {
-  for (const SchemeName& n : kSchemeNames)
-    if (n.name == name) return n.scheme;
-  throw Error("unknown scheme '" + std::string(name) + "' (use one of " + list_of(kSchemeNames) + ")");
-}
-
-SplineEnds parse_spline_ends(std::string_view name) {
-  for (std::size_t i = 0; i < kEndsNames.size(); ++i)
-    if (kEndsNames[i] == name) return SplineEnds(i);
-  throw Error("unknown ends '" + std::string(name) + "' (use one of " + list_of(kEndsNames) + ")");
-}
-
+SplineScheme parse_spline_scheme(std::string_view name) { return SplineScheme(detail::parse_name(kSchemeNames, name, "scheme")); }
+SplineEnds parse_spline_ends(std::string_view name) { return SplineEnds(detail::parse_name(kEndsNames, name, "ends")); }
 KnotSpacing parse_knot_spacing(std::string_view name) {
-  for (std::size_t i = 0; i < kSpacingNames.size(); ++i)
-    if (kSpacingNames[i] == name) return KnotSpacing(i);
-  throw Error("unknown knot spacing '" + std::string(name) + "' (use one of " + list_of(kSpacingNames) + ")");
+  return KnotSpacing(detail::parse_name(kSpacingNames, name, "knot spacing"));
 }
 
 void check_spline_points(SplineScheme scheme, SplineEnds ends, std::size_t n) {

@@ -4,8 +4,11 @@
 /// (a reflection given as a rotation matrix, an unknown Euler sequence, a zero quaternion
 /// passed to log) is reported by throwing qv::Error with a message that names the value.
 
+#include <cstddef>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace qv {
 
@@ -18,6 +21,8 @@ class Error : public std::runtime_error {
 namespace detail {
 /// `v` with 17 significant digits ("%.17g"), the form error messages quote values in.
 std::string format_number(double v);
+/// The index of `name` in `names`; otherwise throws qv::Error "unknown WHAT 'NAME' (use one of …)".
+std::size_t parse_name(std::span<const std::string_view> names, std::string_view name, const char* what);
 }  // namespace detail
 
 }  // namespace qv

@@ -140,15 +140,18 @@ class QuatCurve {
   Quat<T> base_point_{};
   std::vector<Vec3<T>> omegas_;  // expmap: log(x_{j−1}⁻¹ x_j) at each segment point j ≥ 1
   bool analytic_ = false;
-  // sample_batched: for each segment of a cubic pyramid of slerps, its three level-1 nodes as
+  // sample_batched: a segment of a cubic pyramid of slerps with its three level-1 nodes as
   // slerps between fixed end points, and every node's parameter as an affine function of the
-  // global parameter x (f = x·scale + shift, the level-1 ones already reduced to [0, 1]). Empty
-  // when the curve is not such a pyramid.
+  // global parameter x (f = x·scale + shift, the level-1 ones already reduced to [0, 1]).
   struct BatchedSegment {
     std::array<Quat<T>, 3> start{}, end{};
     std::array<T, 6> scale{}, shift{};  // nodes (1,0), (1,1), (1,2), (2,0), (2,1), (3,0)
+    bool usable = false;                // false: a level-1 node's f spans more than [m, m + 1]
   };
-  std::vector<BatchedSegment> batched_;
+  // Built on demand by sample_batched for the segments its samples fall in, so constructing a
+  // curve costs nothing for it.
+  BatchedSegment batched_segment(std::size_t k) const;
+  bool batched_ = false;  // the curve is a cubic pyramid of slerps (the sphere space)
 };
 
 /// A keyframe: a time and an orientation.
