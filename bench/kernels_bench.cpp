@@ -57,6 +57,15 @@ Data<T>& data() {
   return d;
 }
 
+// The same quaternions in Eigen's type (its constructor is scalar-first too).
+template <class T>
+std::vector<Eigen::Quaternion<T>> to_eigen(const std::vector<Quat<T>>& qs) {
+  std::vector<Eigen::Quaternion<T>> out;
+  out.reserve(qs.size());
+  for (const Quat<T>& q : qs) out.emplace_back(q.w, q.x, q.y, q.z);
+  return out;
+}
+
 // The largest rotation-angle error of `out` against long-double shortest-path slerp.
 template <class T>
 double max_error(const Data<T>& d, const std::vector<Quat<T>>& out) {
@@ -84,12 +93,8 @@ void quatviz_slerp(benchmark::State& state, SlerpMode mode) {
 template <class T>
 void eigen_slerp(benchmark::State& state) {
   auto& d = data<T>();
-  using Q = Eigen::Quaternion<T>;
-  std::vector<Q> a(kN), b(kN), out(kN);
-  for (std::size_t i = 0; i < kN; ++i) {
-    a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
-    b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
-  }
+  const auto a = to_eigen(d.a), b = to_eigen(d.b);
+  std::vector<Eigen::Quaternion<T>> out(kN);
   run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) out[i] = a[i].slerp(d.t[i], b[i]);
     benchmark::DoNotOptimize(out.data());
@@ -129,14 +134,10 @@ void quatviz_rotate(benchmark::State& state) {
 template <class T>
 void eigen_rotate(benchmark::State& state) {
   auto& d = data<T>();
-  using Q = Eigen::Quaternion<T>;
   using V = Eigen::Matrix<T, 3, 1>;
-  std::vector<Q> q(kN);
+  const auto q = to_eigen(d.a);
   std::vector<V> v(kN), out(kN);
-  for (std::size_t i = 0; i < kN; ++i) {
-    q[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
-    v[i] = V(d.v[i][0], d.v[i][1], d.v[i][2]);
-  }
+  for (std::size_t i = 0; i < kN; ++i) v[i] = V(d.v[i][0], d.v[i][1], d.v[i][2]);
   run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) out[i] = q[i] * v[i];
     benchmark::DoNotOptimize(out.data());
@@ -155,12 +156,8 @@ void quatviz_multiply(benchmark::State& state) {
 template <class T>
 void eigen_multiply(benchmark::State& state) {
   auto& d = data<T>();
-  using Q = Eigen::Quaternion<T>;
-  std::vector<Q> a(kN), b(kN), out(kN);
-  for (std::size_t i = 0; i < kN; ++i) {
-    a[i] = Q(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
-    b[i] = Q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
-  }
+  const auto a = to_eigen(d.a), b = to_eigen(d.b);
+  std::vector<Eigen::Quaternion<T>> out(kN);
   run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) out[i] = a[i] * b[i];
     benchmark::DoNotOptimize(out.data());
