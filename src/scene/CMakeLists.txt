@@ -1,7 +1,12 @@
-# quatviz::scene: geometry for people to look at, built on quatviz::core. No GL.
+# quatviz::scene: what figures are made of (drawables, cameras, colour maps) and geometry built
+# on quatviz::core. No GL.
 quatviz_add_library(scene
   SOURCES
+    camera.cpp
+    colormap.cpp
     mesh.cpp
     mesh_io.cpp
+    scene.cpp
+    shapes.cpp
     sweep.cpp
   DEPENDS quatviz::core)

@@ -12,7 +12,7 @@
 
 namespace qv {
 
-/// A colour, linear RGBA in [0, 1].
+/// A colour: display (sRGB-encoded) RGBA in [0, 1], as a PNG stores it.
 using Rgba = Vec<float, 4>;
 
 /// A triangle mesh.
