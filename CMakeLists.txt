@@ -6,6 +6,7 @@ project(quatviz
 
 option(QUATVIZ_BUILD_TESTS "Build the tests (GoogleTest; Eigen 3.4 as a peer)" ${PROJECT_IS_TOP_LEVEL})
 option(QUATVIZ_BUILD_APPS "Build the quatviz executable" ${PROJECT_IS_TOP_LEVEL})
+option(QUATVIZ_BUILD_GL "Build quatviz::gl, quatviz::platform and quatviz::demos (OpenGL, EGL, FreeType, libpng)" ON)
 option(QUATVIZ_BUILD_FUZZERS "Build the libFuzzer targets of the quatviz data tools (clang)" OFF)
 option(QUATVIZ_BUILD_BENCH "Build the Google Benchmark suites in bench/" OFF)
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
@@ -16,8 +17,16 @@ include(QuatvizTargets)
 
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
+if(QUATVIZ_BUILD_GL)
+  add_subdirectory(src/gl)
+  add_subdirectory(src/platform)
+  add_subdirectory(demos)
+endif()
 
 if(QUATVIZ_BUILD_APPS)
+  if(NOT QUATVIZ_BUILD_GL)
+    message(FATAL_ERROR "the quatviz executable renders demos: QUATVIZ_BUILD_APPS needs QUATVIZ_BUILD_GL")
+  endif()
   add_subdirectory(apps/quatviz)
 endif()
 

@@ -7,9 +7,11 @@ add_library(quatviz_app STATIC
   frames.cpp
   interp.cpp
   mesh.cpp
+  render.cpp
   tour.cpp)
 target_include_directories(quatviz_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quatviz_app PUBLIC quatviz::core quatviz::scene PRIVATE quatviz_build_flags)
+target_link_libraries(quatviz_app PUBLIC quatviz::core quatviz::scene quatviz::demos quatviz::gl quatviz::platform
+  PRIVATE quatviz_build_flags)
 
 add_executable(quatviz main.cpp)
 target_link_libraries(quatviz PRIVATE quatviz_app quatviz_build_flags)

@@ -10,6 +10,10 @@ namespace qv::app {
 int run_tour(std::span<const std::string_view> args);
 int run_continuity(std::span<const std::string_view> args);
 int run_mesh(std::span<const std::string_view> args);
+// The demos of the notes: rendered headless to PNG or video, as a gallery, and listed.
+int run_render(std::span<const std::string_view> args);
+int run_gallery(std::span<const std::string_view> args);
+int run_demos(std::span<const std::string_view> args);
 // The data tools. With parse_only, a command validates its arguments (throwing qv::Error as it
 // would) and returns 0 before touching any file: the seam the argument fuzzers use.
 int run_interp(std::span<const std::string_view> args);

@@ -60,15 +60,17 @@ Mat4f Camera::projection_matrix(float aspect) const noexcept {
   aspect = aspect > 0 ? aspect : 1.0f;
   const float n = near_plane, fa = far_plane;
   Mat4f p;
+  // The lens's extent is the shorter side's: a tall viewport shows as much across as a square.
+  const float fit = aspect < 1 ? aspect : 1.0f;
   if (lens == Lens::kPerspective) {
-    const float t = 1.0f / std::tan(fov_y / 2);
+    const float t = fit / std::tan(fov_y / 2);
     p(0, 0) = t / aspect;
     p(1, 1) = t;
     p(2, 2) = (fa + n) / (n - fa);
     p(2, 3) = 2 * fa * n / (n - fa);
     p(3, 2) = -1;
   } else {
-    const float h = half_height, w = half_height * aspect;
+    const float h = half_height / fit, w = h * aspect;
     p(0, 0) = 1 / w;
     p(1, 1) = 1 / h;
     p(2, 2) = -2 / (fa - n);

@@ -32,15 +32,16 @@ struct Camera {
   Vec3<float> target{{0.0f, 0.0f, 0.0f}};
   Vec3<float> up{{0.0f, 0.0f, 1.0f}};  ///< need not be perpendicular to the view direction
   Lens lens = Lens::kPerspective;
-  float fov_y = 0.6f;          ///< perspective: the vertical field of view, radians
-  float half_height = 1.3f;    ///< orthographic: half the height of the view at the target
+  float fov_y = 0.6f;          ///< perspective: the field of view across the shorter side, radians
+  float half_height = 1.3f;    ///< orthographic: half the shorter side of the view at the target
   float near_plane = 0.05f;
   float far_plane = 100.0f;
 
   /// The world-to-eye matrix (right-handed, the eye looks along −z). If `up` is parallel to the
   /// view direction, the most perpendicular world axis takes its place, so no NaN appears.
   Mat4f view_matrix() const noexcept;
-  /// The eye-to-clip matrix for a viewport of this width / height.
+  /// The eye-to-clip matrix for a viewport of this width / height. fov_y and half_height
+  /// measure the viewport's shorter side, so a tall panel shows as much across as a square one.
   Mat4f projection_matrix(float aspect) const noexcept;
 };
 

@@ -64,7 +64,8 @@ enum class Anchor { kCenter, kLeft, kRight, kAbove, kBelow };
 struct Label {
   std::string text;  ///< UTF-8
   Vec3<float> position{};
-  bool screen_space = false;  ///< true: position.x, .y are pixels from the panel's top-left
+  bool screen_space = false;  ///< true: position.x, .y are pixels from the top-left of the panel's
+                              ///< content (below its title, if it has one)
   Anchor anchor = Anchor::kCenter;
   float size = 18.0f;         ///< pixel height
   Rgba color = palette::kInk;

@@ -1,0 +1,369 @@
+// quatviz render, gallery and demos: the notes' demos as pictures and animations, rendered
+// headless (EGL; llvmpipe when there is no GPU), and the list of demos and their parameters.
+
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "quatviz/core/error.hpp"
+#include "quatviz/demos/demo.hpp"
+#include "quatviz/gl/renderer.hpp"
+#include "quatviz/platform/headless_context.hpp"
+
+namespace qv::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kRenderHelp = R"(usage: quatviz render DEMO [--set NAME=VALUE ...] [--time T] [--size WxH] [--samples N]
+                      --out FILE.png
+       quatviz render DEMO [--set NAME=VALUE ...] --frames N [--fps F] [--size WxH] --out FILE.mp4
+
+Renders one demo of the notes headless (no display needed; Mesa's llvmpipe when there is no GPU).
+  --set NAME=VALUE  a parameter of the demo (repeatable; 'quatviz demos DEMO' lists them).
+                    Numbers may be written as pi, pi/2, -3pi/4; toggles as on/off.
+  --time T          seconds into the demo's animation (default: the gallery's time)
+  --size WxH        pixels (default 1280x960)
+  --samples N       MSAA samples (default 4)
+  --frames N        an animation of N frames over the demo's loop (or N/fps seconds if it
+                    does not loop), at --fps F (default 30). To FILE.mp4 through ffmpeg when it
+                    is installed (Debian: ffmpeg), else a numbered PNG sequence FILE-0001.png ...;
+                    to FILE.png always the numbered sequence.
+Files appear whole or not at all (written as FILE.partial, then renamed).
+
+examples:
+  quatviz render growing-quaternion --set theta=pi/2 --out growing.png
+  quatviz render keyframe-animation --set scheme=squad --set space=expmap --frames 120 --out flight.mp4
+)";
+
+constexpr const char* kGalleryHelp = R"(usage: quatviz gallery --out DIR [--size WxH] [--samples N] [--only NAME,NAME...]
+
+Renders every demo of the notes at its defaults (the notes' multi-panel figures as panels) into
+DIR/NAME.png, and writes DIR/index.html with each image, its caption, the section of the notes
+it comes from, and its parameters. Headless: no display needed.
+
+example: quatviz gallery --out gallery && xdg-open gallery/index.html
+)";
+
+constexpr const char* kDemosHelp = R"(usage: quatviz demos [DEMO]
+
+Lists the demos of the notes, or one demo's parameters: name, kind, range or choices, default,
+and what it does. The same parameters are render's --set flags and the viewer's widgets.
+)";
+
+struct Size {
+  int width = 1280, height = 960;
+};
+
+Size parse_size(std::string_view text) {
+  const std::size_t x = text.find('x');
+  int w = 0, h = 0;
+  auto parse = [](std::string_view s, int& out) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && end == s.data() + s.size();
+  };
+  if (x == std::string_view::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h))
+    throw Error("--size: '" + std::string(text) + "' is not WxH (e.g. 1280x960)");
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw Error("--size: " + std::string(text) + " is outside 16x16 .. 8192x8192");
+  return {w, h};
+}
+
+// Splits out the repeatable --set NAME=VALUE arguments; the rest go to Args.
+std::vector<std::string_view> take_sets(std::span<const std::string_view> args, std::vector<std::string_view>& rest) {
+  std::vector<std::string_view> sets;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--set") {
+      if (i + 1 >= args.size()) throw Error("--set needs NAME=VALUE");
+      sets.push_back(args[++i]);
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  return sets;
+}
+
+demos::Params demo_params(const demos::Demo& demo, const std::vector<std::string_view>& sets) {
+  demos::Params params = demo.default_params();
+  for (std::string_view s : sets) {
+    try {
+      params.assign(s);
+    } catch (const Error& e) {
+      throw Error("demo " + demo.name + ": --set " + std::string(s) + ": " + e.what());
+    }
+  }
+  return params;
+}
+
+bool has_program(const char* name) {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::string_view rest = path;
+  while (!rest.empty()) {
+    const std::size_t colon = rest.find(':');
+    const fs::path candidate = fs::path(std::string(rest.substr(0, colon))) / name;
+    if (::access(candidate.c_str(), X_OK) == 0) return true;
+    if (colon == std::string_view::npos) break;
+    rest.remove_prefix(colon + 1);
+  }
+  return false;
+}
+
+// A progress bar on the terminal (stderr), or nothing when stderr is not one.
+class Progress {
+ public:
+  Progress(int total, std::string what) : total_(total), what_(std::move(what)), tty_(::isatty(2) != 0) {}
+  void update(int done) {
+    if (!tty_) return;
+    const int width = 40, filled = total_ > 0 ? done * width / total_ : width;
+    std::fprintf(stderr, "\r%s [%s%s] %d/%d", what_.c_str(), std::string(std::size_t(filled), '#').c_str(),
+                 std::string(std::size_t(width - filled), '.').c_str(), done, total_);
+    if (done == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  std::string what_;
+  bool tty_;
+};
+
+fs::path numbered(const fs::path& out, int index) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "-%04d.png", index);
+  return out.parent_path() / (out.stem().string() + buf);
+}
+
+void check_output_folder(const fs::path& out) {
+  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  if (!fs::is_directory(dir)) throw Error(out.string() + ": the folder " + dir.string() + " does not exist");
+}
+
+void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, gl::Renderer& renderer, Size size,
+                         int samples, int frames, double fps, double span, const fs::path& out) {
+  const fs::path partial = out.string() + ".partial.mp4";
+  char command[4096];
+  std::snprintf(command, sizeof command,
+                "ffmpeg -loglevel error -y -f rawvideo -pixel_format rgba -video_size %dx%d -framerate %g -i - "
+                "-c:v libx264 -pix_fmt yuv420p -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 '%s'",
+                size.width, size.height, fps, partial.c_str());
+  std::FILE* pipe = ::popen(command, "w");
+  if (!pipe) throw Error(out.string() + ": cannot start ffmpeg");
+  Progress progress(frames, "render " + demo.name);
+  bool ok = true;
+  try {
+    for (int i = 0; i < frames && ok; ++i) {
+      const double t = frames > 1 ? span * i / frames : demo.gallery_time;
+      const gl::Image image = renderer.render(demos::build_scene(demo, params, t), size.width, size.height, samples);
+      ok = std::fwrite(image.rgba.data(), 1, image.rgba.size(), pipe) == image.rgba.size();
+      progress.update(i + 1);
+    }
+  } catch (...) {
+    ::pclose(pipe);
+    fs::remove(partial);
+    throw;
+  }
+  const int status = ::pclose(pipe);
+  if (!ok || status != 0) {
+    fs::remove(partial);
+    throw Error(out.string() + ": ffmpeg failed (status " + std::to_string(status) + ")");
+  }
+  fs::rename(partial, out);
+}
+
+int render_command(std::span<const std::string_view> argv) {
+  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h") {
+    std::fputs(kRenderHelp, argv.empty() ? stderr : stdout);
+    return argv.empty() ? 2 : 0;
+  }
+  const demos::Demo& demo = demos::find_demo(argv[0]);
+  std::vector<std::string_view> rest;
+  const auto sets = take_sets(argv.subspan(1), rest);
+  const Args args("render", rest, {"--time", "--size", "--samples", "--frames", "--fps", "--out"}, {});
+  if (!args.has("--out")) throw Error("--out FILE.png (or FILE.mp4 with --frames) is required");
+  const demos::Params params = demo_params(demo, sets);
+  const double time = args.number("--time", demo.gallery_time);
+  if (!std::isfinite(time) || time < 0) throw Error("--time: must be a finite time >= 0");
+  const Size size = parse_size(args.text("--size", "1280x960"));
+  const int samples = int(args.integer("--samples", 4, 1, 16));
+  const int frames = int(args.integer("--frames", 1, 1, 100000));
+  const double fps = args.number("--fps", 30);
+  if (!(fps > 0 && fps <= 240)) throw Error("--fps: must be in (0, 240]");
+  const fs::path out(std::string(args.text("--out", "")));
+  check_output_folder(out);
+  if (!args.has("--frames") && out.extension() != ".png")
+    throw Error("--out " + out.string() + ": a still is written as .png (use --frames N for an animation)");
+  // Build once before making a context, so a bad parameter is reported without touching GL.
+  (void)demos::build_scene(demo, params, std::min(time, demo.duration));
+
+  platform::HeadlessContext context;
+  gl::Renderer renderer;
+  if (!args.has("--frames")) {
+    gl::write_png(out, renderer.render(demos::build_scene(demo, params, time), size.width, size.height, samples));
+    std::printf("%s\n", out.c_str());
+    return 0;
+  }
+  const double span = demo.duration > 0 ? demo.duration : frames / fps;
+  if (out.extension() == ".mp4" && has_program("ffmpeg")) {
+    write_animation_mp4(demo, params, renderer, size, samples, frames, fps, span, out);
+    std::printf("%s (%d frames at %g fps)\n", out.c_str(), frames, fps);
+    return 0;
+  }
+  if (out.extension() == ".mp4")
+    std::fprintf(stderr, "quatviz render: ffmpeg is not installed (Debian: ffmpeg); writing a numbered PNG sequence\n");
+  Progress progress(frames, "render " + demo.name);
+  for (int i = 0; i < frames; ++i) {
+    const double t = span * i / frames;
+    gl::write_png(numbered(out, i + 1), renderer.render(demos::build_scene(demo, params, t), size.width, size.height, samples));
+    progress.update(i + 1);
+  }
+  std::printf("%s .. %s (%d frames at %g fps)\n", numbered(out, 1).c_str(), numbered(out, frames).c_str(), frames, fps);
+  return 0;
+}
+
+std::string html_escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string param_range(const demos::ParamSpec& s) {
+  char buf[96];
+  switch (s.kind) {
+    case demos::ParamKind::kNumber: std::snprintf(buf, sizeof buf, "%g .. %g", s.min, s.max); return buf;
+    case demos::ParamKind::kInteger: std::snprintf(buf, sizeof buf, "%ld .. %ld", long(s.min), long(s.max)); return buf;
+    case demos::ParamKind::kToggle: return "on | off";
+    case demos::ParamKind::kChoice: {
+      std::string t;
+      for (const auto& c : s.choices) t += (t.empty() ? "" : " | ") + c;
+      return t;
+    }
+    case demos::ParamKind::kColor: return "#rrggbb";
+  }
+  return {};
+}
+
+int gallery_command(std::span<const std::string_view> argv) {
+  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
+    std::fputs(kGalleryHelp, stdout);
+    return 0;
+  }
+  const Args args("gallery", argv, {"--out", "--size", "--samples", "--only"}, {});
+  if (!args.has("--out")) throw Error("--out DIR is required (see 'quatviz gallery --help')");
+  const fs::path dir(std::string(args.text("--out", "")));
+  const Size size = parse_size(args.text("--size", "1280x960"));
+  const int samples = int(args.integer("--samples", 4, 1, 16));
+  std::vector<const demos::Demo*> chosen;
+  if (args.has("--only")) {
+    std::string_view only = args.text("--only", "");
+    while (!only.empty()) {
+      const std::size_t comma = only.find(',');
+      chosen.push_back(&demos::find_demo(only.substr(0, comma)));
+      if (comma == std::string_view::npos) break;
+      only.remove_prefix(comma + 1);
+    }
+  } else {
+    for (const demos::Demo& d : demos::all_demos()) chosen.push_back(&d);
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw Error(dir.string() + ": cannot make the folder (" + ec.message() + ")");
+
+  const auto start = Clock::now();
+  platform::HeadlessContext context;
+  gl::Renderer renderer;
+  std::printf("gallery: %zu demos at %dx%d on %s\n", chosen.size(), size.width, size.height,
+              renderer.context_description().c_str());
+  std::string cards;
+  for (const demos::Demo* demo : chosen) {
+    const auto t0 = Clock::now();
+    const demos::Params params = demo->default_params();
+    const Figure figure = demos::build_scene(*demo, params, demo->gallery_time);
+    gl::write_png(dir / (demo->name + ".png"), renderer.render(figure, size.width, size.height, samples));
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::printf("  %-20s %6.2f s\n", demo->name.c_str(), seconds);
+    std::fflush(stdout);
+    std::string table;
+    for (const auto& s : demo->params)
+      table += "<tr><td><code>" + html_escape(s.name) + "</code></td><td>" + html_escape(params.text(s.name)) +
+               "</td><td>" + html_escape(param_range(s)) + "</td><td>" + html_escape(s.help) + "</td></tr>\n";
+    cards += "<section id=\"" + demo->name + "\">\n<h2>" + html_escape(demo->title) + "</h2>\n<p class=\"section\">" +
+             html_escape(demo->section) + "</p>\n<a href=\"" + demo->name + ".png\"><img src=\"" + demo->name +
+             ".png\" alt=\"" + html_escape(demo->title) + "\" width=\"" + std::to_string(size.width / 2) + "\"></a>\n<p>" +
+             html_escape(demo->caption) + "</p>\n<p><code>quatviz render " + demo->name + " --out " + demo->name +
+             ".png</code></p>\n<details><summary>parameters</summary><table>\n<tr><th>name</th><th>default</th>"
+             "<th>range</th><th>what it does</th></tr>\n" + table + "</table></details>\n</section>\n";
+  }
+  const std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>QuatViz gallery: Visualizing "
+      "Quaternions, Part II</title>\n<style>body{font-family:sans-serif;max-width:"
+      + std::to_string(size.width / 2 + 80) +
+      "px;margin:2em auto;color:#222}section{margin-bottom:3em}img{border:1px solid #ccc;max-width:100%}"
+      ".section{color:#666;font-style:italic}table{border-collapse:collapse}td,th{border:1px solid #ddd;"
+      "padding:2px 6px;text-align:left}</style>\n</head>\n<body>\n<h1>QuatViz gallery</h1>\n<p>Every figure and demo "
+      "of Andrew J. Hanson's <em>Visualizing Quaternions, Part II: Visualizing Quaternion Geometry</em>, rendered by "
+      "QuatViz (" + html_escape(renderer.context_description()) + "). <code>quatviz view DEMO</code> drives them "
+      "live; <code>quatviz render DEMO --set NAME=VALUE</code> renders one with other parameters.</p>\n" +
+      cards + "</body>\n</html>\n";
+  const fs::path index = dir / "index.html", partial = dir / "index.html.partial";
+  {
+    std::ofstream f(partial, std::ios::binary);
+    f << html;
+    if (!f.flush()) throw Error(index.string() + ": cannot write");
+  }
+  fs::rename(partial, index);
+  const double total = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("gallery: %zu images in %.1f s; open %s\n", chosen.size(), total, fs::absolute(index).c_str());
+  return 0;
+}
+
+int demos_command(std::span<const std::string_view> argv) {
+  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
+    std::fputs(kDemosHelp, stdout);
+    return 0;
+  }
+  if (argv.size() > 1) throw Error("takes at most one demo name (see 'quatviz demos --help')");
+  if (argv.empty()) {
+    for (const demos::Demo& d : demos::all_demos())
+      std::printf("%-20s %s%s\n", d.name.c_str(), d.title.c_str(), d.duration > 0 ? "  (animated)" : "");
+    std::printf("\n'quatviz demos DEMO' lists a demo's parameters; 'quatviz render DEMO --out FILE.png' renders it.\n");
+    return 0;
+  }
+  const demos::Demo& d = demos::find_demo(argv[0]);
+  const demos::Params params = d.default_params();
+  std::printf("%s: %s\n%s\nsection: %s\n", d.name.c_str(), d.title.c_str(), d.caption.c_str(), d.section.c_str());
+  if (d.duration > 0) std::printf("animated: loops every %g s (--time 0 .. %g)\n", d.duration, d.duration);
+  std::printf("\nparameters (--set NAME=VALUE):\n");
+  for (const auto& s : d.params)
+    std::printf("  %-18s %-8s default %-10s %-28s %s\n", s.name.c_str(), std::string(demos::to_string(s.kind)).c_str(),
+                params.text(s.name).c_str(), param_range(s).c_str(), s.help.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int run_render(std::span<const std::string_view> args) { return render_command(args); }
+int run_gallery(std::span<const std::string_view> args) { return gallery_command(args); }
+int run_demos(std::span<const std::string_view> args) { return demos_command(args); }
+
+}  // namespace qv::app

@@ -1,0 +1,11 @@
+# quatviz::demos: every demo of the notes as data (typed parameters and a scene builder). It
+# builds scenes only: no GL, no GUI.
+quatviz_add_library(demos
+  SOURCES
+    common.cpp
+    frame_demos.cpp
+    params.cpp
+    projection_demos.cpp
+    registry.cpp
+    spline_demos.cpp
+  DEPENDS quatviz::scene)

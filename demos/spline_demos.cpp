@@ -1,0 +1,414 @@
+// Interpolation: de Casteljau's iterated construction, Schlag's Bezier / Catmull-Rom / uniform
+// B-spline in the plane, on S^2 and on S^3, the exponential-map Catmull-Rom, and keyframe
+// animation with any scheme and space.
+
+#include <cmath>
+#include <numbers>
+
+#include "common.hpp"
+#include "quatviz/core/exp_log.hpp"
+#include "quatviz/core/interpolators.hpp"
+#include "quatviz/core/quat_curve.hpp"
+#include "quatviz/core/rotation.hpp"
+#include "quatviz/core/sphere.hpp"
+#include "quatviz/core/spline.hpp"
+#include "registry.hpp"
+
+namespace qv::demos::detail {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+using V3 = Vec3<double>;
+
+// The three schemes the notes compare, with their colours.
+struct SchemeStyle {
+  SplineScheme scheme;
+  const char* name;
+  const char* toggle;
+  Rgba color;
+};
+const SchemeStyle kSchemes[] = {{SplineScheme::kBezier, "Bezier", "bezier", palette::kSeries[0]},
+                                {SplineScheme::kCatmullRom, "Catmull-Rom", "catmull-rom", palette::kSeries[1]},
+                                {SplineScheme::kBSpline, "uniform B-spline", "bspline", palette::kSeries[2]}};
+
+std::vector<ParamSpec> scheme_toggles() {
+  return {ParamSpec::toggle("bezier", true, "draw the Bezier spline (control points p_3k are interpolated)"),
+          ParamSpec::toggle("catmull-rom", true, "draw the Catmull-Rom spline (interpolates every point)"),
+          ParamSpec::toggle("bspline", true, "draw the uniform cubic B-spline (C2, interpolates none)")};
+}
+
+void add_legend(Panel& panel, const Params& p) {
+  float y = 40;
+  for (const SchemeStyle& s : kSchemes) {
+    if (!p.toggle(s.toggle)) continue;
+    panel.labels.push_back(label(s.name, {{12, y, 0}}, Anchor::kRight, s.color, 16));
+    panel.labels.back().screen_space = true;
+    y += 22;
+  }
+}
+
+// Seven control points of a zigzag, in the plane or (normalized, lifted) on S^2.
+std::vector<V3> plane_controls(double spread) {
+  std::vector<V3> pts;
+  for (int i = 0; i < 7; ++i) {
+    const double x = -1.2 + 2.4 * i / 6.0;
+    const double y = (i % 2 == 0 ? -0.45 : 0.45) * spread + 0.15 * std::sin(1.7 * i);
+    pts.push_back({{x, y, 0}});
+  }
+  return pts;
+}
+
+std::vector<V3> sphere_controls(double spread) {
+  std::vector<V3> pts;
+  for (const V3& p : plane_controls(spread)) pts.push_back(normalized(V3{{p[0] * 0.8, p[1] * 0.8, 0.75}}));
+  return pts;
+}
+
+template <class L>
+std::vector<Vec3<float>> sample_spline(std::span<const V3> controls, SplineScheme scheme, int per_segment) {
+  SplineOptions<double> options;
+  options.scheme = scheme;
+  const Spline<V3, L> spline(controls, options);
+  std::vector<Vec3<float>> out;
+  const double a = spline.domain_begin(), b = spline.domain_end();
+  const int n = std::max(2, int(spline.segment_count()) * per_segment);
+  for (int i = 0; i <= n; ++i) out.push_back(to_f(spline(a + (b - a) * i / n)));
+  return out;
+}
+
+Polyline polyline(std::vector<Vec3<float>> pts, Rgba color, float width, std::string tag, bool dashed = false) {
+  Polyline l;
+  l.points = std::move(pts);
+  l.colors = {color};
+  l.widths = {width};
+  l.tag = std::move(tag);
+  l.dashed = dashed;
+  return l;
+}
+
+std::vector<Vec3<float>> to_f(std::span<const V3> pts) {
+  std::vector<Vec3<float>> out;
+  for (const V3& p : pts) out.push_back(detail::to_f(p));
+  return out;
+}
+
+// One level of de Casteljau's construction: lerp or slerp between neighbours.
+std::vector<V3> decasteljau_level(std::span<const V3> pts, double t, bool spherical) {
+  std::vector<V3> out;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    out.push_back(spherical ? slerp(pts[i], pts[i + 1], t) : pts[i] + (pts[i + 1] - pts[i]) * t);
+  return out;
+}
+
+V3 decasteljau_point(std::vector<V3> pts, double t, bool spherical) {
+  while (pts.size() > 1) pts = decasteljau_level(pts, t, spherical);
+  return pts[0];
+}
+
+Panel decasteljau_panel(const std::string& title, std::vector<V3> controls, double t, bool spherical) {
+  Panel panel = spherical ? orbit_panel(title, 1.2f, 0.25f, 1.25f) : plane_panel(title, {{0.0f, 0.1f}}, 1.15f);
+  if (spherical) panel.references.push_back(ReferenceSphere{});
+  std::vector<Vec3<float>> curve, traced;
+  for (int i = 0; i <= 200; ++i) {
+    const double s = i / 200.0;
+    curve.push_back(detail::to_f(decasteljau_point(controls, s, spherical)));
+    if (s <= t) traced.push_back(curve.back());
+  }
+  panel.lines.push_back(polyline(curve, palette::kGuide, 1.5f, "curve"));
+  if (traced.size() >= 2) panel.lines.push_back(polyline(traced, palette::kInk, 4.0f, "traced"));
+  // Each level's polygon (a great-circle arc between neighbours on S^2).
+  std::vector<V3> level = controls;
+  for (int depth = 0; level.size() > 1; ++depth) {
+    const Rgba c = palette::kSeries[std::size_t(depth) % 7];
+    for (std::size_t i = 0; i + 1 < level.size(); ++i) {
+      std::vector<Vec3<float>> arc;
+      for (int k = 0; k <= 24; ++k) {
+        const double u = k / 24.0;
+        arc.push_back(detail::to_f(spherical ? slerp(level[i], level[i + 1], u) : level[i] + (level[i + 1] - level[i]) * u));
+      }
+      panel.lines.push_back(polyline(arc, c, depth == 0 ? 2.5f : 2.0f, "level-" + std::to_string(depth)));
+    }
+    panel.spheres.push_back(points(to_f(level), c, depth == 0 ? 0.04f : 0.03f, "points-" + std::to_string(depth)));
+    level = decasteljau_level(level, t, spherical);
+  }
+  panel.spheres.push_back(points({detail::to_f(level[0])}, palette::kHighlight, 0.05f, "curve-point"));
+  panel.labels.push_back(label("t = " + fixed(t), {{12, 40, 0}}, Anchor::kRight, palette::kInk, 17));
+  panel.labels.back().screen_space = true;
+  return panel;
+}
+
+Figure de_casteljau(const Params& p, double time) {
+  const double t = std::abs(advance(p.number("t"), 0.25, time, -1, 1));  // there and back
+  const double lift = p.number("sphere-height");
+  std::vector<V3> plane{{{-1.0, -0.6, 0}}, {{-0.55, 0.75, 0}}, {{0.55, 0.8, 0}}, {{1.0, -0.5, 0}}};
+  std::vector<V3> sphere;
+  for (const V3& c : plane) sphere.push_back(normalized(V3{{c[0], c[1], lift}}));
+  Figure f;
+  f.panels = {decasteljau_panel("de Casteljau: iterated LERP", plane, t, false),
+              decasteljau_panel("On the sphere: iterated SLERP", sphere, t, true)};
+  layout_row(f);
+  return f;
+}
+
+Figure plane_splines(const Params& p, double) {
+  const auto controls = plane_controls(p.number("spread"));
+  Panel panel = plane_panel("Three splines on the same control points", {{0.0f, 0.0f}}, 0.95f);
+  panel.lines.push_back(polyline(to_f(controls), palette::kGuide, 1.5f, "control-polygon", true));
+  for (const SchemeStyle& s : kSchemes)
+    if (p.toggle(s.toggle))
+      panel.lines.push_back(polyline(sample_spline<Lerp<V3>>(controls, s.scheme, 64), s.color, 3.5f, s.toggle));
+  panel.spheres.push_back(points(to_f(controls), palette::kInk, 0.03f, "controls"));
+  add_legend(panel, p);
+  Figure f;
+  f.panels.push_back(std::move(panel));
+  return f;
+}
+
+Figure sphere_splines(const Params& p, double) {
+  const auto controls = sphere_controls(p.number("spread"));
+  Panel panel = orbit_panel("The same on S^2, with SLERP", 1.2f, 0.0f, 1.05f);
+  panel.references.push_back(ReferenceSphere{});
+  std::vector<Vec3<float>> polygon;
+  for (std::size_t i = 0; i + 1 < controls.size(); ++i)
+    for (int k = 0; k < 24; ++k) polygon.push_back(detail::to_f(slerp(controls[i], controls[i + 1], k / 24.0)));
+  polygon.push_back(detail::to_f(controls.back()));
+  panel.lines.push_back(polyline(polygon, palette::kGuide, 1.5f, "control-polygon", true));
+  for (const SchemeStyle& s : kSchemes)
+    if (p.toggle(s.toggle))
+      panel.lines.push_back(polyline(sample_spline<Slerp<V3>>(controls, s.scheme, 64), s.color, 3.5f, s.toggle));
+  panel.spheres.push_back(points(to_f(controls), palette::kInk, 0.03f, "controls"));
+  add_legend(panel, p);
+  Figure f;
+  f.panels.push_back(std::move(panel));
+  return f;
+}
+
+// Seven orientations the quaternion demos interpolate, sign-continuous.
+std::vector<Quatd> quaternion_keys() {
+  const EulerSequence zyx = EulerSequence::parse("ZYX");
+  const double keys[][3] = {{0, 0, 0},      {0.9, 0.3, 0.4},  {1.8, -0.2, 1.2}, {2.6, 0.6, 0.2},
+                            {3.3, 0.1, -0.9}, {4.2, -0.5, -0.2}, {5.0, 0.2, 0.8}};
+  std::vector<Quatd> qs;
+  for (const auto& k : keys) {
+    Quatd q = from_euler(zyx, V3{{k[0], k[1], k[2]}});
+    if (!qs.empty() && dot(q, qs.back()) < 0) q = -q;
+    qs.push_back(q);
+  }
+  return qs;
+}
+
+QuatCurve<double> quaternion_curve(std::span<const Quatd> keys, SplineScheme scheme, CurveSpace space,
+                                   std::span<const double> times = {}) {
+  QuatCurveOptions<double> options;
+  options.spline.scheme = scheme;
+  options.space = space;
+  return QuatCurve<double>(keys, options, times);
+}
+
+std::vector<Quatd> sample_curve_uniform(const QuatCurve<double>& c, int n) {
+  std::vector<Quatd> out;
+  for (int i = 0; i <= n; ++i) out.push_back(c(c.domain_begin() + (c.domain_end() - c.domain_begin()) * i / n));
+  return out;
+}
+
+Figure quaternion_splines(const Params& p, double time) {
+  const S3View view = read_s3_view(p);
+  const auto keys = quaternion_keys();
+  Panel ball = ball_panel("The same on S^3, projected", view);
+  add_quat_points(ball, keys, view, palette::kInk, 0.035f, "keys");
+  const double u = advance(p.number("position"), 1.0 / 12.0, time, 0, 1);
+  const SchemeStyle* animated = nullptr;
+  for (const SchemeStyle& s : kSchemes) {
+    if (p.choice("animate") == s.toggle) animated = &s;
+    if (!p.toggle(s.toggle)) continue;
+    const auto curve = quaternion_curve(keys, s.scheme, CurveSpace::kSphere);
+    add_quat_curve(ball, sample_curve_uniform(curve, 300), view, s.color, 3.5f, s.toggle, HemisphereStyle::kTint);
+  }
+  add_legend(ball, p);
+  Panel object = orbit_panel("The object the " + std::string(animated->name) + " animates", 1.35f, 0.7f, 0.35f);
+  const auto curve = quaternion_curve(keys, animated->scheme, CurveSpace::kSphere);
+  const Quatd q = curve(curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * u);
+  object.meshes.push_back({transformed(aircraft_mesh(1.3f), q), {}, 1.0f, true, "object"});
+  for (auto& m : frame_arrows(q, {}, 0.95f, 0.012f)) object.meshes.push_back(std::move(m));
+  ball.spheres.push_back(points({project(q, view)}, palette::kHighlight, 0.055f, "now"));
+  Figure f;
+  f.panels = {std::move(ball), std::move(object)};
+  layout_row(f);
+  return f;
+}
+
+// Many keys from a smooth random walk of rotations (a fixed linear congruential generator, so a
+// seed always gives the same keys).
+std::vector<Quatd> random_walk_keys(int count, long seed, double step) {
+  std::uint64_t state = std::uint64_t(seed) * 6364136223846793005ULL + 1442695040888963407ULL;
+  auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(state >> 11) / double(1ULL << 53) * 2 - 1;
+  };
+  std::vector<Quatd> qs{Quatd::identity()};
+  V3 drift{{0.6, 0.2, 0.3}};
+  for (int i = 1; i < count; ++i) {
+    drift = normalized(drift + V3{{uniform(), uniform(), uniform()}} * 0.7);
+    qs.push_back(normalized(qs.back() * qv::exp(Quatd::pure(drift * (step / 2)))));
+  }
+  return qs;
+}
+
+Figure expmap_catmull_rom(const Params& p, double time) {
+  const S3View view = read_s3_view(p);
+  const auto keys = random_walk_keys(int(p.integer("keys")), p.integer("seed"), p.number("step"));
+  const auto curve = quaternion_curve(keys, SplineScheme::kCatmullRom, CurveSpace::kExpMap);
+  Panel ball = ball_panel("Catmull-Rom by the exponential map", view);
+  const int n = int(keys.size()) * 24;
+  add_quat_curve(ball, sample_curve_uniform(curve, n), view, palette::kSeries[1], 3.0f, "curve");
+  add_quat_points(ball, keys, view, palette::kInk, 0.028f, "keys");
+  const double a = curve.domain_begin(), b = curve.domain_end();
+  const double x = a + (b - a) * advance(0.0, 1.0 / 20.0, time, 0, 1);
+  ball.spheres.push_back(points({project(curve(x), view)}, palette::kHighlight, 0.05f, "now"));
+
+  Panel chart;
+  chart.title = "Angular speed |\u03C9| along the curve";
+  Chart c;
+  c.x_label = "curve parameter (one unit per key)";
+  c.y_label = "|\u03C9|, radians per unit";
+  Chart::Series speed{"|\u03C9|", {}, {}, palette::kSeries[1], 2.5f};
+  for (int i = 0; i <= n; ++i) {
+    const double xi = a + (b - a) * i / n;
+    speed.x.push_back(float(xi));
+    speed.y.push_back(float(norm(curve.evaluate(xi, 1).velocity)));
+  }
+  c.series.push_back(std::move(speed));
+  c.x_markers = {float(x)};
+  chart.chart = std::move(c);
+  Figure f;
+  f.panels = {std::move(ball), std::move(chart)};
+  f.panels[0].viewport = {0, 0, 0.5f, 1};
+  f.panels[1].viewport = {0.5f, 0.15f, 0.5f, 0.7f};
+  return f;
+}
+
+const std::vector<std::string> kAnimationSchemes{"slerp", "bezier", "catmull-rom", "bspline", "squad",
+                                                 "kochanek-bartels", "min-accel"};
+
+Figure keyframe_animation(const Params& p, double time) {
+  const S3View view = read_s3_view(p);
+  const auto keys = quaternion_keys();
+  const std::vector<Quatd> used(keys.begin(), keys.begin() + (p.choice("scheme") == "bezier" ? 7 : 6));
+  std::vector<double> times;
+  for (std::size_t i = 0; i < used.size(); ++i) times.push_back(2.0 * double(i));
+  QuatCurveOptions<double> options;
+  options.spline.scheme = parse_spline_scheme(p.choice("scheme"));
+  options.space = parse_curve_space(p.choice("space"));
+  options.spline.tension = p.number("tension");
+  const bool timed = options.spline.scheme != SplineScheme::kBezier && options.spline.scheme != SplineScheme::kBSpline &&
+                     options.spline.scheme != SplineScheme::kMinAccel;
+  const QuatCurve<double> curve(used, options, timed ? std::span<const double>(times) : std::span<const double>());
+  const double a = curve.domain_begin(), b = curve.domain_end();
+  const double now = a + (b - a) * advance(p.number("start"), 1.0 / 12.0, time, 0, 1);
+  const Quatd q = curve(now);
+
+  // The flight: the object moves along an arc while it turns; ghosts at the keys.
+  Panel flight = orbit_panel("Flying through the keyframes: " + p.choice("scheme") + ", " + p.choice("space"), 1.5f, 0.4f, 0.5f);
+  // Timed keys sit at their times; the flight spans the first key to the last.
+  const double first = timed ? times.front() : a, last = timed ? times.back() : b;
+  auto place = [&](double x) {
+    const double u = (x - first) / (last - first);
+    return Vec3<float>{{float(2.2 * (u - 0.5)), float(0.5 * std::sin(kPi * u)), 0.0f}};
+  };
+  std::vector<Vec3<float>> path;
+  for (int i = 0; i <= 100; ++i) path.push_back(place(a + (b - a) * i / 100.0));
+  flight.lines.push_back(polyline(path, palette::kGuide, 1.5f, "path", true));
+  if (p.toggle("ghosts"))
+    for (std::size_t i = 0; i < used.size(); ++i) {
+      const double x = timed ? times[i] : a + (b - a) * double(i) / double(used.size() - 1);
+      flight.meshes.push_back({transformed(aircraft_mesh(0.38f), used[i], place(x)), {}, 0.35f, true, "key-" + std::to_string(i)});
+    }
+  flight.meshes.push_back({transformed(aircraft_mesh(0.6f), q, place(now)), {}, 1.0f, true, "object"});
+
+  Panel ball = ball_panel("Its quaternion curve", view);
+  add_quat_curve(ball, sample_curve_uniform(curve, 400), view, palette::kSeries[1], 3.0f, "curve");
+  add_quat_points(ball, used, view, palette::kInk, 0.035f, "keys");
+  ball.spheres.push_back(points({project(q, view)}, palette::kHighlight, 0.055f, "now"));
+
+  Panel chart;
+  chart.title = "Angular speed and acceleration";
+  Chart c;
+  c.x_label = timed ? "time, s" : "curve parameter";
+  Chart::Series speed{"|\u03C9|", {}, {}, palette::kSeries[1], 2.5f}, accel{"|\u03B1| / 4", {}, {}, palette::kSeries[0], 1.5f};
+  const int n = 400;
+  for (int i = 0; i <= n; ++i) {
+    const double x = a + (b - a) * i / n;
+    const CurveSample<double> s = curve.evaluate(x, 2);
+    speed.x.push_back(float(x));
+    speed.y.push_back(float(norm(s.velocity)));
+    accel.x.push_back(float(x));
+    accel.y.push_back(float(norm(s.acceleration) / 4));
+  }
+  c.series = {std::move(speed)};
+  if (p.toggle("acceleration")) c.series.push_back(std::move(accel));
+  c.x_markers = {float(now)};
+  chart.chart = std::move(c);
+  Figure f;
+  f.panels = {std::move(flight), std::move(ball), std::move(chart)};
+  f.panels[0].viewport = {0, 0, 0.55f, 0.62f};
+  f.panels[1].viewport = {0.55f, 0, 0.45f, 0.62f};
+  f.panels[2].viewport = {0, 0.62f, 1, 0.38f};
+  return f;
+}
+
+}  // namespace
+
+void register_spline_demos(std::vector<Demo>& out) {
+  auto with_view = [](std::vector<ParamSpec> own) {
+    for (auto& s : s3_view_params()) own.push_back(std::move(s));
+    return own;
+  };
+  out.push_back({"de-casteljau", "de Casteljau's construction",
+                 "A cubic Bezier point by iterated linear interpolation of the control polygon, and the same iterated "
+                 "construction on the sphere with SLERP in place of LERP; every intermediate point shown.",
+                 "Interpolation: de Casteljau and SLERP",
+                 {ParamSpec::number("t", 0, 1, 0.4, "the curve parameter of the construction"),
+                  ParamSpec::number("sphere-height", 0.2, 2.0, 0.8, "how far the sphere's control points sit above the equator")},
+                 8.0, 0.0, de_casteljau});
+  auto plane = scheme_toggles();
+  plane.push_back(ParamSpec::number("spread", 0.2, 2.0, 1.0, "how far the control points zigzag"));
+  out.push_back({"plane-splines", "Splines in the plane",
+                 "Bezier, Catmull-Rom and uniform B-spline on the same control points, by Schlag's recursive "
+                 "construction with the Euclidean interpolator, with the control polygon.",
+                 "Interpolation: Schlag's splines with a Euclidean interpolator", plane, 0.0, 0.0, plane_splines});
+  out.push_back({"sphere-splines", "Splines on the sphere",
+                 "The same three splines on S^2, by the same recursive construction with SLERP as the interpolator.",
+                 "Interpolation: Schlag's splines with a spherical interpolator", plane, 0.0, 0.0, sphere_splines});
+  auto quaternion = with_view(scheme_toggles());
+  quaternion.push_back(ParamSpec::choice("animate", {"bezier", "catmull-rom", "bspline"}, "catmull-rom",
+                                         "which spline turns the object"));
+  quaternion.push_back(ParamSpec::number("position", 0, 1, 0.35, "where on the spline the object is"));
+  out.push_back({"quaternion-splines", "Splines on S^3",
+                 "The same three splines on S^3 (quaternion keyframes), projected into the ball, and the object the "
+                 "chosen one animates.",
+                 "Interpolation: quaternion splines (Demo: Interpolated Keyframe Quaternion Curves)", quaternion, 12.0,
+                 0.0, quaternion_splines});
+  out.push_back({"expmap-catmull-rom", "Catmull-Rom by the exponential map",
+                 "A Catmull-Rom spline through many keys in the cumulative exponential-map form (Kim, Kim and Shin), "
+                 "with its angular speed: continuous, with no jumps at the keys.",
+                 "The exponential map and its cumulative form",
+                 with_view({ParamSpec::integer("keys", 4, 80, 24, "how many keys"),
+                            ParamSpec::integer("seed", 0, 1000000, 7, "which random walk of keys"),
+                            ParamSpec::number("step", 0.1, 2.0, 0.7, "the rotation angle between keys, radians")}),
+                 20.0, 0.0, expmap_catmull_rom});
+  out.push_back({"keyframe-animation", "Keyframe animation",
+                 "An aircraft flown through keyframed orientations by the chosen scheme and space, its quaternion "
+                 "curve in the ball, and its angular speed and acceleration against time.",
+                 "Interpolation: keyframe animation, Barr et al.'s optimizing splines",
+                 with_view({ParamSpec::choice("scheme", kAnimationSchemes, "catmull-rom", "the interpolation scheme"),
+                            ParamSpec::choice("space", {"sphere", "euclid", "expmap"}, "sphere",
+                                              "spherical (Schlag/SLERP), Euclidean (normalized), or exponential map"),
+                            ParamSpec::number("tension", -1, 1, 0, "Kochanek–Bartels tension"),
+                            ParamSpec::number("start", 0, 1, 0.3, "where in the animation the picture is"),
+                            ParamSpec::toggle("ghosts", true, "draw the keyframes as translucent objects"),
+                            ParamSpec::toggle("acceleration", true, "plot the angular acceleration too")}),
+                 12.0, 0.0, keyframe_animation});
+}
+
+}  // namespace qv::demos::detail

@@ -1,0 +1,59 @@
+#pragma once
+/// @file
+/// The OpenGL 3.3 core renderer of quatviz::scene figures. It draws into whatever context is
+/// current when it is made and used (quatviz::platform makes headless EGL contexts and GLFW
+/// windows; any other 3.3 core context works): lit, shaded meshes and instanced spheres, wide
+/// polylines expanded in a geometry shader, translucent reference spheres sorted back to front
+/// with their back halves first, text from a TrueType font, and 2D charts. Offscreen renders
+/// use a multisampled framebuffer (MSAA) resolved before readback.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "quatviz/gl/image.hpp"
+#include "quatviz/scene/scene.hpp"
+
+namespace qv::gl {
+
+/// How a renderer is set up.
+struct RendererOptions {
+  /// The TrueType font for labels; empty: $QUATVIZ_FONT, else DejaVu Sans (Debian's
+  /// fonts-dejavu-core) where it is installed.
+  std::filesystem::path font;
+};
+
+/// Draws figures with the current OpenGL context.
+class Renderer {
+ public:
+  /// Compiles the shaders and loads the font. Preconditions: an OpenGL ≥ 3.3 core context is
+  /// current on this thread and stays current while the renderer is used and destroyed.
+  /// Errors (qv::Error): an older context, a shader that fails to compile (with its log), a
+  /// missing or unreadable font (naming the path and the package that provides it).
+  explicit Renderer(const RendererOptions& options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Draws the figure into the bound draw framebuffer, of width × height pixels, clearing it.
+  /// The figure is validated first (qv::validate), so a bad figure draws nothing and throws.
+  void draw(const Figure& figure, int width, int height);
+
+  /// Renders the figure offscreen at width × height with up to `samples` MSAA samples (clamped
+  /// to what the context offers) and returns the picture. Errors: a size outside [1, 16384].
+  Image render(const Figure& figure, int width, int height, int samples = 4);
+
+  /// The GL_RENDERER and GL_VERSION strings of the context ("llvmpipe (LLVM 15.0.6, 256 bits),
+  /// 4.5 (Core Profile) Mesa 22.3.6").
+  std::string context_description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The default font file: $QUATVIZ_FONT if set, else the first DejaVu Sans found in Debian's
+/// font folders; empty if none.
+std::filesystem::path default_font_path();
+
+}  // namespace qv::gl

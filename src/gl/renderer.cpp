@@ -1,0 +1,653 @@
+#include "quatviz/gl/renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "font.hpp"
+#include "gl_api.hpp"
+#include "quatviz/core/error.hpp"
+#include "quatviz/scene/shapes.hpp"
+#include "shaders.hpp"
+
+namespace qv::gl {
+
+namespace {
+
+GLuint compile(GLenum kind, const char* source, const char* name) {
+  const GLuint s = glCreateShader(kind);
+  glShaderSource(s, 1, &source, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    glDeleteShader(s);
+    throw Error(std::string("renderer: the ") + name + " shader does not compile: " + log);
+  }
+  return s;
+}
+
+GLuint link(const char* name, const char* vertex, const char* fragment, const char* geometry = nullptr) {
+  const GLuint p = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name), fs = compile(GL_FRAGMENT_SHADER, fragment, name);
+  const GLuint gs = geometry ? compile(GL_GEOMETRY_SHADER, geometry, name) : 0;
+  glAttachShader(p, vs);
+  glAttachShader(p, fs);
+  if (gs) glAttachShader(p, gs);
+  glLinkProgram(p);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  if (gs) glDeleteShader(gs);
+  GLint ok = 0;
+  glGetProgramiv(p, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetProgramInfoLog(p, sizeof log, nullptr, log);
+    glDeleteProgram(p);
+    throw Error(std::string("renderer: the ") + name + " program does not link: " + log);
+  }
+  return p;
+}
+
+// A vertex array with one vertex buffer and one index buffer, refilled for each draw.
+struct Stream {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  void create() {
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glGenBuffers(1, &ebo);
+  }
+  void destroy() {
+    glDeleteBuffers(1, &ebo);
+    glDeleteBuffers(1, &vbo);
+    glDeleteVertexArrays(1, &vao);
+  }
+};
+
+void attribute(GLuint index, int count, int stride_floats, int offset_floats) {
+  glEnableVertexAttribArray(index);
+  glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, GLsizei(stride_floats * sizeof(float)),
+                        reinterpret_cast<const void*>(std::uintptr_t(offset_floats) * sizeof(float)));
+}
+
+// The band at a panel's top that its title takes; screen-space labels start below it.
+constexpr float kTitleBand = 40.0f;
+
+// Nice tick values covering [lo, hi]: steps of 1, 2 or 5 times a power of ten.
+std::vector<float> nice_ticks(float lo, float hi, int target = 5) {
+  std::vector<float> ticks;
+  const float span = hi - lo;
+  if (!(span > 0) || !std::isfinite(span)) return {lo};
+  const float raw = span / float(target);
+  const float mag = std::pow(10.0f, std::floor(std::log10(raw)));
+  const float norm_step = raw / mag;
+  const float step = (norm_step < 1.5f ? 1.0f : norm_step < 3.5f ? 2.0f : norm_step < 7.5f ? 5.0f : 10.0f) * mag;
+  for (float t = std::ceil(lo / step - 1e-4f) * step; t <= hi + step * 1e-4f; t += step) ticks.push_back(std::abs(t) < step * 1e-6f ? 0.0f : t);
+  return ticks;
+}
+
+std::string tick_text(float v, float step) {
+  char buf[32];
+  const int decimals = step >= 1 ? 0 : std::min(6, int(std::ceil(-std::log10(step) - 1e-4)));
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, double(v));
+  std::string s = buf;
+  if (!s.empty() && s[0] == '-') s.replace(0, 1, "\u2212");
+  return s;
+}
+
+}  // namespace
+
+std::filesystem::path default_font_path() {
+  if (const char* env = std::getenv("QUATVIZ_FONT"); env && *env) return env;
+  for (const char* p : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf",
+                        "/usr/share/fonts/dejavu/DejaVuSans.ttf"})
+    if (std::filesystem::exists(p)) return p;
+  return {};
+}
+
+struct Renderer::Impl {
+  GLuint mesh_program = 0, line_program = 0, text_program = 0;
+  Stream mesh_stream, line_stream, text_stream;
+  GLuint sphere_vao = 0, sphere_vbo = 0, sphere_ebo = 0, instance_vbo = 0;
+  GLsizei sphere_index_count = 0;
+  GLuint atlas_texture = 0;
+  std::unique_ptr<FontAtlas> font;
+  // The offscreen targets, kept between renders of one size.
+  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
+  int target_width = 0, target_height = 0, target_samples = 0;
+
+  // Per-panel state.
+  float panel_width = 1, panel_height = 1;
+  Mat4f view, projection;
+  bool orthographic = false;
+  std::vector<float> text_vertices;
+  std::vector<GLuint> text_indices;
+
+  void set_camera_uniforms(GLuint program) {
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_view"), 1, GL_FALSE, view.m.data());
+    glUniformMatrix4fv(glGetUniformLocation(program, "u_projection"), 1, GL_FALSE, projection.m.data());
+  }
+
+  void draw_mesh(const MeshItem& item) {
+    const Mesh& m = item.mesh;
+    if (m.triangles.empty()) return;
+    std::vector<float> v;
+    v.reserve(m.positions.size() * 10);
+    const bool colored = m.colors.size() == m.positions.size();
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+      const auto& p = m.positions[i];
+      const auto& n = m.normals.size() == m.positions.size() ? m.normals[i] : Vec3<float>{{0, 0, 1}};
+      const Rgba c = colored ? m.colors[i] : item.color;
+      v.insert(v.end(), {p[0], p[1], p[2], n[0], n[1], n[2], c[0], c[1], c[2], c[3]});
+    }
+    glUseProgram(mesh_program);
+    set_camera_uniforms(mesh_program);
+    glUniform1i(glGetUniformLocation(mesh_program, "u_color_source"), 1);
+    glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), item.opacity);
+    glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), item.lit ? 1 : 0);
+    glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
+    glBindVertexArray(mesh_stream.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_stream.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+    attribute(0, 3, 10, 0);
+    attribute(1, 3, 10, 3);
+    attribute(2, 4, 10, 6);
+    glDisableVertexAttribArray(3);
+    glDisableVertexAttribArray(4);
+    glVertexAttrib4f(3, 0, 0, 0, 1);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_stream.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.triangles.size() * sizeof(m.triangles[0])), m.triangles.data(),
+                 GL_STREAM_DRAW);
+    glDrawElements(GL_TRIANGLES, GLsizei(m.triangles.size() * 3), GL_UNSIGNED_INT, nullptr);
+  }
+
+  // Instanced unit spheres: centers, radii and colours (each one for all or one per sphere).
+  void draw_spheres(std::span<const Vec3<float>> centers, std::span<const float> radii, std::span<const Rgba> colors,
+                    float opacity, bool lit = true) {
+    if (centers.empty()) return;
+    std::vector<float> inst;
+    inst.reserve(centers.size() * 8);
+    for (std::size_t i = 0; i < centers.size(); ++i) {
+      const float r = radii.size() == 1 ? radii[0] : radii[i];
+      const Rgba& c = colors.size() == 1 ? colors[0] : colors[i];
+      inst.insert(inst.end(), {centers[i][0], centers[i][1], centers[i][2], r, c[0], c[1], c[2], c[3]});
+    }
+    glUseProgram(mesh_program);
+    set_camera_uniforms(mesh_program);
+    glUniform1i(glGetUniformLocation(mesh_program, "u_color_source"), 2);
+    glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), opacity);
+    glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), lit ? 1 : 0);
+    glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
+    glBindVertexArray(sphere_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(inst.size() * sizeof(float)), inst.data(), GL_STREAM_DRAW);
+    glDrawElementsInstanced(GL_TRIANGLES, sphere_index_count, GL_UNSIGNED_INT, nullptr, GLsizei(centers.size()));
+  }
+
+  // Lines in the current camera (3D) or, with pixel_space, in the panel's pixels (y down).
+  void draw_lines(std::span<const Polyline> lines, float depth_bias) {
+    std::vector<float> v;
+    std::vector<GLuint> idx;
+    for (const Polyline& l : lines) {
+      if (l.points.size() < 2) continue;
+      const auto first = GLuint(v.size() / 10);
+      float arc = 0;
+      for (std::size_t i = 0; i < l.points.size(); ++i) {
+        if (i > 0) arc += norm(l.points[i] - l.points[i - 1]);
+        const auto& p = l.points[i];
+        const Rgba& c = l.colors.size() == 1 ? l.colors[0] : l.colors[i];
+        const float w = l.widths.size() == 1 ? l.widths[0] : l.widths[i];
+        v.insert(v.end(), {p[0], p[1], p[2], c[0], c[1], c[2], c[3], w, arc, l.dashed ? 0.06f : 0.0f});
+      }
+      for (std::size_t i = 0; i + 1 < l.points.size(); ++i) idx.insert(idx.end(), {first + GLuint(i), first + GLuint(i) + 1});
+      if (l.closed) idx.insert(idx.end(), {first + GLuint(l.points.size() - 1), first});
+    }
+    if (idx.empty()) return;
+    glUseProgram(line_program);
+    set_camera_uniforms(line_program);
+    glUniform2f(glGetUniformLocation(line_program, "u_viewport"), panel_width, panel_height);
+    glUniform1f(glGetUniformLocation(line_program, "u_depth_bias"), depth_bias);
+    glBindVertexArray(line_stream.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, line_stream.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+    attribute(0, 3, 10, 0);
+    attribute(1, 4, 10, 3);
+    attribute(2, 1, 10, 7);
+    attribute(3, 1, 10, 8);
+    attribute(4, 1, 10, 9);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_stream.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), GL_STREAM_DRAW);
+    glDrawElements(GL_LINES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
+  }
+
+  float text_width(const std::u32string& text, float size) const {
+    const float scale = size / float(FontAtlas::kFontPixels);
+    float w = 0;
+    for (char32_t c : text) {
+      const Glyph& g = font->glyph(c);
+      if (!g.combining) w += g.advance * scale;
+    }
+    return w;
+  }
+
+  // Queues text at a pixel of the panel, placed by the anchor.
+  void add_text(const std::string& utf8, float x, float y, float size, Anchor anchor, const Rgba& color) {
+    const std::u32string text = decode_utf8(utf8);
+    const float scale = size / float(FontAtlas::kFontPixels);
+    const float w = text_width(text, size), cap = size * 0.72f, gap = size * 0.35f;
+    float pen = x - w / 2, baseline = y + cap / 2;
+    switch (anchor) {
+      case Anchor::kCenter: break;
+      case Anchor::kAbove: baseline = y - gap; break;
+      case Anchor::kBelow: baseline = y + gap + cap; break;
+      case Anchor::kLeft: pen = x - gap - w; break;
+      case Anchor::kRight: pen = x + gap; break;
+    }
+    float previous_pen = pen, previous_advance = 0;
+    for (char32_t c : text) {
+      const Glyph& g = font->glyph(c);
+      float gx = pen + g.left * scale;
+      if (g.combining && g.advance > 0) gx = previous_pen + (previous_advance - g.width * scale) / 2;
+      const float gy = baseline - g.top * scale, gw = g.width * scale, gh = g.height * scale;
+      if (gw > 0 && gh > 0) {
+        const auto base = GLuint(text_vertices.size() / 8);
+        for (int k = 0; k < 4; ++k) {
+          const bool right = k == 1 || k == 2, bottom = k >= 2;
+          text_vertices.insert(text_vertices.end(), {gx + (right ? gw : 0), gy + (bottom ? gh : 0), right ? g.u1 : g.u0,
+                                                     bottom ? g.v1 : g.v0, color[0], color[1], color[2], color[3]});
+        }
+        text_indices.insert(text_indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+      }
+      if (!g.combining || g.advance <= 0) {
+        previous_pen = pen;
+        previous_advance = g.advance * scale;
+        pen += g.advance * scale;
+      }
+    }
+  }
+
+  void flush_text() {
+    if (text_indices.empty()) return;
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(text_program);
+    glUniform2f(glGetUniformLocation(text_program, "u_viewport"), panel_width, panel_height);
+    glUniform1i(glGetUniformLocation(text_program, "u_atlas"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, atlas_texture);
+    glBindVertexArray(text_stream.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, text_stream.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(text_vertices.size() * sizeof(float)), text_vertices.data(), GL_STREAM_DRAW);
+    attribute(0, 2, 8, 0);
+    attribute(1, 2, 8, 2);
+    attribute(2, 4, 8, 4);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, text_stream.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(text_indices.size() * sizeof(GLuint)), text_indices.data(),
+                 GL_STREAM_DRAW);
+    glDrawElements(GL_TRIANGLES, GLsizei(text_indices.size()), GL_UNSIGNED_INT, nullptr);
+    text_vertices.clear();
+    text_indices.clear();
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  void draw_scene_panel(const Panel& panel, float label_top) {
+    view = panel.camera.view_matrix();
+    projection = panel.camera.projection_matrix(panel_width / panel_height);
+    orthographic = panel.camera.lens == Lens::kOrthographic;
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+
+    // Opaque: meshes, spheres, then lines (slightly toward the eye, so lines on surfaces show).
+    for (const MeshItem& m : panel.meshes)
+      if (m.opacity >= 1.0f) draw_mesh(m);
+    for (const Spheres& s : panel.spheres) draw_spheres(s.centers, s.radii, s.colors, 1.0f);
+    std::vector<Polyline> lines = panel.lines;
+    for (const ReferenceSphere& r : panel.references) {
+      if (!r.great_circles) continue;
+      Rgba ring = r.color;
+      ring[0] *= 0.7f;
+      ring[1] *= 0.7f;
+      ring[2] *= 0.8f;
+      ring[3] = std::min(1.0f, r.color[3] * 2.5f + 0.2f);
+      for (int k = 0; k < 3; ++k) {
+        Vec3<float> n{};
+        n[k] = 1;
+        lines.push_back(circle_line(r.center, n, r.radius, ring, 1.2f));
+      }
+    }
+    draw_lines(lines, 2e-4f);
+
+    // Translucent: back to front by the depth of each item's centre, back faces first.
+    struct Item {
+      float depth;
+      const MeshItem* mesh;
+      const ReferenceSphere* sphere;
+    };
+    std::vector<Item> items;
+    auto eye_depth = [&](const Vec3<float>& p) { return view.transform(p)[2]; };
+    for (const MeshItem& m : panel.meshes) {
+      if (m.opacity >= 1.0f || m.mesh.positions.empty()) continue;
+      Vec3<float> lo = m.mesh.positions[0], hi = lo;
+      for (const auto& p : m.mesh.positions)
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], p[k]);
+          hi[k] = std::max(hi[k], p[k]);
+        }
+      items.push_back({eye_depth((lo + hi) * 0.5f), &m, nullptr});
+    }
+    for (const ReferenceSphere& r : panel.references) items.push_back({eye_depth(r.center), nullptr, &r});
+    std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
+    glDepthMask(GL_FALSE);
+    glEnable(GL_CULL_FACE);
+    for (const Item& it : items)
+      for (GLenum cull : {GL_FRONT, GL_BACK}) {
+        glCullFace(cull);
+        if (it.mesh) {
+          draw_mesh(*it.mesh);
+        } else {
+          const float r = it.sphere->radius;
+          const Rgba c = it.sphere->color;
+          draw_spheres(std::span<const Vec3<float>>(&it.sphere->center, 1), std::span<const float>(&r, 1),
+                       std::span<const Rgba>(&c, 1), 1.0f);
+        }
+      }
+    glDisable(GL_CULL_FACE);
+    glDepthMask(GL_TRUE);
+
+    for (const Label& l : panel.labels) {
+      if (l.screen_space) {
+        add_text(l.text, l.position[0], l.position[1] + label_top, l.size, l.anchor, l.color);
+        continue;
+      }
+      const ScreenPoint s = project_to_screen(panel.camera, l.position, panel_width, panel_height);
+      if (s.visible) add_text(l.text, s.pixel[0], s.pixel[1], l.size, l.anchor, l.color);
+    }
+  }
+
+  void draw_chart_panel(const Chart& chart, bool has_title) {
+    // Pixel space: the line shader with an orthographic map of the panel's pixels (y down).
+    view = Mat4f::identity();
+    projection = Mat4f::identity();
+    projection(0, 0) = 2 / panel_width;
+    projection(0, 3) = -1;
+    projection(1, 1) = -2 / panel_height;
+    projection(1, 3) = 1;
+    glDisable(GL_DEPTH_TEST);
+
+    float x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+    bool any = false;
+    for (const auto& s : chart.series)
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!any) {
+          x0 = x1 = s.x[i];
+          y0 = y1 = s.y[i];
+          any = true;
+        }
+        x0 = std::min(x0, s.x[i]);
+        x1 = std::max(x1, s.x[i]);
+        y0 = std::min(y0, s.y[i]);
+        y1 = std::max(y1, s.y[i]);
+      }
+    if (chart.x_range) std::tie(x0, x1) = std::pair((*chart.x_range)[0], (*chart.x_range)[1]);
+    if (chart.y_range) {
+      std::tie(y0, y1) = std::pair((*chart.y_range)[0], (*chart.y_range)[1]);
+    } else {
+      const float pad = std::max(0.06f * (y1 - y0), 1e-3f * std::max(1.0f, std::abs(y1)));
+      y0 -= pad;
+      y1 += pad;
+    }
+    if (!(x1 > x0)) x1 = x0 + 1;
+    if (!(y1 > y0)) y1 = y0 + 1;
+
+    const float left = 70, right = panel_width - 18,
+                top = (has_title ? 44.0f : 16.0f) + (chart.y_label.empty() ? 0.0f : 22.0f), bottom = panel_height - 52;
+    auto px = [&](float x) { return left + (x - x0) / (x1 - x0) * (right - left); };
+    auto py = [&](float y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
+    auto segment = [](float ax, float ay, float bx, float by, Rgba c, float w) {
+      Polyline l;
+      l.points = {{{ax, ay, 0}}, {{bx, by, 0}}};
+      l.colors = {c};
+      l.widths = {w};
+      return l;
+    };
+
+    std::vector<Polyline> frame;
+    const Rgba grid{{0.88f, 0.88f, 0.90f, 1.0f}};
+    const std::vector<float> xt = nice_ticks(x0, x1), yt = nice_ticks(y0, y1);
+    const float xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
+    for (float t : xt) {
+      frame.push_back(segment(px(t), top, px(t), bottom, grid, 1));
+      add_text(tick_text(t, xstep), px(t), bottom, 14, Anchor::kBelow, palette::kInk);
+    }
+    for (float t : yt) {
+      frame.push_back(segment(left, py(t), right, py(t), grid, 1));
+      add_text(tick_text(t, ystep), left, py(t), 14, Anchor::kLeft, palette::kInk);
+    }
+    frame.push_back(segment(left, bottom, right, bottom, palette::kInk, 1.5f));
+    frame.push_back(segment(left, top, left, bottom, palette::kInk, 1.5f));
+    draw_lines(frame, 0);
+
+    // Series and markers, clipped to the plot rectangle.
+    GLint saved[4];
+    glGetIntegerv(GL_SCISSOR_BOX, saved);
+    glScissor(saved[0] + GLint(left), saved[1] + GLint(panel_height - bottom), GLsizei(right - left),
+              GLsizei(bottom - top));
+    std::vector<Polyline> data;
+    // Markers as pixel-space dashes (5 px on, 5 off).
+    for (float m : chart.x_markers)
+      for (float y = top; y < bottom; y += 10)
+        data.push_back(segment(px(m), y, px(m), std::min(bottom, y + 5), palette::kHighlight, 1.5f));
+    for (const auto& s : chart.series) {
+      Polyline l;
+      for (std::size_t i = 0; i < s.x.size(); ++i) l.points.push_back({{px(s.x[i]), py(s.y[i]), 0}});
+      l.colors = {s.color};
+      l.widths = {s.width};
+      data.push_back(std::move(l));
+    }
+    draw_lines(data, 0);
+    glScissor(saved[0], saved[1], saved[2], saved[3]);
+
+    // Legend, top right, and axis labels.
+    float ly = top + 14;
+    std::vector<Polyline> swatches;
+    for (const auto& s : chart.series) {
+      if (s.name.empty()) continue;
+      const float w = text_width(decode_utf8(s.name), 15);
+      swatches.push_back(segment(right - w - 40, ly, right - w - 16, ly, s.color, 3));
+      add_text(s.name, right - w - 12, ly, 15, Anchor::kRight, palette::kInk);
+      ly += 20;
+    }
+    draw_lines(swatches, 0);
+    if (!chart.x_label.empty()) add_text(chart.x_label, (left + right) / 2, panel_height - 10, 16, Anchor::kAbove, palette::kInk);
+    if (!chart.y_label.empty()) add_text(chart.y_label, left - 40, top - 14, 16, Anchor::kRight, palette::kInk);
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  void ensure_target(int w, int h, int samples) {
+    if (w == target_width && h == target_height && samples == target_samples && msaa_fbo) return;
+    release_target();
+    glGenFramebuffers(1, &msaa_fbo);
+    glGenRenderbuffers(1, &msaa_color);
+    glGenRenderbuffers(1, &msaa_depth);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("renderer: cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer with " +
+                  std::to_string(samples) + " samples");
+    glGenFramebuffers(1, &resolve_fbo);
+    glGenRenderbuffers(1, &resolve_color);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("renderer: cannot make the resolve framebuffer");
+    target_width = w;
+    target_height = h;
+    target_samples = samples;
+  }
+
+  void release_target() {
+    if (!msaa_fbo) return;
+    glDeleteFramebuffers(1, &msaa_fbo);
+    glDeleteFramebuffers(1, &resolve_fbo);
+    glDeleteRenderbuffers(1, &msaa_color);
+    glDeleteRenderbuffers(1, &msaa_depth);
+    glDeleteRenderbuffers(1, &resolve_color);
+    msaa_fbo = resolve_fbo = msaa_color = msaa_depth = resolve_color = 0;
+  }
+};
+
+Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>()) {
+  const GLubyte* version = glGetString(GL_VERSION);
+  if (!version) throw Error("renderer: no current OpenGL context");
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 33)
+    throw Error(std::string("renderer: needs OpenGL 3.3 core, the context is ") + reinterpret_cast<const char*>(version));
+  Impl& r = *impl_;
+  r.font = std::make_unique<FontAtlas>(options.font.empty() ? default_font_path() : options.font);
+  r.mesh_program = link("mesh", shaders::kMeshVertex, shaders::kMeshFragment);
+  r.line_program = link("line", shaders::kLineVertex, shaders::kLineFragment, shaders::kLineGeometry);
+  r.text_program = link("text", shaders::kTextVertex, shaders::kTextFragment);
+  r.mesh_stream.create();
+  r.line_stream.create();
+  r.text_stream.create();
+
+  // The unit sphere every Spheres point and reference sphere instances.
+  const Mesh unit = sphere_mesh({}, 1.0f, 64, 32);
+  std::vector<float> v;
+  for (std::size_t i = 0; i < unit.positions.size(); ++i)
+    v.insert(v.end(), {unit.positions[i][0], unit.positions[i][1], unit.positions[i][2], unit.normals[i][0],
+                       unit.normals[i][1], unit.normals[i][2]});
+  glGenVertexArrays(1, &r.sphere_vao);
+  glGenBuffers(1, &r.sphere_vbo);
+  glGenBuffers(1, &r.sphere_ebo);
+  glGenBuffers(1, &r.instance_vbo);
+  glBindVertexArray(r.sphere_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, r.sphere_vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
+  attribute(0, 3, 6, 0);
+  attribute(1, 3, 6, 3);
+  glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
+  attribute(3, 4, 8, 0);
+  attribute(4, 4, 8, 4);
+  glVertexAttribDivisor(3, 1);
+  glVertexAttribDivisor(4, 1);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.sphere_ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(unit.triangles.size() * sizeof(unit.triangles[0])),
+               unit.triangles.data(), GL_STATIC_DRAW);
+  r.sphere_index_count = GLsizei(unit.triangles.size() * 3);
+  glBindVertexArray(0);
+
+  glGenTextures(1, &r.atlas_texture);
+  glBindTexture(GL_TEXTURE_2D, r.atlas_texture);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, r.font->width(), r.font->height(), 0, GL_RED, GL_UNSIGNED_BYTE,
+               r.font->pixels().data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+Renderer::~Renderer() {
+  Impl& r = *impl_;
+  r.release_target();
+  glDeleteTextures(1, &r.atlas_texture);
+  glDeleteBuffers(1, &r.instance_vbo);
+  glDeleteBuffers(1, &r.sphere_ebo);
+  glDeleteBuffers(1, &r.sphere_vbo);
+  glDeleteVertexArrays(1, &r.sphere_vao);
+  r.text_stream.destroy();
+  r.line_stream.destroy();
+  r.mesh_stream.destroy();
+  glDeleteProgram(r.text_program);
+  glDeleteProgram(r.line_program);
+  glDeleteProgram(r.mesh_program);
+}
+
+void Renderer::draw(const Figure& figure, int width, int height) {
+  validate(figure);
+  Impl& r = *impl_;
+  glDisable(GL_SCISSOR_TEST);
+  glViewport(0, 0, width, height);
+  glClearColor(figure.background[0], figure.background[1], figure.background[2], 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_SCISSOR_TEST);
+  for (const Panel& panel : figure.panels) {
+    const int x = int(std::lround(panel.viewport.x * float(width)));
+    const int top = int(std::lround(panel.viewport.y * float(height)));
+    const int w = std::max(1, int(std::lround((panel.viewport.x + panel.viewport.width) * float(width))) - x);
+    const int h = std::max(1, int(std::lround((panel.viewport.y + panel.viewport.height) * float(height))) - top);
+    const int y = height - top - h;
+    glViewport(x, y, w, h);
+    glScissor(x, y, w, h);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    r.panel_width = float(w);
+    r.panel_height = float(h);
+    if (panel.chart)
+      r.draw_chart_panel(*panel.chart, !panel.title.empty());
+    else
+      r.draw_scene_panel(panel, panel.title.empty() ? 0.0f : kTitleBand);
+    if (!panel.title.empty()) r.add_text(panel.title, float(w) / 2, 10, 20, Anchor::kBelow, palette::kInk);
+    r.flush_text();
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glBindVertexArray(0);
+}
+
+Image Renderer::render(const Figure& figure, int width, int height, int samples) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    throw Error("render: size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1..16384");
+  validate(figure);
+  Impl& r = *impl_;
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples = std::clamp(samples, 1, std::max(1, int(max_samples)));
+  r.ensure_target(width, height, samples);
+  glBindFramebuffer(GL_FRAMEBUFFER, r.msaa_fbo);
+  draw(figure, width, height);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, r.msaa_fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.resolve_fbo);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, r.resolve_fbo);
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(std::size_t(width) * std::size_t(height) * 4);
+  std::vector<std::uint8_t> rows(image.rgba.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  const std::size_t stride = std::size_t(width) * 4;
+  for (int row = 0; row < height; ++row)
+    std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(height - 1 - row) * stride), stride,
+                image.rgba.begin() + std::ptrdiff_t(std::size_t(row) * stride));
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+    throw Error("render: OpenGL error 0x" + [&] { char b[16]; std::snprintf(b, sizeof b, "%04x", e); return std::string(b); }());
+  return image;
+}
+
+std::string Renderer::context_description() const {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  return std::string(renderer ? renderer : "?") + ", " + (version ? version : "?");
+}
+
+}  // namespace qv::gl
