@@ -64,4 +64,25 @@ if(TARGET quatviz)
   target_compile_definitions(quatviz_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
   add_dependencies(quatviz_cli_tests quatviz)
   gtest_discover_tests(quatviz_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
+
+  # The rendering commands, headless: labelled gl with the renderer's own tests.
+  add_executable(quatviz_render_cli_tests apps/render_cli_test.cpp)
+  target_link_libraries(quatviz_render_cli_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_build_flags)
+  target_compile_definitions(quatviz_render_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
+  add_dependencies(quatviz_render_cli_tests quatviz)
+  gtest_discover_tests(quatviz_render_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+endif()
+
+# The demos as data (no GL), and the renderer headless (EGL; llvmpipe in CI).
+if(TARGET quatviz::demos)
+  file(GLOB demos_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/*_test.cpp)
+  add_executable(quatviz_demos_tests ${demos_test_sources})
+  target_link_libraries(quatviz_demos_tests PRIVATE quatviz::demos GTest::gtest_main quatviz_build_flags)
+  gtest_discover_tests(quatviz_demos_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS demos)
+
+  file(GLOB gl_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
+  add_executable(quatviz_gl_tests ${gl_test_sources})
+  target_link_libraries(quatviz_gl_tests PRIVATE quatviz::platform quatviz::demos GTest::gtest_main quatviz_build_flags)
+  target_compile_definitions(quatviz_gl_tests PRIVATE QUATVIZ_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  gtest_discover_tests(quatviz_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 endif()

@@ -435,8 +435,9 @@ struct Renderer::Impl {
     // Series and markers, clipped to the plot rectangle.
     GLint saved[4];
     glGetIntegerv(GL_SCISSOR_BOX, saved);
-    glScissor(saved[0] + GLint(left), saved[1] + GLint(panel_height - bottom), GLsizei(right - left),
-              GLsizei(bottom - top));
+    // A panel too small for its margins gets an empty plot area, not a negative one.
+    glScissor(saved[0] + GLint(left), saved[1] + GLint(std::max(0.0f, panel_height - bottom)),
+              GLsizei(std::max(0.0f, right - left)), GLsizei(std::max(0.0f, bottom - top)));
     std::vector<Polyline> data;
     // Markers as pixel-space dashes (5 px on, 5 off).
     for (float m : chart.x_markers)

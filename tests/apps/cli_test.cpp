@@ -18,53 +18,18 @@
 #include <vector>
 
 #include "quatviz/core/core.hpp"
+#include "../support/run_program.hpp"
 
 namespace qv {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string err;
-  long max_rss_kib = 0;
-};
+using test::Outcome;
+using test::scratch;
 
-fs::path scratch() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("quatviz_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-// Runs quatviz with the arguments, standard error captured; the exit status and peak RSS.
 Outcome quatviz(std::vector<std::string> args, const fs::path& input = {}) {
-  const fs::path err_path = scratch() / "stderr.txt";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::FILE* e = std::freopen(err_path.c_str(), "w", stderr);
-    (void)e;
-    if (!input.empty()) {
-      std::FILE* i = std::freopen(input.c_str(), "r", stdin);
-      (void)i;
-    }
-    std::vector<char*> argv{const_cast<char*>(QUATVIZ_EXE)};
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(QUATVIZ_EXE, argv.data());
-    std::_Exit(127);
-  }
-  int status = 0;
-  rusage usage{};
-  ::wait4(pid, &status, 0, &usage);
-  Outcome r;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.max_rss_kib = usage.ru_maxrss;
-  std::ifstream in(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
+  return test::run_program(QUATVIZ_EXE, std::move(args), input);
 }
 
 std::vector<std::vector<double>> read_csv(const fs::path& path, std::vector<std::string>* header = nullptr) {

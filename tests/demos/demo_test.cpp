@@ -1,0 +1,230 @@
+// Every demo builds a valid scene for every choice and at the ends of every range, and the
+// geometry the notes describe is what the scenes hold.
+
+#include "quatviz/demos/demo.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "quatviz/core/error.hpp"
+
+namespace qv::demos {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(Demos, TheNotesDemosAreAllThereInOrder) {
+  const std::vector<std::string> expected{
+      "s1-projection",      "s2-projection", "s3-projection",     "growing-quaternion", "ambiguity",
+      "polar-projection",   "s3-display",    "simple-curves",     "torus-knot-frames",  "joint-surface",
+      "de-casteljau",       "plane-splines", "sphere-splines",    "quaternion-splines", "expmap-catmull-rom",
+      "keyframe-animation", "gimbal-lock"};
+  std::vector<std::string> names;
+  for (const Demo& d : all_demos()) names.push_back(d.name);
+  EXPECT_EQ(names, expected);
+  for (const Demo& d : all_demos()) {
+    EXPECT_FALSE(d.title.empty()) << d.name;
+    EXPECT_FALSE(d.caption.empty()) << d.name;
+    EXPECT_FALSE(d.section.empty()) << d.name;
+    for (const auto& s : d.params) EXPECT_FALSE(s.help.empty()) << d.name << " " << s.name;
+  }
+}
+
+TEST(Demos, UnknownNamesAreListed) {
+  try {
+    find_demo("s4-projection");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s3-projection"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Demos, EveryDemoBuildsOverItsTimeline) {
+  for (const Demo& d : all_demos()) {
+    const Params p = d.default_params();
+    for (double t : {0.0, d.duration * 0.37, d.duration, d.duration + 5}) {
+      const Figure f = build_scene(d, p, t);
+      EXPECT_FALSE(f.panels.empty()) << d.name;
+      EXPECT_EQ(f.caption, d.caption);
+      for (const Panel& panel : f.panels)
+        EXPECT_TRUE(panel.chart || !panel.meshes.empty() || !panel.lines.empty() || !panel.spheres.empty())
+            << d.name << ": panel '" << panel.title << "' is empty";
+    }
+  }
+}
+
+TEST(Demos, EveryChoiceAndEveryRangeEndBuilds) {
+  for (const Demo& d : all_demos())
+    for (const ParamSpec& s : d.params) {
+      std::vector<ParamValue> values;
+      switch (s.kind) {
+        case ParamKind::kNumber: values = {s.min, s.max}; break;
+        case ParamKind::kInteger: values = {long(s.min), long(s.max)}; break;
+        case ParamKind::kToggle: values = {true, false}; break;
+        case ParamKind::kChoice:
+          for (const auto& c : s.choices) values.push_back(c);
+          break;
+        case ParamKind::kColor: values = {Rgba{{0, 0, 0, 1}}}; break;
+      }
+      for (const ParamValue& v : values) {
+        Params p = d.default_params();
+        p.set(s.name, v);
+        EXPECT_NO_THROW(build_scene(d, p, d.duration / 2)) << d.name << " " << s.name << "=" << p.text(s.name);
+      }
+    }
+}
+
+TEST(Demos, KeyframeAnimationRunsEverySchemeInEverySpace) {
+  const Demo& d = find_demo("keyframe-animation");
+  const Params defaults = d.default_params();
+  for (const std::string& scheme : defaults.spec("scheme").choices)
+    for (const std::string& space : defaults.spec("space").choices) {
+      Params p = d.default_params();
+      p.assign("scheme=" + scheme);
+      p.assign("space=" + space);
+      const Figure f = build_scene(d, p, 3.0);
+      const Polyline* curve = find_line(f.panels[1], "curve");
+      ASSERT_NE(curve, nullptr) << scheme << " " << space;
+      for (const auto& q : curve->points) EXPECT_LE(norm(q), 1.0f + 1e-5f) << scheme << " " << space;
+    }
+}
+
+TEST(Demos, ParamsOfAnotherDemoAreRefused) {
+  EXPECT_THROW(build_scene(find_demo("s1-projection"), find_demo("gimbal-lock").default_params(), 0), Error);
+  EXPECT_THROW(build_scene(find_demo("s1-projection"), find_demo("s1-projection").default_params(), NAN), Error);
+}
+
+// The growing quaternion's vector part has length sin(θ/2) along n̂, coloured by its hemisphere.
+TEST(GrowingQuaternion, TheVectorPartIsSinHalfThetaAlongTheAxis) {
+  const Demo& d = find_demo("growing-quaternion");
+  for (double theta : {0.0, 0.4, 1.5, kPi, 4.0, 5.5, 2 * kPi, 8.0, 11.0}) {
+    Params p = d.default_params();
+    p.set("theta", theta);
+    p.set("axis-azimuth", 0.3);
+    p.set("axis-elevation", -0.4);
+    const Vec3<double> n{{std::cos(-0.4) * std::cos(0.3), std::cos(-0.4) * std::sin(0.3), std::sin(-0.4)}};
+    const Figure f = build_scene(d, p, 0);
+    const Spheres* s = find_spheres(f.panels[0], "quaternion");
+    ASSERT_NE(s, nullptr);
+    const Vec3<float> v = s->centers[0];
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(v[k], std::sin(theta / 2) * n[k], 1e-6) << theta;
+    EXPECT_EQ(s->colors[0], hemisphere_color(std::cos(theta / 2))) << theta;
+    // The trail runs from the identity (the origin) to q.
+    if (theta > 0.1) {
+      const Polyline* trail = find_line(f.panels[0], "trail");
+      ASSERT_NE(trail, nullptr);
+      EXPECT_LT(norm(trail->points.front()), 1e-6);
+    }
+  }
+}
+
+// The hemisphere colour follows the sign of q0 and parallel projections stay in the unit ball;
+// the polar projection puts the north inside the unit sphere and the south outside.
+TEST(S3Projection, ParallelInTheBallPolarSeparatesTheHemispheres) {
+  const Demo& d = find_demo("s3-projection");
+  for (double theta : {0.3, 1.2, 2.9, 3.4, 5.0, 6.0, 7.0, 9.0, 12.4}) {
+    for (const char* projection : {"parallel", "polar"}) {
+      Params p = d.default_params();
+      p.set("theta", theta);
+      p.assign(std::string("projection=") + projection);
+      const Figure f = build_scene(d, p, 0);
+      const Spheres* s = find_spheres(f.panels[0], "point");
+      ASSERT_NE(s, nullptr);
+      const double q0 = std::cos(theta / 2), r = norm(s->centers[0]);
+      EXPECT_EQ(s->colors[0], hemisphere_color(q0));
+      if (std::string(projection) == "parallel") {
+        EXPECT_NEAR(r, std::abs(std::sin(theta / 2)), 1e-6);
+      } else {
+        EXPECT_EQ(r < 1.0, q0 > 0) << theta;
+      }
+      for (const Polyline& l : f.panels[0].lines) {
+        if (l.tag != "orbit" || std::string(projection) != "parallel") continue;
+        for (const auto& x : l.points) EXPECT_LE(norm(x), 1.0f + 1e-6f);
+      }
+    }
+  }
+}
+
+TEST(S3Display, OrbitsLieInTheBallAndCrossBothHemispheres) {
+  const Figure f = build_scene(find_demo("s3-display"), find_demo("s3-display").default_params(), 0);
+  ASSERT_EQ(f.panels.size(), 3u);
+  int lines = 0;
+  for (const Polyline& l : f.panels[1].lines) {
+    if (l.tag.rfind("orbit-", 0) != 0) continue;
+    ++lines;
+    for (const auto& x : l.points) EXPECT_LE(norm(x), 1.0f + 1e-6f);
+    // Tinted south: more than one colour along each orbit.
+    bool differ = false;
+    for (const auto& c : l.colors) differ = differ || c != l.colors.front();
+    EXPECT_TRUE(differ) << l.tag;
+  }
+  EXPECT_EQ(lines, 3);
+  const Spheres* pole = find_spheres(f.panels[2], "north-pole");
+  ASSERT_NE(pole, nullptr);
+  EXPECT_EQ(norm(pole->centers[0]), 0.0f);
+}
+
+TEST(S1Projection, TheProjectionIsQ1AndTheMirrorSharesIt) {
+  const Demo& d = find_demo("s1-projection");
+  for (double a : {-2.5, -0.3, 0.9, 2.0}) {
+    Params p = d.default_params();
+    p.set("angle", a);
+    const Figure f = build_scene(d, p, 0);
+    const Vec3<float> point = find_spheres(f.panels[0], "point")->centers[0];
+    const Vec3<float> flat = find_spheres(f.panels[0], "projection")->centers[0];
+    const Vec3<float> mirror = find_spheres(f.panels[0], "mirror")->centers[0];
+    EXPECT_NEAR(norm(point), 1.0f, 1e-6);
+    EXPECT_NEAR(flat[0], std::sin(a), 1e-6);
+    EXPECT_EQ(flat[1], 0.0f);
+    EXPECT_NEAR(mirror[0], point[0], 1e-6);
+    EXPECT_NEAR(mirror[1], -point[1], 1e-6);
+    EXPECT_EQ(find_spheres(f.panels[0], "point")->colors[0], hemisphere_color(std::cos(a)));
+  }
+}
+
+TEST(GimbalLock, AtNinetyDegreesYawAndRollTraceOneCircle) {
+  const Demo& d = find_demo("gimbal-lock");
+  const Figure locked = build_scene(d, d.default_params(), 0);
+  const Panel& ball = locked.panels[1];
+  const Polyline* yaw = find_line(ball, "vary-yaw");
+  const Polyline* roll = find_line(ball, "vary-roll");
+  ASSERT_TRUE(yaw && roll);
+  ASSERT_EQ(yaw->points.size(), roll->points.size());
+  const std::size_t n = yaw->points.size();
+  for (std::size_t i = 0; i < n; ++i) EXPECT_LT(norm(yaw->points[i] - roll->points[n - 1 - i]), 1e-5f) << i;
+  Params p = d.default_params();
+  p.set("pitch", 0.3);
+  const Figure free = build_scene(d, p, 0);
+  const Polyline* yaw2 = find_line(free.panels[1], "vary-yaw");
+  const Polyline* roll2 = find_line(free.panels[1], "vary-roll");
+  EXPECT_GT(norm(yaw2->points.front() - roll2->points.back()), 0.05f);
+}
+
+TEST(TorusKnotFrames, TheQuaternionCurvesGoTwiceAround) {
+  const Figure f = build_scene(find_demo("torus-knot-frames"), find_demo("torus-knot-frames").default_params(), 0);
+  const Panel& ball = f.panels[2];
+  for (const char* tag : {"frenet-curve", "transport-curve"}) {
+    const Polyline* l = find_line(ball, tag);
+    ASSERT_NE(l, nullptr) << tag;
+    // 600 samples a loop, twice, plus the closing point.
+    EXPECT_EQ(l->points.size(), 1201u) << tag;
+    for (const auto& x : l->points) EXPECT_LE(norm(x), 1.0f + 1e-5f);
+  }
+}
+
+TEST(JointSurface, TheSurfaceIsTheJointsQuaternions) {
+  const Figure f = build_scene(find_demo("joint-surface"), find_demo("joint-surface").default_params(), 0);
+  const MeshItem* s = find_mesh(f.panels[0], "surface");
+  ASSERT_NE(s, nullptr);
+  // Every vertex is the vector part of exp(α/2 x) exp(β/2 y) = (cc, sc, cs, ss): |q⃗|² = 1 − c_α² c_β²
+  // and x·y = z·w... so q1 q2 = q3 q0 with q0 = √(1 − |q⃗|²).
+  for (const auto& v : s->mesh.positions) {
+    const double q0 = std::sqrt(std::max(0.0, 1.0 - double(dot(v, v))));
+    EXPECT_NEAR(double(v[0]) * v[1], double(v[2]) * q0, 2e-6);
+  }
+}
+
+}  // namespace
+}  // namespace qv::demos

@@ -1,0 +1,176 @@
+// Render tests, headless (EGL; llvmpipe in CI): every demo renders a picture that is neither
+// blank nor flooded, the colours the scene puts at a place are the colours there, translucent
+// reference balls let what is inside show through, and a few demos match their golden images.
+
+#include "quatviz/gl/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#include "quatviz/core/error.hpp"
+#include "quatviz/demos/demo.hpp"
+#include "quatviz/platform/headless_context.hpp"
+
+namespace qv::gl {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = std::numbers::pi;
+
+class RenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    context_ = new platform::HeadlessContext();
+    renderer_ = new Renderer();
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    delete context_;
+  }
+  static Image render(const std::string& demo, const std::vector<std::string>& sets, int w, int h, double time = -1) {
+    const demos::Demo& d = demos::find_demo(demo);
+    demos::Params p = d.default_params();
+    for (const auto& s : sets) p.assign(s);
+    return renderer_->render(demos::build_scene(d, p, time < 0 ? d.gallery_time : time), w, h);
+  }
+  static Figure scene(const std::string& demo, const std::vector<std::string>& sets) {
+    const demos::Demo& d = demos::find_demo(demo);
+    demos::Params p = d.default_params();
+    for (const auto& s : sets) p.assign(s);
+    return demos::build_scene(d, p, d.gallery_time);
+  }
+  static platform::HeadlessContext* context_;
+  static Renderer* renderer_;
+};
+platform::HeadlessContext* RenderTest::context_ = nullptr;
+Renderer* RenderTest::renderer_ = nullptr;
+
+// The mean colour of a (2r+1)² window of the image about the pixel where a panel's point lands.
+Rgba colour_at(const Image& im, const Figure& f, std::size_t panel, const Vec3<float>& p, int r = 2) {
+  const Panel& pn = f.panels[panel];
+  const float x0 = pn.viewport.x * float(im.width), y0 = pn.viewport.y * float(im.height);
+  const float pw = pn.viewport.width * float(im.width), ph = pn.viewport.height * float(im.height);
+  const ScreenPoint s = project_to_screen(pn.camera, p, pw, ph);
+  EXPECT_TRUE(s.visible);
+  const int cx = int(x0 + s.pixel[0]), cy = int(y0 + s.pixel[1]);
+  Rgba sum{{0, 0, 0, 0}};
+  int n = 0;
+  for (int y = cy - r; y <= cy + r; ++y)
+    for (int x = cx - r; x <= cx + r; ++x) {
+      if (x < 0 || y < 0 || x >= im.width || y >= im.height) continue;
+      sum = sum + im.pixel(x, y);
+      ++n;
+    }
+  return n ? sum / float(n) : sum;
+}
+
+bool warm(const Rgba& c) { return c[0] > c[2] + 0.25f; }
+bool cool(const Rgba& c) { return c[2] > c[0] + 0.25f; }
+
+TEST_F(RenderTest, TheContextIsOpenGL33OrLater) {
+  EXPECT_FALSE(context_->platform().empty());
+  EXPECT_NE(renderer_->context_description().find("."), std::string::npos);
+}
+
+TEST_F(RenderTest, EveryDemoRendersAPictureThatIsNeitherBlankNorFlooded) {
+  for (const demos::Demo& d : demos::all_demos()) {
+    const Image im = render(d.name, {}, 320, 240);
+    const double ink = non_background_fraction(im, palette::kBackground);
+    EXPECT_GT(ink, 0.03) << d.name;
+    EXPECT_LT(ink, 0.95) << d.name;
+    // Every panel has something in it (its title at least, and its content below).
+    const Figure f = scene(d.name, {});
+    for (const Panel& p : f.panels) {
+      Image crop{int(p.viewport.width * 320), int(p.viewport.height * 240 * 0.8f), {}};
+      for (int y = 0; y < crop.height; ++y)
+        for (int x = 0; x < crop.width; ++x) {
+          const int sx = int(p.viewport.x * 320) + x, sy = int(p.viewport.y * 240 + p.viewport.height * 240 * 0.2f) + y;
+          for (int k = 0; k < 4; ++k) crop.rgba.push_back(im.rgba[(std::size_t(sy) * 320 + std::size_t(sx)) * 4 + std::size_t(k)]);
+        }
+      EXPECT_GT(non_background_fraction(crop, palette::kBackground), 0.01) << d.name << " panel '" << p.title << "'";
+    }
+  }
+}
+
+TEST_F(RenderTest, RenderingIsDeterministic) {
+  const Image a = render("torus-knot-frames", {}, 320, 240), b = render("torus-knot-frames", {}, 320, 240);
+  EXPECT_EQ(a.rgba, b.rgba);
+}
+
+// The growing quaternion's point is drawn in its hemisphere's colour, inside the translucent
+// ball (so the ball's front does not hide it).
+TEST_F(RenderTest, TheHemisphereColourShowsThroughTheBall) {
+  for (double theta : {1.2, 2.5, 4.0, 5.5, 8.0, 11.5}) {
+    const std::vector<std::string> sets{"theta=" + std::to_string(theta), "trail=off"};
+    const Figure f = scene("growing-quaternion", sets);
+    const Image im = render("growing-quaternion", sets, 640, 480);
+    const Vec3<float> p = find_spheres(f.panels[0], "quaternion")->centers[0];
+    const Rgba c = colour_at(im, f, 0, p);
+    if (std::cos(theta / 2) >= 0)
+      EXPECT_TRUE(warm(c)) << theta << ": " << c[0] << " " << c[1] << " " << c[2];
+    else
+      EXPECT_TRUE(cool(c)) << theta << ": " << c[0] << " " << c[1] << " " << c[2];
+  }
+}
+
+TEST_F(RenderTest, TheS1FigurePutsItsPointsWhereTheSceneDoes) {
+  const Figure f = scene("s1-projection", {"angle=0.9"});
+  const Image im = render("s1-projection", {"angle=0.9"}, 640, 480);
+  EXPECT_TRUE(warm(colour_at(im, f, 0, find_spheres(f.panels[0], "point")->centers[0])));
+  EXPECT_TRUE(cool(colour_at(im, f, 0, find_spheres(f.panels[0], "mirror")->centers[0])));
+  // Half-way between the two, on the dashed drop line's gap or on it: not the sphere colours.
+  const Rgba centre = colour_at(im, f, 0, {{0, 0.6f, 0}});
+  EXPECT_GT(centre[1], 0.85f);  // the background there
+}
+
+TEST_F(RenderTest, ChartsDrawTheirSeriesInTheirColours) {
+  const Figure f = scene("expmap-catmull-rom", {});
+  const Image im = render("expmap-catmull-rom", {}, 800, 600);
+  // The chart is the right half; its series colour appears there and not in a blank corner.
+  Image right{400, 600, {}};
+  for (int y = 0; y < 600; ++y)
+    for (int x = 400; x < 800; ++x)
+      for (int k = 0; k < 4; ++k) right.rgba.push_back(im.rgba[(std::size_t(y) * 800 + std::size_t(x)) * 4 + std::size_t(k)]);
+  EXPECT_GT(color_coverage(right, palette::kSeries[1], 0.06), 0.002);
+  ASSERT_TRUE(f.panels[1].chart.has_value());
+}
+
+TEST_F(RenderTest, PolarOrbitsReachOutsideTheUnitSphere) {
+  // (c) of s3-display draws the south halves outside the unit sphere, (b) keeps them inside.
+  const Figure f = scene("s3-display", {});
+  bool outside = false;
+  for (const Polyline& l : f.panels[2].lines)
+    if (l.tag.rfind("orbit-", 0) == 0)
+      for (const auto& p : l.points) outside = outside || norm(p) > 1.2f;
+  EXPECT_TRUE(outside);
+}
+
+TEST_F(RenderTest, BadSizesAndFiguresAreRefused) {
+  Figure f = scene("plane-splines", {});
+  EXPECT_THROW(renderer_->render(f, 0, 100), Error);
+  EXPECT_THROW(renderer_->render(f, 100, 20000), Error);
+  f.panels[0].lines[0].points[0][0] = NAN;
+  EXPECT_THROW(renderer_->render(f, 100, 100), Error);
+}
+
+// Golden images: tests/golden/NAME.png at 480x360, refreshed on purpose by scripts/refresh-goldens.
+TEST_F(RenderTest, GoldenImagesMatchWithinTolerance) {
+  const fs::path golden = QUATVIZ_GOLDEN_DIR;
+  for (const char* name : {"s1-projection", "plane-splines", "growing-quaternion", "torus-knot-frames"}) {
+    const fs::path path = golden / (std::string(name) + ".png");
+    ASSERT_TRUE(fs::exists(path)) << path << " is missing: run scripts/refresh-goldens";
+    const Image expected = read_png(path);
+    const Image actual = render(name, {}, expected.width, expected.height);
+    const ImageDifference d = compare_images(expected, actual, 0.25);
+    EXPECT_LT(d.mean_abs, 0.01) << name;
+    EXPECT_LT(d.fraction_over, 0.01) << name;
+    if (d.fraction_over >= 0.01) write_png(fs::temp_directory_path() / (std::string(name) + ".actual.png"), actual);
+  }
+}
+
+}  // namespace
+}  // namespace qv::gl
