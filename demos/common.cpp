@@ -130,6 +130,17 @@ Label label(std::string text, Vec3<float> at, Anchor anchor, Rgba color, float s
   return l;
 }
 
+Label screen_label(std::string text, float x, float y, Rgba color, float size, std::string tag) {
+  Label l = label(std::move(text), {{x, y, 0}}, Anchor::kRight, color, size, std::move(tag));
+  l.screen_space = true;
+  return l;
+}
+
+std::vector<ParamSpec> with_s3_view(std::vector<ParamSpec> own) {
+  for (auto& s : s3_view_params()) own.push_back(std::move(s));
+  return own;
+}
+
 Spheres points(std::vector<Vec3<float>> centers, Rgba color, float radius, std::string tag) {
   Spheres s;
   s.centers = std::move(centers);

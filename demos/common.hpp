@@ -23,7 +23,7 @@ struct S3View {
   bool polar = false;             // stereographic from the south pole, q⃗ / (1 + q0)
   bool hemisphere_colors = true;  // colour by the sign of q0
   bool show_ball = true;
-  float clip = 3.5f;              // polar: radius beyond which a curve is cut (the south pole is at ∞)
+  float clip = 3.5f;  // polar: radius beyond which a curve is cut (the south pole is at ∞)
 };
 S3View read_s3_view(const Params& params);
 
@@ -57,6 +57,11 @@ Panel plane_panel(const std::string& title, Vec2<float> center = {}, float half 
 Polyline segment(Vec3<float> a, Vec3<float> b, Rgba color, float width, bool dashed = false, std::string tag = {});
 Label label(std::string text, Vec3<float> at, Anchor anchor = Anchor::kCenter, Rgba color = palette::kInk,
             float size = 17.0f, std::string tag = {});
+// A label at a pixel of the panel's content area (below its title), text starting there.
+Label screen_label(std::string text, float x, float y, Rgba color = palette::kInk, float size = 16.0f,
+                   std::string tag = {});
+// The demo's own parameters followed by the S^3 display parameters.
+std::vector<ParamSpec> with_s3_view(std::vector<ParamSpec> own);
 Spheres points(std::vector<Vec3<float>> centers, Rgba color, float radius, std::string tag = {});
 
 // A value that advances with time from the parameter's value: base + rate · time, wrapped into

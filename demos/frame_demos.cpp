@@ -40,9 +40,8 @@ Figure growing_quaternion(const Params& p, double time) {
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.06f, "quaternion");
   add_quat_points(ball, std::vector<Quatd>{Quatd::identity()}, view, palette::kInk, 0.035f, "identity");
   ball.labels.push_back(label("identity", {}, Anchor::kBelow, palette::kInk, 15));
-  ball.labels.push_back(label("|q\u20D7| = |sin \u03B8/2| = " + fixed(std::abs(std::sin(theta / 2))), {{12, 40, 0}},
-                              Anchor::kRight, palette::kInk, 17, "length"));
-  ball.labels.back().screen_space = true;
+  ball.labels.push_back(screen_label("|q\u20D7| = |sin \u03B8/2| = " + fixed(std::abs(std::sin(theta / 2))), 12, 12,
+                                     palette::kInk, 17, "length"));
 
   Panel frame = orbit_panel("The frame it represents", 1.3f);
   for (int k = 0; k < 3; ++k) {
@@ -51,10 +50,10 @@ Figure growing_quaternion(const Params& p, double time) {
     frame.lines.push_back(segment({}, e, palette::kGuide, 1.5f, true));
   }
   for (auto& m : frame_arrows(q, {}, 1.0f, 0.035f)) frame.meshes.push_back(std::move(m));
-  frame.meshes.push_back({arrow_mesh(to_f(n) * -1.2f, to_f(n) * 2.4f, 0.012f, palette::kHighlight), {}, 1.0f, true, "axis"});
+  frame.meshes.push_back(
+      {arrow_mesh(to_f(n) * -1.2f, to_f(n) * 2.4f, 0.012f, palette::kHighlight), {}, 1.0f, true, "axis"});
   frame.labels.push_back(label("n\u0302", to_f(n) * 1.25f, Anchor::kAbove, palette::kHighlight));
-  if (p.toggle("show-object"))
-    frame.meshes.push_back({transformed(aircraft_mesh(0.8f), q), {}, 1.0f, true, "object"});
+  if (p.toggle("show-object")) frame.meshes.push_back({transformed(aircraft_mesh(0.8f), q), {}, 1.0f, true, "object"});
   Figure f;
   f.panels = {std::move(ball), std::move(frame)};
   layout_row(f);
@@ -83,10 +82,8 @@ Figure simple_curves(const Params& p, double time) {
   const Quatd qa = fixed_curve(s_now), qb = moving_curve(s_now);
   ball.spheres.push_back(points({project(qa, view)}, palette::kSeries[0], 0.05f, "fixed-now"));
   ball.spheres.push_back(points({project(qb, view)}, palette::kSeries[1], 0.05f, "moving-now"));
-  ball.labels.push_back(label("about a fixed axis", {{12, 40, 0}}, Anchor::kRight, palette::kSeries[0], 16));
-  ball.labels.back().screen_space = true;
-  ball.labels.push_back(label("about a moving axis", {{12, 62, 0}}, Anchor::kRight, palette::kSeries[1], 16));
-  ball.labels.back().screen_space = true;
+  ball.labels.push_back(screen_label("about a fixed axis", 12, 12, palette::kSeries[0], 16));
+  ball.labels.push_back(screen_label("about a moving axis", 12, 34, palette::kSeries[1], 16));
 
   // The frames they carry, in two rows at equal steps of the curve parameter.
   Panel frames;
@@ -102,8 +99,10 @@ Figure simple_curves(const Params& p, double time) {
     frames.labels.push_back(label("s = " + fixed(s, 1), {{x, 0, -1.45f}}, Anchor::kCenter, palette::kInk, 14));
   }
   const float xn = -2.75f + 5.5f * float(s_now);
-  frames.meshes.push_back({transformed(aircraft_mesh(0.5f), fixed_curve(s_now), {{xn, -0.6f, 0.75f}}), {}, 0.45f, true, "fixed-object"});
-  frames.meshes.push_back({transformed(aircraft_mesh(0.5f), moving_curve(s_now), {{xn, -0.6f, -0.75f}}), {}, 0.45f, true, "moving-object"});
+  frames.meshes.push_back(
+      {transformed(aircraft_mesh(0.5f), fixed_curve(s_now), {{xn, -0.6f, 0.75f}}), {}, 0.45f, true, "fixed-object"});
+  frames.meshes.push_back(
+      {transformed(aircraft_mesh(0.5f), moving_curve(s_now), {{xn, -0.6f, -0.75f}}), {}, 0.45f, true, "moving-object"});
   frames.labels.push_back(label("fixed axis", {{-3.3f, 0, 0.75f}}, Anchor::kLeft, palette::kSeries[0], 15));
   frames.labels.push_back(label("moving axis", {{-3.3f, 0, -0.75f}}, Anchor::kLeft, palette::kSeries[1], 15));
   Figure f;
@@ -133,7 +132,8 @@ Figure torus_knot_frames(const Params& p, double) {
   const FrameFamily<double> transport = compute_frames(samples, FrameKind::kParallelTransport);
   const int glyph_count = int(p.integer("glyphs"));
   std::vector<std::size_t> glyphs;
-  for (int i = 0; i < glyph_count; ++i) glyphs.push_back(std::size_t(i) * samples.position.size() / std::size_t(glyph_count));
+  for (int i = 0; i < glyph_count; ++i)
+    glyphs.push_back(std::size_t(i) * samples.position.size() / std::size_t(glyph_count));
 
   TubeStyle tube;
   tube.radius = 0.07f;
@@ -146,15 +146,13 @@ Figure torus_knot_frames(const Params& p, double) {
   };
   Panel a = knot_panel("Frenet frames (T, N, B)", frenet, "frenet");
   Panel b = knot_panel("Parallel-transport frames", transport, "transport");
-  b.labels.push_back(label("holonomy " + degrees(transport.holonomy, 1), {{12, 40, 0}}, Anchor::kRight, palette::kInk, 16));
-  b.labels.back().screen_space = true;
+  b.labels.push_back(screen_label("holonomy " + degrees(transport.holonomy, 1), 12, 12, palette::kInk, 16));
   Panel c = ball_panel("Their quaternion curves, twice around", view);
   add_quat_curve(c, twice_around(frenet), view, palette::kSeries[0], 2.5f, "frenet-curve", HemisphereStyle::kTint);
-  add_quat_curve(c, twice_around(transport), view, palette::kSeries[1], 2.5f, "transport-curve", HemisphereStyle::kTint);
-  c.labels.push_back(label("Frenet", {{12, 40, 0}}, Anchor::kRight, palette::kSeries[0], 16));
-  c.labels.back().screen_space = true;
-  c.labels.push_back(label("parallel transport", {{12, 62, 0}}, Anchor::kRight, palette::kSeries[1], 16));
-  c.labels.back().screen_space = true;
+  add_quat_curve(c, twice_around(transport), view, palette::kSeries[1], 2.5f, "transport-curve",
+                 HemisphereStyle::kTint);
+  c.labels.push_back(screen_label("Frenet", 12, 12, palette::kSeries[0], 16));
+  c.labels.push_back(screen_label("parallel transport", 12, 34, palette::kSeries[1], 16));
   Figure f;
   f.panels = {std::move(a), std::move(b), std::move(c)};
   f.panels[0].viewport = {0, 0, 0.5f, 0.5f};
@@ -169,12 +167,17 @@ Figure joint_surface_demo(const Params& p, double time) {
   const JointOrder order = p.choice("order") == "x-then-y" ? JointOrder::kXThenY : JointOrder::kYThenX;
   const QuatGrid<double> grid = joint_surface(-range_a, range_a, 41, -range_b, range_b, 41, order);
   Panel ball = ball_panel("The joint's surface in quaternion space", view);
-  MeshItem surface{quaternion_surface_mesh(grid, view.polar ? SurfaceProjection::kStereographic : SurfaceProjection::kParallel),
-                   {}, 0.85f, true, "surface"};
+  MeshItem surface{
+      quaternion_surface_mesh(grid, view.polar ? SurfaceProjection::kStereographic : SurfaceProjection::kParallel),
+      {},
+      0.85f,
+      true,
+      "surface"};
   if (!view.hemisphere_colors) surface.mesh.colors.assign(surface.mesh.positions.size(), palette::kSeries[1]);
   ball.meshes.push_back(std::move(surface));
   const double phase = 2 * kPi * time / 10.0;
-  const double alpha = range_a * std::sin(phase + p.number("phase")), beta = range_b * std::sin(2 * (phase + p.number("phase")));
+  const double alpha = range_a * std::sin(phase + p.number("phase")),
+               beta = range_b * std::sin(2 * (phase + p.number("phase")));
   const Quatd q = joint_quaternion(alpha, beta, order);
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.05f, "joint-now");
 
@@ -198,8 +201,7 @@ Figure joint_surface_demo(const Params& p, double time) {
   }
   arm.lines.push_back(std::move(range));
   arm.lines.push_back(segment({}, {{0, 0, 1.2f}}, palette::kGuide, 1.5f, true));
-  arm.labels.push_back(label("the arm's range", {{12, 0, 0}}, Anchor::kRight, palette::kSeries[1], 16));
-  arm.labels.back().screen_space = true;
+  arm.labels.push_back(screen_label("the arm's range", 12, 12, palette::kSeries[1], 16));
   Figure f;
   f.panels = {std::move(ball), std::move(arm)};
   layout_row(f);
@@ -216,25 +218,29 @@ Figure gimbal_lock(const Params& p, double time) {
   const Quatd q_pitch = from_euler(zyx, Vec3<double>{{yaw, pitch, 0}});
   const bool locked = std::abs(std::abs(pitch) - kPi / 2) < 1e-3;
 
-  Panel gimbal = orbit_panel(locked ? "Gimbal lock: the yaw and roll axes coincide" : "Gimbal: yaw (z), pitch (y), roll (x)",
-                             1.35f, 0.9f, 0.35f);
+  Panel gimbal =
+      orbit_panel(locked ? "Gimbal lock: the yaw and roll axes coincide" : "Gimbal: yaw (z), pitch (y), roll (x)",
+                  1.35f, 0.9f, 0.35f);
   const Vec3<float> yaw_axis{{0, 0, 1}};
   const Vec3<float> pitch_axis = to_f(rotate(q_yaw, Vec3<double>{{0, 1, 0}}));
   const Vec3<float> roll_axis = to_f(rotate(q_pitch, Vec3<double>{{1, 0, 0}}));
   gimbal.meshes.push_back({ring_mesh({}, pitch_axis, 1.15f, 0.035f, palette::kAxisZ), {}, 1.0f, true, "yaw-ring"});
   gimbal.meshes.push_back({ring_mesh({}, roll_axis, 0.98f, 0.035f, palette::kAxisY), {}, 1.0f, true, "pitch-ring"});
-  gimbal.meshes.push_back(
-      {ring_mesh({}, to_f(rotate(q, Vec3<double>{{0, 0, 1}})), 0.82f, 0.035f, palette::kAxisX), {}, 1.0f, true, "roll-ring"});
+  gimbal.meshes.push_back({ring_mesh({}, to_f(rotate(q, Vec3<double>{{0, 0, 1}})), 0.82f, 0.035f, palette::kAxisX),
+                           {},
+                           1.0f,
+                           true,
+                           "roll-ring"});
   gimbal.lines.push_back(segment(yaw_axis * -1.4f, yaw_axis * 1.4f, palette::kAxisZ, 3.0f, false, "yaw-axis"));
   gimbal.lines.push_back(segment(pitch_axis * -1.3f, pitch_axis * 1.3f, palette::kAxisY, 3.0f, false, "pitch-axis"));
   gimbal.lines.push_back(segment(roll_axis * -1.2f, roll_axis * 1.2f, palette::kAxisX, 3.0f, true, "roll-axis"));
   gimbal.meshes.push_back({transformed(aircraft_mesh(1.1f), q), {}, 1.0f, true, "object"});
-  gimbal.labels.push_back(label("yaw " + degrees(yaw) + "  pitch " + degrees(pitch) + "  roll " + degrees(roll),
-                                {{12, 40, 0}}, Anchor::kRight, palette::kInk, 16));
-  gimbal.labels.back().screen_space = true;
+  gimbal.labels.push_back(screen_label("yaw " + degrees(yaw) + "  pitch " + degrees(pitch) + "  roll " + degrees(roll),
+                                       12, 12, palette::kInk, 16));
 
   // Each Euler angle varied alone, and the quaternion's third direction at q.
-  Panel ball = ball_panel(locked ? "Two Euler angles move q along one circle" : "q as each Euler angle varies", view, 1.9f);
+  Panel ball =
+      ball_panel(locked ? "Two Euler angles move q along one circle" : "q as each Euler angle varies", view, 1.9f);
   std::vector<Quatd> by_yaw, by_roll, by_pitch, free_turn;
   // At pitch ±90° the angular velocities Euler rates reach are z and the pitch axis; the
   // turn about their common perpendicular is the one they lose.
@@ -255,8 +261,7 @@ Figure gimbal_lock(const Params& p, double time) {
   const char* lines[] = {"vary yaw", "vary pitch", "vary roll", "a turn Euler angles cannot start"};
   const Rgba colors[] = {palette::kAxisZ, palette::kAxisY, palette::kAxisX, palette::kHighlight};
   for (int k = 0; k < 4; ++k) {
-    ball.labels.push_back(label(lines[k], {{12, 40.0f + 22.0f * float(k), 0}}, Anchor::kRight, colors[k], 16));
-    ball.labels.back().screen_space = true;
+    ball.labels.push_back(screen_label(lines[k], 12, 12.0f + 22.0f * float(k), colors[k], 16));
   }
   Figure f;
   f.panels = {std::move(gimbal), std::move(ball)};
@@ -267,56 +272,55 @@ Figure gimbal_lock(const Params& p, double time) {
 }  // namespace
 
 void register_frame_demos(std::vector<Demo>& out) {
-  auto with_view = [](std::vector<ParamSpec> own) {
-    for (auto& s : s3_view_params()) own.push_back(std::move(s));
-    return own;
-  };
-  out.push_back({"growing-quaternion", "The growing quaternion",
-                 "q = (cos θ/2, n̂ sin θ/2) as θ runs from 0 to 4π: the vector part grows along n̂ from the identity "
-                 "at the origin to the boundary of the ball at θ = π, comes back through the southern hemisphere and "
-                 "returns at 4π; beside it, the rotated frame it represents.",
-                 "Quaternion Frames (Demo: Growing Quaternion)",
-                 with_view({ParamSpec::number("theta", 0, 4 * kPi, 1.5 * kPi, "the angle θ where the animation starts"),
-                            ParamSpec::number("axis-azimuth", -kPi, kPi, 0.5, "the axis n̂'s azimuth, radians"),
-                            ParamSpec::number("axis-elevation", -kPi / 2, kPi / 2, 0.5, "the axis n̂'s elevation, radians"),
-                            ParamSpec::toggle("trail", true, "draw q's path from the identity"),
-                            ParamSpec::toggle("show-object", true, "draw the rotated object in the frame")}),
-                 16.0, 0.0, growing_quaternion});
+  out.push_back(
+      {"growing-quaternion", "The growing quaternion",
+       "q = (cos θ/2, n̂ sin θ/2) as θ runs from 0 to 4π: the vector part grows along n̂ from the identity "
+       "at the origin to the boundary of the ball at θ = π, comes back through the southern hemisphere and "
+       "returns at 4π; beside it, the rotated frame it represents.",
+       "Quaternion Frames (Demo: Growing Quaternion)",
+       with_s3_view({ParamSpec::number("theta", 0, 4 * kPi, 1.5 * kPi, "the angle θ where the animation starts"),
+                     ParamSpec::number("axis-azimuth", -kPi, kPi, 0.5, "the axis n̂'s azimuth, radians"),
+                     ParamSpec::number("axis-elevation", -kPi / 2, kPi / 2, 0.5, "the axis n̂'s elevation, radians"),
+                     ParamSpec::toggle("trail", true, "draw q's path from the identity"),
+                     ParamSpec::toggle("show-object", true, "draw the rotated object in the frame")}),
+       16.0, 0.0, growing_quaternion});
   out.push_back({"simple-curves", "Simple quaternion curves",
                  "A rotation about a fixed axis is a straight line through the origin of the ball; about a moving "
                  "axis it curves. Beside them, the frames the two curves carry.",
                  "Quaternion Curves (Demo: Simple Quaternion Curves)",
-                 with_view({ParamSpec::number("max-angle", 0.1, 2 * kPi, 0.9 * kPi, "the rotation angle at the end"),
-                            ParamSpec::number("cone-angle", 0, kPi / 2, 0.6, "the moving axis's angle from z"),
-                            ParamSpec::number("position", 0, 1, 0.7, "where on the curves the current frame is")}),
+                 with_s3_view({ParamSpec::number("max-angle", 0.1, 2 * kPi, 0.9 * kPi, "the rotation angle at the end"),
+                               ParamSpec::number("cone-angle", 0, kPi / 2, 0.6, "the moving axis's angle from z"),
+                               ParamSpec::number("position", 0, 1, 0.7, "where on the curves the current frame is")}),
                  8.0, 0.0, simple_curves});
   out.push_back({"torus-knot-frames", "Frames of a torus knot",
                  "A (p, q) torus knot as a tube with its Frenet frames and its parallel-transport frames (the stripe "
                  "shows the twist), and both frame families' quaternion curves in the ball, followed twice around.",
                  "Quaternion Curves: Frenet and parallel-transport frames (Hanson & Ma 1995)",
-                 with_view({ParamSpec::integer("p", 1, 7, 2, "times around the torus's axis"),
-                            ParamSpec::integer("q", 1, 9, 3, "times around the torus's tube"),
-                            ParamSpec::integer("samples", 64, 4000, 600, "samples along the knot"),
-                            ParamSpec::integer("glyphs", 0, 120, 40, "how many frames to draw as arrows")}),
+                 with_s3_view({ParamSpec::integer("p", 1, 7, 2, "times around the torus's axis"),
+                               ParamSpec::integer("q", 1, 9, 3, "times around the torus's tube"),
+                               ParamSpec::integer("samples", 64, 4000, 600, "samples along the knot"),
+                               ParamSpec::integer("glyphs", 0, 120, 40, "how many frames to draw as arrows")}),
                  0.0, 0.0, torus_knot_frames});
-  out.push_back({"joint-surface", "The surface of a two-degree-of-freedom joint",
-                 "q(α, β) = exp(α/2 x̂) exp(β/2 ŷ): all the orientations a joint with two rotation axes can take, a "
-                 "surface in quaternion space; the point follows the joint's current pose.",
-                 "Quaternion Surfaces: a joint's range",
-                 with_view({ParamSpec::number("alpha-range", 0.1, kPi, 1.4, "α runs over ±this, radians"),
-                            ParamSpec::number("beta-range", 0.1, kPi, 1.0, "β runs over ±this, radians"),
-                            ParamSpec::choice("order", {"x-then-y", "y-then-x"}, "x-then-y", "which rotation comes first"),
-                            ParamSpec::number("phase", 0, 2 * kPi, 0.9, "where the animated pose starts")}),
-                 10.0, 0.0, joint_surface_demo});
-  out.push_back({"gimbal-lock", "Gimbal lock",
-                 "Yaw–pitch–roll Euler angles lose a degree of freedom at pitch ±90°: the yaw and roll axes line up "
-                 "and varying either moves q along the same circle, while a quaternion can turn in every direction "
-                 "from any orientation — the reason for Shoemake's choice of quaternions.",
-                 "Why quaternions: Euler angles and gimbal lock",
-                 with_view({ParamSpec::number("yaw", -kPi, kPi, 0.5, "rotation about z, radians"),
-                            ParamSpec::number("pitch", -kPi / 2, kPi / 2, kPi / 2, "rotation about the new y, radians"),
-                            ParamSpec::number("roll", -kPi, kPi, 0.3, "rotation about the newest x, radians")}),
-                 12.0, 0.0, gimbal_lock});
+  out.push_back(
+      {"joint-surface", "The surface of a two-degree-of-freedom joint",
+       "q(α, β) = exp(α/2 x̂) exp(β/2 ŷ): all the orientations a joint with two rotation axes can take, a "
+       "surface in quaternion space; the point follows the joint's current pose.",
+       "Quaternion Surfaces: a joint's range",
+       with_s3_view({ParamSpec::number("alpha-range", 0.1, kPi, 1.4, "α runs over ±this, radians"),
+                     ParamSpec::number("beta-range", 0.1, kPi, 1.0, "β runs over ±this, radians"),
+                     ParamSpec::choice("order", {"x-then-y", "y-then-x"}, "x-then-y", "which rotation comes first"),
+                     ParamSpec::number("phase", 0, 2 * kPi, 0.9, "where the animated pose starts")}),
+       10.0, 0.0, joint_surface_demo});
+  out.push_back(
+      {"gimbal-lock", "Gimbal lock",
+       "Yaw–pitch–roll Euler angles lose a degree of freedom at pitch ±90°: the yaw and roll axes line up "
+       "and varying either moves q along the same circle, while a quaternion can turn in every direction "
+       "from any orientation — the reason for Shoemake's choice of quaternions.",
+       "Why quaternions: Euler angles and gimbal lock",
+       with_s3_view({ParamSpec::number("yaw", -kPi, kPi, 0.5, "rotation about z, radians"),
+                     ParamSpec::number("pitch", -kPi / 2, kPi / 2, kPi / 2, "rotation about the new y, radians"),
+                     ParamSpec::number("roll", -kPi, kPi, 0.3, "rotation about the newest x, radians")}),
+       12.0, 0.0, gimbal_lock});
 }
 
 }  // namespace qv::demos::detail

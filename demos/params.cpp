@@ -32,8 +32,10 @@ bool parse_number(std::string_view s, double& out) {
   std::string_view head = s.substr(0, at), tail = s.substr(at + 2);
   double factor = 1;
   if (!head.empty() && head.back() == '*') head.remove_suffix(1);
-  if (head == "-") factor = -1;
-  else if (!head.empty() && head != "+" && !parse_double(head, factor)) return false;
+  if (head == "-")
+    factor = -1;
+  else if (!head.empty() && head != "+" && !parse_double(head, factor))
+    return false;
   double divisor = 1;
   if (!tail.empty()) {
     if (tail.front() != '/' || !parse_double(tail.substr(1), divisor) || divisor == 0) return false;
@@ -49,7 +51,8 @@ std::string format(double v) {
 }
 
 std::string range_text(const ParamSpec& s) {
-  if (s.kind == ParamKind::kInteger) return "[" + std::to_string(long(s.min)) + ", " + std::to_string(long(s.max)) + "]";
+  if (s.kind == ParamKind::kInteger)
+    return "[" + std::to_string(long(s.min)) + ", " + std::to_string(long(s.max)) + "]";
   return "[" + format(s.min) + ", " + format(s.max) + "]";
 }
 
@@ -72,7 +75,8 @@ ParamSpec ParamSpec::integer(std::string name, long min, long max, long fallback
 ParamSpec ParamSpec::toggle(std::string name, bool fallback, std::string help) {
   return ParamSpec{std::move(name), ParamKind::kToggle, std::move(help), 0, 1, {}, fallback};
 }
-ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices, std::string fallback, std::string help) {
+ParamSpec ParamSpec::choice(std::string name, std::vector<std::string> choices, std::string fallback,
+                            std::string help) {
   return ParamSpec{std::move(name), ParamKind::kChoice, std::move(help), 0, 0, std::move(choices), std::move(fallback)};
 }
 ParamSpec ParamSpec::color(std::string name, Rgba fallback, std::string help) {
@@ -99,7 +103,8 @@ std::size_t Params::index(std::string_view name) const {
     if (specs_[i].name == name) return i;
   std::string names;
   for (const auto& s : specs_) names += (names.empty() ? "" : ", ") + s.name;
-  throw Error("unknown parameter '" + std::string(name) + "' (this demo has: " + (names.empty() ? "none" : names) + ")");
+  throw Error("unknown parameter '" + std::string(name) + "' (this demo has: " + (names.empty() ? "none" : names) +
+              ")");
 }
 
 const ParamSpec& Params::spec(std::string_view name) const { return specs_[index(name)]; }
@@ -160,7 +165,8 @@ void Params::set(std::string_view name, const ParamValue& value) {
         if (!(x >= 0 && x <= 1)) throw Error(at + ": colour component " + format(x) + " is outside [0, 1]");
       break;
     }
-    case ParamKind::kToggle: break;
+    case ParamKind::kToggle:
+      break;
   }
   values_[i] = std::move(v);
 }
@@ -184,12 +190,17 @@ void Params::set_text(std::string_view name, std::string_view raw) {
       return;
     }
     case ParamKind::kToggle: {
-      if (t == "on" || t == "true" || t == "1" || t == "yes") set(name, true);
-      else if (t == "off" || t == "false" || t == "0" || t == "no") set(name, false);
-      else throw Error(at + ": '" + t + "' is not on/off (or true/false, yes/no, 1/0)");
+      if (t == "on" || t == "true" || t == "1" || t == "yes")
+        set(name, true);
+      else if (t == "off" || t == "false" || t == "0" || t == "no")
+        set(name, false);
+      else
+        throw Error(at + ": '" + t + "' is not on/off (or true/false, yes/no, 1/0)");
       return;
     }
-    case ParamKind::kChoice: set(name, t); return;
+    case ParamKind::kChoice:
+      set(name, t);
+      return;
     case ParamKind::kColor: {
       Rgba c{{0, 0, 0, 1}};
       if (!t.empty() && t[0] == '#' && (t.size() == 7 || t.size() == 9)) {
@@ -209,7 +220,8 @@ void Params::set_text(std::string_view name, std::string_view raw) {
           c[k] = float(d);
           start = comma + 1;
         }
-        if (k < 3 || start <= t.size()) throw Error(at + ": '" + t + "' is not a colour (#rrggbb, or r,g,b[,a] in [0, 1])");
+        if (k < 3 || start <= t.size())
+          throw Error(at + ": '" + t + "' is not a colour (#rrggbb, or r,g,b[,a] in [0, 1])");
       }
       set(name, c);
       return;
@@ -219,18 +231,21 @@ void Params::set_text(std::string_view name, std::string_view raw) {
 
 void Params::assign(std::string_view assignment) {
   const std::size_t eq = assignment.find('=');
-  if (eq == std::string_view::npos || eq == 0)
-    throw Error("'" + std::string(assignment) + "' is not NAME=VALUE");
+  if (eq == std::string_view::npos || eq == 0) throw Error("'" + std::string(assignment) + "' is not NAME=VALUE");
   set_text(trim(assignment.substr(0, eq)), assignment.substr(eq + 1));
 }
 
 std::string Params::text(std::string_view name) const {
   const ParamValue& v = value(name);
   switch (ParamKind(v.index())) {
-    case ParamKind::kNumber: return format(std::get<double>(v));
-    case ParamKind::kInteger: return std::to_string(std::get<long>(v));
-    case ParamKind::kToggle: return std::get<bool>(v) ? "on" : "off";
-    case ParamKind::kChoice: return std::get<std::string>(v);
+    case ParamKind::kNumber:
+      return format(std::get<double>(v));
+    case ParamKind::kInteger:
+      return std::to_string(std::get<long>(v));
+    case ParamKind::kToggle:
+      return std::get<bool>(v) ? "on" : "off";
+    case ParamKind::kChoice:
+      return std::get<std::string>(v);
     case ParamKind::kColor: {
       const Rgba c = std::get<Rgba>(v);
       return format(c[0]) + "," + format(c[1]) + "," + format(c[2]) + "," + format(c[3]);

@@ -102,17 +102,17 @@ Figure s3_projection(const Params& p, double time) {
   add_quat_curve(ball, orbit, view, palette::kGuide, 1.5f, "orbit");
   ball.lines.push_back(segment({}, project(q, view), palette::kGuide, 1.5f, true, "radius"));
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.06f, "point");
-  ball.labels.push_back(label("q = (" + fixed(q.w) + ", " + fixed(q.x) + ", " + fixed(q.y) + ", " + fixed(q.z) + ")",
-                              {{12, 40, 0}}, Anchor::kRight, point_color(q, view, palette::kInk), 17, "components"));
-  ball.labels.back().screen_space = true;
-  ball.labels.push_back(label(q.w >= 0 ? "north: q0 \u2265 0" : "south: q0 < 0", {{12, 64, 0}}, Anchor::kRight,
-                              hemisphere_color(q.w), 17));
-  ball.labels.back().screen_space = true;
+  ball.labels.push_back(
+      screen_label("q = (" + fixed(q.w) + ", " + fixed(q.x) + ", " + fixed(q.y) + ", " + fixed(q.z) + ")", 12, 12,
+                   point_color(q, view, palette::kInk), 17, "components"));
+  ball.labels.push_back(
+      screen_label(q.w >= 0 ? "north: q0 \u2265 0" : "south: q0 < 0", 12, 36, hemisphere_color(q.w), 17));
 
   Panel frame = orbit_panel("The rotation it is: " + degrees(theta) + " about n\u0302", 1.3f);
   add_axes(frame, 1.0f, {"x", "y", "z"}, 1.0f);
   for (auto& m : frame_arrows(q, {}, 0.9f, 0.03f)) frame.meshes.push_back(std::move(m));
-  frame.meshes.push_back({arrow_mesh(to_f(n) * -1.15f, to_f(n) * 2.3f, 0.012f, palette::kHighlight), {}, 1.0f, true, "axis"});
+  frame.meshes.push_back(
+      {arrow_mesh(to_f(n) * -1.15f, to_f(n) * 2.3f, 0.012f, palette::kHighlight), {}, 1.0f, true, "axis"});
   frame.labels.push_back(label("n\u0302", to_f(n) * 1.2f, Anchor::kAbove, palette::kHighlight));
   Figure f;
   f.panels = {std::move(ball), std::move(frame)};
@@ -126,7 +126,8 @@ Figure ambiguity(const Params& p, double time) {
   const Vec3<float> flat{{float(r * std::cos(direction)), float(r * std::sin(direction)), 0.0f}};
   Panel vectors = orbit_panel("(h, q\u20D7) and (\u2212h, q\u20D7) share one projection", 1.35f, 0.5f, 0.3f);
   vectors.references.push_back(ReferenceSphere{});
-  vectors.meshes.push_back({disk_mesh({}, {{0, 0, 1}}, 1.0f, Rgba{{0.95f, 0.85f, 0.55f, 1.0f}}), {}, 0.35f, false, "disk"});
+  vectors.meshes.push_back(
+      {disk_mesh({}, {{0, 0, 1}}, 1.0f, Rgba{{0.95f, 0.85f, 0.55f, 1.0f}}), {}, 0.35f, false, "disk"});
   const Vec3<float> north = flat + Vec3<float>{{0, 0, float(h)}}, south = flat - Vec3<float>{{0, 0, float(h)}};
   vectors.meshes.push_back({arrow_mesh({}, north, 0.025f, palette::kNorth), {}, 1.0f, true, "north-vector"});
   vectors.meshes.push_back({arrow_mesh({}, south, 0.025f, palette::kSouth), {}, 1.0f, true, "south-vector"});
@@ -158,9 +159,8 @@ Figure ambiguity(const Params& p, double time) {
   orbit.spheres.push_back(points({on}, hemisphere_color(std::cos(s)), 0.05f, "moving"));
   orbit.spheres.push_back(points({u * float(std::sin(s))}, palette::kHighlight, 0.04f, "moving-projection"));
   orbit.lines.push_back(segment(on, u * float(std::sin(s)), palette::kGuide, 1.5f, true));
-  orbit.labels.push_back(label(std::cos(s) >= 0 ? "north half: outward" : "south half: back along the line",
-                               {{12, 40, 0}}, Anchor::kRight, hemisphere_color(std::cos(s)), 16));
-  orbit.labels.back().screen_space = true;
+  orbit.labels.push_back(screen_label(std::cos(s) >= 0 ? "north half: outward" : "south half: back along the line", 12,
+                                      12, hemisphere_color(std::cos(s)), 16));
   (void)view;
   Figure f;
   f.panels = {std::move(vectors), std::move(orbit)};
@@ -202,7 +202,8 @@ Figure polar_projection(const Params& p, double time) {
   }
   s1.spheres.push_back(on_circle);
   if (!on_line.centers.empty()) s1.spheres.push_back(on_line);
-  s1.labels.push_back(label("north \u2192 inside (\u22121, 1)", {{-1.85f, 1.55f, 0}}, Anchor::kRight, palette::kNorth, 16));
+  s1.labels.push_back(
+      label("north \u2192 inside (\u22121, 1)", {{-1.85f, 1.55f, 0}}, Anchor::kRight, palette::kNorth, 16));
   s1.labels.push_back(label("south \u2192 outside", {{-1.85f, 1.3f, 0}}, Anchor::kRight, palette::kSouth, 16));
 
   // S^2: circles of latitude map to concentric circles; the equator to the unit circle.
@@ -222,7 +223,8 @@ Figure polar_projection(const Params& p, double time) {
   s2.spheres.push_back(points({{{0, 0, -1}}}, palette::kInk, 0.05f, "south-pole"));
   for (int i = 0; i < 3; ++i) {
     const double a = phase + 2 * kPi * i / 3.0, lat = 0.45;
-    const Vec3<float> on{{float(std::cos(lat) * std::cos(a)), float(std::cos(lat) * std::sin(a)), float(std::sin(lat))}};
+    const Vec3<float> on{
+        {float(std::cos(lat) * std::cos(a)), float(std::cos(lat) * std::sin(a)), float(std::sin(lat))}};
     const Vec3<float> image = Vec3<float>{{on[0], on[1], 0}} / (1 + on[2]);
     s2.lines.push_back(segment({{0, 0, -1}}, on, palette::kGuide, 1.2f, true));
     s2.spheres.push_back(points({on}, palette::kNorth, 0.04f));
@@ -240,7 +242,8 @@ std::vector<std::vector<Quatd>> display_orbits(int count, double tilt) {
   for (int k = 0; k < count; ++k) {
     const double phi = kPi * k / count;
     // a and b orthonormal in R^4, each orbit passing through both hemispheres.
-    const Quatd a = normalized(Quatd{std::cos(tilt), std::sin(tilt) * std::cos(phi), std::sin(tilt) * std::sin(phi), 0.0});
+    const Quatd a =
+        normalized(Quatd{std::cos(tilt), std::sin(tilt) * std::cos(phi), std::sin(tilt) * std::sin(phi), 0.0});
     Quatd b{0.0, -std::sin(phi) * 0.6, std::cos(phi) * 0.6, 0.8};
     b = normalized(b - a * dot(a, b));
     std::vector<Quatd> qs;
@@ -269,8 +272,10 @@ Figure s3_display(const Params& p, double time) {
   Panel b = ball_panel("(b) orbits through north and south", parallel);
   Panel c = ball_panel("(c) polar: north pole at 0, south at \u221E", polar);
   for (std::size_t k = 0; k < orbits.size(); ++k) {
-    add_quat_curve(b, orbits[k], parallel, palette::kSeries[k % 7], 3.0f, "orbit-" + std::to_string(k), HemisphereStyle::kTint);
-    add_quat_curve(c, orbits[k], polar, palette::kSeries[k % 7], 3.0f, "orbit-" + std::to_string(k), HemisphereStyle::kTint);
+    add_quat_curve(b, orbits[k], parallel, palette::kSeries[k % 7], 3.0f, "orbit-" + std::to_string(k),
+                   HemisphereStyle::kTint);
+    add_quat_curve(c, orbits[k], polar, palette::kSeries[k % 7], 3.0f, "orbit-" + std::to_string(k),
+                   HemisphereStyle::kTint);
   }
   c.spheres.push_back(points({{{0, 0, 0}}}, palette::kNorth, 0.05f, "north-pole"));
   c.labels.push_back(label("north pole", {{0, 0, 0}}, Anchor::kBelow, palette::kNorth, 15));
@@ -283,21 +288,27 @@ Figure s3_display(const Params& p, double time) {
 }  // namespace
 
 void register_projection_demos(std::vector<Demo>& out) {
-  out.push_back({"s1-projection", "2D unit vector projection",
+  out.push_back({"s1-projection",
+                 "2D unit vector projection",
                  "A point (q0, q1) of the unit circle S^1 is shown by q1 alone, in the interval [-1, 1]; q0 = "
                  "±√(1 − q1²) is inferred, up to the upper/lower ambiguity.",
                  "The Spherical Projection Trick: S^1 (Demo: 2D Unit Vector Projection)",
                  {ParamSpec::number("angle", -kPi, kPi, 0.9, "the point's angle from the q0 axis, radians"),
                   ParamSpec::toggle("show-mirror", true, "show the point of the other half with the same q1")},
-                 12.0, 0.0, s1_projection});
-  out.push_back({"s2-projection", "3D unit vector projection",
+                 12.0,
+                 0.0,
+                 s1_projection});
+  out.push_back({"s2-projection",
+                 "3D unit vector projection",
                  "A point of S^2 is shown by its projection (q1, q2) into the unit disk; the north and south points "
                  "(±q0, q1, q2) share it.",
                  "The Spherical Projection Trick: S^2",
                  {ParamSpec::number("latitude", -kPi / 2, kPi / 2, 0.6, "the point's latitude above the disk, radians"),
                   ParamSpec::number("longitude", -kPi, kPi, 0.7, "the point's longitude, radians"),
                   ParamSpec::toggle("show-mirror", true, "show the point of the other hemisphere")},
-                 12.0, 0.0, s2_projection});
+                 12.0,
+                 0.0,
+                 s2_projection});
   auto s3_params = s3_view_params();
   s3_params.insert(s3_params.begin(),
                    {ParamSpec::number("theta", 0, 4 * kPi, 2.2, "the rotation angle θ of q = (cos θ/2, n̂ sin θ/2)"),
@@ -308,23 +319,30 @@ void register_projection_demos(std::vector<Demo>& out) {
                  "which hemisphere (the sign of q0) it is in. Beside it, the rotation it represents.",
                  "The Spherical Projection Trick: S^3 (Demo: 4D Unit Vector Projection)", s3_params, 16.0, 0.0,
                  s3_projection});
-  out.push_back({"ambiguity", "The north/south ambiguity",
+  out.push_back({"ambiguity",
+                 "The north/south ambiguity",
                  "The vectors (h, q⃗) and (−h, q⃗) have one projection; an orbit through both poles projects to a "
                  "diameter that its projection runs along, out and back again.",
                  "The Spherical Projection Trick: the ambiguity",
                  {ParamSpec::number("height", 0, 1, 0.6, "h, the q0 of the northern vector"),
                   ParamSpec::number("direction", -kPi, kPi, 0.8, "the direction of q⃗ in the disk, radians"),
                   ParamSpec::number("orbit-phase", 0, 2 * kPi, 2.2, "where the moving point is on the orbit")},
-                 8.0, 0.0, ambiguity});
-  out.push_back({"polar-projection", "The polar projection",
+                 8.0,
+                 0.0,
+                 ambiguity});
+  out.push_back({"polar-projection",
+                 "The polar projection",
                  "Projecting from the south pole onto the equatorial plane (x = q⃗ / (1 + q0)) removes the ambiguity: "
                  "the northern hemisphere lands inside the unit circle, the southern outside, the south pole at "
                  "infinity.",
                  "Polar Projection",
                  {ParamSpec::integer("rays", 3, 48, 14, "how many points of S^1 to project"),
                   ParamSpec::number("phase", 0, 2 * kPi, 0.0, "turns the projected points around the circle")},
-                 20.0, 0.0, polar_projection});
-  out.push_back({"s3-display", "Displaying S^3",
+                 20.0,
+                 0.0,
+                 polar_projection});
+  out.push_back({"s3-display",
+                 "Displaying S^3",
                  "(a) A point of S^3 by its vector part; (b) orbits through the northern and southern hemispheres, "
                  "coloured by hemisphere; (c) the same orbits by the polar projection, the north pole at the origin "
                  "and the south pole at infinity.",
@@ -333,7 +351,9 @@ void register_projection_demos(std::vector<Demo>& out) {
                   ParamSpec::integer("orbits", 1, 6, 3, "how many orbits (great circles) to draw"),
                   ParamSpec::number("tilt", 0, kPi / 2, 0.9, "how far the orbits lean from the poles"),
                   ParamSpec::toggle("show-ball", true, "draw the translucent reference ball")},
-                 16.0, 0.0, s3_display});
+                 16.0,
+                 0.0,
+                 s3_display});
 }
 
 }  // namespace qv::demos::detail

@@ -1,8 +1,9 @@
+#include "registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "quatviz/core/error.hpp"
-#include "registry.hpp"
 
 namespace qv::demos {
 

@@ -39,11 +39,10 @@ std::vector<ParamSpec> scheme_toggles() {
 }
 
 void add_legend(Panel& panel, const Params& p) {
-  float y = 40;
+  float y = 12;
   for (const SchemeStyle& s : kSchemes) {
     if (!p.toggle(s.toggle)) continue;
-    panel.labels.push_back(label(s.name, {{12, y, 0}}, Anchor::kRight, s.color, 16));
-    panel.labels.back().screen_space = true;
+    panel.labels.push_back(screen_label(s.name, 12, y, s.color, 16));
     y += 22;
   }
 }
@@ -125,7 +124,8 @@ Panel decasteljau_panel(const std::string& title, std::vector<V3> controls, doub
       std::vector<Vec3<float>> arc;
       for (int k = 0; k <= 24; ++k) {
         const double u = k / 24.0;
-        arc.push_back(detail::to_f(spherical ? slerp(level[i], level[i + 1], u) : level[i] + (level[i + 1] - level[i]) * u));
+        arc.push_back(
+            detail::to_f(spherical ? slerp(level[i], level[i + 1], u) : level[i] + (level[i + 1] - level[i]) * u));
       }
       panel.lines.push_back(polyline(arc, c, depth == 0 ? 2.5f : 2.0f, "level-" + std::to_string(depth)));
     }
@@ -133,8 +133,7 @@ Panel decasteljau_panel(const std::string& title, std::vector<V3> controls, doub
     level = decasteljau_level(level, t, spherical);
   }
   panel.spheres.push_back(points({detail::to_f(level[0])}, palette::kHighlight, 0.05f, "curve-point"));
-  panel.labels.push_back(label("t = " + fixed(t), {{12, 40, 0}}, Anchor::kRight, palette::kInk, 17));
-  panel.labels.back().screen_space = true;
+  panel.labels.push_back(screen_label("t = " + fixed(t), 12, 12, palette::kInk, 17));
   return panel;
 }
 
@@ -151,18 +150,24 @@ Figure de_casteljau(const Params& p, double time) {
   return f;
 }
 
-Figure plane_splines(const Params& p, double) {
-  const auto controls = plane_controls(p.number("spread"));
-  Panel panel = plane_panel("Three splines on the same control points", {{0.0f, 0.0f}}, 0.95f);
-  panel.lines.push_back(polyline(to_f(controls), palette::kGuide, 1.5f, "control-polygon", true));
+// The enabled schemes through the controls, the controls themselves and the legend, as a figure.
+template <class L>
+Figure scheme_figure(Panel panel, const Params& p, std::span<const V3> controls) {
   for (const SchemeStyle& s : kSchemes)
     if (p.toggle(s.toggle))
-      panel.lines.push_back(polyline(sample_spline<Lerp<V3>>(controls, s.scheme, 64), s.color, 3.5f, s.toggle));
+      panel.lines.push_back(polyline(sample_spline<L>(controls, s.scheme, 64), s.color, 3.5f, s.toggle));
   panel.spheres.push_back(points(to_f(controls), palette::kInk, 0.03f, "controls"));
   add_legend(panel, p);
   Figure f;
   f.panels.push_back(std::move(panel));
   return f;
+}
+
+Figure plane_splines(const Params& p, double) {
+  const auto controls = plane_controls(p.number("spread"));
+  Panel panel = plane_panel("Three splines on the same control points", {{0.0f, 0.0f}}, 0.95f);
+  panel.lines.push_back(polyline(to_f(controls), palette::kGuide, 1.5f, "control-polygon", true));
+  return scheme_figure<Lerp<V3>>(std::move(panel), p, controls);
 }
 
 Figure sphere_splines(const Params& p, double) {
@@ -174,20 +179,13 @@ Figure sphere_splines(const Params& p, double) {
     for (int k = 0; k < 24; ++k) polygon.push_back(detail::to_f(slerp(controls[i], controls[i + 1], k / 24.0)));
   polygon.push_back(detail::to_f(controls.back()));
   panel.lines.push_back(polyline(polygon, palette::kGuide, 1.5f, "control-polygon", true));
-  for (const SchemeStyle& s : kSchemes)
-    if (p.toggle(s.toggle))
-      panel.lines.push_back(polyline(sample_spline<Slerp<V3>>(controls, s.scheme, 64), s.color, 3.5f, s.toggle));
-  panel.spheres.push_back(points(to_f(controls), palette::kInk, 0.03f, "controls"));
-  add_legend(panel, p);
-  Figure f;
-  f.panels.push_back(std::move(panel));
-  return f;
+  return scheme_figure<Slerp<V3>>(std::move(panel), p, controls);
 }
 
 // Seven orientations the quaternion demos interpolate, sign-continuous.
 std::vector<Quatd> quaternion_keys() {
   const EulerSequence zyx = EulerSequence::parse("ZYX");
-  const double keys[][3] = {{0, 0, 0},      {0.9, 0.3, 0.4},  {1.8, -0.2, 1.2}, {2.6, 0.6, 0.2},
+  const double keys[][3] = {{0, 0, 0},        {0.9, 0.3, 0.4},   {1.8, -0.2, 1.2}, {2.6, 0.6, 0.2},
                             {3.3, 0.1, -0.9}, {4.2, -0.5, -0.2}, {5.0, 0.2, 0.8}};
   std::vector<Quatd> qs;
   for (const auto& k : keys) {
@@ -288,8 +286,8 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   return f;
 }
 
-const std::vector<std::string> kAnimationSchemes{"slerp", "bezier", "catmull-rom", "bspline", "squad",
-                                                 "kochanek-bartels", "min-accel"};
+const std::vector<std::string> kAnimationSchemes{"slerp", "bezier",           "catmull-rom", "bspline",
+                                                 "squad", "kochanek-bartels", "min-accel"};
 
 Figure keyframe_animation(const Params& p, double time) {
   const S3View view = read_s3_view(p);
@@ -301,7 +299,8 @@ Figure keyframe_animation(const Params& p, double time) {
   options.spline.scheme = parse_spline_scheme(p.choice("scheme"));
   options.space = parse_curve_space(p.choice("space"));
   options.spline.tension = p.number("tension");
-  const bool timed = options.spline.scheme != SplineScheme::kBezier && options.spline.scheme != SplineScheme::kBSpline &&
+  const bool timed = options.spline.scheme != SplineScheme::kBezier &&
+                     options.spline.scheme != SplineScheme::kBSpline &&
                      options.spline.scheme != SplineScheme::kMinAccel;
   const QuatCurve<double> curve(used, options, timed ? std::span<const double>(times) : std::span<const double>());
   const double a = curve.domain_begin(), b = curve.domain_end();
@@ -309,7 +308,8 @@ Figure keyframe_animation(const Params& p, double time) {
   const Quatd q = curve(now);
 
   // The flight: the object moves along an arc while it turns; ghosts at the keys.
-  Panel flight = orbit_panel("Flying through the keyframes: " + p.choice("scheme") + ", " + p.choice("space"), 1.5f, 0.4f, 0.5f);
+  Panel flight =
+      orbit_panel("Flying through the keyframes: " + p.choice("scheme") + ", " + p.choice("space"), 1.5f, 0.4f, 0.5f);
   // Timed keys sit at their times; the flight spans the first key to the last.
   const double first = timed ? times.front() : a, last = timed ? times.back() : b;
   auto place = [&](double x) {
@@ -322,7 +322,8 @@ Figure keyframe_animation(const Params& p, double time) {
   if (p.toggle("ghosts"))
     for (std::size_t i = 0; i < used.size(); ++i) {
       const double x = timed ? times[i] : a + (b - a) * double(i) / double(used.size() - 1);
-      flight.meshes.push_back({transformed(aircraft_mesh(0.38f), used[i], place(x)), {}, 0.35f, true, "key-" + std::to_string(i)});
+      flight.meshes.push_back(
+          {transformed(aircraft_mesh(0.38f), used[i], place(x)), {}, 0.35f, true, "key-" + std::to_string(i)});
     }
   flight.meshes.push_back({transformed(aircraft_mesh(0.6f), q, place(now)), {}, 1.0f, true, "object"});
 
@@ -335,7 +336,8 @@ Figure keyframe_animation(const Params& p, double time) {
   chart.title = "Angular speed and acceleration";
   Chart c;
   c.x_label = timed ? "time, s" : "curve parameter";
-  Chart::Series speed{"|\u03C9|", {}, {}, palette::kSeries[1], 2.5f}, accel{"|\u03B1| / 4", {}, {}, palette::kSeries[0], 1.5f};
+  Chart::Series speed{"|\u03C9|", {}, {}, palette::kSeries[1], 2.5f},
+      accel{"|\u03B1| / 4", {}, {}, palette::kSeries[0], 1.5f};
   const int n = 400;
   for (int i = 0; i <= n; ++i) {
     const double x = a + (b - a) * i / n;
@@ -360,17 +362,17 @@ Figure keyframe_animation(const Params& p, double time) {
 }  // namespace
 
 void register_spline_demos(std::vector<Demo>& out) {
-  auto with_view = [](std::vector<ParamSpec> own) {
-    for (auto& s : s3_view_params()) own.push_back(std::move(s));
-    return own;
-  };
-  out.push_back({"de-casteljau", "de Casteljau's construction",
-                 "A cubic Bezier point by iterated linear interpolation of the control polygon, and the same iterated "
-                 "construction on the sphere with SLERP in place of LERP; every intermediate point shown.",
-                 "Interpolation: de Casteljau and SLERP",
-                 {ParamSpec::number("t", 0, 1, 0.4, "the curve parameter of the construction"),
-                  ParamSpec::number("sphere-height", 0.2, 2.0, 0.8, "how far the sphere's control points sit above the equator")},
-                 8.0, 0.0, de_casteljau});
+  out.push_back(
+      {"de-casteljau",
+       "de Casteljau's construction",
+       "A cubic Bezier point by iterated linear interpolation of the control polygon, and the same iterated "
+       "construction on the sphere with SLERP in place of LERP; every intermediate point shown.",
+       "Interpolation: de Casteljau and SLERP",
+       {ParamSpec::number("t", 0, 1, 0.4, "the curve parameter of the construction"),
+        ParamSpec::number("sphere-height", 0.2, 2.0, 0.8, "how far the sphere's control points sit above the equator")},
+       8.0,
+       0.0,
+       de_casteljau});
   auto plane = scheme_toggles();
   plane.push_back(ParamSpec::number("spread", 0.2, 2.0, 1.0, "how far the control points zigzag"));
   out.push_back({"plane-splines", "Splines in the plane",
@@ -380,7 +382,7 @@ void register_spline_demos(std::vector<Demo>& out) {
   out.push_back({"sphere-splines", "Splines on the sphere",
                  "The same three splines on S^2, by the same recursive construction with SLERP as the interpolator.",
                  "Interpolation: Schlag's splines with a spherical interpolator", plane, 0.0, 0.0, sphere_splines});
-  auto quaternion = with_view(scheme_toggles());
+  auto quaternion = with_s3_view(scheme_toggles());
   quaternion.push_back(ParamSpec::choice("animate", {"bezier", "catmull-rom", "bspline"}, "catmull-rom",
                                          "which spline turns the object"));
   quaternion.push_back(ParamSpec::number("position", 0, 1, 0.35, "where on the spline the object is"));
@@ -393,22 +395,23 @@ void register_spline_demos(std::vector<Demo>& out) {
                  "A Catmull-Rom spline through many keys in the cumulative exponential-map form (Kim, Kim and Shin), "
                  "with its angular speed: continuous, with no jumps at the keys.",
                  "The exponential map and its cumulative form",
-                 with_view({ParamSpec::integer("keys", 4, 80, 24, "how many keys"),
-                            ParamSpec::integer("seed", 0, 1000000, 7, "which random walk of keys"),
-                            ParamSpec::number("step", 0.1, 2.0, 0.7, "the rotation angle between keys, radians")}),
+                 with_s3_view({ParamSpec::integer("keys", 4, 80, 24, "how many keys"),
+                               ParamSpec::integer("seed", 0, 1000000, 7, "which random walk of keys"),
+                               ParamSpec::number("step", 0.1, 2.0, 0.7, "the rotation angle between keys, radians")}),
                  20.0, 0.0, expmap_catmull_rom});
-  out.push_back({"keyframe-animation", "Keyframe animation",
-                 "An aircraft flown through keyframed orientations by the chosen scheme and space, its quaternion "
-                 "curve in the ball, and its angular speed and acceleration against time.",
-                 "Interpolation: keyframe animation, Barr et al.'s optimizing splines",
-                 with_view({ParamSpec::choice("scheme", kAnimationSchemes, "catmull-rom", "the interpolation scheme"),
-                            ParamSpec::choice("space", {"sphere", "euclid", "expmap"}, "sphere",
-                                              "spherical (Schlag/SLERP), Euclidean (normalized), or exponential map"),
-                            ParamSpec::number("tension", -1, 1, 0, "Kochanek–Bartels tension"),
-                            ParamSpec::number("start", 0, 1, 0.3, "where in the animation the picture is"),
-                            ParamSpec::toggle("ghosts", true, "draw the keyframes as translucent objects"),
-                            ParamSpec::toggle("acceleration", true, "plot the angular acceleration too")}),
-                 12.0, 0.0, keyframe_animation});
+  out.push_back(
+      {"keyframe-animation", "Keyframe animation",
+       "An aircraft flown through keyframed orientations by the chosen scheme and space, its quaternion "
+       "curve in the ball, and its angular speed and acceleration against time.",
+       "Interpolation: keyframe animation, Barr et al.'s optimizing splines",
+       with_s3_view({ParamSpec::choice("scheme", kAnimationSchemes, "catmull-rom", "the interpolation scheme"),
+                     ParamSpec::choice("space", {"sphere", "euclid", "expmap"}, "sphere",
+                                       "spherical (Schlag/SLERP), Euclidean (normalized), or exponential map"),
+                     ParamSpec::number("tension", -1, 1, 0, "Kochanek–Bartels tension"),
+                     ParamSpec::number("start", 0, 1, 0.3, "where in the animation the picture is"),
+                     ParamSpec::toggle("ghosts", true, "draw the keyframes as translucent objects"),
+                     ParamSpec::toggle("acceleration", true, "plot the angular acceleration too")}),
+       12.0, 0.0, keyframe_animation});
 }
 
 }  // namespace qv::demos::detail

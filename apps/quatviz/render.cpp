@@ -6,8 +6,8 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -27,7 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kRenderHelp = R"(usage: quatviz render DEMO [--set NAME=VALUE ...] [--time T] [--size WxH] [--samples N]
+constexpr const char* kRenderHelp =
+    R"(usage: quatviz render DEMO [--set NAME=VALUE ...] [--time T] [--size WxH] [--samples N]
                       --out FILE.png
        quatviz render DEMO [--set NAME=VALUE ...] --frames N [--fps F] [--size WxH] --out FILE.mp4
 
@@ -48,7 +49,8 @@ examples:
   quatviz render keyframe-animation --set scheme=squad --set space=expmap --frames 120 --out flight.mp4
 )";
 
-constexpr const char* kGalleryHelp = R"(usage: quatviz gallery --out DIR [--size WxH] [--samples N] [--only NAME,NAME...]
+constexpr const char* kGalleryHelp =
+    R"(usage: quatviz gallery --out DIR [--size WxH] [--samples N] [--only NAME,NAME...]
 
 Renders every demo of the notes at its defaults (the notes' multi-panel figures as panels) into
 DIR/NAME.png, and writes DIR/index.html with each image, its caption, the section of the notes
@@ -226,7 +228,8 @@ int render_command(std::span<const std::string_view> argv) {
   Progress progress(frames, "render " + demo.name);
   for (int i = 0; i < frames; ++i) {
     const double t = span * i / frames;
-    gl::write_png(numbered(out, i + 1), renderer.render(demos::build_scene(demo, params, t), size.width, size.height, samples));
+    gl::write_png(numbered(out, i + 1),
+                  renderer.render(demos::build_scene(demo, params, t), size.width, size.height, samples));
     progress.update(i + 1);
   }
   std::printf("%s .. %s (%d frames at %g fps)\n", numbered(out, 1).c_str(), numbered(out, frames).c_str(), frames, fps);
@@ -237,11 +240,20 @@ std::string html_escape(std::string_view s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -250,15 +262,21 @@ std::string html_escape(std::string_view s) {
 std::string param_range(const demos::ParamSpec& s) {
   char buf[96];
   switch (s.kind) {
-    case demos::ParamKind::kNumber: std::snprintf(buf, sizeof buf, "%g .. %g", s.min, s.max); return buf;
-    case demos::ParamKind::kInteger: std::snprintf(buf, sizeof buf, "%ld .. %ld", long(s.min), long(s.max)); return buf;
-    case demos::ParamKind::kToggle: return "on | off";
+    case demos::ParamKind::kNumber:
+      std::snprintf(buf, sizeof buf, "%g .. %g", s.min, s.max);
+      return buf;
+    case demos::ParamKind::kInteger:
+      std::snprintf(buf, sizeof buf, "%ld .. %ld", long(s.min), long(s.max));
+      return buf;
+    case demos::ParamKind::kToggle:
+      return "on | off";
     case demos::ParamKind::kChoice: {
       std::string t;
       for (const auto& c : s.choices) t += (t.empty() ? "" : " | ") + c;
       return t;
     }
-    case demos::ParamKind::kColor: return "#rrggbb";
+    case demos::ParamKind::kColor:
+      return "#rrggbb";
   }
   return {};
 }
@@ -309,20 +327,24 @@ int gallery_command(std::span<const std::string_view> argv) {
                "</td><td>" + html_escape(param_range(s)) + "</td><td>" + html_escape(s.help) + "</td></tr>\n";
     cards += "<section id=\"" + demo->name + "\">\n<h2>" + html_escape(demo->title) + "</h2>\n<p class=\"section\">" +
              html_escape(demo->section) + "</p>\n<a href=\"" + demo->name + ".png\"><img src=\"" + demo->name +
-             ".png\" alt=\"" + html_escape(demo->title) + "\" width=\"" + std::to_string(size.width / 2) + "\"></a>\n<p>" +
-             html_escape(demo->caption) + "</p>\n<p><code>quatviz render " + demo->name + " --out " + demo->name +
+             ".png\" alt=\"" + html_escape(demo->title) + "\" width=\"" + std::to_string(size.width / 2) +
+             "\"></a>\n<p>" + html_escape(demo->caption) + "</p>\n<p><code>quatviz render " + demo->name + " --out " +
+             demo->name +
              ".png</code></p>\n<details><summary>parameters</summary><table>\n<tr><th>name</th><th>default</th>"
-             "<th>range</th><th>what it does</th></tr>\n" + table + "</table></details>\n</section>\n";
+             "<th>range</th><th>what it does</th></tr>\n" +
+             table + "</table></details>\n</section>\n";
   }
   const std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>QuatViz gallery: Visualizing "
-      "Quaternions, Part II</title>\n<style>body{font-family:sans-serif;max-width:"
-      + std::to_string(size.width / 2 + 80) +
+      "Quaternions, Part II</title>\n<style>body{font-family:sans-serif;max-width:" +
+      std::to_string(size.width / 2 + 80) +
       "px;margin:2em auto;color:#222}section{margin-bottom:3em}img{border:1px solid #ccc;max-width:100%}"
       ".section{color:#666;font-style:italic}table{border-collapse:collapse}td,th{border:1px solid #ddd;"
       "padding:2px 6px;text-align:left}</style>\n</head>\n<body>\n<h1>QuatViz gallery</h1>\n<p>Every figure and demo "
       "of Andrew J. Hanson's <em>Visualizing Quaternions, Part II: Visualizing Quaternion Geometry</em>, rendered by "
-      "QuatViz (" + html_escape(renderer.context_description()) + "). <code>quatviz view DEMO</code> drives them "
+      "QuatViz (" +
+      html_escape(renderer.context_description()) +
+      "). <code>quatviz view DEMO</code> drives them "
       "live; <code>quatviz render DEMO --set NAME=VALUE</code> renders one with other parameters.</p>\n" +
       cards + "</body>\n</html>\n";
   const fs::path index = dir / "index.html", partial = dir / "index.html.partial";

@@ -60,7 +60,8 @@ FontAtlas::FontAtlas(const std::filesystem::path& font) {
   FT_Face face = nullptr;
   if (FT_New_Face(lib, font.c_str(), 0, &face)) {
     FT_Done_FreeType(lib);
-    throw Error(font.string() + ": cannot load the font (missing or not a TrueType file; QUATVIZ_FONT chooses another)");
+    throw Error(font.string() +
+                ": cannot load the font (missing or not a TrueType file; QUATVIZ_FONT chooses another)");
   }
   FT_Set_Pixel_Sizes(face, 0, kFontPixels);
   ascender_ = float(face->size->metrics.ascender) / 64.0f;
@@ -86,7 +87,8 @@ FontAtlas::FontAtlas(const std::filesystem::path& font) {
     r.g.combining = is_combining(c);
     r.bits.resize(std::size_t(r.w) * std::size_t(r.h));
     for (int y = 0; y < r.h; ++y)
-      std::copy_n(slot->bitmap.buffer + std::ptrdiff_t(y) * slot->bitmap.pitch, r.w, r.bits.begin() + std::ptrdiff_t(y) * r.w);
+      std::copy_n(slot->bitmap.buffer + std::ptrdiff_t(y) * slot->bitmap.pitch, r.w,
+                  r.bits.begin() + std::ptrdiff_t(y) * r.w);
     rasters.push_back(std::move(r));
   }
   FT_Done_Face(face);

@@ -15,7 +15,7 @@ struct Glyph {
   float left = 0, top = 0;               // bitmap offset from the pen, pixels at kFontPixels
   float width = 0, height = 0;           // bitmap size, pixels at kFontPixels
   float advance = 0;
-  bool combining = false;                // drawn over the previous glyph, no advance
+  bool combining = false;  // drawn over the previous glyph, no advance
 };
 
 class FontAtlas {

@@ -87,7 +87,8 @@ std::vector<float> nice_ticks(float lo, float hi, int target = 5) {
   const float mag = std::pow(10.0f, std::floor(std::log10(raw)));
   const float norm_step = raw / mag;
   const float step = (norm_step < 1.5f ? 1.0f : norm_step < 3.5f ? 2.0f : norm_step < 7.5f ? 5.0f : 10.0f) * mag;
-  for (float t = std::ceil(lo / step - 1e-4f) * step; t <= hi + step * 1e-4f; t += step) ticks.push_back(std::abs(t) < step * 1e-6f ? 0.0f : t);
+  for (float t = std::ceil(lo / step - 1e-4f) * step; t <= hi + step * 1e-4f; t += step)
+    ticks.push_back(std::abs(t) < step * 1e-6f ? 0.0f : t);
   return ticks;
 }
 
@@ -204,7 +205,8 @@ struct Renderer::Impl {
         const float w = l.widths.size() == 1 ? l.widths[0] : l.widths[i];
         v.insert(v.end(), {p[0], p[1], p[2], c[0], c[1], c[2], c[3], w, arc, l.dashed ? 0.06f : 0.0f});
       }
-      for (std::size_t i = 0; i + 1 < l.points.size(); ++i) idx.insert(idx.end(), {first + GLuint(i), first + GLuint(i) + 1});
+      for (std::size_t i = 0; i + 1 < l.points.size(); ++i)
+        idx.insert(idx.end(), {first + GLuint(i), first + GLuint(i) + 1});
       if (l.closed) idx.insert(idx.end(), {first + GLuint(l.points.size() - 1), first});
     }
     if (idx.empty()) return;
@@ -242,11 +244,20 @@ struct Renderer::Impl {
     const float w = text_width(text, size), cap = size * 0.72f, gap = size * 0.35f;
     float pen = x - w / 2, baseline = y + cap / 2;
     switch (anchor) {
-      case Anchor::kCenter: break;
-      case Anchor::kAbove: baseline = y - gap; break;
-      case Anchor::kBelow: baseline = y + gap + cap; break;
-      case Anchor::kLeft: pen = x - gap - w; break;
-      case Anchor::kRight: pen = x + gap; break;
+      case Anchor::kCenter:
+        break;
+      case Anchor::kAbove:
+        baseline = y - gap;
+        break;
+      case Anchor::kBelow:
+        baseline = y + gap + cap;
+        break;
+      case Anchor::kLeft:
+        pen = x - gap - w;
+        break;
+      case Anchor::kRight:
+        pen = x + gap;
+        break;
     }
     float previous_pen = pen, previous_advance = 0;
     for (char32_t c : text) {
@@ -281,7 +292,8 @@ struct Renderer::Impl {
     glBindTexture(GL_TEXTURE_2D, atlas_texture);
     glBindVertexArray(text_stream.vao);
     glBindBuffer(GL_ARRAY_BUFFER, text_stream.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(text_vertices.size() * sizeof(float)), text_vertices.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(text_vertices.size() * sizeof(float)), text_vertices.data(),
+                 GL_STREAM_DRAW);
     attribute(0, 2, 8, 0);
     attribute(1, 2, 8, 2);
     attribute(2, 4, 8, 4);
@@ -464,7 +476,8 @@ struct Renderer::Impl {
       ly += 20;
     }
     draw_lines(swatches, 0);
-    if (!chart.x_label.empty()) add_text(chart.x_label, (left + right) / 2, panel_height - 10, 16, Anchor::kAbove, palette::kInk);
+    if (!chart.x_label.empty())
+      add_text(chart.x_label, (left + right) / 2, panel_height - 10, 16, Anchor::kAbove, palette::kInk);
     if (!chart.y_label.empty()) add_text(chart.y_label, left - 40, top - 14, 16, Anchor::kRight, palette::kInk);
     glEnable(GL_DEPTH_TEST);
   }
@@ -516,7 +529,8 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   glGetIntegerv(GL_MAJOR_VERSION, &major);
   glGetIntegerv(GL_MINOR_VERSION, &minor);
   if (major * 10 + minor < 33)
-    throw Error(std::string("renderer: needs OpenGL 3.3 core, the context is ") + reinterpret_cast<const char*>(version));
+    throw Error(std::string("renderer: needs OpenGL 3.3 core, the context is ") +
+                reinterpret_cast<const char*>(version));
   Impl& r = *impl_;
   r.font = std::make_unique<FontAtlas>(options.font.empty() ? default_font_path() : options.font);
   r.mesh_program = link("mesh", shaders::kMeshVertex, shaders::kMeshFragment);
@@ -641,7 +655,11 @@ Image Renderer::render(const Figure& figure, int width, int height, int samples)
                 image.rgba.begin() + std::ptrdiff_t(std::size_t(row) * stride));
   for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
-    throw Error("render: OpenGL error 0x" + [&] { char b[16]; std::snprintf(b, sizeof b, "%04x", e); return std::string(b); }());
+    throw Error("render: OpenGL error 0x" + [&] {
+      char b[16];
+      std::snprintf(b, sizeof b, "%04x", e);
+      return std::string(b);
+    }());
   return image;
 }
 

@@ -15,18 +15,30 @@ namespace {
 
 std::string egl_error_name(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
-    default: return "EGL error " + std::to_string(e);
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+      return "EGL_BAD_SURFACE";
+    default:
+      return "EGL error " + std::to_string(e);
   }
 }
 
@@ -63,17 +75,28 @@ struct HeadlessContext::Impl {
     }
     EGLConfig config = nullptr;
     EGLint count = 0;
-    const EGLint config_attributes[] = {EGL_SURFACE_TYPE, pbuffer ? EGL_PBUFFER_BIT : 0, EGL_RENDERABLE_TYPE,
-                                        EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                        EGL_DEPTH_SIZE, 24, EGL_NONE};
+    const EGLint config_attributes[] = {EGL_SURFACE_TYPE,
+                                        pbuffer ? EGL_PBUFFER_BIT : 0,
+                                        EGL_RENDERABLE_TYPE,
+                                        EGL_OPENGL_BIT,
+                                        EGL_RED_SIZE,
+                                        8,
+                                        EGL_GREEN_SIZE,
+                                        8,
+                                        EGL_BLUE_SIZE,
+                                        8,
+                                        EGL_DEPTH_SIZE,
+                                        24,
+                                        EGL_NONE};
     const bool configless = !pbuffer && has_extension(eglQueryString(d, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
     if (!configless && (!eglChooseConfig(d, config_attributes, &config, 1, &count) || count < 1)) {
       why = "no OpenGL config: " + egl_error_name(eglGetError());
       eglTerminate(d);
       return false;
     }
-    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint context_attributes[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     EGLContext c = eglCreateContext(d, configless ? EGL_NO_CONFIG_KHR : config, EGL_NO_CONTEXT, context_attributes);
     if (c == EGL_NO_CONTEXT) {
       why = "no OpenGL 3.3 core context: " + egl_error_name(eglGetError());
@@ -107,7 +130,8 @@ HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
   std::string why;
 
   if (get_platform_display && has_extension(client, "EGL_MESA_platform_surfaceless")) {
-    if (impl_->try_display(get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), false, why)) {
+    if (impl_->try_display(get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr), false,
+                           why)) {
       platform_ = "surfaceless";
       return;
     }
@@ -122,7 +146,8 @@ HeadlessContext::HeadlessContext() : impl_(std::make_unique<Impl>()) {
     std::vector<EGLDeviceEXT> devices(16);
     if (query_devices(EGLint(devices.size()), devices.data(), &n))
       for (EGLint i = 0; i < n; ++i)
-        if (impl_->try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[std::size_t(i)], nullptr), true, why)) {
+        if (impl_->try_display(get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[std::size_t(i)], nullptr), true,
+                               why)) {
           platform_ = "device";
           return;
         }

@@ -23,8 +23,8 @@ constexpr std::array<std::array<float, 3>, 9> kViridis{{{0.267004f, 0.004874f, 0
                                                         {0.993248f, 0.906157f, 0.143936f}}};
 
 // Moreland's cool-warm at its two ends and middle.
-constexpr std::array<std::array<float, 3>, 3> kCoolwarm{{{0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f},
-                                                         {0.706f, 0.016f, 0.150f}}};
+constexpr std::array<std::array<float, 3>, 3> kCoolwarm{
+    {{0.230f, 0.299f, 0.754f}, {0.865f, 0.865f, 0.865f}, {0.706f, 0.016f, 0.150f}}};
 
 template <std::size_t N>
 Rgba table_lookup(const std::array<std::array<float, 3>, N>& table, double t) {
@@ -51,7 +51,8 @@ Rgba colormap(Colormap map, double t) noexcept {
       // HSV hue wheel at saturation 0.75, value 0.9.
       const double h = t * 6.0;
       const int sector = std::min(int(h), 5);
-      const float f = float(h - sector), v = 0.9f, p = v * 0.25f, q = v * (1 - 0.75f * f), u = v * (1 - 0.75f * (1 - f));
+      const float f = float(h - sector), v = 0.9f, p = v * 0.25f, q = v * (1 - 0.75f * f),
+                  u = v * (1 - 0.75f * (1 - f));
       const std::array<std::array<float, 3>, 6> rgb{{{v, u, p}, {q, v, p}, {p, v, u}, {p, q, v}, {u, p, v}, {v, p, q}}};
       return Rgba{{rgb[sector][0], rgb[sector][1], rgb[sector][2], 1.0f}};
     }

@@ -57,7 +57,8 @@ void validate(const Figure& figure) {
       } catch (const Error& e) {
         throw Error(at + ": " + e.what());
       }
-      if (!(m.opacity >= 0 && m.opacity <= 1)) throw Error(at + ": opacity " + detail::format_number(m.opacity) + " is outside [0, 1]");
+      if (!(m.opacity >= 0 && m.opacity <= 1))
+        throw Error(at + ": opacity " + detail::format_number(m.opacity) + " is outside [0, 1]");
     }
     for (std::size_t i = 0; i < p.lines.size(); ++i) {
       const Polyline& l = p.lines[i];
@@ -77,7 +78,8 @@ void validate(const Figure& figure) {
       check_per_point(s.colors, s.centers.size(), at, "colours");
       check_per_point(s.radii, s.centers.size(), at, "radii");
       for (float rr : s.radii)
-        if (!(rr >= 0 && std::isfinite(rr))) throw Error(at + ": radius " + detail::format_number(rr) + " is not a size");
+        if (!(rr >= 0 && std::isfinite(rr)))
+          throw Error(at + ": radius " + detail::format_number(rr) + " is not a size");
     }
     for (std::size_t i = 0; i < p.references.size(); ++i) {
       const ReferenceSphere& s = p.references[i];
@@ -94,7 +96,8 @@ void validate(const Figure& figure) {
         const Chart::Series& s = p.chart->series[i];
         const std::string at = at_panel + ", chart series " + std::to_string(i + 1) + " '" + s.name + "'";
         if (s.x.size() != s.y.size())
-          throw Error(at + ": " + std::to_string(s.x.size()) + " x values but " + std::to_string(s.y.size()) + " y values");
+          throw Error(at + ": " + std::to_string(s.x.size()) + " x values but " + std::to_string(s.y.size()) +
+                      " y values");
         for (std::size_t k = 0; k < s.x.size(); ++k)
           if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k]))
             throw Error(at + ": value " + std::to_string(k + 1) + " is not finite");
@@ -116,7 +119,9 @@ void layout_grid(Figure& figure, int columns) {
 }
 
 const Polyline* find_line(const Panel& panel, std::string_view tag) noexcept { return find_tagged(panel.lines, tag); }
-const Spheres* find_spheres(const Panel& panel, std::string_view tag) noexcept { return find_tagged(panel.spheres, tag); }
+const Spheres* find_spheres(const Panel& panel, std::string_view tag) noexcept {
+  return find_tagged(panel.spheres, tag);
+}
 const MeshItem* find_mesh(const Panel& panel, std::string_view tag) noexcept { return find_tagged(panel.meshes, tag); }
 const Label* find_label(const Panel& panel, std::string_view tag) noexcept { return find_tagged(panel.labels, tag); }
 

@@ -54,8 +54,7 @@ void box(Mesh& m, Vec3<float> lo, Vec3<float> hi, Rgba color) {
 }  // namespace
 
 Mesh sphere_mesh(Vec3<float> center, float radius, int slices, int stacks, Rgba color) {
-  if (!(radius > 0) || slices < 3 || stacks < 2)
-    throw Error("sphere_mesh: needs radius > 0, slices >= 3, stacks >= 2");
+  if (!(radius > 0) || slices < 3 || stacks < 2) throw Error("sphere_mesh: needs radius > 0, slices >= 3, stacks >= 2");
   Mesh m;
   for (int i = 0; i <= stacks; ++i) {
     const float phi = std::numbers::pi_v<float> * float(i) / float(stacks);

@@ -52,7 +52,8 @@ TEST(RenderCommand, WritesThePictureAtTheSizeAsked) {
 TEST(RenderCommand, ParameterChangesChangeThePicture) {
   const fs::path a = scratch() / "a.png", b = scratch() / "b.png";
   ASSERT_EQ(quatviz({"render", "gimbal-lock", "--size", "240x180", "--out", a.string()}).status, 0);
-  ASSERT_EQ(quatviz({"render", "gimbal-lock", "--set", "pitch=0.2", "--size", "240x180", "--out", b.string()}).status, 0);
+  ASSERT_EQ(quatviz({"render", "gimbal-lock", "--set", "pitch=0.2", "--size", "240x180", "--out", b.string()}).status,
+            0);
   EXPECT_GT(gl::compare_images(gl::read_png(a), gl::read_png(b)).fraction_over, 0.01);
 }
 
@@ -63,7 +64,8 @@ TEST(RenderCommand, BadArgumentsAreNamedAndWriteNothing) {
     const char* message;
   };
   const std::vector<Case> cases{
-      {{"render", "growing-quaternion", "--set", "theta=20", "--out", out.string()}, "'theta': 20 is outside [0, 12.566"},
+      {{"render", "growing-quaternion", "--set", "theta=20", "--out", out.string()},
+       "'theta': 20 is outside [0, 12.566"},
       {{"render", "growing-quaternion", "--set", "colour=red", "--out", out.string()}, "unknown parameter 'colour'"},
       {{"render", "growing-quaternion", "--set", "theta", "--out", out.string()}, "is not NAME=VALUE"},
       {{"render", "s5-projection", "--out", out.string()}, "unknown demo 's5-projection'"},
@@ -88,8 +90,9 @@ TEST(RenderCommand, FramesToPngWriteANumberedSequence) {
   for (const char* n : {"seq-0001.png", "seq-0002.png", "seq-0003.png"}) EXPECT_TRUE(fs::exists(scratch() / n)) << n;
   EXPECT_FALSE(fs::exists(scratch() / "seq-0004.png"));
   // The point moves: the frames differ.
-  EXPECT_GT(gl::compare_images(gl::read_png(scratch() / "seq-0001.png"), gl::read_png(scratch() / "seq-0003.png")).max_abs,
-            0.2);
+  EXPECT_GT(
+      gl::compare_images(gl::read_png(scratch() / "seq-0001.png"), gl::read_png(scratch() / "seq-0003.png")).max_abs,
+      0.2);
 }
 
 TEST(GalleryCommand, RendersEveryDemoWithAnIndex) {
@@ -103,8 +106,8 @@ TEST(GalleryCommand, RendersEveryDemoWithAnIndex) {
     EXPECT_NE(html.find(d.section.substr(0, 20)), std::string::npos) << d.name;
   }
   EXPECT_NE(r.out.find("index.html"), std::string::npos);
-  const auto only = quatviz({"gallery", "--out", (scratch() / "two").string(), "--size", "160x120", "--only",
-                             "plane-splines,ambiguity"});
+  const auto only = quatviz(
+      {"gallery", "--out", (scratch() / "two").string(), "--size", "160x120", "--only", "plane-splines,ambiguity"});
   ASSERT_EQ(only.status, 0) << only.err;
   EXPECT_TRUE(fs::exists(scratch() / "two" / "ambiguity.png"));
   EXPECT_FALSE(fs::exists(scratch() / "two" / "s1-projection.png"));

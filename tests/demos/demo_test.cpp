@@ -17,9 +17,9 @@ constexpr double kPi = std::numbers::pi;
 
 TEST(Demos, TheNotesDemosAreAllThereInOrder) {
   const std::vector<std::string> expected{
-      "s1-projection",      "s2-projection", "s3-projection",     "growing-quaternion", "ambiguity",
-      "polar-projection",   "s3-display",    "simple-curves",     "torus-knot-frames",  "joint-surface",
-      "de-casteljau",       "plane-splines", "sphere-splines",    "quaternion-splines", "expmap-catmull-rom",
+      "s1-projection",      "s2-projection", "s3-projection",  "growing-quaternion", "ambiguity",
+      "polar-projection",   "s3-display",    "simple-curves",  "torus-knot-frames",  "joint-surface",
+      "de-casteljau",       "plane-splines", "sphere-splines", "quaternion-splines", "expmap-catmull-rom",
       "keyframe-animation", "gimbal-lock"};
   std::vector<std::string> names;
   for (const Demo& d : all_demos()) names.push_back(d.name);
@@ -60,13 +60,21 @@ TEST(Demos, EveryChoiceAndEveryRangeEndBuilds) {
     for (const ParamSpec& s : d.params) {
       std::vector<ParamValue> values;
       switch (s.kind) {
-        case ParamKind::kNumber: values = {s.min, s.max}; break;
-        case ParamKind::kInteger: values = {long(s.min), long(s.max)}; break;
-        case ParamKind::kToggle: values = {true, false}; break;
+        case ParamKind::kNumber:
+          values = {s.min, s.max};
+          break;
+        case ParamKind::kInteger:
+          values = {long(s.min), long(s.max)};
+          break;
+        case ParamKind::kToggle:
+          values = {true, false};
+          break;
         case ParamKind::kChoice:
           for (const auto& c : s.choices) values.push_back(c);
           break;
-        case ParamKind::kColor: values = {Rgba{{0, 0, 0, 1}}}; break;
+        case ParamKind::kColor:
+          values = {Rgba{{0, 0, 0, 1}}};
+          break;
       }
       for (const ParamValue& v : values) {
         Params p = d.default_params();
@@ -137,7 +145,7 @@ TEST(S3Projection, ParallelInTheBallPolarSeparatesTheHemispheres) {
       if (std::string(projection) == "parallel") {
         EXPECT_NEAR(r, std::abs(std::sin(theta / 2)), 1e-6);
       } else {
-        EXPECT_EQ(r < 1.0, q0 > 0) << theta;
+        EXPECT_EQ(r<1.0, q0> 0) << theta;
       }
       for (const Polyline& l : f.panels[0].lines) {
         if (l.tag != "orbit" || std::string(projection) != "parallel") continue;

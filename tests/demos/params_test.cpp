@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "quatviz/core/error.hpp"
+#include "../support/errors.hpp"
 
 namespace qv::demos {
 namespace {
@@ -16,14 +16,7 @@ std::vector<ParamSpec> specs() {
           ParamSpec::color("tint", Rgba{{1, 0, 0, 1}}, "colour")};
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return {};
-}
+using test::error_of;
 
 TEST(Params, StartAtTheirDefaults) {
   const Params p(specs());

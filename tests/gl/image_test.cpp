@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "quatviz/core/error.hpp"
+#include "../support/errors.hpp"
 
 namespace qv::gl {
 namespace {
@@ -35,14 +35,7 @@ Image gradient(int w, int h) {
   return im;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return {};
-}
+using test::error_of;
 
 TEST(Png, RoundTripsExactlyAndLeavesNoPartialFile) {
   const Image a = gradient(37, 21);

@@ -89,7 +89,8 @@ TEST_F(RenderTest, EveryDemoRendersAPictureThatIsNeitherBlankNorFlooded) {
       for (int y = 0; y < crop.height; ++y)
         for (int x = 0; x < crop.width; ++x) {
           const int sx = int(p.viewport.x * 320) + x, sy = int(p.viewport.y * 240 + p.viewport.height * 240 * 0.2f) + y;
-          for (int k = 0; k < 4; ++k) crop.rgba.push_back(im.rgba[(std::size_t(sy) * 320 + std::size_t(sx)) * 4 + std::size_t(k)]);
+          for (int k = 0; k < 4; ++k)
+            crop.rgba.push_back(im.rgba[(std::size_t(sy) * 320 + std::size_t(sx)) * 4 + std::size_t(k)]);
         }
       EXPECT_GT(non_background_fraction(crop, palette::kBackground), 0.01) << d.name << " panel '" << p.title << "'";
     }
@@ -134,7 +135,8 @@ TEST_F(RenderTest, ChartsDrawTheirSeriesInTheirColours) {
   Image right{400, 600, {}};
   for (int y = 0; y < 600; ++y)
     for (int x = 400; x < 800; ++x)
-      for (int k = 0; k < 4; ++k) right.rgba.push_back(im.rgba[(std::size_t(y) * 800 + std::size_t(x)) * 4 + std::size_t(k)]);
+      for (int k = 0; k < 4; ++k)
+        right.rgba.push_back(im.rgba[(std::size_t(y) * 800 + std::size_t(x)) * 4 + std::size_t(k)]);
   EXPECT_GT(color_coverage(right, palette::kSeries[1], 0.06), 0.002);
   ASSERT_TRUE(f.panels[1].chart.has_value());
 }

@@ -24,10 +24,10 @@ using ParamValue = std::variant<double, long, bool, std::string, Rgba>;
 struct ParamSpec {
   std::string name;  ///< lower-case words joined by '-', e.g. "axis-tilt"
   ParamKind kind = ParamKind::kNumber;
-  std::string help;  ///< one line
-  double min = 0, max = 1;            ///< numbers and integers, inclusive
-  std::vector<std::string> choices;   ///< choices
-  ParamValue fallback;                ///< the default
+  std::string help;                  ///< one line
+  double min = 0, max = 1;           ///< numbers and integers, inclusive
+  std::vector<std::string> choices;  ///< choices
+  ParamValue fallback;               ///< the default
 
   /// A real number in [min, max].
   static ParamSpec number(std::string name, double min, double max, double fallback, std::string help);

@@ -37,9 +37,9 @@ double non_background_fraction(const Image& image, const Rgba& background, doubl
 
 /// How two images of one size differ.
 struct ImageDifference {
-  double mean_abs = 0;           ///< mean over pixels and R, G, B of |a − b| / 255
-  double fraction_over = 0;      ///< pixels whose largest channel difference exceeds `threshold`
-  double max_abs = 0;            ///< the largest channel difference / 255
+  double mean_abs = 0;       ///< mean over pixels and R, G, B of |a − b| / 255
+  double fraction_over = 0;  ///< pixels whose largest channel difference exceeds `threshold`
+  double max_abs = 0;        ///< the largest channel difference / 255
 };
 /// Compares a and b (errors if their sizes differ, naming both).
 ImageDifference compare_images(const Image& a, const Image& b, double threshold = 0.1);

@@ -32,8 +32,8 @@ struct Camera {
   Vec3<float> target{{0.0f, 0.0f, 0.0f}};
   Vec3<float> up{{0.0f, 0.0f, 1.0f}};  ///< need not be perpendicular to the view direction
   Lens lens = Lens::kPerspective;
-  float fov_y = 0.6f;          ///< perspective: the field of view across the shorter side, radians
-  float half_height = 1.3f;    ///< orthographic: half the shorter side of the view at the target
+  float fov_y = 0.6f;        ///< perspective: the field of view across the shorter side, radians
+  float half_height = 1.3f;  ///< orthographic: half the shorter side of the view at the target
   float near_plane = 0.05f;
   float far_plane = 100.0f;
 

@@ -30,13 +30,13 @@ Rgba hemisphere_color(double q0) noexcept;
 
 /// Colours shared by every demo, so a figure reads the same everywhere.
 namespace palette {
-inline constexpr Rgba kNorth{{0.93f, 0.45f, 0.13f, 1.0f}};     ///< q0 ≥ 0
-inline constexpr Rgba kSouth{{0.16f, 0.42f, 0.86f, 1.0f}};     ///< q0 < 0
-inline constexpr Rgba kAxisX{{0.86f, 0.16f, 0.14f, 1.0f}};     ///< x, T
-inline constexpr Rgba kAxisY{{0.18f, 0.66f, 0.22f, 1.0f}};     ///< y, N or U
-inline constexpr Rgba kAxisZ{{0.16f, 0.34f, 0.90f, 1.0f}};     ///< z, B or V
-inline constexpr Rgba kInk{{0.12f, 0.12f, 0.14f, 1.0f}};       ///< text and guide lines
-inline constexpr Rgba kGuide{{0.55f, 0.55f, 0.60f, 1.0f}};     ///< construction lines
+inline constexpr Rgba kNorth{{0.93f, 0.45f, 0.13f, 1.0f}};       ///< q0 ≥ 0
+inline constexpr Rgba kSouth{{0.16f, 0.42f, 0.86f, 1.0f}};       ///< q0 < 0
+inline constexpr Rgba kAxisX{{0.86f, 0.16f, 0.14f, 1.0f}};       ///< x, T
+inline constexpr Rgba kAxisY{{0.18f, 0.66f, 0.22f, 1.0f}};       ///< y, N or U
+inline constexpr Rgba kAxisZ{{0.16f, 0.34f, 0.90f, 1.0f}};       ///< z, B or V
+inline constexpr Rgba kInk{{0.12f, 0.12f, 0.14f, 1.0f}};         ///< text and guide lines
+inline constexpr Rgba kGuide{{0.55f, 0.55f, 0.60f, 1.0f}};       ///< construction lines
 inline constexpr Rgba kReference{{0.62f, 0.70f, 0.85f, 0.22f}};  ///< translucent spheres and balls
 inline constexpr Rgba kBackground{{1.0f, 1.0f, 1.0f, 1.0f}};
 inline constexpr Rgba kHighlight{{0.85f, 0.10f, 0.55f, 1.0f}};  ///< the current point

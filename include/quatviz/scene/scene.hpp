@@ -67,7 +67,7 @@ struct Label {
   bool screen_space = false;  ///< true: position.x, .y are pixels from the top-left of the panel's
                               ///< content (below its title, if it has one)
   Anchor anchor = Anchor::kCenter;
-  float size = 18.0f;         ///< pixel height
+  float size = 18.0f;  ///< pixel height
   Rgba color = palette::kInk;
   std::string tag;
 };
