@@ -11,7 +11,7 @@ namespace qv::demos {
 
 namespace {
 
-constexpr std::string_view kKindNames[] = {"number", "integer", "toggle", "choice", "colour"};
+constexpr std::string_view kKindNames[] = {"number", "integer", "toggle", "choice", "colour", "keys"};
 
 std::string trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -83,6 +83,11 @@ ParamSpec ParamSpec::color(std::string name, Rgba fallback, std::string help) {
   return ParamSpec{std::move(name), ParamKind::kColor, std::move(help), 0, 1, {}, fallback};
 }
 
+ParamSpec ParamSpec::keys(std::string name, long min_count, long max_count, KeyList fallback, std::string help) {
+  return ParamSpec{std::move(name), ParamKind::kKeys, std::move(help), double(min_count), double(max_count), {},
+                   std::move(fallback)};
+}
+
 Params::Params(std::span<const ParamSpec> specs) : specs_(specs.begin(), specs.end()) {
   for (std::size_t i = 0; i < specs_.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -126,6 +131,7 @@ const std::string& Params::choice(std::string_view name) const {
   return typed<std::string>(*this, name, ParamKind::kChoice);
 }
 Rgba Params::color(std::string_view name) const { return typed<Rgba>(*this, name, ParamKind::kColor); }
+const KeyList& Params::keys(std::string_view name) const { return typed<KeyList>(*this, name, ParamKind::kKeys); }
 
 void Params::set(std::string_view name, const ParamValue& value) {
   const std::size_t i = index(name);
@@ -165,6 +171,22 @@ void Params::set(std::string_view name, const ParamValue& value) {
         if (!(x >= 0 && x <= 1)) throw Error(at + ": colour component " + format(x) + " is outside [0, 1]");
       break;
     }
+    case ParamKind::kKeys: {
+      KeyList& keys = std::get<KeyList>(v);
+      if (double(keys.size()) < s.min || double(keys.size()) > s.max)
+        throw Error(at + ": " + std::to_string(keys.size()) + " keys, but it takes " + range_text(s));
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        Quat<double>& q = keys[k].q;
+        const double n = norm(q);
+        if (!std::isfinite(keys[k].time) || !std::isfinite(n) || !(n > 0))
+          throw Error(at + ": key " + std::to_string(k + 1) + " needs a finite time and a non-zero finite quaternion");
+        q = q * (1 / n);
+        if (k > 0 && !(keys[k].time > keys[k - 1].time))
+          throw Error(at + ": key " + std::to_string(k + 1) + "'s time " + format(keys[k].time) +
+                      " does not follow " + format(keys[k - 1].time));
+      }
+      break;
+    }
     case ParamKind::kToggle:
       break;
   }
@@ -201,6 +223,30 @@ void Params::set_text(std::string_view name, std::string_view raw) {
     case ParamKind::kChoice:
       set(name, t);
       return;
+    case ParamKind::kKeys: {
+      KeyList keys;
+      std::string_view rest = t;
+      while (!rest.empty()) {
+        const std::size_t semi = std::min(rest.find(';'), rest.size());
+        const std::string item = trim(rest.substr(0, semi));
+        rest.remove_prefix(std::min(rest.size(), semi + 1));
+        if (item.empty()) continue;
+        const std::size_t colon = item.find(':');
+        double v[5] = {};
+        bool ok = colon != std::string::npos && parse_number(trim(std::string_view(item).substr(0, colon)), v[0]);
+        std::string_view q = std::string_view(item).substr(colon == std::string::npos ? 0 : colon + 1);
+        for (int k = 1; ok && k < 5; ++k) {
+          const std::size_t comma = std::min(q.find(','), q.size());
+          ok = (k < 4 || comma == q.size()) && parse_double(trim(q.substr(0, comma)), v[k]);
+          q.remove_prefix(std::min(q.size(), comma + 1));
+        }
+        if (!ok)
+          throw Error(at + ": key " + std::to_string(keys.size() + 1) + " '" + item + "' is not t:w,x,y,z");
+        keys.push_back({v[0], Quat<double>{v[1], v[2], v[3], v[4]}});
+      }
+      set(name, keys);
+      return;
+    }
     case ParamKind::kColor: {
       Rgba c{{0, 0, 0, 1}};
       if (!t.empty() && t[0] == '#' && (t.size() == 7 || t.size() == 9)) {
@@ -249,6 +295,13 @@ std::string Params::text(std::string_view name) const {
     case ParamKind::kColor: {
       const Rgba c = std::get<Rgba>(v);
       return format(c[0]) + "," + format(c[1]) + "," + format(c[2]) + "," + format(c[3]);
+    }
+    case ParamKind::kKeys: {
+      std::string out;
+      for (const TimedKey& k : std::get<KeyList>(v))
+        out += (out.empty() ? "" : ";") + format(k.time) + ":" + format(k.q.w) + "," + format(k.q.x) + "," +
+               format(k.q.y) + "," + format(k.q.z);
+      return out;
     }
   }
   return {};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "common.hpp"
 #include "quatviz/core/exp_log.hpp"
@@ -286,69 +287,140 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   return f;
 }
 
-const std::vector<std::string> kAnimationSchemes{"slerp", "bezier",           "catmull-rom", "bspline",
-                                                 "squad", "kochanek-bartels", "min-accel"};
+const std::vector<std::string> kAnimationSchemes{"slerp", "bezier", "catmull-rom", "bspline", "squad",
+                                                 "kochanek-bartels", "min-accel"};
+
+std::vector<std::string> compare_choices() {
+  std::vector<std::string> c{"none"};
+  c.insert(c.end(), kAnimationSchemes.begin(), kAnimationSchemes.end());
+  return c;
+}
+
+// The demo's default keys: six orientations two seconds apart.
+KeyList default_animation_keys() {
+  const auto qs = quaternion_keys();
+  KeyList keys;
+  for (std::size_t i = 0; i < 6; ++i) keys.push_back({2.0 * double(i), qs[i]});
+  return keys;
+}
+
+// One scheme's track through the keys: timed where the scheme takes times, else on the curve's
+// own parameter mapped onto the keys' time span; Bezier uses the first 3m + 1 keys.
+struct Track {
+  std::vector<Quatd> keys;
+  std::vector<double> times;
+  bool timed = false;
+  std::optional<QuatCurve<double>> curve;
+  double t0 = 0, t1 = 1;  // the keys' time span, which the animation runs over
+
+  Quatd at(double t) const { return (*curve)(parameter(t)); }
+  double parameter(double t) const {
+    if (timed) return t;
+    const double a = curve->domain_begin(), b = curve->domain_end();
+    return a + (b - a) * (t - t0) / (t1 - t0);
+  }
+  CurveSample<double> sample(double t) const {
+    CurveSample<double> s = curve->evaluate(parameter(t), 2);
+    if (!timed) {  // per second, not per unit of the curve parameter
+      const double rate = (curve->domain_end() - curve->domain_begin()) / (t1 - t0);
+      s.velocity = s.velocity * rate;
+      s.acceleration = s.acceleration * (rate * rate);
+    }
+    return s;
+  }
+};
+
+Track make_animation_track(const KeyList& keys, const std::string& scheme, const Params& p) {
+  Track track;
+  QuatCurveOptions<double> options;
+  options.spline.scheme = parse_spline_scheme(scheme);
+  options.space = parse_curve_space(p.choice("space"));
+  options.spline.tension = p.number("tension");
+  std::size_t n = keys.size();
+  if (options.spline.scheme == SplineScheme::kBezier) n = (n - 1) / 3 * 3 + 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    track.keys.push_back(keys[i].q);
+    track.times.push_back(keys[i].time);
+  }
+  track.t0 = track.times.front();
+  track.t1 = track.times.back();
+  track.timed = options.spline.scheme != SplineScheme::kBezier && options.spline.scheme != SplineScheme::kBSpline &&
+                options.spline.scheme != SplineScheme::kMinAccel;
+  track.curve.emplace(track.keys, options,
+                      track.timed ? std::span<const double>(track.times) : std::span<const double>());
+  // Open Catmull-Rom-like schemes cover the keys between the first and last; animate over that.
+  if (track.timed) {
+    track.t0 = track.curve->domain_begin();
+    track.t1 = track.curve->domain_end();
+  }
+  return track;
+}
 
 Figure keyframe_animation(const Params& p, double time) {
   const S3View view = read_s3_view(p);
-  const auto keys = quaternion_keys();
-  const std::vector<Quatd> used(keys.begin(), keys.begin() + (p.choice("scheme") == "bezier" ? 7 : 6));
-  std::vector<double> times;
-  for (std::size_t i = 0; i < used.size(); ++i) times.push_back(2.0 * double(i));
-  QuatCurveOptions<double> options;
-  options.spline.scheme = parse_spline_scheme(p.choice("scheme"));
-  options.space = parse_curve_space(p.choice("space"));
-  options.spline.tension = p.number("tension");
-  const bool timed = options.spline.scheme != SplineScheme::kBezier &&
-                     options.spline.scheme != SplineScheme::kBSpline &&
-                     options.spline.scheme != SplineScheme::kMinAccel;
-  const QuatCurve<double> curve(used, options, timed ? std::span<const double>(times) : std::span<const double>());
-  const double a = curve.domain_begin(), b = curve.domain_end();
-  const double now = a + (b - a) * advance(p.number("start"), 1.0 / 12.0, time, 0, 1);
-  const Quatd q = curve(now);
+  const KeyList& keys = p.keys("keys");
+  std::vector<std::pair<std::string, Track>> tracks;
+  tracks.emplace_back(p.choice("scheme"), make_animation_track(keys, p.choice("scheme"), p));
+  if (p.choice("compare") != "none")
+    tracks.emplace_back(p.choice("compare"), make_animation_track(keys, p.choice("compare"), p));
+  const Track& main = tracks[0].second;
+  const double t0 = main.t0, t1 = main.t1;
+  const double now = t0 + (t1 - t0) * advance(p.number("start"), 1.0 / 12.0, time, 0, 1);
 
-  // The flight: the object moves along an arc while it turns; ghosts at the keys.
-  Panel flight =
-      orbit_panel("Flying through the keyframes: " + p.choice("scheme") + ", " + p.choice("space"), 1.5f, 0.4f, 0.5f);
-  // Timed keys sit at their times; the flight spans the first key to the last.
-  const double first = timed ? times.front() : a, last = timed ? times.back() : b;
-  auto place = [&](double x) {
-    const double u = (x - first) / (last - first);
-    return Vec3<float>{{float(2.2 * (u - 0.5)), float(0.5 * std::sin(kPi * u)), 0.0f}};
+  // The flight: the objects move along an arc while they turn; ghosts at the keys.
+  Panel flight = orbit_panel("Flying through the keyframes (" + p.choice("space") + ")", 1.5f, 0.4f, 0.5f);
+  const double k0 = keys.front().time, k1 = keys.back().time;
+  auto place = [&](double t, float lift) {
+    const double u = (t - k0) / (k1 - k0);
+    return Vec3<float>{{float(2.2 * (u - 0.5)), float(0.5 * std::sin(kPi * u)), lift}};
   };
-  std::vector<Vec3<float>> path;
-  for (int i = 0; i <= 100; ++i) path.push_back(place(a + (b - a) * i / 100.0));
-  flight.lines.push_back(polyline(path, palette::kGuide, 1.5f, "path", true));
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const float lift = tracks.size() > 1 ? (k == 0 ? 0.35f : -0.35f) : 0.0f;
+    std::vector<Vec3<float>> path;
+    for (int i = 0; i <= 100; ++i) path.push_back(place(k0 + (k1 - k0) * i / 100.0, lift));
+    flight.lines.push_back(polyline(path, palette::kSeries[1 + k], 1.5f, "path-" + std::to_string(k), true));
+    const Quatd q = tracks[k].second.at(now);
+    flight.meshes.push_back({transformed(aircraft_mesh(0.6f), q, place(now, lift)), {}, 1.0f, true,
+                             k == 0 ? "object" : "compare-object"});
+    for (auto& m : frame_arrows(q, place(now, lift), 0.42f, 0.01f)) flight.meshes.push_back(std::move(m));
+    flight.labels.push_back(screen_label(tracks[k].first, 12, 12.0f + 22.0f * float(k), palette::kSeries[1 + k], 16));
+  }
   if (p.toggle("ghosts"))
-    for (std::size_t i = 0; i < used.size(); ++i) {
-      const double x = timed ? times[i] : a + (b - a) * double(i) / double(used.size() - 1);
-      flight.meshes.push_back(
-          {transformed(aircraft_mesh(0.38f), used[i], place(x)), {}, 0.35f, true, "key-" + std::to_string(i)});
-    }
-  flight.meshes.push_back({transformed(aircraft_mesh(0.6f), q, place(now)), {}, 1.0f, true, "object"});
+    for (std::size_t i = 0; i < keys.size(); ++i)
+      flight.meshes.push_back({transformed(aircraft_mesh(0.38f), keys[i].q, place(keys[i].time, 0)), {}, 0.35f, true,
+                               "key-" + std::to_string(i)});
 
-  Panel ball = ball_panel("Its quaternion curve", view);
-  add_quat_curve(ball, sample_curve_uniform(curve, 400), view, palette::kSeries[1], 3.0f, "curve");
-  add_quat_points(ball, used, view, palette::kInk, 0.035f, "keys");
-  ball.spheres.push_back(points({project(q, view)}, palette::kHighlight, 0.055f, "now"));
-
+  Panel ball = ball_panel("The quaternion curves", view);
+  std::vector<Quatd> key_qs;
+  for (const TimedKey& k : keys) key_qs.push_back(k.q);
+  add_quat_points(ball, key_qs, view, palette::kInk, 0.035f, "keys");
   Panel chart;
   chart.title = "Angular speed and acceleration";
   Chart c;
-  c.x_label = timed ? "time, s" : "curve parameter";
-  Chart::Series speed{"|\u03C9|", {}, {}, palette::kSeries[1], 2.5f},
-      accel{"|\u03B1| / 4", {}, {}, palette::kSeries[0], 1.5f};
+  c.x_label = "time, s";
+  c.y_label = "rad/s, rad/s\u00B2";
   const int n = 400;
-  for (int i = 0; i <= n; ++i) {
-    const double x = a + (b - a) * i / n;
-    const CurveSample<double> s = curve.evaluate(x, 2);
-    speed.x.push_back(float(x));
-    speed.y.push_back(float(norm(s.velocity)));
-    accel.x.push_back(float(x));
-    accel.y.push_back(float(norm(s.acceleration) / 4));
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const Track& track = tracks[k].second;
+    const std::string suffix = tracks.size() > 1 ? " " + tracks[k].first : "";
+    std::vector<Quatd> qs;
+    Chart::Series speed{"|\u03C9|" + suffix, {}, {}, palette::kSeries[1 + k], 2.5f};
+    Chart::Series accel{"|\u03B1| / 4" + suffix, {}, {}, palette::kSeries[1 + k], 1.2f};
+    for (int i = 0; i <= n; ++i) {
+      const double t = t0 + (t1 - t0) * i / n;
+      const CurveSample<double> s = track.sample(t);
+      qs.push_back(s.q);
+      speed.x.push_back(float(t));
+      speed.y.push_back(float(norm(s.velocity)));
+      accel.x.push_back(float(t));
+      accel.y.push_back(float(norm(s.acceleration) / 4));
+    }
+    add_quat_curve(ball, qs, view, palette::kSeries[1 + k], 3.0f, k == 0 ? "curve" : "compare-curve",
+                   tracks.size() > 1 ? HemisphereStyle::kTint : HemisphereStyle::kNorthSouth);
+    ball.spheres.push_back(points({project(track.at(now), view)}, palette::kHighlight, 0.05f, k == 0 ? "now" : "compare-now"));
+    c.series.push_back(std::move(speed));
+    if (p.toggle("acceleration")) c.series.push_back(std::move(accel));
   }
-  c.series = {std::move(speed)};
-  if (p.toggle("acceleration")) c.series.push_back(std::move(accel));
   c.x_markers = {float(now)};
   chart.chart = std::move(c);
   Figure f;
@@ -404,7 +476,10 @@ void register_spline_demos(std::vector<Demo>& out) {
        "An aircraft flown through keyframed orientations by the chosen scheme and space, its quaternion "
        "curve in the ball, and its angular speed and acceleration against time.",
        "Interpolation: keyframe animation, Barr et al.'s optimizing splines",
-       with_s3_view({ParamSpec::choice("scheme", kAnimationSchemes, "catmull-rom", "the interpolation scheme"),
+       with_s3_view({ParamSpec::keys("keys", 4, 64, default_animation_keys(),
+                                     "the keyframes: time (s) and orientation; edit them in the viewer"),
+                     ParamSpec::choice("scheme", kAnimationSchemes, "catmull-rom", "the interpolation scheme"),
+                     ParamSpec::choice("compare", compare_choices(), "none", "a second scheme flown beside the first"),
                      ParamSpec::choice("space", {"sphere", "euclid", "expmap"}, "sphere",
                                        "spherical (Schlag/SLERP), Euclidean (normalized), or exponential map"),
                      ParamSpec::number("tension", -1, 1, 0, "Kochanek–Bartels tension"),

@@ -7,6 +7,7 @@ add_library(quatviz_app STATIC
   frames.cpp
   interp.cpp
   mesh.cpp
+  keyframes.cpp
   render.cpp
   tour.cpp)
 target_include_directories(quatviz_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "keyframes.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/demos/demo.hpp"
 #include "quatviz/gl/renderer.hpp"
@@ -35,6 +36,8 @@ constexpr const char* kRenderHelp =
 Renders one demo of the notes headless (no display needed; Mesa's llvmpipe when there is no GPU).
   --set NAME=VALUE  a parameter of the demo (repeatable; 'quatviz demos DEMO' lists them).
                     Numbers may be written as pi, pi/2, -3pi/4; toggles as on/off.
+  --keys FILE.csv   keyframes for a demo that takes them (columns t,w,x,y,z, as 'quatviz interp'
+                    reads; the viewer saves this form)
   --time T          seconds into the demo's animation (default: the gallery's time)
   --size WxH        pixels (default 1280x960)
   --samples N       MSAA samples (default 4)
@@ -97,8 +100,10 @@ std::vector<std::string_view> take_sets(std::span<const std::string_view> args, 
   return sets;
 }
 
-demos::Params demo_params(const demos::Demo& demo, const std::vector<std::string_view>& sets) {
+demos::Params demo_params(const demos::Demo& demo, const std::vector<std::string_view>& sets,
+                          std::string_view keys_file = {}) {
   demos::Params params = demo.default_params();
+  if (!keys_file.empty()) load_keyframes(params, keys_file);
   for (std::string_view s : sets) {
     try {
       params.assign(s);
@@ -193,9 +198,9 @@ int render_command(std::span<const std::string_view> argv) {
   const demos::Demo& demo = demos::find_demo(argv[0]);
   std::vector<std::string_view> rest;
   const auto sets = take_sets(argv.subspan(1), rest);
-  const Args args("render", rest, {"--time", "--size", "--samples", "--frames", "--fps", "--out"}, {});
+  const Args args("render", rest, {"--time", "--size", "--samples", "--frames", "--fps", "--out", "--keys"}, {});
   if (!args.has("--out")) throw Error("--out FILE.png (or FILE.mp4 with --frames) is required");
-  const demos::Params params = demo_params(demo, sets);
+  const demos::Params params = demo_params(demo, sets, args.text("--keys", ""));
   const double time = args.number("--time", demo.gallery_time);
   if (!std::isfinite(time) || time < 0) throw Error("--time: must be a finite time >= 0");
   const Size size = parse_size(args.text("--size", "1280x960"));
@@ -277,6 +282,9 @@ std::string param_range(const demos::ParamSpec& s) {
     }
     case demos::ParamKind::kColor:
       return "#rrggbb";
+    case demos::ParamKind::kKeys:
+      std::snprintf(buf, sizeof buf, "%ld .. %ld keys", long(s.min), long(s.max));
+      return buf;
   }
   return {};
 }

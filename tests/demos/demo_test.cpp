@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "quatviz/core/error.hpp"
+#include "quatviz/scene/shapes.hpp"
 
 namespace qv::demos {
 namespace {
@@ -75,6 +76,16 @@ TEST(Demos, EveryChoiceAndEveryRangeEndBuilds) {
         case ParamKind::kColor:
           values = {Rgba{{0, 0, 0, 1}}};
           break;
+        case ParamKind::kKeys: {
+          // The fewest keys it takes, and a list with a sign flip and a long gap.
+          const KeyList fallback = std::get<KeyList>(s.fallback);
+          KeyList few(fallback.begin(), fallback.begin() + std::ptrdiff_t(s.min));
+          KeyList flipped = fallback;
+          flipped[1].q = -flipped[1].q;
+          flipped.back().time += 30;
+          values = {few, flipped};
+          break;
+        }
       }
       for (const ParamValue& v : values) {
         Params p = d.default_params();
@@ -97,6 +108,53 @@ TEST(Demos, KeyframeAnimationRunsEverySchemeInEverySpace) {
       ASSERT_NE(curve, nullptr) << scheme << " " << space;
       for (const auto& q : curve->points) EXPECT_LE(norm(q), 1.0f + 1e-5f) << scheme << " " << space;
     }
+}
+
+TEST(KeyframeAnimation, TheObjectPassesThroughEveryTimedKey) {
+  const Demo& d = find_demo("keyframe-animation");
+  Params p = d.default_params();
+  p.assign("keys=0:1,0,0,0; 1:0.9238795,0,0,0.3826834; 2.5:0.7071068,0,0,0.7071068; 4:0.3826834,0,0,0.9238795");
+  p.assign("scheme=catmull-rom");
+  // Catmull-Rom over open ends runs from the second key to the last but one: start = 0 is
+  // key 2 (t = 1), start → 1 is key 3 (t = 2.5; 1 itself wraps to 0); the nose turns 45° and 90°.
+  for (const auto& [start, angle] : {std::pair{0.0, kPi / 4}, std::pair{0.9999, kPi / 2}}) {
+    p.set("start", start);
+    const Figure f = build_scene(d, p, 0);
+    const MeshItem* object = find_mesh(f.panels[0], "object");
+    ASSERT_NE(object, nullptr);
+    // The mesh is the aircraft turned and moved: a difference of two of its vertices, the nose
+    // tip and a tail vertex, turns by the object's rotation (here about z only).
+    const Mesh plain = aircraft_mesh(0.6f);
+    std::size_t tip = 0, tail = 0;
+    for (std::size_t i = 0; i < plain.positions.size(); ++i) {
+      if (plain.positions[i][0] > plain.positions[tip][0]) tip = i;
+      if (plain.positions[i][0] < plain.positions[tail][0]) tail = i;
+    }
+    const Vec3<float> before = plain.positions[tip] - plain.positions[tail];
+    const Vec3<float> after = object->mesh.positions[tip] - object->mesh.positions[tail];
+    const double turned = std::atan2(after[1], after[0]) - std::atan2(before[1], before[0]);
+    EXPECT_NEAR(after[2], before[2], 1e-4) << start;
+    EXPECT_NEAR(turned, angle, 0.02) << start;
+  }
+  const std::string e = [&] {
+    try {
+      p.assign("keys=0:1,0,0,0; 0:1,0,0,0; 1:1,0,0,0; 2:1,0,0,0");
+    } catch (const Error& x) {
+      return std::string(x.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(e.find("key 2's time 0 does not follow 0"), std::string::npos) << e;
+}
+
+TEST(KeyframeAnimation, ComparingTwoSchemesDrawsBoth) {
+  const Demo& d = find_demo("keyframe-animation");
+  Params p = d.default_params();
+  p.assign("compare=squad");
+  const Figure f = build_scene(d, p, 2);
+  EXPECT_NE(find_mesh(f.panels[0], "compare-object"), nullptr);
+  EXPECT_NE(find_line(f.panels[1], "compare-curve"), nullptr);
+  EXPECT_EQ(f.panels[2].chart->series.size(), 4u);
 }
 
 TEST(Demos, ParamsOfAnotherDemoAreRefused) {

@@ -10,15 +10,25 @@
 #include <variant>
 #include <vector>
 
+#include "quatviz/core/quat.hpp"
 #include "quatviz/scene/mesh.hpp"
 
 namespace qv::demos {
 
 /// What kind of value a parameter holds (and so which widget shows it).
-enum class ParamKind { kNumber, kInteger, kToggle, kChoice, kColor };
+enum class ParamKind { kNumber, kInteger, kToggle, kChoice, kColor, kKeys };
+
+/// One key of an orientation track: a time and a unit quaternion.
+struct TimedKey {
+  double time = 0;
+  Quat<double> q{};
+  friend bool operator==(const TimedKey&, const TimedKey&) = default;
+};
+/// A keyframe list, times strictly increasing.
+using KeyList = std::vector<TimedKey>;
 
 /// A parameter's value; the alternative's index is its ParamKind.
-using ParamValue = std::variant<double, long, bool, std::string, Rgba>;
+using ParamValue = std::variant<double, long, bool, std::string, Rgba, KeyList>;
 
 /// One parameter's declaration.
 struct ParamSpec {
@@ -39,6 +49,8 @@ struct ParamSpec {
   static ParamSpec choice(std::string name, std::vector<std::string> choices, std::string fallback, std::string help);
   /// A colour.
   static ParamSpec color(std::string name, Rgba fallback, std::string help);
+  /// A keyframe list of min_count to max_count keys.
+  static ParamSpec keys(std::string name, long min_count, long max_count, KeyList fallback, std::string help);
 };
 
 /// A demo's parameter values, each checked against its declaration.
@@ -58,14 +70,16 @@ class Params {
   bool toggle(std::string_view name) const;
   const std::string& choice(std::string_view name) const;
   Rgba color(std::string_view name) const;
+  const KeyList& keys(std::string_view name) const;
 
-  /// Sets a value (of the declared kind; an integer may be given as a whole double).
-  /// Errors (qv::Error): an unknown name (listing the names), a wrong kind, a value out of
-  /// range or not among the choices, a NaN.
+  /// Sets a value (of the declared kind; an integer may be given as a whole double; keys are
+  /// normalized). Errors (qv::Error): an unknown name (listing the names), a wrong kind, a value
+  /// out of range or not among the choices, a NaN; keys: a count outside the range, times that
+  /// do not increase strictly, a quaternion that is zero or not finite (naming the key).
   void set(std::string_view name, const ParamValue& value);
   /// Parses text for the parameter: numbers as C reads them ("0.5", "-1e-3"; also "pi", "pi/2",
   /// "2pi" and "-pi/4"), integers, toggles as on/off/true/false/1/0/yes/no, choices by name,
-  /// colours as #rrggbb, #rrggbbaa or r,g,b[,a] in [0, 1].
+  /// colours as #rrggbb, #rrggbbaa or r,g,b[,a] in [0, 1], keys as "t:w,x,y,z;t:w,x,y,z;...".
   void set_text(std::string_view name, std::string_view text);
   /// "NAME=VALUE", as `--set` gives it.
   void assign(std::string_view assignment);
@@ -79,7 +93,7 @@ class Params {
   std::vector<ParamValue> values_;
 };
 
-/// "number", "integer", "toggle", "choice", "colour".
+/// "number", "integer", "toggle", "choice", "colour", "keys".
 std::string_view to_string(ParamKind kind) noexcept;
 
 }  // namespace qv::demos
