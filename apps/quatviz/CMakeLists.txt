@@ -9,10 +9,12 @@ add_library(quatviz_app STATIC
   mesh.cpp
   keyframes.cpp
   render.cpp
-  tour.cpp)
+  tour.cpp
+  view.cpp
+  viewer_session.cpp)
 target_include_directories(quatviz_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatviz_app PUBLIC quatviz::core quatviz::scene quatviz::demos quatviz::gl quatviz::platform
-  PRIVATE quatviz_build_flags)
+  PRIVATE glfw quatviz_build_flags)
 
 add_executable(quatviz main.cpp)
 target_link_libraries(quatviz PRIVATE quatviz_app quatviz_build_flags)

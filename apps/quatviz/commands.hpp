@@ -14,6 +14,8 @@ int run_mesh(std::span<const std::string_view> args);
 int run_render(std::span<const std::string_view> args);
 int run_gallery(std::span<const std::string_view> args);
 int run_demos(std::span<const std::string_view> args);
+// The interactive viewer (a window; without a display it says so and returns 2).
+int run_view(std::span<const std::string_view> args);
 // The data tools. With parse_only, a command validates its arguments (throwing qv::Error as it
 // would) and returns 0 before touching any file: the seam the argument fuzzers use.
 int run_interp(std::span<const std::string_view> args);

@@ -25,6 +25,8 @@ constexpr Command kCommands[] = {
     {"convert", "convert rotations between quaternions, matrices, axis-angle, rotation vectors, Euler angles",
      qv::app::run_convert},
     {"project", "project quaternions to R^3 by the parallel or the polar projection", qv::app::run_project},
+    {"view", "open a demo in the interactive viewer (widgets, camera, timeline, keyframe editor)",
+     qv::app::run_view},
     {"demos", "list the demos of the notes and their parameters", qv::app::run_demos},
     {"render", "render a demo headless to PNG, or an animation to MP4 or PNG frames", qv::app::run_render},
     {"gallery", "render every demo into a folder with an index.html", qv::app::run_gallery},

@@ -47,8 +47,7 @@ struct Window::Impl {
 };
 
 Window::Window(const WindowOptions& options) : impl_(std::make_unique<Impl>()) {
-  if (!display_variable_set())
-    throw Error("no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not set)");
+  if (!display_variable_set()) throw Error("no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not set)");
   if (!glfwInit()) throw Error("cannot start GLFW: " + last_glfw_error());
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);

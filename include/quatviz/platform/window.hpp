@@ -26,9 +26,9 @@ struct WindowOptions {
 
 /// The mouse and keyboard as the viewer reads them each frame.
 struct InputState {
-  double cursor_x = 0, cursor_y = 0;    ///< pixels from the window's top-left
+  double cursor_x = 0, cursor_y = 0;  ///< pixels from the window's top-left
   bool left = false, right = false, middle = false;
-  double scroll = 0;                    ///< wheel steps since the last frame
+  double scroll = 0;  ///< wheel steps since the last frame
   bool shift = false, control = false;
 };
 

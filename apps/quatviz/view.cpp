@@ -1,0 +1,492 @@
+// quatviz view: every demo of the notes live in a window: its parameters as widgets, the camera
+// under the mouse, a timeline, a keyframe editor for the spline demos, screenshots, scripts.
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "keyframes.hpp"
+#include "quatviz/core/error.hpp"
+#include "quatviz/core/rotation.hpp"
+#include "quatviz/demos/demo.hpp"
+#include "quatviz/gl/renderer.hpp"
+#include "quatviz/platform/window.hpp"
+#include "viewer_session.hpp"
+
+namespace qv::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kHelp =
+    R"(usage: quatviz view [DEMO] [--set NAME=VALUE ...] [--keys FILE.csv] [--time T] [--size WxH]
+                    [--screenshot FILE.png --frames N] [--script FILE] [--benchmark [--frames N]]
+
+Opens the demo (default s3-projection, the 4D unit vector projection) in a window: its parameters
+as widgets, the camera on the mouse (left drag orbits, right drag pans, the wheel zooms), a
+timeline (space plays and pauses), a keyframe editor for the demos with keyframes, screenshots.
+  --screenshot FILE --frames N  render N frames in a real window, save the last one (the scene,
+                                without the widgets), and exit
+  --script FILE                 run a script of viewer commands (docs/viewer.md), then exit
+  --widgets                     screenshots include the widgets
+  --print-params                on exit, print the parameters as --set flags
+  --benchmark                   frames per second with widgets and no vsync, over --frames N
+                                (default 240); without DEMO, every demo
+Without a display it says so and exits with status 2: use 'quatviz render' or 'quatviz gallery'.
+
+examples:
+  quatviz view keyframe-animation --set scheme=squad --set compare=catmull-rom
+  quatviz view growing-quaternion --set theta=pi --screenshot growing.png --frames 3
+)";
+
+constexpr float kSidebar = 360;  // pixels
+constexpr float kTimeline = 64;
+
+struct Size {
+  int width, height;
+};
+
+Size parse_window_size(std::string_view text) {
+  const std::size_t x = text.find('x');
+  int w = 0, h = 0;
+  auto parse = [](std::string_view s, int& out) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && end == s.data() + s.size();
+  };
+  if (x == std::string_view::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h) || w < 64 ||
+      h < 64 || w > 8192 || h > 8192)
+    throw Error("--size: '" + std::string(text) + "' is not WxH between 64x64 and 8192x8192");
+  return {w, h};
+}
+
+// The figure moved into a rectangle of the framebuffer (fractions of it), leaving the widgets room.
+Figure placed(Figure f, Rect area) {
+  for (Panel& p : f.panels)
+    p.viewport = {area.x + p.viewport.x * area.width, area.y + p.viewport.y * area.height,
+                  p.viewport.width * area.width, p.viewport.height * area.height};
+  return f;
+}
+
+std::optional<std::size_t> panel_at(const Figure& f, float x, float y) {
+  for (std::size_t i = 0; i < f.panels.size(); ++i) {
+    const Rect& r = f.panels[i].viewport;
+    if (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height) return i;
+  }
+  return std::nullopt;
+}
+
+class Viewer {
+ public:
+  Viewer(platform::Window& window, ViewerSession& session, bool show_ui, bool capture_widgets = false)
+      : window_(window), session_(session), show_ui_(show_ui), capture_widgets_(capture_widgets) {}
+
+  // One frame: input, timeline, scene, widgets. With `capture`, the scene alone is drawn over the
+  // whole window and returned.
+  std::optional<gl::Image> frame(double dt, bool capture = false) {
+    const int fw = window_.framebuffer_width(), fh = window_.framebuffer_height();
+    const bool ui = show_ui_ && (!capture || capture_widgets_);
+    const Rect area =
+        ui ? Rect{kSidebar / float(fw), 0, 1 - kSidebar / float(fw), 1 - kTimeline / float(fh)} : Rect{0, 0, 1, 1};
+    if (window_.key_pressed(GLFW_KEY_SPACE) && !ImGui::GetIO().WantCaptureKeyboard)
+      session_.playing = !session_.playing;
+    session_.advance(dt);
+    const Figure base = demos::build_scene(session_.demo(), session_.params(), session_.time);
+    handle_mouse(base, area, fw, fh);
+    const Figure shown = placed(session_.figure(), area);
+    renderer_.draw(shown, fw, fh);
+    std::optional<gl::Image> image;
+    if (capture && !capture_widgets_) image = window_.read_back_buffer();
+    window_.begin_gui_frame();
+    if (ui) widgets(base, fw, fh);
+    window_.render_gui();
+    if (capture && capture_widgets_) image = window_.read_back_buffer();
+    if (capture_requested_) {
+      capture_requested_ = false;
+      save_screenshot();
+    }
+    window_.swap();
+    return image;
+  }
+
+ private:
+  void handle_mouse(const Figure& base, Rect area, int fw, int fh) {
+    const platform::InputState in = window_.input();
+    const float x = float(in.cursor_x) / float(fw), y = float(in.cursor_y) / float(fh);
+    const bool down = in.left || in.right || in.middle;
+    if (!down) {
+      dragging_ = false;
+    } else if (!dragging_ && !window_.gui_wants_mouse()) {
+      // A drag starts on a panel and stays with it.
+      const auto p = panel_at(placed(base, area), x, y);
+      if (p) {
+        dragging_ = true;
+        drag_panel_ = *p;
+        last_x_ = in.cursor_x;
+        last_y_ = in.cursor_y;
+      }
+    }
+    if (dragging_) {
+      const float dx = float(in.cursor_x - last_x_), dy = float(in.cursor_y - last_y_);
+      last_x_ = in.cursor_x;
+      last_y_ = in.cursor_y;
+      const float ph = base.panels[drag_panel_].viewport.height * area.height * float(fh);
+      const float pw = base.panels[drag_panel_].viewport.width * area.width * float(fw);
+      if (in.left && turn_key_ && session_.has_keys() && drag_panel_ == 0)
+        session_.drag_key(session_.figure(), drag_panel_, session_.selected_key, dx, dy, ph);
+      else if (in.left)
+        session_.orbit(base, drag_panel_, dx, dy, ph);
+      else
+        session_.pan(base, drag_panel_, dx, dy, pw, ph);
+    }
+    if (in.scroll != 0 && !window_.gui_wants_mouse())
+      if (const auto p = panel_at(placed(base, area), x, y)) session_.zoom(base, *p, float(in.scroll));
+  }
+
+  void help_for(const std::string& text) {
+    if (ImGui::IsItemHovered()) {
+      ImGui::SetTooltip("%s", text.c_str());
+      help_line_ = text;
+    }
+  }
+
+  void param_widgets() {
+    demos::Params& params = session_.params();
+    for (const demos::ParamSpec& s : params.specs()) {
+      ImGui::PushID(s.name.c_str());
+      switch (s.kind) {
+        case demos::ParamKind::kNumber: {
+          double v = params.number(s.name);
+          if (ImGui::SliderScalar(s.name.c_str(), ImGuiDataType_Double, &v, &s.min, &s.max, "%.3f"))
+            params.set(s.name, std::clamp(v, s.min, s.max));
+          break;
+        }
+        case demos::ParamKind::kInteger: {
+          int v = int(params.integer(s.name));
+          if (ImGui::SliderInt(s.name.c_str(), &v, int(s.min), int(s.max))) params.set(s.name, long(v));
+          break;
+        }
+        case demos::ParamKind::kToggle: {
+          bool v = params.toggle(s.name);
+          if (ImGui::Checkbox(s.name.c_str(), &v)) params.set(s.name, v);
+          break;
+        }
+        case demos::ParamKind::kChoice: {
+          const std::string& current = params.choice(s.name);
+          if (ImGui::BeginCombo(s.name.c_str(), current.c_str())) {
+            for (const std::string& c : s.choices)
+              if (ImGui::Selectable(c.c_str(), c == current)) params.set(s.name, c);
+            ImGui::EndCombo();
+          }
+          break;
+        }
+        case demos::ParamKind::kColor: {
+          Rgba c = params.color(s.name);
+          if (ImGui::ColorEdit4(s.name.c_str(), c.data())) params.set(s.name, c);
+          break;
+        }
+        case demos::ParamKind::kKeys:
+          ImGui::Text("%s: %zu keys (editor below)", s.name.c_str(), params.keys(s.name).size());
+          break;
+      }
+      help_for(s.help);
+      ImGui::PopID();
+    }
+  }
+
+  void camera_widgets(const Figure& base) {
+    if (!ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    camera_panel_ = std::min(camera_panel_, base.panels.size() - 1);
+    if (ImGui::BeginCombo("panel", base.panels[camera_panel_].title.c_str())) {
+      for (std::size_t i = 0; i < base.panels.size(); ++i)
+        if (ImGui::Selectable((std::to_string(i + 1) + ": " + base.panels[i].title).c_str(), i == camera_panel_))
+          camera_panel_ = i;
+      ImGui::EndCombo();
+    }
+    const Figure shown = session_.figure();
+    const bool ortho = shown.panels[camera_panel_].camera.lens == Lens::kOrthographic;
+    if (ImGui::RadioButton("perspective", !ortho)) session_.set_lens(base, camera_panel_, Lens::kPerspective);
+    ImGui::SameLine();
+    if (ImGui::RadioButton("orthographic", ortho)) session_.set_lens(base, camera_panel_, Lens::kOrthographic);
+    const char* axes[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    for (int k = 0; k < 6; ++k) {
+      if (k) ImGui::SameLine();
+      if (ImGui::Button(axes[k])) session_.look_along(base, camera_panel_, k / 2, k % 2 == 1);
+    }
+    help_for("look at the panel along an axis (from its + or - side)");
+    if (ImGui::Button("reset this view")) session_.reset_view(camera_panel_);
+    ImGui::SameLine();
+    if (ImGui::Button("reset all")) session_.reset_view();
+  }
+
+  void key_widgets() {
+    if (!session_.has_keys() || !ImGui::CollapsingHeader("Keyframes", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const demos::KeyList keys = session_.keys();
+    std::size_t& sel = session_.selected_key;
+    sel = std::min(sel, keys.size() - 1);
+    if (ImGui::BeginListBox("##keys", ImVec2(-1, 6 * ImGui::GetTextLineHeightWithSpacing()))) {
+      for (std::size_t i = 0; i < keys.size(); ++i) {
+        char row[160];
+        std::snprintf(row, sizeof row, "%2zu  t=%6.2f  (%.3f, %.3f, %.3f, %.3f)", i + 1, keys[i].time, keys[i].q.w,
+                      keys[i].q.x, keys[i].q.y, keys[i].q.z);
+        if (ImGui::Selectable(row, i == sel)) sel = i;
+      }
+      ImGui::EndListBox();
+    }
+    try {
+      if (ImGui::Button("add")) session_.add_key();
+      ImGui::SameLine();
+      if (ImGui::Button("delete")) session_.delete_key(sel);
+      ImGui::SameLine();
+      if (ImGui::Button("up") && sel > 0) session_.move_key(sel, sel - 1);
+      ImGui::SameLine();
+      if (ImGui::Button("down") && sel + 1 < keys.size()) session_.move_key(sel, sel + 1);
+      double t = keys[sel].time;
+      if (ImGui::InputDouble("time", &t, 0.1, 1.0, "%.3f")) session_.set_key_time(sel, t);
+      // Axis-angle and Euler angles of the selected key, edited live.
+      const AxisAngle<double> aa = to_axis_angle(keys[sel].q);
+      float axis[3] = {float(aa.axis[0]), float(aa.axis[1]), float(aa.axis[2])};
+      float angle = float(aa.angle);
+      bool changed = ImGui::SliderFloat3("axis", axis, -1, 1);
+      changed |= ImGui::SliderFloat("angle", &angle, 0, 2 * std::numbers::pi_v<float>);
+      const Vec3<double> a{{axis[0], axis[1], axis[2]}};
+      if (changed && norm(a) > 1e-6) session_.set_key(sel, from_axis_angle(normalized(a), double(angle)));
+      const EulerSequence zyx = EulerSequence::parse("ZYX");
+      const EulerAngles<double> e = to_euler(session_.keys()[sel].q, zyx);
+      float euler[3] = {float(e.angles[0]), float(e.angles[1]), float(e.angles[2])};
+      if (ImGui::SliderFloat3("yaw pitch roll", euler, -std::numbers::pi_v<float>, std::numbers::pi_v<float>))
+        session_.set_key(sel, from_euler(zyx, Vec3<double>{{euler[0], euler[1], euler[2]}}));
+      help_for("ZYX Euler angles of the key (radians)");
+      ImGui::Checkbox("drag the object to turn this key", &turn_key_);
+      help_for("a virtual trackball: left-drag in the first panel turns the selected key");
+      ImGui::InputText("file", key_path_, sizeof key_path_);
+      if (ImGui::Button("save")) {
+        save_keyframes(session_.keys(), key_path_);
+        status_ = std::string("saved ") + key_path_;
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("load")) {
+        load_keyframes(session_.params(), key_path_);
+        status_ = std::string("loaded ") + key_path_;
+      }
+    } catch (const Error& e) {
+      status_ = e.what();
+    }
+  }
+
+  void widgets(const Figure& base, int fw, int fh) {
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(kSidebar, float(fh)));
+    ImGui::Begin("QuatViz", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    if (ImGui::BeginCombo("demo", session_.demo().name.c_str())) {
+      for (const demos::Demo& d : demos::all_demos())
+        if (ImGui::Selectable(d.name.c_str(), &d == &session_.demo())) session_.select_demo(d);
+      ImGui::EndCombo();
+    }
+    ImGui::TextWrapped("%s", session_.demo().title.c_str());
+    ImGui::TextDisabled("%s", session_.demo().section.c_str());
+    ImGui::TextWrapped("%s", session_.demo().caption.c_str());
+    if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) param_widgets();
+    camera_widgets(base);
+    key_widgets();
+    ImGui::Separator();
+    if (ImGui::Button("screenshot")) capture_requested_ = true;
+    help_for("save the scene (without the widgets) as a PNG in the current folder");
+    ImGui::TextWrapped("%s", help_line_.c_str());
+    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+    ImGui::Text("%.0f fps", ImGui::GetIO().Framerate);
+    ImGui::End();
+
+    ImGui::SetNextWindowPos(ImVec2(kSidebar, float(fh) - kTimeline));
+    ImGui::SetNextWindowSize(ImVec2(float(fw) - kSidebar, kTimeline));
+    ImGui::Begin("timeline", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoTitleBar);
+    const double duration = session_.demo().duration;
+    if (duration > 0) {
+      if (ImGui::Button(session_.playing ? "pause" : "play")) session_.playing = !session_.playing;
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(float(fw) - kSidebar - 420);
+      double t = session_.time;
+      const double zero = 0;
+      if (ImGui::SliderScalar("time", ImGuiDataType_Double, &t, &zero, &duration, "%.2f s")) session_.set_time(t);
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(120);
+      float speed = float(session_.speed);
+      if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.1fx")) session_.speed = speed;
+      ImGui::SameLine();
+      ImGui::Checkbox("loop", &session_.loop);
+    } else {
+      ImGui::TextDisabled("this demo does not move");
+    }
+    ImGui::End();
+  }
+
+  void save_screenshot() {
+    const fs::path path = "quatviz-" + session_.demo().name + "-" + std::to_string(++screenshots_) + ".png";
+    // The scene alone, over the whole window, as `render` would draw it.
+    renderer_.draw(session_.figure(), window_.framebuffer_width(), window_.framebuffer_height());
+    gl::write_png(path, window_.read_back_buffer());
+    status_ = "saved " + fs::absolute(path).string();
+  }
+
+  platform::Window& window_;
+  ViewerSession& session_;
+  gl::Renderer renderer_;
+  bool show_ui_, capture_widgets_;
+  bool dragging_ = false, turn_key_ = false, capture_requested_ = false;
+  std::size_t drag_panel_ = 0, camera_panel_ = 0;
+  double last_x_ = 0, last_y_ = 0;
+  std::string help_line_, status_;
+  char key_path_[512] = "keys.csv";
+  int screenshots_ = 0;
+};
+
+// Runs `frames` frames at a fixed step (scripts and screenshots are repeatable).
+std::optional<gl::Image> run_frames(platform::Window& window, Viewer& viewer, int frames, bool capture_last) {
+  std::optional<gl::Image> image;
+  for (int i = 0; i < frames; ++i) {
+    if (!window.poll()) break;
+    image = viewer.frame(1.0 / 60.0, capture_last && i == frames - 1);
+  }
+  return image;
+}
+
+double benchmark(const demos::Demo& demo, const demos::Params& params, Size size, int frames) {
+  platform::WindowOptions options;
+  options.title = "QuatViz benchmark: " + demo.name;
+  options.width = size.width;
+  options.height = size.height;
+  options.vsync = false;
+  platform::Window window(options);
+  ViewerSession session(demo);
+  session.params() = params;
+  session.playing = demo.duration > 0;
+  Viewer viewer(window, session, true);
+  run_frames(window, viewer, 10, false);  // warm up: font atlas, shaders, first uploads
+  const auto t0 = Clock::now();
+  for (int i = 0; i < frames && window.poll(); ++i) viewer.frame(1.0 / 60.0);
+  return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+int run_view(std::span<const std::string_view> argv) {
+  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  std::string_view name = "s3-projection";
+  bool named = false;
+  if (!argv.empty() && !argv[0].starts_with("--")) {
+    name = argv[0];
+    named = true;
+    argv = argv.subspan(1);
+  }
+  std::vector<std::string_view> rest, sets;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    if (argv[i] == "--set") {
+      if (i + 1 >= argv.size()) throw Error("--set needs NAME=VALUE");
+      sets.push_back(argv[++i]);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  const Args args("view", rest, {"--size", "--screenshot", "--frames", "--script", "--time", "--keys"},
+                  {"--benchmark", "--print-params", "--widgets"});
+  const demos::Demo& demo = demos::find_demo(name);
+  demos::Params params = demo.default_params();
+  if (args.has("--keys")) load_keyframes(params, args.text("--keys", ""));
+  for (std::string_view s : sets) params.assign(s);
+  const Size size = parse_window_size(args.text("--size", "1280x800"));
+  const int frames = int(args.integer("--frames", args.has("--benchmark") ? 240 : 1, 1, 100000));
+  std::vector<std::string> script;
+  if (args.has("--script")) {
+    std::ifstream in{std::string(args.text("--script", ""))};
+    if (!in) throw Error(std::string(args.text("--script", "")) + ": cannot open the script");
+    for (std::string line; std::getline(in, line);) script.push_back(line);
+  }
+  if (args.has("--screenshot")) {
+    const fs::path out{std::string(args.text("--screenshot", ""))};
+    const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+    if (out.extension() != ".png" || !fs::is_directory(dir))
+      throw Error("--screenshot " + out.string() + ": needs a .png in an existing folder");
+  }
+
+  if (!platform::display_available()) {
+    std::fprintf(stderr,
+                 "quatviz view: no display to open a window on; use 'quatviz render %s --out FILE.png' or "
+                 "'quatviz gallery --out DIR' instead\n",
+                 demo.name.c_str());
+    return 2;
+  }
+
+  if (args.has("--benchmark")) {
+    std::vector<const demos::Demo*> which;
+    if (named) {
+      which.push_back(&demo);
+    } else {
+      for (const demos::Demo& d : demos::all_demos()) which.push_back(&d);
+    }
+    std::printf("%-20s %9s %9s  (%dx%d, widgets shown, no vsync, %d frames)\n", "demo", "fps", "ms/frame", size.width,
+                size.height, frames);
+    for (const demos::Demo* d : which) {
+      const double fps = benchmark(*d, d == &demo ? params : d->default_params(), size, frames);
+      std::printf("%-20s %9.1f %9.2f\n", d->name.c_str(), fps, 1000.0 / fps);
+      std::fflush(stdout);
+    }
+    return 0;
+  }
+
+  platform::WindowOptions options;
+  options.title = "QuatViz: " + demo.title;
+  options.width = size.width;
+  options.height = size.height;
+  platform::Window window(options);
+  ViewerSession session(demo);
+  session.params() = params;
+  if (args.has("--time")) session.set_time(args.number("--time", 0));
+  const bool scripted = args.has("--screenshot") || args.has("--script");
+  Viewer viewer(window, session, !args.has("--screenshot") || args.has("--widgets"), args.has("--widgets"));
+
+  int status = 0;
+  if (!script.empty()) {
+    const std::string file(args.text("--script", ""));
+    for (std::size_t i = 0; i < script.size(); ++i) {
+      const ScriptAction a = session.run_script_line(script[i], file + ":" + std::to_string(i + 1));
+      if (a.kind == ScriptAction::kFrames) run_frames(window, viewer, a.frames, false);
+      if (a.kind == ScriptAction::kScreenshot) {
+        const auto image = run_frames(window, viewer, 1, true);
+        if (image) gl::write_png(a.path, *image);
+      }
+    }
+  }
+  if (args.has("--screenshot")) {
+    const auto image = run_frames(window, viewer, frames, true);
+    if (!image) throw Error("the window closed before the screenshot");
+    gl::write_png(std::string(args.text("--screenshot", "")), *image);
+  }
+  if (!scripted) {
+    auto last = Clock::now();
+    while (window.poll()) {
+      const auto now = Clock::now();
+      viewer.frame(std::chrono::duration<double>(now - last).count());
+      last = now;
+    }
+  }
+  if (args.has("--print-params")) std::fputs(session.params_as_flags().c_str(), stdout);
+  return status;
+}
+
+}  // namespace qv::app

@@ -1,0 +1,387 @@
+#include "viewer_session.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "keyframes.hpp"
+#include "quatviz/core/error.hpp"
+#include "quatviz/core/rotation.hpp"
+#include "quatviz/core/sphere.hpp"
+
+namespace qv::app {
+
+namespace {
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// The orbit camera that reproduces a look-at camera (+z up).
+OrbitCamera orbit_from(const Camera& c) {
+  OrbitCamera o;
+  o.target = c.target;
+  const Vec3<float> d = c.eye - c.target;
+  o.distance = std::max(1e-3f, norm(d));
+  o.azimuth = std::atan2(d[0], -d[1]);
+  o.elevation = std::asin(std::clamp(d[2] / o.distance, -1.0f, 1.0f));
+  o.lens = c.lens;
+  o.fov_y = c.lens == Lens::kPerspective ? c.fov_y : 2 * std::atan(c.half_height / o.distance);
+  return o;
+}
+
+// A plane figure: orthographic, looking along ±z.
+bool is_flat(const Camera& c) {
+  const Vec3<float> d = c.eye - c.target;
+  return c.lens == Lens::kOrthographic && std::abs(d[0]) < 1e-4f && std::abs(d[1]) < 1e-4f;
+}
+
+double parse_number(std::string_view s, const std::string& where) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
+    throw Error(where + ": '" + std::string(s) + "' is not a number");
+  return v;
+}
+
+std::size_t parse_index(std::string_view s, std::size_t count, const std::string& where) {
+  const double v = parse_number(s, where);
+  if (v != std::floor(v) || v < 1 || v > double(count))
+    throw Error(where + ": key " + std::string(s) + " does not exist (keys are numbered 1 to " + std::to_string(count) +
+                ")");
+  return std::size_t(v) - 1;
+}
+
+}  // namespace
+
+ViewerSession::ViewerSession(const demos::Demo& demo) : demo_(&demo), params_(demo.default_params()) {
+  select_demo(demo);
+}
+
+void ViewerSession::select_demo(const demos::Demo& demo) {
+  demo_ = &demo;
+  params_ = demo.default_params();
+  time = demo.gallery_time;
+  playing = false;
+  views_.clear();
+  keys_name_ = keyframe_param(params_);
+  selected_key = 0;
+}
+
+void ViewerSession::advance(double seconds) {
+  if (!playing || demo_->duration <= 0) return;
+  double t = time + seconds * speed;
+  if (loop) {
+    t = std::fmod(t, demo_->duration);
+    if (t < 0) t += demo_->duration;
+  } else if (t >= demo_->duration || t <= 0) {
+    t = std::clamp(t, 0.0, demo_->duration);
+    playing = false;
+  }
+  time = t;
+}
+
+void ViewerSession::set_time(double t) { time = demo_->duration > 0 ? std::clamp(t, 0.0, demo_->duration) : 0.0; }
+
+Figure ViewerSession::figure() const {
+  Figure f = demos::build_scene(*demo_, params_, time);
+  for (std::size_t i = 0; i < f.panels.size() && i < views_.size(); ++i) {
+    if (!views_[i].changed) continue;
+    f.panels[i].camera = views_[i].flat ? views_[i].plane : views_[i].orbit.to_camera();
+  }
+  return f;
+}
+
+PanelView& ViewerSession::view_for(const Figure& base, std::size_t panel) {
+  if (panel >= base.panels.size()) throw Error("panel " + std::to_string(panel + 1) + " does not exist");
+  if (views_.size() < base.panels.size()) views_.resize(base.panels.size());
+  PanelView& v = views_[panel];
+  if (!v.changed) {
+    const Camera& c = base.panels[panel].camera;
+    v.flat = is_flat(c);
+    v.plane = c;
+    v.orbit = orbit_from(c);
+    v.changed = true;
+  }
+  return v;
+}
+
+void ViewerSession::orbit(const Figure& base, std::size_t panel, float dx, float dy, float height) {
+  PanelView& v = view_for(base, panel);
+  if (v.flat) return;  // a plane figure does not turn
+  const float per_pixel = kPi / std::max(1.0f, height);
+  v.orbit.azimuth -= dx * per_pixel;
+  v.orbit.elevation = std::clamp(v.orbit.elevation + dy * per_pixel, -kPi / 2 + 1e-3f, kPi / 2 - 1e-3f);
+}
+
+void ViewerSession::pan(const Figure& base, std::size_t panel, float dx, float dy, float width, float height) {
+  PanelView& v = view_for(base, panel);
+  const Camera c = v.flat ? v.plane : v.orbit.to_camera();
+  const float half = c.lens == Lens::kOrthographic ? c.half_height : norm(c.eye - c.target) * std::tan(c.fov_y / 2);
+  const float per_pixel = 2 * half / std::max(1.0f, std::min(width, height));
+  const Vec3<float> forward = normalized(c.target - c.eye);
+  Vec3<float> right = cross(forward, c.up);
+  right = norm(right) > 1e-6f ? normalized(right) : Vec3<float>{{1, 0, 0}};
+  const Vec3<float> up = cross(right, forward);
+  const Vec3<float> shift = right * (-dx * per_pixel) + up * (dy * per_pixel);
+  if (v.flat) {
+    v.plane.eye = v.plane.eye + shift;
+    v.plane.target = v.plane.target + shift;
+  } else {
+    v.orbit.target = v.orbit.target + shift;
+  }
+}
+
+void ViewerSession::zoom(const Figure& base, std::size_t panel, float steps) {
+  PanelView& v = view_for(base, panel);
+  const float factor = std::pow(0.9f, steps);
+  if (v.flat)
+    v.plane.half_height = std::clamp(v.plane.half_height * factor, 1e-3f, 1e3f);
+  else
+    v.orbit.distance = std::clamp(v.orbit.distance * factor, 1e-2f, 1e3f);
+}
+
+void ViewerSession::set_lens(const Figure& base, std::size_t panel, Lens lens) {
+  PanelView& v = view_for(base, panel);
+  if (!v.flat) v.orbit.lens = lens;
+}
+
+void ViewerSession::look_along(const Figure& base, std::size_t panel, int axis, bool negative) {
+  PanelView& v = view_for(base, panel);
+  if (v.flat) return;
+  const float limit = kPi / 2 - 1e-3f;
+  // The eye sits on the +axis side (negative: the −axis side) and looks back at the target.
+  switch (axis) {
+    case 0:
+      v.orbit.azimuth = negative ? -kPi / 2 : kPi / 2, v.orbit.elevation = 0;
+      break;
+    case 1:
+      v.orbit.azimuth = negative ? 0 : kPi, v.orbit.elevation = 0;
+      break;
+    default:
+      v.orbit.azimuth = 0, v.orbit.elevation = negative ? -limit : limit;
+      break;
+  }
+}
+
+void ViewerSession::reset_view(std::optional<std::size_t> panel) {
+  if (!panel) {
+    views_.clear();
+  } else if (*panel < views_.size()) {
+    views_[*panel] = PanelView{};
+  }
+}
+
+const demos::KeyList& ViewerSession::keys() const {
+  if (!has_keys()) throw Error("demo " + demo_->name + " has no keyframes");
+  return params_.keys(keys_name_);
+}
+
+void ViewerSession::set_keys(demos::KeyList keys) {
+  params_.set(keys_name_, std::move(keys));
+  selected_key = std::min(selected_key, this->keys().size() - 1);
+}
+
+void ViewerSession::add_key() {
+  demos::KeyList k = keys();
+  const std::size_t i = std::min(selected_key, k.size() - 1);
+  demos::TimedKey added;
+  if (i + 1 < k.size()) {
+    added.time = (k[i].time + k[i + 1].time) / 2;
+    added.q = slerp(k[i].q, k[i + 1].q, 0.5, QuatPath::kShortest);
+  } else {
+    added.time = k[i].time + 1;
+    added.q = k[i].q;
+  }
+  k.insert(k.begin() + std::ptrdiff_t(i + 1), added);
+  set_keys(std::move(k));
+  selected_key = i + 1;
+}
+
+void ViewerSession::delete_key(std::size_t index) {
+  demos::KeyList k = keys();
+  if (index >= k.size()) throw Error("key " + std::to_string(index + 1) + " does not exist");
+  k.erase(k.begin() + std::ptrdiff_t(index));
+  set_keys(std::move(k));  // the parameter's minimum count refuses too few, naming it
+}
+
+void ViewerSession::move_key(std::size_t from, std::size_t to) {
+  demos::KeyList k = keys();
+  if (from >= k.size() || to >= k.size())
+    throw Error("key " + std::to_string(std::max(from, to) + 1) + " does not exist");
+  std::vector<Quat<double>> qs;
+  for (const auto& key : k) qs.push_back(key.q);
+  const Quat<double> moved = qs[from];
+  qs.erase(qs.begin() + std::ptrdiff_t(from));
+  qs.insert(qs.begin() + std::ptrdiff_t(to), moved);
+  for (std::size_t i = 0; i < k.size(); ++i) k[i].q = qs[i];
+  set_keys(std::move(k));
+  selected_key = to;
+}
+
+void ViewerSession::set_key(std::size_t index, const Quat<double>& q) {
+  demos::KeyList k = keys();
+  if (index >= k.size()) throw Error("key " + std::to_string(index + 1) + " does not exist");
+  k[index].q = q;
+  set_keys(std::move(k));
+}
+
+void ViewerSession::set_key_time(std::size_t index, double t) {
+  demos::KeyList k = keys();
+  if (index >= k.size()) throw Error("key " + std::to_string(index + 1) + " does not exist");
+  k[index].time = t;
+  set_keys(std::move(k));
+}
+
+void ViewerSession::drag_key(const Figure& base, std::size_t panel, std::size_t index, float dx, float dy,
+                             float height) {
+  if (panel >= base.panels.size()) throw Error("panel " + std::to_string(panel + 1) + " does not exist");
+  const Camera& c = base.panels[panel].camera;
+  const Vec3<float> forward = normalized(c.target - c.eye);
+  Vec3<float> right = cross(forward, c.up);
+  right = norm(right) > 1e-6f ? normalized(right) : Vec3<float>{{1, 0, 0}};
+  const Vec3<float> up = cross(right, forward);
+  const Vec3<float> axis = up * dx + right * dy;
+  const float length = norm(axis);
+  if (length <= 0) return;
+  const double angle = double(length) * std::numbers::pi / std::max(1.0f, height);
+  const Vec3<double> a{{axis[0] / length, axis[1] / length, axis[2] / length}};
+  set_key(index, from_axis_angle(a, angle) * keys().at(index).q);
+}
+
+ScriptAction ViewerSession::run_script_line(std::string_view line, const std::string& where) {
+  std::vector<std::string> w;
+  {
+    std::istringstream in{std::string(line)};
+    std::string word;
+    while (in >> word) {
+      if (word[0] == '#') break;
+      w.push_back(word);
+    }
+  }
+  ScriptAction action;
+  if (w.empty()) return action;
+  auto need = [&](std::size_t n, const char* usage) {
+    if (w.size() != n) throw Error(where + ": '" + std::string(line) + "': expected " + usage);
+  };
+  try {
+    const std::string& op = w[0];
+    const Figure base = demos::build_scene(*demo_, params_, time);
+    if (op == "demo") {
+      need(2, "demo NAME");
+      select_demo(demos::find_demo(w[1]));
+    } else if (op == "set") {
+      if (w.size() < 3) throw Error("expected set NAME VALUE");
+      std::string value = w[2];
+      for (std::size_t i = 3; i < w.size(); ++i) value += " " + w[i];
+      params_.set_text(w[1], value);
+    } else if (op == "time") {
+      need(2, "time SECONDS");
+      set_time(parse_number(w[1], where));
+    } else if (op == "play" || op == "pause") {
+      need(1, op.c_str());
+      playing = op == "play";
+    } else if (op == "advance") {
+      need(2, "advance SECONDS");
+      const bool was = playing;
+      playing = true;
+      advance(parse_number(w[1], where));
+      playing = was;
+    } else if (op == "speed") {
+      need(2, "speed FACTOR");
+      speed = parse_number(w[1], where);
+    } else if (op == "key") {
+      if (w.size() < 2) throw Error("expected key add|delete|move|axis-angle|euler|time ...");
+      const std::size_t n = keys().size();
+      if (w[1] == "add") {
+        need(2, "key add");
+        add_key();
+      } else if (w[1] == "select") {
+        need(3, "key select I");
+        selected_key = parse_index(w[2], n, where);
+      } else if (w[1] == "delete") {
+        need(3, "key delete I");
+        delete_key(parse_index(w[2], n, where));
+      } else if (w[1] == "move") {
+        need(4, "key move I J");
+        move_key(parse_index(w[2], n, where), parse_index(w[3], n, where));
+      } else if (w[1] == "axis-angle") {
+        need(7, "key axis-angle I X Y Z ANGLE");
+        const Vec3<double> axis{{parse_number(w[3], where), parse_number(w[4], where), parse_number(w[5], where)}};
+        if (!(norm(axis) > 0)) throw Error("the axis is zero");
+        set_key(parse_index(w[2], n, where), from_axis_angle(normalized(axis), parse_number(w[6], where)));
+      } else if (w[1] == "euler") {
+        need(7, "key euler I SEQUENCE A1 A2 A3");
+        const EulerSequence seq = EulerSequence::parse(w[3]);
+        set_key(parse_index(w[2], n, where),
+                from_euler(seq, Vec3<double>{{parse_number(w[4], where), parse_number(w[5], where),
+                                              parse_number(w[6], where)}}));
+      } else if (w[1] == "time") {
+        need(4, "key time I SECONDS");
+        set_key_time(parse_index(w[2], n, where), parse_number(w[3], where));
+      } else if (w[1] == "drag") {
+        need(6, "key drag I PANEL DX DY");
+        const std::size_t panel = std::size_t(parse_number(w[3], where)) - 1;
+        drag_key(base, panel, parse_index(w[2], n, where), float(parse_number(w[4], where)),
+                 float(parse_number(w[5], where)), 480);
+      } else {
+        throw Error("unknown key command '" + w[1] + "'");
+      }
+    } else if (op == "orbit" || op == "pan" || op == "zoom" || op == "lens" || op == "look" || op == "reset") {
+      if (w.size() < 2) throw Error("expected " + op + " PANEL ...");
+      const double p = parse_number(w[1], where);
+      if (p < 1 || p > double(base.panels.size()) || p != std::floor(p))
+        throw Error("panel " + w[1] + " does not exist (1 to " + std::to_string(base.panels.size()) + ")");
+      const std::size_t panel = std::size_t(p) - 1;
+      if (op == "orbit") {
+        need(4, "orbit PANEL DX DY (pixels)");
+        orbit(base, panel, float(parse_number(w[2], where)), float(parse_number(w[3], where)), 480);
+      } else if (op == "pan") {
+        need(4, "pan PANEL DX DY (pixels)");
+        pan(base, panel, float(parse_number(w[2], where)), float(parse_number(w[3], where)), 480, 480);
+      } else if (op == "zoom") {
+        need(3, "zoom PANEL STEPS");
+        zoom(base, panel, float(parse_number(w[2], where)));
+      } else if (op == "lens") {
+        need(3, "lens PANEL perspective|orthographic");
+        if (w[2] != "perspective" && w[2] != "orthographic") throw Error("lens is perspective or orthographic");
+        set_lens(base, panel, w[2] == "perspective" ? Lens::kPerspective : Lens::kOrthographic);
+      } else if (op == "look") {
+        need(3, "look PANEL +x|-x|+y|-y|+z|-z");
+        const std::string& a = w[2];
+        if (a.size() != 2 || (a[0] != '+' && a[0] != '-') || a[1] < 'x' || a[1] > 'z')
+          throw Error("look along +x, -x, +y, -y, +z or -z");
+        look_along(base, panel, a[1] - 'x', a[0] == '-');
+      } else {
+        need(2, "reset PANEL");
+        reset_view(panel);
+      }
+    } else if (op == "frames") {
+      need(2, "frames N");
+      const double n = parse_number(w[1], where);
+      if (n < 1 || n > 100000 || n != std::floor(n)) throw Error("frames takes 1 to 100000");
+      action.kind = ScriptAction::kFrames;
+      action.frames = int(n);
+    } else if (op == "screenshot") {
+      need(2, "screenshot FILE.png");
+      action.kind = ScriptAction::kScreenshot;
+      action.path = w[1];
+    } else {
+      throw Error("unknown command '" + op +
+                  "' (demo, set, time, play, pause, advance, speed, key, orbit, pan, zoom, lens, look, reset, "
+                  "frames, screenshot)");
+    }
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    throw Error(m.rfind(where, 0) == 0 ? m : where + ": " + m);
+  }
+  return action;
+}
+
+std::string ViewerSession::params_as_flags() const {
+  std::string out;
+  for (const auto& s : params_.specs()) out += "--set\n" + s.name + "=" + params_.text(s.name) + "\n";
+  return out;
+}
+
+}  // namespace qv::app

@@ -1,0 +1,102 @@
+#pragma once
+// The viewer's state apart from any window or widget: the demo and its parameters, the timeline,
+// per-panel camera changes (orbit, pan, zoom, lens, looking along an axis), the keyframe editor,
+// and the script commands that drive all of these for tests. The window loop (view.cpp) reads
+// the mouse and ImGui into calls here; tests call them directly.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quatviz/core/quat.hpp"
+#include "quatviz/demos/demo.hpp"
+#include "quatviz/scene/scene.hpp"
+
+namespace qv::app {
+
+// A panel's camera as the user has changed it.
+struct PanelView {
+  bool changed = false;
+  bool flat = false;  // a plane figure: pan and zoom only
+  OrbitCamera orbit;  // 3D panels
+  Camera plane;       // flat panels
+};
+
+// What a script line asks the window loop to do.
+struct ScriptAction {
+  enum Kind { kNone, kFrames, kScreenshot } kind = kNone;
+  int frames = 0;
+  std::string path;
+};
+
+class ViewerSession {
+ public:
+  explicit ViewerSession(const demos::Demo& demo);
+
+  const demos::Demo& demo() const noexcept { return *demo_; }
+  demos::Params& params() noexcept { return params_; }
+  const demos::Params& params() const noexcept { return params_; }
+  // Switches demo: its default parameters, the timeline at its gallery time, cameras reset.
+  void select_demo(const demos::Demo& demo);
+
+  // The timeline.
+  double time = 0;
+  double speed = 1;
+  bool playing = false;
+  bool loop = true;
+  // Moves the timeline by `seconds` of wall time (times speed) when playing: wraps when looping,
+  // else stops at the end.
+  void advance(double seconds);
+  // Sets the time, clamped to the demo's loop.
+  void set_time(double t);
+
+  // The demo's figure now, with the user's camera changes applied.
+  Figure figure() const;
+
+  // Camera changes to panel `panel` of `base` (the figure as the demo builds it), in pixels of
+  // a panel of width × height: orbit by a drag, pan by a drag, zoom by wheel steps.
+  void orbit(const Figure& base, std::size_t panel, float dx, float dy, float height);
+  void pan(const Figure& base, std::size_t panel, float dx, float dy, float width, float height);
+  void zoom(const Figure& base, std::size_t panel, float steps);
+  void set_lens(const Figure& base, std::size_t panel, Lens lens);
+  // Looks at the panel's target along −axis (axis 0, 1, 2; negative: from the other side).
+  void look_along(const Figure& base, std::size_t panel, int axis, bool negative);
+  // Undoes the changes to one panel, or to all.
+  void reset_view(std::optional<std::size_t> panel = std::nullopt);
+  const std::vector<PanelView>& views() const noexcept { return views_; }
+
+  // The keyframe editor, for demos with a keys parameter.
+  bool has_keys() const { return !keys_name_.empty(); }
+  const demos::KeyList& keys() const;
+  std::size_t selected_key = 0;
+  // Adds a key after the selected one (half-way in time and orientation to the next, or a
+  // second past the last), and selects it.
+  void add_key();
+  void delete_key(std::size_t index);
+  // Moves a key's orientation to another place in the list (times stay where they are).
+  void move_key(std::size_t from, std::size_t to);
+  void set_key(std::size_t index, const Quat<double>& q);
+  void set_key_time(std::size_t index, double time);
+  // Turns a key by a virtual-trackball drag in a panel (pixels; the panel's camera gives the
+  // axes): dragging right turns it about the view's up direction, dragging down about its right.
+  void drag_key(const Figure& base, std::size_t panel, std::size_t index, float dx, float dy, float height);
+
+  // Runs one script line (see docs/viewer.md); errors name `where` (file:line).
+  ScriptAction run_script_line(std::string_view line, const std::string& where);
+
+  // The parameters as --set NAME=VALUE arguments, one per line (what `render` reads back).
+  std::string params_as_flags() const;
+
+ private:
+  PanelView& view_for(const Figure& base, std::size_t panel);
+  void set_keys(demos::KeyList keys);
+
+  const demos::Demo* demo_;
+  demos::Params params_;
+  std::vector<PanelView> views_;
+  std::string keys_name_;
+};
+
+}  // namespace qv::app
