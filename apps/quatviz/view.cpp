@@ -33,7 +33,8 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kHelp =
     R"(usage: quatviz view [DEMO] [--set NAME=VALUE ...] [--keys FILE.csv] [--time T] [--size WxH]
-                    [--screenshot FILE.png --frames N] [--script FILE] [--benchmark [--frames N]]
+                    [--samples N] [--screenshot FILE.png --frames N] [--script FILE]
+                    [--benchmark [--frames N]]
 
 Opens the demo (default s3-projection, the 4D unit vector projection) in a window: its parameters
 as widgets, the camera on the mouse (left drag orbits, right drag pans, the wheel zooms), a
@@ -42,6 +43,7 @@ timeline (space plays and pauses), a keyframe editor for the demos with keyframe
                                 without the widgets), and exit
   --script FILE                 run a script of viewer commands (docs/viewer.md), then exit
   --widgets                     screenshots include the widgets
+  --samples N                   the window's MSAA samples (default 4; 0: none)
   --print-params                on exit, print the parameters as --set flags
   --benchmark                   frames per second with widgets and no vsync, over --frames N
                                 (default 240); without DEMO, every demo
@@ -72,18 +74,12 @@ Size parse_window_size(std::string_view text) {
   return {w, h};
 }
 
-// The figure moved into a rectangle of the framebuffer (fractions of it), leaving the widgets room.
-Figure placed(Figure f, Rect area) {
-  for (Panel& p : f.panels)
-    p.viewport = {area.x + p.viewport.x * area.width, area.y + p.viewport.y * area.height,
-                  p.viewport.width * area.width, p.viewport.height * area.height};
-  return f;
-}
-
-std::optional<std::size_t> panel_at(const Figure& f, float x, float y) {
+// The panel under a point of the window (fractions of it) when the figure is placed in `area`.
+std::optional<std::size_t> panel_at(const Figure& f, Rect area, float x, float y) {
   for (std::size_t i = 0; i < f.panels.size(); ++i) {
     const Rect& r = f.panels[i].viewport;
-    if (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height) return i;
+    const float rx = area.x + r.x * area.width, ry = area.y + r.y * area.height;
+    if (x >= rx && x < rx + r.width * area.width && y >= ry && y < ry + r.height * area.height) return i;
   }
   return std::nullopt;
 }
@@ -103,14 +99,12 @@ class Viewer {
     if (window_.key_pressed(GLFW_KEY_SPACE) && !ImGui::GetIO().WantCaptureKeyboard)
       session_.playing = !session_.playing;
     session_.advance(dt);
-    const Figure base = demos::build_scene(session_.demo(), session_.params(), session_.time);
-    handle_mouse(base, area, fw, fh);
-    const Figure shown = placed(session_.figure(), area);
-    renderer_.draw(shown, fw, fh);
+    handle_mouse(session_.scene(), area, fw, fh);
+    renderer_.draw(session_.shown(area), fw, fh);
     std::optional<gl::Image> image;
     if (capture && !capture_widgets_) image = window_.read_back_buffer();
     window_.begin_gui_frame();
-    if (ui) widgets(base, fw, fh);
+    if (ui) widgets(session_.scene(), fw, fh);
     window_.render_gui();
     if (capture && capture_widgets_) image = window_.read_back_buffer();
     if (capture_requested_) {
@@ -130,7 +124,7 @@ class Viewer {
       dragging_ = false;
     } else if (!dragging_ && !window_.gui_wants_mouse()) {
       // A drag starts on a panel and stays with it.
-      const auto p = panel_at(placed(base, area), x, y);
+      const auto p = panel_at(base, area, x, y);
       if (p) {
         dragging_ = true;
         drag_panel_ = *p;
@@ -145,14 +139,14 @@ class Viewer {
       const float ph = base.panels[drag_panel_].viewport.height * area.height * float(fh);
       const float pw = base.panels[drag_panel_].viewport.width * area.width * float(fw);
       if (in.left && turn_key_ && session_.has_keys() && drag_panel_ == 0)
-        session_.drag_key(session_.figure(), drag_panel_, session_.selected_key, dx, dy, ph);
+        session_.drag_key(session_.shown(area), drag_panel_, session_.selected_key, dx, dy, ph);
       else if (in.left)
         session_.orbit(base, drag_panel_, dx, dy, ph);
       else
         session_.pan(base, drag_panel_, dx, dy, pw, ph);
     }
     if (in.scroll != 0 && !window_.gui_wants_mouse())
-      if (const auto p = panel_at(placed(base, area), x, y)) session_.zoom(base, *p, float(in.scroll));
+      if (const auto p = panel_at(base, area, x, y)) session_.zoom(base, *p, float(in.scroll));
   }
 
   void help_for(const std::string& text) {
@@ -215,8 +209,7 @@ class Viewer {
           camera_panel_ = i;
       ImGui::EndCombo();
     }
-    const Figure shown = session_.figure();
-    const bool ortho = shown.panels[camera_panel_].camera.lens == Lens::kOrthographic;
+    const bool ortho = session_.shown().panels[camera_panel_].camera.lens == Lens::kOrthographic;
     if (ImGui::RadioButton("perspective", !ortho)) session_.set_lens(base, camera_panel_, Lens::kPerspective);
     ImGui::SameLine();
     if (ImGui::RadioButton("orthographic", ortho)) session_.set_lens(base, camera_panel_, Lens::kOrthographic);
@@ -336,7 +329,7 @@ class Viewer {
   void save_screenshot() {
     const fs::path path = "quatviz-" + session_.demo().name + "-" + std::to_string(++screenshots_) + ".png";
     // The scene alone, over the whole window, as `render` would draw it.
-    renderer_.draw(session_.figure(), window_.framebuffer_width(), window_.framebuffer_height());
+    renderer_.draw(session_.shown(), window_.framebuffer_width(), window_.framebuffer_height());
     gl::write_png(path, window_.read_back_buffer());
     status_ = "saved " + fs::absolute(path).string();
   }
@@ -363,21 +356,31 @@ std::optional<gl::Image> run_frames(platform::Window& window, Viewer& viewer, in
   return image;
 }
 
-double benchmark(const demos::Demo& demo, const demos::Params& params, Size size, int frames) {
+// Frames per second of each demo with the widgets shown and no vsync, in one window.
+void benchmark(const std::vector<const demos::Demo*>& which, const demos::Params* first_params, Size size,
+               int frames, int samples) {
   platform::WindowOptions options;
-  options.title = "QuatViz benchmark: " + demo.name;
+  options.title = "QuatViz benchmark";
   options.width = size.width;
   options.height = size.height;
   options.vsync = false;
+  options.samples = samples;
   platform::Window window(options);
-  ViewerSession session(demo);
-  session.params() = params;
-  session.playing = demo.duration > 0;
+  ViewerSession session(*which.front());
   Viewer viewer(window, session, true);
-  run_frames(window, viewer, 10, false);  // warm up: font atlas, shaders, first uploads
-  const auto t0 = Clock::now();
-  for (int i = 0; i < frames && window.poll(); ++i) viewer.frame(1.0 / 60.0);
-  return frames / std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("%-20s %9s %9s  (%dx%d, %d MSAA samples, widgets shown, no vsync, %d frames)\n", "demo", "fps",
+              "ms/frame", size.width, size.height, samples, frames);
+  for (const demos::Demo* d : which) {
+    session.select_demo(*d);
+    if (first_params && d == which.front()) session.params() = *first_params;
+    session.playing = d->duration > 0;
+    run_frames(window, viewer, 10, false);  // warm up: shaders, first uploads
+    const auto t0 = Clock::now();
+    for (int i = 0; i < frames && window.poll(); ++i) viewer.frame(1.0 / 60.0);
+    const double fps = frames / std::chrono::duration<double>(Clock::now() - t0).count();
+    std::printf("%-20s %9.1f %9.2f\n", d->name.c_str(), fps, 1000.0 / fps);
+    std::fflush(stdout);
+  }
 }
 
 }  // namespace
@@ -403,13 +406,14 @@ int run_view(std::span<const std::string_view> argv) {
       rest.push_back(argv[i]);
     }
   }
-  const Args args("view", rest, {"--size", "--screenshot", "--frames", "--script", "--time", "--keys"},
+  const Args args("view", rest, {"--size", "--screenshot", "--frames", "--script", "--time", "--keys", "--samples"},
                   {"--benchmark", "--print-params", "--widgets"});
   const demos::Demo& demo = demos::find_demo(name);
   demos::Params params = demo.default_params();
   if (args.has("--keys")) load_keyframes(params, args.text("--keys", ""));
   for (std::string_view s : sets) params.assign(s);
   const Size size = parse_window_size(args.text("--size", "1280x800"));
+  const int samples = int(args.integer("--samples", 4, 0, 16));
   const int frames = int(args.integer("--frames", args.has("--benchmark") ? 240 : 1, 1, 100000));
   std::vector<std::string> script;
   if (args.has("--script")) {
@@ -439,18 +443,13 @@ int run_view(std::span<const std::string_view> argv) {
     } else {
       for (const demos::Demo& d : demos::all_demos()) which.push_back(&d);
     }
-    std::printf("%-20s %9s %9s  (%dx%d, widgets shown, no vsync, %d frames)\n", "demo", "fps", "ms/frame", size.width,
-                size.height, frames);
-    for (const demos::Demo* d : which) {
-      const double fps = benchmark(*d, d == &demo ? params : d->default_params(), size, frames);
-      std::printf("%-20s %9.1f %9.2f\n", d->name.c_str(), fps, 1000.0 / fps);
-      std::fflush(stdout);
-    }
+    benchmark(which, named ? &params : nullptr, size, frames, samples);
     return 0;
   }
 
   platform::WindowOptions options;
   options.title = "QuatViz: " + demo.title;
+  options.samples = samples;
   options.width = size.width;
   options.height = size.height;
   platform::Window window(options);

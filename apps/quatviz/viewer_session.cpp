@@ -83,6 +83,35 @@ void ViewerSession::advance(double seconds) {
 
 void ViewerSession::set_time(double t) { time = demo_->duration > 0 ? std::clamp(t, 0.0, demo_->duration) : 0.0; }
 
+const Figure& ViewerSession::scene() {
+  if (!scene_ || scene_demo_ != demo_ || scene_time_ != time || !scene_params_ || !(*scene_params_ == params_)) {
+    scene_ = demos::build_scene(*demo_, params_, time);
+    scene_demo_ = demo_;
+    scene_time_ = time;
+    scene_params_ = params_;
+    shown_stale_ = true;
+  }
+  return *scene_;
+}
+
+const Figure& ViewerSession::shown(Rect area) {
+  const Figure& base = scene();
+  if (shown_stale_ || !shown_ || shown_->panels.size() != base.panels.size()) {
+    shown_ = base;
+    shown_stale_ = false;
+  }
+  for (std::size_t i = 0; i < base.panels.size(); ++i) {
+    const Panel& from = base.panels[i];
+    Panel& to = shown_->panels[i];
+    to.camera = i < views_.size() && views_[i].changed
+                    ? (views_[i].flat ? views_[i].plane : views_[i].orbit.to_camera())
+                    : from.camera;
+    to.viewport = {area.x + from.viewport.x * area.width, area.y + from.viewport.y * area.height,
+                   from.viewport.width * area.width, from.viewport.height * area.height};
+  }
+  return *shown_;
+}
+
 Figure ViewerSession::figure() const {
   Figure f = demos::build_scene(*demo_, params_, time);
   for (std::size_t i = 0; i < f.panels.size() && i < views_.size(); ++i) {

@@ -52,7 +52,13 @@ class ViewerSession {
   // Sets the time, clamped to the demo's loop.
   void set_time(double t);
 
-  // The demo's figure now, with the user's camera changes applied.
+  // The demo's figure now, as the demo builds it: built again only when the demo, its
+  // parameters or the time change.
+  const Figure& scene();
+  // The figure to draw: the scene with the user's camera changes applied and its panels placed
+  // in `area` (fractions of the window). Kept and updated in place, so a frame copies nothing.
+  const Figure& shown(Rect area = {});
+  // A fresh build with the camera changes applied (tests).
   Figure figure() const;
 
   // Camera changes to panel `panel` of `base` (the figure as the demo builds it), in pixels of
@@ -95,6 +101,12 @@ class ViewerSession {
 
   const demos::Demo* demo_;
   demos::Params params_;
+  // The scene cache and what it was built from; the shown copy and the area it was placed in.
+  std::optional<Figure> scene_, shown_;
+  std::optional<demos::Params> scene_params_;
+  const demos::Demo* scene_demo_ = nullptr;
+  double scene_time_ = 0;
+  bool shown_stale_ = true;
   std::vector<PanelView> views_;
   std::string keys_name_;
 };

@@ -1,6 +1,7 @@
 #include "quatviz/gl/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -114,8 +115,15 @@ std::filesystem::path default_font_path() {
 struct Renderer::Impl {
   GLuint mesh_program = 0, line_program = 0, text_program = 0;
   Stream mesh_stream, line_stream, text_stream;
-  GLuint sphere_vao = 0, sphere_vbo = 0, sphere_ebo = 0, instance_vbo = 0;
-  GLsizei sphere_index_count = 0;
+  // The unit sphere at three levels of detail, chosen by the on-screen radius: llvmpipe draws a
+  // few million triangles a second, so small spheres must be cheap.
+  struct SphereLod {
+    GLuint vao = 0, vbo = 0, ebo = 0;
+    GLsizei index_count = 0;
+    float max_pixels = 0;  // use this level up to this on-screen radius
+  };
+  std::array<SphereLod, 3> spheres{};
+  GLuint instance_vbo = 0;
   GLuint atlas_texture = 0;
   std::unique_ptr<FontAtlas> font;
   // The offscreen targets, kept between renders of one size.
@@ -184,47 +192,89 @@ struct Renderer::Impl {
     glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), opacity);
     glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), lit ? 1 : 0);
     glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
-    glBindVertexArray(sphere_vao);
+    // The largest on-screen radius among (the first 64 of) the spheres picks the level.
+    float pixels = 0;
+    for (std::size_t i = 0; i < std::min<std::size_t>(centers.size(), 64); ++i) {
+      const float r = radii.size() == 1 ? radii[0] : radii[i];
+      const float depth = orthographic ? 1.0f : std::max(1e-3f, -view.transform(centers[i])[2]);
+      pixels = std::max(pixels, r * projection(1, 1) * panel_height / 2 / depth);
+    }
+    const SphereLod* lod = &spheres.back();
+    for (const SphereLod& l : spheres)
+      if (pixels <= l.max_pixels) {
+        lod = &l;
+        break;
+      }
+    glBindVertexArray(lod->vao);
     glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(inst.size() * sizeof(float)), inst.data(), GL_STREAM_DRAW);
-    glDrawElementsInstanced(GL_TRIANGLES, sphere_index_count, GL_UNSIGNED_INT, nullptr, GLsizei(centers.size()));
+    glDrawElementsInstanced(GL_TRIANGLES, lod->index_count, GL_UNSIGNED_INT, nullptr, GLsizei(centers.size()));
   }
 
   // Lines in the current camera (3D) or, with pixel_space, in the panel's pixels (y down).
+  // Wide lines: each segment becomes a screen-space quad, built here on the CPU (llvmpipe runs
+  // geometry shaders slowly), one pixel wider than the line so the fragment shader can fade its
+  // edges, and extended by half its width at both ends so joints have no gaps.
   void draw_lines(std::span<const Polyline> lines, float depth_bias) {
+    const Mat4f clip = projection * view;
+    const float hx = panel_width / 2, hy = panel_height / 2;
     std::vector<float> v;
     std::vector<GLuint> idx;
     for (const Polyline& l : lines) {
-      if (l.points.size() < 2) continue;
-      const auto first = GLuint(v.size() / 10);
-      float arc = 0;
-      for (std::size_t i = 0; i < l.points.size(); ++i) {
-        if (i > 0) arc += norm(l.points[i] - l.points[i - 1]);
-        const auto& p = l.points[i];
-        const Rgba& c = l.colors.size() == 1 ? l.colors[0] : l.colors[i];
-        const float w = l.widths.size() == 1 ? l.widths[0] : l.widths[i];
-        v.insert(v.end(), {p[0], p[1], p[2], c[0], c[1], c[2], c[3], w, arc, l.dashed ? 0.06f : 0.0f});
+      const std::size_t n = l.points.size();
+      if (n < 2) continue;
+      std::vector<Vec4<float>> c(n);
+      std::vector<float> arc(n, 0.0f);
+      for (std::size_t i = 0; i < n; ++i) {
+        c[i] = clip.transform(l.points[i]);
+        if (i > 0) arc[i] = arc[i - 1] + norm(l.points[i] - l.points[i - 1]);
       }
-      for (std::size_t i = 0; i + 1 < l.points.size(); ++i)
-        idx.insert(idx.end(), {first + GLuint(i), first + GLuint(i) + 1});
-      if (l.closed) idx.insert(idx.end(), {first + GLuint(l.points.size() - 1), first});
+      const float dash = l.dashed ? 0.06f : 0.0f;
+      const std::size_t segments = l.closed ? n : n - 1;
+      for (std::size_t s = 0; s < segments; ++s) {
+        const std::size_t ends[2] = {s, (s + 1) % n};
+        const Vec4<float>& p0 = c[ends[0]];
+        const Vec4<float>& p1 = c[ends[1]];
+        if (p0[3] <= 1e-5f || p1[3] <= 1e-5f) continue;  // behind the eye
+        float dx = (p1[0] / p1[3] - p0[0] / p0[3]) * hx, dy = (p1[1] / p1[3] - p0[1] / p0[3]) * hy;
+        const float len = std::hypot(dx, dy);
+        if (len > 1e-6f) {
+          dx /= len;
+          dy /= len;
+        } else {
+          dx = 1;
+          dy = 0;
+        }
+        const auto base = GLuint(v.size() / 12);
+        for (int e = 0; e < 2; ++e) {
+          const std::size_t i = ends[e];
+          const Vec4<float>& p = c[i];
+          const Rgba& color = l.colors.size() == 1 ? l.colors[0] : l.colors[i];
+          const float half = 0.5f * (l.widths.size() == 1 ? l.widths[0] : l.widths[i]), w = half + 1.0f;
+          const float ex = dx * w * (e == 0 ? -1.0f : 1.0f), ey = dy * w * (e == 0 ? -1.0f : 1.0f);
+          const float segment_arc = l.closed && e == 1 && ends[1] == 0 ? arc[n - 1] + norm(l.points[0] - l.points[n - 1]) : arc[i];
+          for (int side = -1; side <= 1; side += 2) {
+            const float ox = (-dy * float(side) * w + ex) / hx, oy = (dx * float(side) * w + ey) / hy;
+            v.insert(v.end(), {p[0] + ox * p[3], p[1] + oy * p[3], p[2] - depth_bias * p[3], p[3], color[0], color[1],
+                               color[2], color[3], segment_arc, dash, float(side) * w, half});
+          }
+        }
+        idx.insert(idx.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
+      }
     }
     if (idx.empty()) return;
     glUseProgram(line_program);
-    set_camera_uniforms(line_program);
-    glUniform2f(glGetUniformLocation(line_program, "u_viewport"), panel_width, panel_height);
-    glUniform1f(glGetUniformLocation(line_program, "u_depth_bias"), depth_bias);
     glBindVertexArray(line_stream.vao);
     glBindBuffer(GL_ARRAY_BUFFER, line_stream.vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
-    attribute(0, 3, 10, 0);
-    attribute(1, 4, 10, 3);
-    attribute(2, 1, 10, 7);
-    attribute(3, 1, 10, 8);
-    attribute(4, 1, 10, 9);
+    attribute(0, 4, 12, 0);
+    attribute(1, 4, 12, 4);
+    attribute(2, 2, 12, 8);
+    attribute(3, 2, 12, 10);
+    glDisableVertexAttribArray(4);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_stream.ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), GL_STREAM_DRAW);
-    glDrawElements(GL_LINES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
   }
 
   float text_width(const std::u32string& text, float size) const {
@@ -534,36 +584,42 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   Impl& r = *impl_;
   r.font = std::make_unique<FontAtlas>(options.font.empty() ? default_font_path() : options.font);
   r.mesh_program = link("mesh", shaders::kMeshVertex, shaders::kMeshFragment);
-  r.line_program = link("line", shaders::kLineVertex, shaders::kLineFragment, shaders::kLineGeometry);
+  r.line_program = link("line", shaders::kLineVertex, shaders::kLineFragment);
   r.text_program = link("text", shaders::kTextVertex, shaders::kTextFragment);
   r.mesh_stream.create();
   r.line_stream.create();
   r.text_stream.create();
 
-  // The unit sphere every Spheres point and reference sphere instances.
-  const Mesh unit = sphere_mesh({}, 1.0f, 64, 32);
-  std::vector<float> v;
-  for (std::size_t i = 0; i < unit.positions.size(); ++i)
-    v.insert(v.end(), {unit.positions[i][0], unit.positions[i][1], unit.positions[i][2], unit.normals[i][0],
-                       unit.normals[i][1], unit.normals[i][2]});
-  glGenVertexArrays(1, &r.sphere_vao);
-  glGenBuffers(1, &r.sphere_vbo);
-  glGenBuffers(1, &r.sphere_ebo);
+  // The unit sphere every Spheres point and reference sphere instances, at three levels.
   glGenBuffers(1, &r.instance_vbo);
-  glBindVertexArray(r.sphere_vao);
-  glBindBuffer(GL_ARRAY_BUFFER, r.sphere_vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
-  attribute(0, 3, 6, 0);
-  attribute(1, 3, 6, 3);
-  glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
-  attribute(3, 4, 8, 0);
-  attribute(4, 4, 8, 4);
-  glVertexAttribDivisor(3, 1);
-  glVertexAttribDivisor(4, 1);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r.sphere_ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(unit.triangles.size() * sizeof(unit.triangles[0])),
-               unit.triangles.data(), GL_STATIC_DRAW);
-  r.sphere_index_count = GLsizei(unit.triangles.size() * 3);
+  const int slices[3] = {12, 24, 40};
+  const float max_pixels[3] = {10, 40, 1e9f};
+  for (int level = 0; level < 3; ++level) {
+    Impl::SphereLod& lod = r.spheres[std::size_t(level)];
+    const Mesh unit = sphere_mesh({}, 1.0f, slices[level], slices[level] / 2);
+    std::vector<float> v;
+    for (std::size_t i = 0; i < unit.positions.size(); ++i)
+      v.insert(v.end(), {unit.positions[i][0], unit.positions[i][1], unit.positions[i][2], unit.normals[i][0],
+                         unit.normals[i][1], unit.normals[i][2]});
+    glGenVertexArrays(1, &lod.vao);
+    glGenBuffers(1, &lod.vbo);
+    glGenBuffers(1, &lod.ebo);
+    glBindVertexArray(lod.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, lod.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
+    attribute(0, 3, 6, 0);
+    attribute(1, 3, 6, 3);
+    glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
+    attribute(3, 4, 8, 0);
+    attribute(4, 4, 8, 4);
+    glVertexAttribDivisor(3, 1);
+    glVertexAttribDivisor(4, 1);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lod.ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(unit.triangles.size() * sizeof(unit.triangles[0])),
+                 unit.triangles.data(), GL_STATIC_DRAW);
+    lod.index_count = GLsizei(unit.triangles.size() * 3);
+    lod.max_pixels = max_pixels[level];
+  }
   glBindVertexArray(0);
 
   glGenTextures(1, &r.atlas_texture);
@@ -583,9 +639,11 @@ Renderer::~Renderer() {
   r.release_target();
   glDeleteTextures(1, &r.atlas_texture);
   glDeleteBuffers(1, &r.instance_vbo);
-  glDeleteBuffers(1, &r.sphere_ebo);
-  glDeleteBuffers(1, &r.sphere_vbo);
-  glDeleteVertexArrays(1, &r.sphere_vao);
+  for (Impl::SphereLod& lod : r.spheres) {
+    glDeleteBuffers(1, &lod.ebo);
+    glDeleteBuffers(1, &lod.vbo);
+    glDeleteVertexArrays(1, &lod.vao);
+  }
   r.text_stream.destroy();
   r.line_stream.destroy();
   r.mesh_stream.destroy();

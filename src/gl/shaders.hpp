@@ -37,79 +37,54 @@ in vec4 v_color;
 uniform bool u_lit;
 uniform bool u_orthographic;
 out vec4 frag_color;
+// Powers by squaring: llvmpipe evaluates pow() as exp(log()), several times dearer per pixel.
+float pow48(float x) { float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8; return x16 * x16 * x16; }
 void main() {
   if (!u_lit) { frag_color = v_color; return; }
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   vec3 v = u_orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-v_eye);
-  vec3 key = normalize(vec3(0.35, 0.55, 1.0));
-  vec3 fill = normalize(vec3(-0.6, -0.25, 0.5));
+  const vec3 key = vec3(0.2983, 0.4688, 0.8312);    // normalize(0.35, 0.55, 1.0)
+  const vec3 fill = vec3(-0.7288, -0.3037, 0.6074);  // normalize(-0.6, -0.25, 0.5)
   float diffuse = max(dot(n, key), 0.0);
   float fill_light = 0.22 * max(dot(n, fill), 0.0);
-  float rim = 0.10 * pow(1.0 - max(dot(n, v), 0.0), 2.0);
-  float specular = 0.30 * pow(max(dot(n, normalize(key + v)), 0.0), 48.0);
+  float edge = 1.0 - max(dot(n, v), 0.0);
+  float rim = 0.10 * edge * edge;
+  float specular = 0.30 * pow48(max(dot(n, normalize(key + v)), 0.0));
   vec3 rgb = v_color.rgb * (0.30 + 0.62 * diffuse + fill_light) + vec3(specular + rim);
   frag_color = vec4(min(rgb, vec3(1.0)), min(1.0, v_color.a + specular * v_color.a));
 }
 )";
 
-// Wide lines: each segment becomes a screen-space quad u_viewport-aware, extended by half its
-// width at both ends so joints have no gaps; dashes from the world arc length.
+// Wide lines: the renderer expands each segment into a screen-space quad on the CPU (clip
+// coordinates in, so nothing is transformed here); the fragment shader fades the outer pixel
+// by its distance across the line and cuts world-length dashes.
 inline constexpr const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
+layout(location = 0) in vec4 a_clip;
 layout(location = 1) in vec4 a_color;
-layout(location = 2) in float a_width;
-layout(location = 3) in float a_arc;
-layout(location = 4) in float a_dash;
-uniform mat4 u_view;
-uniform mat4 u_projection;
-out VS { vec4 color; float width; float arc; float dash; } v_out;
+layout(location = 2) in vec2 a_arc_dash;
+layout(location = 3) in vec2 a_across_half;
+out vec4 v_color;
+out vec2 v_arc_dash;
+out vec2 v_across_half;
 void main() {
-  v_out.color = a_color;
-  v_out.width = a_width;
-  v_out.arc = a_arc;
-  v_out.dash = a_dash;
-  gl_Position = u_projection * (u_view * vec4(a_position, 1.0));
-}
-)";
-
-inline constexpr const char* kLineGeometry = R"(#version 330 core
-layout(lines) in;
-layout(triangle_strip, max_vertices = 4) out;
-in VS { vec4 color; float width; float arc; float dash; } g_in[];
-out GS { vec4 color; float arc; float dash; } g_out;
-uniform vec2 u_viewport;
-uniform float u_depth_bias;
-void main() {
-  vec4 p[2] = vec4[2](gl_in[0].gl_Position, gl_in[1].gl_Position);
-  if (p[0].w <= 1e-5 || p[1].w <= 1e-5) return;
-  vec2 half_viewport = 0.5 * u_viewport;
-  vec2 d = (p[1].xy / p[1].w - p[0].xy / p[0].w) * half_viewport;
-  float len = length(d);
-  vec2 dir = len > 1e-6 ? d / len : vec2(1.0, 0.0);
-  vec2 normal = vec2(-dir.y, dir.x);
-  for (int i = 0; i < 2; ++i) {
-    float w = 0.5 * g_in[i].width;
-    vec2 extend = dir * w * (i == 0 ? -1.0 : 1.0);
-    for (int side = -1; side <= 1; side += 2) {
-      vec2 offset = (normal * float(side) * w + extend) / half_viewport;
-      gl_Position = vec4(p[i].xy + offset * p[i].w, p[i].z - u_depth_bias * p[i].w, p[i].w);
-      g_out.color = g_in[i].color;
-      g_out.arc = g_in[i].arc;
-      g_out.dash = g_in[i].dash;
-      EmitVertex();
-    }
-  }
-  EndPrimitive();
+  v_color = a_color;
+  v_arc_dash = a_arc_dash;
+  v_across_half = a_across_half;
+  gl_Position = a_clip;
 }
 )";
 
 inline constexpr const char* kLineFragment = R"(#version 330 core
-in GS { vec4 color; float arc; float dash; } f_in;
+in vec4 v_color;
+in vec2 v_arc_dash;
+in vec2 v_across_half;
 out vec4 frag_color;
 void main() {
-  if (f_in.dash > 0.0 && fract(f_in.arc / f_in.dash) > 0.55) discard;
-  frag_color = f_in.color;
+  if (v_arc_dash.y > 0.0 && fract(v_arc_dash.x / v_arc_dash.y) > 0.55) discard;
+  float coverage = clamp(v_across_half.y + 0.5 - abs(v_across_half.x), 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  frag_color = vec4(v_color.rgb, v_color.a * coverage);
 }
 )";
 

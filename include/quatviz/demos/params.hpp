@@ -87,6 +87,14 @@ class Params {
   /// The value as text that set_text reads back to the same value.
   std::string text(std::string_view name) const;
 
+  /// The same parameters with the same values.
+  friend bool operator==(const Params& a, const Params& b) noexcept {
+    if (a.values_ != b.values_ || a.specs_.size() != b.specs_.size()) return false;
+    for (std::size_t i = 0; i < a.specs_.size(); ++i)
+      if (a.specs_[i].name != b.specs_[i].name) return false;
+    return true;
+  }
+
  private:
   std::size_t index(std::string_view name) const;
   std::vector<ParamSpec> specs_;
