@@ -137,17 +137,17 @@ Figure torus_knot_frames(const Params& p, double) {
 
   TubeStyle tube;
   tube.radius = 0.07f;
-  tube.sides = 10;
+  tube.sides = 8;
   tube.color = Rgba{{0.82f, 0.82f, 0.86f, 1.0f}};
   auto knot_panel = [&](const std::string& title, const FrameFamily<double>& family, const std::string& tag) {
     Panel panel = orbit_panel(title, 1.55f, 0.3f, 0.9f);
-    // The tube through at most 240 of the frames: finer is invisible and costs triangles.
+    // The tube through at most 160 of the frames: finer is invisible and costs triangles.
     FrameFamily<double> coarse = family;
-    const std::size_t step = std::max<std::size_t>(1, family.frames.size() / 240);
+    const std::size_t step = std::max<std::size_t>(1, family.frames.size() / 160);
     coarse.frames.clear();
     for (std::size_t i = 0; i < family.frames.size(); i += step) coarse.frames.push_back(family.frames[i]);
     panel.meshes.push_back({sweep_tube(coarse, tube), {}, 1.0f, true, tag + "-tube"});
-    panel.meshes.push_back({frame_glyphs(family, glyphs, 0.32f, 0.014f), {}, 1.0f, true, tag + "-frames"});
+    panel.meshes.push_back({frame_glyphs(family, glyphs, 0.32f, 0.014f, 6), {}, 1.0f, true, tag + "-frames"});
     return panel;
   };
   Panel a = knot_panel("Frenet frames (T, N, B)", frenet, "frenet");

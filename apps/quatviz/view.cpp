@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -43,7 +44,8 @@ timeline (space plays and pauses), a keyframe editor for the demos with keyframe
                                 without the widgets), and exit
   --script FILE                 run a script of viewer commands (docs/viewer.md), then exit
   --widgets                     screenshots include the widgets
-  --samples N                   the window's MSAA samples (default 4; 0: none)
+  --samples N                   the window's MSAA samples (default 4, but 0 in an interactive
+                                window on llvmpipe, where 4 halves the frame rate)
   --print-params                on exit, print the parameters as --set flags
   --benchmark                   frames per second with widgets and no vsync, over --frames N
                                 (default 240); without DEMO, every demo
@@ -358,14 +360,20 @@ std::optional<gl::Image> run_frames(platform::Window& window, Viewer& viewer, in
 
 // Frames per second of each demo with the widgets shown and no vsync, in one window.
 void benchmark(const std::vector<const demos::Demo*>& which, const demos::Params* first_params, Size size,
-               int frames, int samples) {
+               int frames, int samples, bool samples_given) {
   platform::WindowOptions options;
   options.title = "QuatViz benchmark";
   options.width = size.width;
   options.height = size.height;
   options.vsync = false;
   options.samples = samples;
-  platform::Window window(options);
+  auto window_ptr = std::make_unique<platform::Window>(options);
+  if (!samples_given && window_ptr->software_renderer()) {
+    window_ptr.reset();
+    options.samples = samples = 0;
+    window_ptr = std::make_unique<platform::Window>(options);
+  }
+  platform::Window& window = *window_ptr;
   ViewerSession session(*which.front());
   Viewer viewer(window, session, true);
   std::printf("%-20s %9s %9s  (%dx%d, %d MSAA samples, widgets shown, no vsync, %d frames)\n", "demo", "fps",
@@ -413,6 +421,9 @@ int run_view(std::span<const std::string_view> argv) {
   if (args.has("--keys")) load_keyframes(params, args.text("--keys", ""));
   for (std::string_view s : sets) params.assign(s);
   const Size size = parse_window_size(args.text("--size", "1280x800"));
+  // MSAA by default, except in an interactive window on a software renderer, where it would
+  // halve the frame rate (lines and spheres antialias their own edges without it).
+  const bool samples_given = args.has("--samples");
   const int samples = int(args.integer("--samples", 4, 0, 16));
   const int frames = int(args.integer("--frames", args.has("--benchmark") ? 240 : 1, 1, 100000));
   std::vector<std::string> script;
@@ -443,7 +454,7 @@ int run_view(std::span<const std::string_view> argv) {
     } else {
       for (const demos::Demo& d : demos::all_demos()) which.push_back(&d);
     }
-    benchmark(which, named ? &params : nullptr, size, frames, samples);
+    benchmark(which, named ? &params : nullptr, size, frames, samples, samples_given);
     return 0;
   }
 
@@ -452,11 +463,17 @@ int run_view(std::span<const std::string_view> argv) {
   options.samples = samples;
   options.width = size.width;
   options.height = size.height;
-  platform::Window window(options);
+  const bool scripted = args.has("--screenshot") || args.has("--script");
+  auto window_ptr = std::make_unique<platform::Window>(options);
+  if (!samples_given && !scripted && window_ptr->software_renderer()) {
+    window_ptr.reset();
+    options.samples = 0;
+    window_ptr = std::make_unique<platform::Window>(options);
+  }
+  platform::Window& window = *window_ptr;
   ViewerSession session(demo);
   session.params() = params;
   if (args.has("--time")) session.set_time(args.number("--time", 0));
-  const bool scripted = args.has("--screenshot") || args.has("--script");
   Viewer viewer(window, session, !args.has("--screenshot") || args.has("--widgets"), args.has("--widgets"));
 
   int status = 0;

@@ -115,15 +115,8 @@ std::filesystem::path default_font_path() {
 struct Renderer::Impl {
   GLuint mesh_program = 0, line_program = 0, text_program = 0;
   Stream mesh_stream, line_stream, text_stream;
-  // The unit sphere at three levels of detail, chosen by the on-screen radius: llvmpipe draws a
-  // few million triangles a second, so small spheres must be cheap.
-  struct SphereLod {
-    GLuint vao = 0, vbo = 0, ebo = 0;
-    GLsizei index_count = 0;
-    float max_pixels = 0;  // use this level up to this on-screen radius
-  };
-  std::array<SphereLod, 3> spheres{};
-  GLuint instance_vbo = 0;
+  // Sphere impostors: one square's corners, and the per-sphere instance data.
+  GLuint sphere_program = 0, sphere_vao = 0, corner_vbo = 0, instance_vbo = 0;
   GLuint atlas_texture = 0;
   std::unique_ptr<FontAtlas> font;
   // The offscreen targets, kept between renders of one size.
@@ -175,9 +168,10 @@ struct Renderer::Impl {
     glDrawElements(GL_TRIANGLES, GLsizei(m.triangles.size() * 3), GL_UNSIGNED_INT, nullptr);
   }
 
-  // Instanced unit spheres: centers, radii and colours (each one for all or one per sphere).
+  // Spheres as impostors (shaders.hpp): centers, radii and colours (each one for all or one
+  // per sphere); `back` draws their far surfaces.
   void draw_spheres(std::span<const Vec3<float>> centers, std::span<const float> radii, std::span<const Rgba> colors,
-                    float opacity, bool lit = true) {
+                    bool back = false) {
     if (centers.empty()) return;
     std::vector<float> inst;
     inst.reserve(centers.size() * 8);
@@ -186,29 +180,15 @@ struct Renderer::Impl {
       const Rgba& c = colors.size() == 1 ? colors[0] : colors[i];
       inst.insert(inst.end(), {centers[i][0], centers[i][1], centers[i][2], r, c[0], c[1], c[2], c[3]});
     }
-    glUseProgram(mesh_program);
-    set_camera_uniforms(mesh_program);
-    glUniform1i(glGetUniformLocation(mesh_program, "u_color_source"), 2);
-    glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), opacity);
-    glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), lit ? 1 : 0);
-    glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
-    // The largest on-screen radius among (the first 64 of) the spheres picks the level.
-    float pixels = 0;
-    for (std::size_t i = 0; i < std::min<std::size_t>(centers.size(), 64); ++i) {
-      const float r = radii.size() == 1 ? radii[0] : radii[i];
-      const float depth = orthographic ? 1.0f : std::max(1e-3f, -view.transform(centers[i])[2]);
-      pixels = std::max(pixels, r * projection(1, 1) * panel_height / 2 / depth);
-    }
-    const SphereLod* lod = &spheres.back();
-    for (const SphereLod& l : spheres)
-      if (pixels <= l.max_pixels) {
-        lod = &l;
-        break;
-      }
-    glBindVertexArray(lod->vao);
+    glUseProgram(sphere_program);
+    set_camera_uniforms(sphere_program);
+    glUniform1i(glGetUniformLocation(sphere_program, "u_orthographic"), orthographic ? 1 : 0);
+    glUniform1i(glGetUniformLocation(sphere_program, "u_back"), back ? 1 : 0);
+    glUniform1f(glGetUniformLocation(sphere_program, "u_pixel_world"), 2.0f / (projection(1, 1) * panel_height));
+    glBindVertexArray(sphere_vao);
     glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(inst.size() * sizeof(float)), inst.data(), GL_STREAM_DRAW);
-    glDrawElementsInstanced(GL_TRIANGLES, lod->index_count, GL_UNSIGNED_INT, nullptr, GLsizei(centers.size()));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(centers.size()));
   }
 
   // Lines in the current camera (3D) or, with pixel_space, in the panel's pixels (y down).
@@ -229,10 +209,31 @@ struct Renderer::Impl {
         c[i] = clip.transform(l.points[i]);
         if (i > 0) arc[i] = arc[i - 1] + norm(l.points[i] - l.points[i - 1]);
       }
+      // Drop the points that lie within a quarter pixel of the chord of their neighbours (and
+      // keep every change of colour or width): dense curves cost triangles, not looks.
+      std::vector<std::size_t> kept{0};
+      auto screen = [&](std::size_t i) {
+        return Vec2<float>{{c[i][0] / std::max(c[i][3], 1e-5f) * hx, c[i][1] / std::max(c[i][3], 1e-5f) * hy}};
+      };
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        const bool same_look = (l.colors.size() == 1 || l.colors[i] == l.colors[kept.back()]) &&
+                               (l.widths.size() == 1 || l.widths[i] == l.widths[kept.back()]);
+        bool keep = !same_look || l.dashed || c[i][3] <= 1e-5f || c[i + 1][3] <= 1e-5f;
+        if (!keep) {
+          const Vec2<float> a = screen(kept.back()), b = screen(i + 1), p = screen(i);
+          const Vec2<float> ab = b - a;
+          const float len = norm(ab);
+          const float off = len > 1e-6f ? std::abs(ab[0] * (p[1] - a[1]) - ab[1] * (p[0] - a[0])) / len : norm(p - a);
+          keep = off > 0.25f;
+        }
+        if (keep) kept.push_back(i);
+      }
+      kept.push_back(n - 1);
       const float dash = l.dashed ? 0.06f : 0.0f;
-      const std::size_t segments = l.closed ? n : n - 1;
+      const std::size_t count = kept.size();
+      const std::size_t segments = l.closed ? count : count - 1;
       for (std::size_t s = 0; s < segments; ++s) {
-        const std::size_t ends[2] = {s, (s + 1) % n};
+        const std::size_t ends[2] = {kept[s], kept[(s + 1) % count]};
         const Vec4<float>& p0 = c[ends[0]];
         const Vec4<float>& p1 = c[ends[1]];
         if (p0[3] <= 1e-5f || p1[3] <= 1e-5f) continue;  // behind the eye
@@ -274,7 +275,19 @@ struct Renderer::Impl {
     glDisableVertexAttribArray(4);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_stream.ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), GL_STREAM_DRAW);
+    // Two passes: the lines' full pixels with depth, then their faded edges without it, so the
+    // edges blend without keeping translucent things behind them from drawing.
+    GLboolean depth_writes = GL_TRUE;
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_writes);
+    const GLint part = glGetUniformLocation(line_program, "u_part");
+    glUniform1i(part, 1);
     glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
+    glUniform1i(part, 2);
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_LEQUAL);
+    glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
+    glDepthFunc(GL_LESS);
+    glDepthMask(depth_writes);
   }
 
   float text_width(const std::u32string& text, float size) const {
@@ -367,7 +380,7 @@ struct Renderer::Impl {
     // Opaque: meshes, spheres, then lines (slightly toward the eye, so lines on surfaces show).
     for (const MeshItem& m : panel.meshes)
       if (m.opacity >= 1.0f) draw_mesh(m);
-    for (const Spheres& s : panel.spheres) draw_spheres(s.centers, s.radii, s.colors, 1.0f);
+    for (const Spheres& s : panel.spheres) draw_spheres(s.centers, s.radii, s.colors);
     std::vector<Polyline> lines = panel.lines;
     for (const ReferenceSphere& r : panel.references) {
       if (!r.great_circles) continue;
@@ -405,20 +418,20 @@ struct Renderer::Impl {
     for (const ReferenceSphere& r : panel.references) items.push_back({eye_depth(r.center), nullptr, &r});
     std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
     glDepthMask(GL_FALSE);
-    glEnable(GL_CULL_FACE);
     for (const Item& it : items)
       for (GLenum cull : {GL_FRONT, GL_BACK}) {
-        glCullFace(cull);
         if (it.mesh) {
+          glEnable(GL_CULL_FACE);
+          glCullFace(cull);
           draw_mesh(*it.mesh);
+          glDisable(GL_CULL_FACE);
         } else {
           const float r = it.sphere->radius;
           const Rgba c = it.sphere->color;
           draw_spheres(std::span<const Vec3<float>>(&it.sphere->center, 1), std::span<const float>(&r, 1),
-                       std::span<const Rgba>(&c, 1), 1.0f);
+                       std::span<const Rgba>(&c, 1), /*back=*/cull == GL_FRONT);
         }
       }
-    glDisable(GL_CULL_FACE);
     glDepthMask(GL_TRUE);
 
     for (const Label& l : panel.labels) {
@@ -590,36 +603,21 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   r.line_stream.create();
   r.text_stream.create();
 
-  // The unit sphere every Spheres point and reference sphere instances, at three levels.
+  // The impostor square every sphere is drawn as, and its per-sphere attributes.
+  r.sphere_program = link("sphere", shaders::kSphereVertex, shaders::kSphereFragment);
+  const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  glGenVertexArrays(1, &r.sphere_vao);
+  glGenBuffers(1, &r.corner_vbo);
   glGenBuffers(1, &r.instance_vbo);
-  const int slices[3] = {12, 24, 40};
-  const float max_pixels[3] = {10, 40, 1e9f};
-  for (int level = 0; level < 3; ++level) {
-    Impl::SphereLod& lod = r.spheres[std::size_t(level)];
-    const Mesh unit = sphere_mesh({}, 1.0f, slices[level], slices[level] / 2);
-    std::vector<float> v;
-    for (std::size_t i = 0; i < unit.positions.size(); ++i)
-      v.insert(v.end(), {unit.positions[i][0], unit.positions[i][1], unit.positions[i][2], unit.normals[i][0],
-                         unit.normals[i][1], unit.normals[i][2]});
-    glGenVertexArrays(1, &lod.vao);
-    glGenBuffers(1, &lod.vbo);
-    glGenBuffers(1, &lod.ebo);
-    glBindVertexArray(lod.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, lod.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STATIC_DRAW);
-    attribute(0, 3, 6, 0);
-    attribute(1, 3, 6, 3);
-    glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
-    attribute(3, 4, 8, 0);
-    attribute(4, 4, 8, 4);
-    glVertexAttribDivisor(3, 1);
-    glVertexAttribDivisor(4, 1);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, lod.ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(unit.triangles.size() * sizeof(unit.triangles[0])),
-                 unit.triangles.data(), GL_STATIC_DRAW);
-    lod.index_count = GLsizei(unit.triangles.size() * 3);
-    lod.max_pixels = max_pixels[level];
-  }
+  glBindVertexArray(r.sphere_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, r.corner_vbo);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  attribute(0, 2, 2, 0);
+  glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
+  attribute(3, 4, 8, 0);
+  attribute(4, 4, 8, 4);
+  glVertexAttribDivisor(3, 1);
+  glVertexAttribDivisor(4, 1);
   glBindVertexArray(0);
 
   glGenTextures(1, &r.atlas_texture);
@@ -639,11 +637,9 @@ Renderer::~Renderer() {
   r.release_target();
   glDeleteTextures(1, &r.atlas_texture);
   glDeleteBuffers(1, &r.instance_vbo);
-  for (Impl::SphereLod& lod : r.spheres) {
-    glDeleteBuffers(1, &lod.ebo);
-    glDeleteBuffers(1, &lod.vbo);
-    glDeleteVertexArrays(1, &lod.vao);
-  }
+  glDeleteBuffers(1, &r.corner_vbo);
+  glDeleteVertexArrays(1, &r.sphere_vao);
+  glDeleteProgram(r.sphere_program);
   r.text_stream.destroy();
   r.line_stream.destroy();
   r.mesh_stream.destroy();

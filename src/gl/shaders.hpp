@@ -56,6 +56,79 @@ void main() {
 }
 )";
 
+// Spheres as impostors: a camera-facing square per sphere, each pixel ray-traced against the
+// exact sphere (its front or, for the back half of a translucent ball, its back surface), with
+// the true depth written and the silhouette faded over one pixel. Two triangles a sphere at any
+// size, round at any zoom. Lighting as for meshes.
+inline constexpr const char* kSphereVertex = R"(#version 330 core
+layout(location = 0) in vec2 a_corner;
+layout(location = 3) in vec4 a_instance;
+layout(location = 4) in vec4 a_instance_color;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform bool u_orthographic;
+out vec3 v_center;
+out float v_radius;
+out vec3 v_point;
+out vec4 v_color;
+void main() {
+  vec3 c = (u_view * vec4(a_instance.xyz, 1.0)).xyz;
+  float r = a_instance.w;
+  // The square lies in the plane through the centre facing the eye. Seen in perspective the
+  // silhouette is larger than r there: by d / sqrt(d^2 - r^2), and more off the view axis.
+  float grow = 1.05;
+  if (!u_orthographic) {
+    float d = length(c);
+    grow *= d > 1.01 * r ? (d / sqrt(d * d - r * r)) * (d / max(-c.z, 0.25 * d)) : 8.0;
+  }
+  v_center = c;
+  v_radius = r;
+  v_point = c + vec3(a_corner * r * grow, 0.0);
+  v_color = a_instance_color;
+  gl_Position = u_projection * vec4(v_point, 1.0);
+}
+)";
+
+inline constexpr const char* kSphereFragment = R"(#version 330 core
+in vec3 v_center;
+in float v_radius;
+in vec3 v_point;
+in vec4 v_color;
+uniform mat4 u_projection;
+uniform bool u_orthographic;
+uniform bool u_back;          // the far surface (a translucent ball's back half)
+uniform float u_pixel_world;  // world size of a pixel at unit depth (perspective) or anywhere (ortho)
+out vec4 frag_color;
+float pow48(float x) { float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8; return x16 * x16 * x16; }
+void main() {
+  vec3 ro = u_orthographic ? vec3(v_point.xy, 0.0) : vec3(0.0);
+  vec3 rd = u_orthographic ? vec3(0.0, 0.0, -1.0) : normalize(v_point);
+  vec3 oc = ro - v_center;
+  float b = dot(oc, rd);
+  float miss = sqrt(max(dot(oc, oc) - b * b, 0.0));  // the ray's distance from the centre
+  float pixel = u_pixel_world * (u_orthographic ? 1.0 : max(-v_center.z, 1e-3));
+  float coverage = clamp((v_radius - miss) / pixel + 0.5, 0.0, 1.0);
+  if (coverage <= 0.0) discard;
+  float h = sqrt(max(v_radius * v_radius - miss * miss, 0.0));
+  float t = u_back ? -b + h : -b - h;
+  vec3 hit = ro + t * rd;
+  vec3 n = (hit - v_center) / v_radius;
+  if (u_back) n = -n;
+  vec4 clip = u_projection * vec4(hit, 1.0);
+  gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
+  vec3 v = -rd;
+  const vec3 key = vec3(0.2983, 0.4688, 0.8312);
+  const vec3 fill = vec3(-0.7288, -0.3037, 0.6074);
+  float diffuse = max(dot(n, key), 0.0);
+  float fill_light = 0.22 * max(dot(n, fill), 0.0);
+  float edge = 1.0 - max(dot(n, v), 0.0);
+  float rim = 0.10 * edge * edge;
+  float specular = 0.30 * pow48(max(dot(n, normalize(key + v)), 0.0));
+  vec3 rgb = v_color.rgb * (0.30 + 0.62 * diffuse + fill_light) + vec3(specular + rim);
+  frag_color = vec4(min(rgb, vec3(1.0)), min(1.0, v_color.a + specular * v_color.a) * coverage);
+}
+)";
+
 // Wide lines: the renderer expands each segment into a screen-space quad on the CPU (clip
 // coordinates in, so nothing is transformed here); the fragment shader fades the outer pixel
 // by its distance across the line and cuts world-length dashes.
@@ -79,11 +152,13 @@ inline constexpr const char* kLineFragment = R"(#version 330 core
 in vec4 v_color;
 in vec2 v_arc_dash;
 in vec2 v_across_half;
+uniform int u_part;  // 1: the line's full pixels (with depth), 2: its faded edge (without)
 out vec4 frag_color;
 void main() {
   if (v_arc_dash.y > 0.0 && fract(v_arc_dash.x / v_arc_dash.y) > 0.55) discard;
   float coverage = clamp(v_across_half.y + 0.5 - abs(v_across_half.x), 0.0, 1.0);
-  if (coverage <= 0.0) discard;
+  bool core = coverage >= 0.999;
+  if (coverage <= 0.0 || (u_part == 1 && !core) || (u_part == 2 && core)) discard;
   frag_color = vec4(v_color.rgb, v_color.a * coverage);
 }
 )";

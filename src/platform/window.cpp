@@ -159,6 +159,12 @@ gl::Image Window::read_back_buffer() const {
   return image;
 }
 
+bool Window::software_renderer() const {
+  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string r = name ? name : "";
+  return r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos;
+}
+
 void Window::close() { glfwSetWindowShouldClose(impl_->window, GLFW_TRUE); }
 
 }  // namespace qv::platform

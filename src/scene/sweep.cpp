@@ -132,7 +132,8 @@ Mesh arrow_mesh(const Vec3<float>& origin, const Vec3<float>& direction, float r
   return m;
 }
 
-Mesh frame_glyphs(const FrameFamily<double>& family, std::span<const std::size_t> indices, float length, float radius) {
+Mesh frame_glyphs(const FrameFamily<double>& family, std::span<const std::size_t> indices, float length,
+                  float radius, int sides) {
   const Rgba colors[3] = {Rgba{{0.9f, 0.15f, 0.1f, 1}}, Rgba{{0.1f, 0.75f, 0.2f, 1}}, Rgba{{0.15f, 0.35f, 0.95f, 1}}};
   Mesh m;
   for (std::size_t i : indices) {
@@ -140,7 +141,7 @@ Mesh frame_glyphs(const FrameFamily<double>& family, std::span<const std::size_t
       throw Error("frame_glyphs: frame " + std::to_string(i) + " of " + std::to_string(family.frames.size()));
     const Mat3<double> f = to_matrix(family.frames[i].q);
     for (std::size_t c = 0; c < 3; ++c)
-      m.append(arrow_mesh(to_float(family.frames[i].position), to_float(f.column(c)) * length, radius, colors[c]));
+      m.append(arrow_mesh(to_float(family.frames[i].position), to_float(f.column(c)) * length, radius, colors[c], sides));
   }
   return m;
 }

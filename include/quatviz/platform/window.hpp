@@ -64,6 +64,10 @@ class Window {
   /// The default framebuffer's back buffer as drawn so far (call before swap), RGBA8, top row first.
   gl::Image read_back_buffer() const;
 
+  /// Whether the context renders in software (Mesa's llvmpipe or softpipe), where MSAA in the
+  /// window costs about half the frame rate.
+  bool software_renderer() const;
+
   /// Asks the window to close (poll then returns false).
   void close();
 

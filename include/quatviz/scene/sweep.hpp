@@ -40,9 +40,9 @@ Mesh sweep_ribbon(const FrameFamily<double>& family, float half_width = 0.1f,
 Mesh arrow_mesh(const Vec3<float>& origin, const Vec3<float>& direction, float radius, Rgba color, int sides = 12);
 
 /// Three arrows of `length` along the columns of each chosen frame (red, green, blue), at the
-/// frame's position. Errors: an index out of range (naming it).
+/// frame's position, each with `sides` faces around. Errors: an index out of range (naming it).
 Mesh frame_glyphs(const FrameFamily<double>& family, std::span<const std::size_t> indices, float length = 0.2f,
-                  float radius = 0.01f);
+                  float radius = 0.01f, int sides = 12);
 
 /// How a quaternion surface is carried into R^3 (core/projection.hpp).
 enum class SurfaceProjection {
