@@ -71,6 +71,25 @@ if(TARGET quatviz)
   target_compile_definitions(quatviz_render_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
   add_dependencies(quatviz_render_cli_tests quatviz)
   gtest_discover_tests(quatviz_render_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+
+  # The viewer's state without a window.
+  add_executable(quatviz_viewer_session_tests apps/viewer_session_test.cpp)
+  target_link_libraries(quatviz_viewer_session_tests PRIVATE quatviz_app GTest::gtest_main quatviz_build_flags)
+  gtest_discover_tests(quatviz_viewer_session_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS viewer)
+
+  # The viewer in real windows, on a virtual display (Debian's xvfb).
+  add_executable(quatviz_view_tests apps/view_test.cpp)
+  target_link_libraries(quatviz_view_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_build_flags)
+  target_compile_definitions(quatviz_view_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
+  add_dependencies(quatviz_view_tests quatviz)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME quatviz_view_in_xvfb
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:quatviz_view_tests>)
+    set_tests_properties(quatviz_view_in_xvfb PROPERTIES LABELS viewer TIMEOUT 600)
+  else()
+    message(WARNING "xvfb-run not found (Debian: xvfb): the viewer's window tests are skipped")
+  endif()
 endif()
 
 # The demos as data (no GL), and the renderer headless (EGL; llvmpipe in CI).

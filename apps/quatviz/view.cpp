@@ -300,6 +300,11 @@ class Viewer {
     if (ImGui::Button("screenshot")) capture_requested_ = true;
     help_for("save the scene (without the widgets) as a PNG in the current folder");
     ImGui::TextWrapped("%s", help_line_.c_str());
+    if (!session_.scene_error().empty()) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.1f, 0.1f, 1));
+      ImGui::TextWrapped("%s", session_.scene_error().c_str());
+      ImGui::PopStyleColor();
+    }
     if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
     ImGui::Text("%.0f fps", ImGui::GetIO().Framerate);
     ImGui::End();
@@ -359,8 +364,8 @@ std::optional<gl::Image> run_frames(platform::Window& window, Viewer& viewer, in
 }
 
 // Frames per second of each demo with the widgets shown and no vsync, in one window.
-void benchmark(const std::vector<const demos::Demo*>& which, const demos::Params* first_params, Size size,
-               int frames, int samples, bool samples_given) {
+void benchmark(const std::vector<const demos::Demo*>& which, const demos::Params* first_params, Size size, int frames,
+               int samples, bool samples_given) {
   platform::WindowOptions options;
   options.title = "QuatViz benchmark";
   options.width = size.width;

@@ -85,7 +85,15 @@ void ViewerSession::set_time(double t) { time = demo_->duration > 0 ? std::clamp
 
 const Figure& ViewerSession::scene() {
   if (!scene_ || scene_demo_ != demo_ || scene_time_ != time || !scene_params_ || !(*scene_params_ == params_)) {
-    scene_ = demos::build_scene(*demo_, params_, time);
+    try {
+      Figure built = demos::build_scene(*demo_, params_, time);
+      scene_ = std::move(built);
+      scene_error_.clear();
+    } catch (const Error& e) {
+      // The first build of a demo has no previous picture to keep.
+      if (!scene_ || scene_demo_ != demo_) throw;
+      scene_error_ = e.what();
+    }
     scene_demo_ = demo_;
     scene_time_ = time;
     scene_params_ = params_;

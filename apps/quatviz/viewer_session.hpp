@@ -54,7 +54,10 @@ class ViewerSession {
 
   // The demo's figure now, as the demo builds it: built again only when the demo, its
   // parameters or the time change.
+  // If the demo refuses the parameters (qv::Error), the last good scene stays and the reason is
+  // in scene_error() until a build succeeds.
   const Figure& scene();
+  const std::string& scene_error() const noexcept { return scene_error_; }
   // The figure to draw: the scene with the user's camera changes applied and its panels placed
   // in `area` (fractions of the window). Kept and updated in place, so a frame copies nothing.
   const Figure& shown(Rect area = {});
@@ -107,6 +110,7 @@ class ViewerSession {
   const demos::Demo* scene_demo_ = nullptr;
   double scene_time_ = 0;
   bool shown_stale_ = true;
+  std::string scene_error_;
   std::vector<PanelView> views_;
   std::string keys_name_;
 };

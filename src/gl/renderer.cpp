@@ -253,7 +253,8 @@ struct Renderer::Impl {
           const Rgba& color = l.colors.size() == 1 ? l.colors[0] : l.colors[i];
           const float half = 0.5f * (l.widths.size() == 1 ? l.widths[0] : l.widths[i]), w = half + 1.0f;
           const float ex = dx * w * (e == 0 ? -1.0f : 1.0f), ey = dy * w * (e == 0 ? -1.0f : 1.0f);
-          const float segment_arc = l.closed && e == 1 && ends[1] == 0 ? arc[n - 1] + norm(l.points[0] - l.points[n - 1]) : arc[i];
+          const float segment_arc =
+              l.closed && e == 1 && ends[1] == 0 ? arc[n - 1] + norm(l.points[0] - l.points[n - 1]) : arc[i];
           for (int side = -1; side <= 1; side += 2) {
             const float ox = (-dy * float(side) * w + ex) / hx, oy = (dx * float(side) * w + ey) / hy;
             v.insert(v.end(), {p[0] + ox * p[3], p[1] + oy * p[3], p[2] - depth_bias * p[3], p[3], color[0], color[1],
