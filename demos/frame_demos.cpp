@@ -304,8 +304,8 @@ void register_frame_demos(std::vector<Demo>& out) {
                  "Quaternion Curves: Frenet and parallel-transport frames (Hanson & Ma 1995)",
                  with_s3_view({ParamSpec::integer("p", 1, 7, 2, "times around the torus's axis"),
                                ParamSpec::integer("q", 1, 9, 3, "times around the torus's tube"),
-                               ParamSpec::integer("samples", 64, 4000, 600, "samples along the knot"),
-                               ParamSpec::integer("glyphs", 0, 120, 40, "how many frames to draw as arrows")}),
+                               ParamSpec::integer("samples", 64, 4000, 400, "samples along the knot"),
+                               ParamSpec::integer("glyphs", 0, 120, 30, "how many frames to draw as arrows")}),
                  0.0, 0.0, torus_knot_frames});
   out.push_back(
       {"joint-surface", "The surface of a two-degree-of-freedom joint",

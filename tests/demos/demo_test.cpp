@@ -274,8 +274,9 @@ TEST(TorusKnotFrames, TheQuaternionCurvesGoTwiceAround) {
   for (const char* tag : {"frenet-curve", "transport-curve"}) {
     const Polyline* l = find_line(ball, tag);
     ASSERT_NE(l, nullptr) << tag;
-    // 600 samples a loop, twice, plus the closing point.
-    EXPECT_EQ(l->points.size(), 1201u) << tag;
+    // The default samples a loop, twice, plus the closing point.
+    const long samples = find_demo("torus-knot-frames").default_params().integer("samples");
+    EXPECT_EQ(l->points.size(), std::size_t(2 * samples + 1)) << tag;
     for (const auto& x : l->points) EXPECT_LE(norm(x), 1.0f + 1e-5f);
   }
 }
