@@ -211,9 +211,21 @@ std::vector<Quatd> sample_curve_uniform(const QuatCurve<double>& c, int n) {
   return out;
 }
 
+// The keyframes' orientations (their times are not used by these untimed splines).
+std::vector<Quatd> key_orientations(const KeyList& keys) {
+  std::vector<Quatd> qs;
+  for (const TimedKey& k : keys) qs.push_back(k.q);
+  return qs;
+}
+
 Figure quaternion_splines(const Params& p, double time) {
   const S3View view = read_s3_view(p);
-  const auto keys = quaternion_keys();
+  const auto keys = key_orientations(p.keys("keys"));
+  // Bezier takes 3m + 1 control points: it uses the longest such run of the keys.
+  const std::vector<Quatd> bezier_keys(keys.begin(), keys.begin() + std::ptrdiff_t((keys.size() - 1) / 3 * 3 + 1));
+  auto keys_for = [&](SplineScheme scheme) -> const std::vector<Quatd>& {
+    return scheme == SplineScheme::kBezier ? bezier_keys : keys;
+  };
   Panel ball = ball_panel("The same on S^3, projected", view);
   add_quat_points(ball, keys, view, palette::kInk, 0.035f, "keys");
   const double u = advance(p.number("position"), 1.0 / 12.0, time, 0, 1);
@@ -221,12 +233,12 @@ Figure quaternion_splines(const Params& p, double time) {
   for (const SchemeStyle& s : kSchemes) {
     if (p.choice("animate") == s.toggle) animated = &s;
     if (!p.toggle(s.toggle)) continue;
-    const auto curve = quaternion_curve(keys, s.scheme, CurveSpace::kSphere);
+    const auto curve = quaternion_curve(keys_for(s.scheme), s.scheme, CurveSpace::kSphere);
     add_quat_curve(ball, sample_curve_uniform(curve, 300), view, s.color, 3.5f, s.toggle, HemisphereStyle::kTint);
   }
   add_legend(ball, p);
   Panel object = orbit_panel("The object the " + std::string(animated->name) + " animates", 1.35f, 0.7f, 0.35f);
-  const auto curve = quaternion_curve(keys, animated->scheme, CurveSpace::kSphere);
+  const auto curve = quaternion_curve(keys_for(animated->scheme), animated->scheme, CurveSpace::kSphere);
   const Quatd q = curve(curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * u);
   object.meshes.push_back({transformed(aircraft_mesh(1.3f), q), {}, 1.0f, true, "object"});
   for (auto& m : frame_arrows(q, {}, 0.95f, 0.012f)) object.meshes.push_back(std::move(m));
@@ -260,7 +272,8 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   const auto curve = quaternion_curve(keys, SplineScheme::kCatmullRom, CurveSpace::kExpMap);
   Panel ball = ball_panel("Catmull-Rom by the exponential map", view);
   const int n = int(keys.size()) * 24;
-  add_quat_curve(ball, sample_curve_uniform(curve, n), view, palette::kSeries[1], 3.0f, "curve");
+  add_quat_curve(ball, sample_curve_uniform(curve, n), view, p.color("curve-color"), 3.0f, "curve",
+                 HemisphereStyle::kTint);
   add_quat_points(ball, keys, view, palette::kInk, 0.028f, "keys");
   const double a = curve.domain_begin(), b = curve.domain_end();
   const double x = a + (b - a) * advance(0.0, 1.0 / 20.0, time, 0, 1);
@@ -271,7 +284,7 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   Chart c;
   c.x_label = "curve parameter (one unit per key)";
   c.y_label = "|\u03C9|, radians per unit";
-  Chart::Series speed{"|\u03C9|", {}, {}, palette::kSeries[1], 2.5f};
+  Chart::Series speed{"|\u03C9|", {}, {}, p.color("curve-color"), 2.5f};
   for (int i = 0; i <= n; ++i) {
     const double xi = a + (b - a) * i / n;
     speed.x.push_back(float(xi));
@@ -287,8 +300,8 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   return f;
 }
 
-const std::vector<std::string> kAnimationSchemes{"slerp", "bezier", "catmull-rom", "bspline", "squad",
-                                                 "kochanek-bartels", "min-accel"};
+const std::vector<std::string> kAnimationSchemes{"slerp", "bezier",           "catmull-rom", "bspline",
+                                                 "squad", "kochanek-bartels", "min-accel"};
 
 std::vector<std::string> compare_choices() {
   std::vector<std::string> c{"none"};
@@ -380,14 +393,17 @@ Figure keyframe_animation(const Params& p, double time) {
     for (int i = 0; i <= 100; ++i) path.push_back(place(k0 + (k1 - k0) * i / 100.0, lift));
     flight.lines.push_back(polyline(path, palette::kSeries[1 + k], 1.5f, "path-" + std::to_string(k), true));
     const Quatd q = tracks[k].second.at(now);
-    flight.meshes.push_back({transformed(aircraft_mesh(0.6f), q, place(now, lift)), {}, 1.0f, true,
-                             k == 0 ? "object" : "compare-object"});
+    flight.meshes.push_back(
+        {transformed(aircraft_mesh(0.6f), q, place(now, lift)), {}, 1.0f, true, k == 0 ? "object" : "compare-object"});
     for (auto& m : frame_arrows(q, place(now, lift), 0.42f, 0.01f)) flight.meshes.push_back(std::move(m));
     flight.labels.push_back(screen_label(tracks[k].first, 12, 12.0f + 22.0f * float(k), palette::kSeries[1 + k], 16));
   }
   if (p.toggle("ghosts"))
     for (std::size_t i = 0; i < keys.size(); ++i)
-      flight.meshes.push_back({transformed(aircraft_mesh(0.38f), keys[i].q, place(keys[i].time, 0)), {}, 0.35f, true,
+      flight.meshes.push_back({transformed(aircraft_mesh(0.38f), keys[i].q, place(keys[i].time, 0)),
+                               {},
+                               0.35f,
+                               true,
                                "key-" + std::to_string(i)});
 
   Panel ball = ball_panel("The quaternion curves", view);
@@ -417,7 +433,8 @@ Figure keyframe_animation(const Params& p, double time) {
     }
     add_quat_curve(ball, qs, view, palette::kSeries[1 + k], 3.0f, k == 0 ? "curve" : "compare-curve",
                    tracks.size() > 1 ? HemisphereStyle::kTint : HemisphereStyle::kNorthSouth);
-    ball.spheres.push_back(points({project(track.at(now), view)}, palette::kHighlight, 0.05f, k == 0 ? "now" : "compare-now"));
+    ball.spheres.push_back(
+        points({project(track.at(now), view)}, palette::kHighlight, 0.05f, k == 0 ? "now" : "compare-now"));
     c.series.push_back(std::move(speed));
     if (p.toggle("acceleration")) c.series.push_back(std::move(accel));
   }
@@ -455,6 +472,10 @@ void register_spline_demos(std::vector<Demo>& out) {
                  "The same three splines on S^2, by the same recursive construction with SLERP as the interpolator.",
                  "Interpolation: Schlag's splines with a spherical interpolator", plane, 0.0, 0.0, sphere_splines});
   auto quaternion = with_s3_view(scheme_toggles());
+  KeyList seven;
+  for (const Quatd& q : quaternion_keys()) seven.push_back({double(seven.size()), q});
+  quaternion.insert(quaternion.begin(),
+                    ParamSpec::keys("keys", 4, 64, seven, "the control points (orientations; times are not used)"));
   quaternion.push_back(ParamSpec::choice("animate", {"bezier", "catmull-rom", "bspline"}, "catmull-rom",
                                          "which spline turns the object"));
   quaternion.push_back(ParamSpec::number("position", 0, 1, 0.35, "where on the spline the object is"));
@@ -469,7 +490,9 @@ void register_spline_demos(std::vector<Demo>& out) {
                  "The exponential map and its cumulative form",
                  with_s3_view({ParamSpec::integer("keys", 4, 80, 24, "how many keys"),
                                ParamSpec::integer("seed", 0, 1000000, 7, "which random walk of keys"),
-                               ParamSpec::number("step", 0.1, 2.0, 0.7, "the rotation angle between keys, radians")}),
+                               ParamSpec::number("step", 0.1, 2.0, 0.7, "the rotation angle between keys, radians"),
+                               ParamSpec::color("curve-color", palette::kSeries[1],
+                                                "the curve's colour (lighter in the south)")}),
                  20.0, 0.0, expmap_catmull_rom});
   out.push_back(
       {"keyframe-animation", "Keyframe animation",

@@ -140,7 +140,7 @@ class Viewer {
       last_y_ = in.cursor_y;
       const float ph = base.panels[drag_panel_].viewport.height * area.height * float(fh);
       const float pw = base.panels[drag_panel_].viewport.width * area.width * float(fw);
-      if (in.left && turn_key_ && session_.has_keys() && drag_panel_ == 0)
+      if (in.left && turn_key_ && session_.has_keys() && find_mesh(base.panels[drag_panel_], "object"))
         session_.drag_key(session_.shown(area), drag_panel_, session_.selected_key, dx, dy, ph);
       else if (in.left)
         session_.orbit(base, drag_panel_, dx, dy, ph);
@@ -265,7 +265,7 @@ class Viewer {
         session_.set_key(sel, from_euler(zyx, Vec3<double>{{euler[0], euler[1], euler[2]}}));
       help_for("ZYX Euler angles of the key (radians)");
       ImGui::Checkbox("drag the object to turn this key", &turn_key_);
-      help_for("a virtual trackball: left-drag in the first panel turns the selected key");
+      help_for("a virtual trackball: left-drag in the panel with the object turns the selected key");
       ImGui::InputText("file", key_path_, sizeof key_path_);
       if (ImGui::Button("save")) {
         save_keyframes(session_.keys(), key_path_);
