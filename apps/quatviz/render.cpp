@@ -1,9 +1,11 @@
 // quatviz render, gallery and demos: the notes' demos as pictures and animations, rendered
 // headless (EGL; llvmpipe when there is no GPU), and the list of demos and their parameters.
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <charconv>
+#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -161,13 +163,41 @@ void check_output_folder(const fs::path& out) {
 void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, gl::Renderer& renderer, Size size,
                          int samples, int frames, double fps, double span, const fs::path& out) {
   const fs::path partial = out.string() + ".partial.mp4";
-  char command[4096];
-  std::snprintf(command, sizeof command,
-                "ffmpeg -loglevel error -y -f rawvideo -pixel_format rgba -video_size %dx%d -framerate %g -i - "
-                "-c:v libx264 -pix_fmt yuv420p -vf pad=ceil(iw/2)*2:ceil(ih/2)*2 '%s'",
-                size.width, size.height, fps, partial.c_str());
-  std::FILE* pipe = ::popen(command, "w");
-  if (!pipe) throw Error(out.string() + ": cannot start ffmpeg");
+  // ffmpeg reads raw RGBA frames on its standard input; run without a shell, so no file name
+  // can be taken for shell syntax.
+  const std::string video_size = std::to_string(size.width) + "x" + std::to_string(size.height);
+  const std::string rate = std::to_string(fps);
+  std::vector<std::string> words{"ffmpeg", "-loglevel", "error", "-y", "-f", "rawvideo", "-pixel_format", "rgba",
+                                 "-video_size", video_size, "-framerate", rate, "-i", "-", "-c:v", "libx264",
+                                 "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4",
+                                 partial.string()};
+  std::vector<char*> argv;
+  for (auto& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  int fds[2];
+  if (::pipe(fds) != 0) throw Error(out.string() + ": cannot start ffmpeg (no pipe)");
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::dup2(fds[0], 0);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    ::execvp("ffmpeg", argv.data());
+    std::_Exit(127);
+  }
+  ::close(fds[0]);
+  if (child < 0) {
+    ::close(fds[1]);
+    throw Error(out.string() + ": cannot start ffmpeg");
+  }
+  // A failing ffmpeg closes the pipe: report it as an error, not die of SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
+  std::FILE* pipe = ::fdopen(fds[1], "wb");
+  auto finish = [&] {
+    std::fclose(pipe);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
   Progress progress(frames, "render " + demo.name);
   bool ok = true;
   try {
@@ -178,11 +208,11 @@ void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, g
       progress.update(i + 1);
     }
   } catch (...) {
-    ::pclose(pipe);
+    finish();
     fs::remove(partial);
     throw;
   }
-  const int status = ::pclose(pipe);
+  const int status = finish();
   if (!ok || status != 0) {
     fs::remove(partial);
     throw Error(out.string() + ": ffmpeg failed (status " + std::to_string(status) + ")");

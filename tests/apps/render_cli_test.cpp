@@ -1,6 +1,7 @@
 // End-to-end tests of quatviz demos, render and gallery: the real binary, headless.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,17 @@ TEST(RenderCommand, FramesToPngWriteANumberedSequence) {
   EXPECT_GT(
       gl::compare_images(gl::read_png(scratch() / "seq-0001.png"), gl::read_png(scratch() / "seq-0003.png")).max_abs,
       0.2);
+}
+
+TEST(RenderCommand, FramesToMp4GoThroughFfmpegWhenItIsInstalled) {
+  if (::access("/usr/bin/ffmpeg", X_OK) != 0) GTEST_SKIP() << "ffmpeg is not installed (Debian: ffmpeg)";
+  const fs::path out = scratch() / "it's a film.mp4";  // a quote and a space: no shell in between
+  const auto r = quatviz({"render", "s1-projection", "--frames", "12", "--fps", "12", "--size", "161x121", "--out",
+                          out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_GT(fs::file_size(out), 1000u);
+  EXPECT_FALSE(fs::exists(out.string() + ".partial.mp4"));
 }
 
 TEST(GalleryCommand, RendersEveryDemoWithAnIndex) {
