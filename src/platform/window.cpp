@@ -32,13 +32,18 @@ bool display_variable_set() {
 
 }  // namespace
 
-bool display_available() {
-  if (!display_variable_set()) return false;
-  // glfwInit connects to the display; it is cheap and does not open a window.
-  if (!glfwInit()) return false;
-  glfwTerminate();
-  return true;
+// GLFW starts once a process and stops at exit: starting and stopping it around each window
+// reconnects to the X server each time, and Xvfb was seen refusing such a quick reconnection.
+static bool start_glfw() {
+  static const bool started = [] {
+    if (!glfwInit()) return false;
+    std::atexit(glfwTerminate);
+    return true;
+  }();
+  return started;
 }
+
+bool display_available() { return display_variable_set() && start_glfw(); }
 
 struct Window::Impl {
   GLFWwindow* window = nullptr;
@@ -48,7 +53,7 @@ struct Window::Impl {
 
 Window::Window(const WindowOptions& options) : impl_(std::make_unique<Impl>()) {
   if (!display_variable_set()) throw Error("no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not set)");
-  if (!glfwInit()) throw Error("cannot start GLFW: " + last_glfw_error());
+  if (!start_glfw()) throw Error("no display to open a window on (GLFW cannot start: " + last_glfw_error() + ")");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -57,9 +62,7 @@ Window::Window(const WindowOptions& options) : impl_(std::make_unique<Impl>()) {
   glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
   impl_->window = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (!impl_->window) {
-    const std::string why = last_glfw_error();
-    glfwTerminate();
-    throw Error("cannot open an OpenGL 3.3 core window: " + why);
+    throw Error("cannot open an OpenGL 3.3 core window: " + last_glfw_error());
   }
   glfwMakeContextCurrent(impl_->window);
   glfwSwapInterval(options.vsync ? 1 : 0);
@@ -84,7 +87,6 @@ Window::~Window() {
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(impl_->window);
-  glfwTerminate();
 }
 
 bool Window::poll() {
