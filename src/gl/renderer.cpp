@@ -220,11 +220,18 @@ struct Renderer::Impl {
                                (l.widths.size() == 1 || l.widths[i] == l.widths[kept.back()]);
         bool keep = !same_look || l.dashed || c[i][3] <= 1e-5f || c[i + 1][3] <= 1e-5f;
         if (!keep) {
-          const Vec2<float> a = screen(kept.back()), b = screen(i + 1), p = screen(i);
+          // Every point the chord from the last kept point to i + 1 would replace must lie
+          // within a quarter pixel of it (runs are capped, so the test stays linear).
+          const std::size_t from = kept.back();
+          keep = i - from > 64;
+          const Vec2<float> a = screen(from), b = screen(i + 1);
           const Vec2<float> ab = b - a;
           const float len = norm(ab);
-          const float off = len > 1e-6f ? std::abs(ab[0] * (p[1] - a[1]) - ab[1] * (p[0] - a[0])) / len : norm(p - a);
-          keep = off > 0.25f;
+          for (std::size_t j = from + 1; j <= i && !keep; ++j) {
+            const Vec2<float> p = screen(j);
+            const float off = len > 1e-6f ? std::abs(ab[0] * (p[1] - a[1]) - ab[1] * (p[0] - a[0])) / len : norm(p - a);
+            keep = off > 0.25f;
+          }
         }
         if (keep) kept.push_back(i);
       }

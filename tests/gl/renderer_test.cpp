@@ -14,6 +14,7 @@
 #include "quatviz/core/error.hpp"
 #include "quatviz/demos/demo.hpp"
 #include "quatviz/platform/headless_context.hpp"
+#include "quatviz/scene/shapes.hpp"
 
 namespace qv::gl {
 namespace {
@@ -149,6 +150,24 @@ TEST_F(RenderTest, PolarOrbitsReachOutsideTheUnitSphere) {
     if (l.tag.rfind("orbit-", 0) == 0)
       for (const auto& p : l.points) outside = outside || norm(p) > 1.2f;
   EXPECT_TRUE(outside);
+}
+
+// The renderer thins dense polylines on screen; what it draws must still follow the curve.
+TEST_F(RenderTest, DenseCurvesStayOnTheirCurve) {
+  Figure f;
+  f.panels.resize(1);
+  f.panels[0].camera = plane_camera({}, 1.2f);
+  f.panels[0].lines.push_back(circle_line({}, {{0, 0, 1}}, 1.0f, palette::kInk, 3.0f, 2000));
+  const Image im = renderer_->render(f, 400, 400);
+  int off = 0;
+  for (int k = 0; k < 720; ++k) {
+    const double a = 2 * kPi * k / 720;
+    const ScreenPoint p =
+        project_to_screen(f.panels[0].camera, {{float(std::cos(a)), float(std::sin(a)), 0}}, 400, 400);
+    const Rgba c = im.pixel(int(std::lround(p.pixel[0] - 0.5f)), int(std::lround(p.pixel[1] - 0.5f)));
+    if (c[0] > 0.5f) ++off;  // the background, not the ink
+  }
+  EXPECT_EQ(off, 0);
 }
 
 TEST_F(RenderTest, BadSizesAndFiguresAreRefused) {
