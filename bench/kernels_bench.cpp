@@ -4,6 +4,7 @@
 // in radians against a long-double evaluation of the same inputs (counter max_err_rad).
 
 #include <benchmark/benchmark.h>
+#include <immintrin.h>
 
 #include <Eigen/Geometry>
 #include <glm/gtc/quaternion.hpp>
@@ -188,6 +189,62 @@ BENCHMARK(slerp_double_exact)->Name("slerp/double/quatviz_exact");
 BENCHMARK(slerp_double_fast)->Name("slerp/double/quatviz_fast");
 BENCHMARK(eigen_slerp<double>)->Name("slerp/double/eigen");
 BENCHMARK(glm_slerp<double>)->Name("slerp/double/glm");
+// The machine's fused multiply-add peak for floats, measured in this binary so that a kernel's
+// share of it comes from the same run: 12 independent chains of FMAs (enough to hide the FMA
+// latency) on the widest vectors the processor has, AVX-512 (16 lanes) or AVX2 (8), 2 flops per
+// lane per FMA. Reported as flops per second (items) and the counter gflops.
+constexpr int kChains = 12;
+
+__attribute__((target("avx512f"))) float fma_chains_avx512(std::int64_t rounds) {
+  __m512 acc[kChains];
+  for (int k = 0; k < kChains; ++k) acc[k] = _mm512_set1_ps(float(k) * 1e-3f);
+  const __m512 m = _mm512_set1_ps(0.99999f), a = _mm512_set1_ps(1e-6f);
+  for (std::int64_t r = 0; r < rounds; ++r)
+    for (int k = 0; k < kChains; ++k) acc[k] = _mm512_fmadd_ps(acc[k], m, a);
+  __m512 sum = acc[0];
+  for (int k = 1; k < kChains; ++k) sum = _mm512_add_ps(sum, acc[k]);
+  alignas(64) float lanes[16];
+  _mm512_store_ps(lanes, sum);
+  float total = 0;
+  for (float x : lanes) total += x;
+  return total;
+}
+
+__attribute__((target("avx2,fma"))) float fma_chains_avx2(std::int64_t rounds) {
+  __m256 acc[kChains];
+  for (int k = 0; k < kChains; ++k) acc[k] = _mm256_set1_ps(float(k) * 1e-3f);
+  const __m256 m = _mm256_set1_ps(0.99999f), a = _mm256_set1_ps(1e-6f);
+  for (std::int64_t r = 0; r < rounds; ++r)
+    for (int k = 0; k < kChains; ++k) acc[k] = _mm256_fmadd_ps(acc[k], m, a);
+  __m256 sum = acc[0];
+  for (int k = 1; k < kChains; ++k) sum = _mm256_add_ps(sum, acc[k]);
+  alignas(32) float lanes[8];
+  _mm256_store_ps(lanes, sum);
+  float total = 0;
+  for (float x : lanes) total += x;
+  return total;
+}
+
+void fma_peak(benchmark::State& state) {
+  const bool wide = __builtin_cpu_supports("avx512f");
+  if (!wide && !__builtin_cpu_supports("fma")) {
+    state.SkipWithError("the processor has no FMA");
+    return;
+  }
+  constexpr std::int64_t kRounds = 1 << 16;
+  const int lanes = wide ? 16 : 8;
+  for (auto _ : state) {
+    std::int64_t rounds = kRounds;
+    benchmark::DoNotOptimize(rounds);  // a fresh count each time, so no call can be hoisted or folded
+    benchmark::DoNotOptimize(wide ? fma_chains_avx512(rounds) : fma_chains_avx2(rounds));
+  }
+  const double flops = double(state.iterations()) * kRounds * kChains * lanes * 2;
+  state.SetItemsProcessed(std::int64_t(flops));
+  state.counters["gflops"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsRate);
+  state.SetLabel(wide ? "avx512" : "avx2");
+}
+BENCHMARK(fma_peak)->Name("peak/float/fma");
+
 // Streaming: batches of 10^7 elements, far beyond the caches, against a copy of the same bytes
 // measured in the same run (the bandwidth a kernel that reads a, b, t and writes out can reach).
 constexpr std::size_t kStream = 10000000;
