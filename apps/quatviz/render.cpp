@@ -319,6 +319,20 @@ std::string param_range(const demos::ParamSpec& s) {
   return {};
 }
 
+// A parameter's value as a person reads it (params.text round-trips, with 17 digits).
+std::string display_value(const demos::Params& params, const demos::ParamSpec& s) {
+  char buf[64];
+  switch (s.kind) {
+    case demos::ParamKind::kNumber:
+      std::snprintf(buf, sizeof buf, "%g", params.number(s.name));
+      return buf;
+    case demos::ParamKind::kKeys:
+      return std::to_string(params.keys(s.name).size()) + " keys";
+    default:
+      return params.text(s.name);
+  }
+}
+
 int gallery_command(std::span<const std::string_view> argv) {
   if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
     std::fputs(kGalleryHelp, stdout);
@@ -361,7 +375,7 @@ int gallery_command(std::span<const std::string_view> argv) {
     std::fflush(stdout);
     std::string table;
     for (const auto& s : demo->params)
-      table += "<tr><td><code>" + html_escape(s.name) + "</code></td><td>" + html_escape(params.text(s.name)) +
+      table += "<tr><td><code>" + html_escape(s.name) + "</code></td><td>" + html_escape(display_value(params, s)) +
                "</td><td>" + html_escape(param_range(s)) + "</td><td>" + html_escape(s.help) + "</td></tr>\n";
     cards += "<section id=\"" + demo->name + "\">\n<h2>" + html_escape(demo->title) + "</h2>\n<p class=\"section\">" +
              html_escape(demo->section) + "</p>\n<a href=\"" + demo->name + ".png\"><img src=\"" + demo->name +
@@ -416,7 +430,7 @@ int demos_command(std::span<const std::string_view> argv) {
   std::printf("\nparameters (--set NAME=VALUE):\n");
   for (const auto& s : d.params)
     std::printf("  %-18s %-8s default %-10s %-28s %s\n", s.name.c_str(), std::string(demos::to_string(s.kind)).c_str(),
-                params.text(s.name).c_str(), param_range(s).c_str(), s.help.c_str());
+                display_value(params, s).c_str(), param_range(s).c_str(), s.help.c_str());
   return 0;
 }
 
