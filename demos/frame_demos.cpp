@@ -19,22 +19,18 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Quatd axis_angle(const Vec3<double>& n, double theta) {
-  return Quatd::from_scalar_vector(std::cos(theta / 2), n * std::sin(theta / 2));
-}
-
 Figure growing_quaternion(const Params& p, double time) {
   const S3View view = read_s3_view(p);
   const Vec3<double> n = axis_from_angles(p.number("axis-azimuth"), p.number("axis-elevation"));
   const double theta = advance(p.number("theta"), 4 * kPi / 16.0, time, 0, 4 * kPi);
-  const Quatd q = axis_angle(n, theta);
+  const Quatd q = from_axis_angle(n, theta);
 
   Panel ball = ball_panel("q = (cos \u03B8/2, n\u0302 sin \u03B8/2), \u03B8 = " + degrees(theta), view);
   ball.lines.push_back(segment(to_f(n) * -1.0f, to_f(n), palette::kGuide, 1.5f, true, "axis"));
   if (p.toggle("trail")) {
     std::vector<Quatd> trail;
     const int steps = std::max(2, int(theta / (4 * kPi) * 400));
-    for (int i = 0; i <= steps; ++i) trail.push_back(axis_angle(n, theta * i / steps));
+    for (int i = 0; i <= steps; ++i) trail.push_back(from_axis_angle(n, theta * i / steps));
     add_quat_curve(ball, trail, view, palette::kHighlight, 4.0f, "trail");
   }
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.06f, "quaternion");
@@ -65,11 +61,11 @@ Figure simple_curves(const Params& p, double time) {
   const double theta_max = p.number("max-angle"), cone = p.number("cone-angle");
   const double s_now = advance(p.number("position"), 1.0 / 8.0, time, 0, 1);
   const Vec3<double> fixed_axis = normalized(Vec3<double>{{1, 0.4, 0.3}});
-  auto fixed_curve = [&](double s) { return axis_angle(fixed_axis, theta_max * s); };
+  auto fixed_curve = [&](double s) { return from_axis_angle(fixed_axis, theta_max * s); };
   auto moving_curve = [&](double s) {
     const double phi = 2 * kPi * s;
     const Vec3<double> axis{{std::sin(cone) * std::cos(phi), std::sin(cone) * std::sin(phi), std::cos(cone)}};
-    return axis_angle(axis, theta_max * s);
+    return from_axis_angle(axis, theta_max * s);
   };
   Panel ball = ball_panel("Curves in the ball", view);
   std::vector<Quatd> a, b;
@@ -256,7 +252,7 @@ Figure gimbal_lock(const Params& p, double time) {
     by_yaw.push_back(from_euler(zyx, Vec3<double>{{yaw + d, pitch, roll}}));
     by_pitch.push_back(from_euler(zyx, Vec3<double>{{yaw, pitch + d, roll}}));
     by_roll.push_back(from_euler(zyx, Vec3<double>{{yaw, pitch, roll + d}}));
-    free_turn.push_back(axis_angle(lost, d) * q);
+    free_turn.push_back(from_axis_angle(lost, d) * q);
   }
   const S3View plain{view.polar, false, view.show_ball};
   add_quat_curve(ball, by_yaw, plain, palette::kAxisZ, 6.0f, "vary-yaw");

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "common.hpp"
+#include "quatviz/core/rotation.hpp"
 #include "registry.hpp"
 
 namespace qv::demos::detail {
@@ -92,12 +93,12 @@ Figure s3_projection(const Params& p, double time) {
   const S3View view = read_s3_view(p);
   const Vec3<double> n = axis_from_angles(p.number("axis-azimuth"), p.number("axis-elevation"));
   const double theta = advance(p.number("theta"), 4 * kPi / 16.0, time, 0, 4 * kPi);
-  const Quatd q = Quatd::from_scalar_vector(std::cos(theta / 2), n * std::sin(theta / 2));
+  const Quatd q = from_axis_angle(n, theta);
   Panel ball = ball_panel(view.polar ? "S^3 by the polar projection" : "S^3 in the solid ball by q\u20D7", view);
   std::vector<Quatd> orbit;
   for (int i = 0; i <= 400; ++i) {
     const double t = 4 * kPi * i / 400.0;
-    orbit.push_back(Quatd::from_scalar_vector(std::cos(t / 2), n * std::sin(t / 2)));
+    orbit.push_back(from_axis_angle(n, t));
   }
   add_quat_curve(ball, orbit, view, palette::kGuide, 1.5f, "orbit");
   ball.lines.push_back(segment({}, project(q, view), palette::kGuide, 1.5f, true, "radius"));
@@ -259,7 +260,7 @@ std::vector<std::vector<Quatd>> display_orbits(int count, double tilt) {
 Figure s3_display(const Params& p, double time) {
   const double theta = advance(p.number("theta"), 4 * kPi / 16.0, time, 0, 4 * kPi);
   const Vec3<double> n = axis_from_angles(0.7, 0.5);
-  const Quatd q = Quatd::from_scalar_vector(std::cos(theta / 2), n * std::sin(theta / 2));
+  const Quatd q = from_axis_angle(n, theta);
   const S3View parallel{false, true, p.toggle("show-ball")};
   S3View polar = parallel;
   polar.polar = true;

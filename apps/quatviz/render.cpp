@@ -5,9 +5,9 @@
 #include <unistd.h>
 
 #include <charconv>
-#include <csignal>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,7 +17,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "keyframes.hpp"
+#include "demo_args.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/demos/demo.hpp"
 #include "quatviz/gl/renderer.hpp"
@@ -70,52 +70,6 @@ Lists the demos of the notes, or one demo's parameters: name, kind, range or cho
 and what it does. The same parameters are render's --set flags and the viewer's widgets.
 )";
 
-struct Size {
-  int width = 1280, height = 960;
-};
-
-Size parse_size(std::string_view text) {
-  const std::size_t x = text.find('x');
-  int w = 0, h = 0;
-  auto parse = [](std::string_view s, int& out) {
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-    return ec == std::errc() && end == s.data() + s.size();
-  };
-  if (x == std::string_view::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h))
-    throw Error("--size: '" + std::string(text) + "' is not WxH (e.g. 1280x960)");
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw Error("--size: " + std::string(text) + " is outside 16x16 .. 8192x8192");
-  return {w, h};
-}
-
-// Splits out the repeatable --set NAME=VALUE arguments; the rest go to Args.
-std::vector<std::string_view> take_sets(std::span<const std::string_view> args, std::vector<std::string_view>& rest) {
-  std::vector<std::string_view> sets;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set") {
-      if (i + 1 >= args.size()) throw Error("--set needs NAME=VALUE");
-      sets.push_back(args[++i]);
-    } else {
-      rest.push_back(args[i]);
-    }
-  }
-  return sets;
-}
-
-demos::Params demo_params(const demos::Demo& demo, const std::vector<std::string_view>& sets,
-                          std::string_view keys_file = {}) {
-  demos::Params params = demo.default_params();
-  if (!keys_file.empty()) load_keyframes(params, keys_file);
-  for (std::string_view s : sets) {
-    try {
-      params.assign(s);
-    } catch (const Error& e) {
-      throw Error("demo " + demo.name + ": --set " + std::string(s) + ": " + e.what());
-    }
-  }
-  return params;
-}
-
 bool has_program(const char* name) {
   const char* path = std::getenv("PATH");
   if (!path) return false;
@@ -167,10 +121,12 @@ void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, g
   // can be taken for shell syntax.
   const std::string video_size = std::to_string(size.width) + "x" + std::to_string(size.height);
   const std::string rate = std::to_string(fps);
-  std::vector<std::string> words{"ffmpeg", "-loglevel", "error", "-y", "-f", "rawvideo", "-pixel_format", "rgba",
-                                 "-video_size", video_size, "-framerate", rate, "-i", "-", "-c:v", "libx264",
-                                 "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4",
-                                 partial.string()};
+  std::vector<std::string> words{"ffmpeg",      "-loglevel", "error",         "-y",
+                                 "-f",          "rawvideo",  "-pixel_format", "rgba",
+                                 "-video_size", video_size,  "-framerate",    rate,
+                                 "-i",          "-",         "-c:v",          "libx264",
+                                 "-pix_fmt",    "yuv420p",   "-vf",           "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+                                 "-f",          "mp4",       partial.string()};
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
@@ -233,7 +189,7 @@ int render_command(std::span<const std::string_view> argv) {
   const demos::Params params = demo_params(demo, sets, args.text("--keys", ""));
   const double time = args.number("--time", demo.gallery_time);
   if (!std::isfinite(time) || time < 0) throw Error("--time: must be a finite time >= 0");
-  const Size size = parse_size(args.text("--size", "1280x960"));
+  const Size size = parse_size(args.text("--size", "1280x960"), 16);
   const int samples = int(args.integer("--samples", 4, 1, 16));
   const int frames = int(args.integer("--frames", 1, 1, 100000));
   const double fps = args.number("--fps", 30);
@@ -341,7 +297,7 @@ int gallery_command(std::span<const std::string_view> argv) {
   const Args args("gallery", argv, {"--out", "--size", "--samples", "--only"}, {});
   if (!args.has("--out")) throw Error("--out DIR is required (see 'quatviz gallery --help')");
   const fs::path dir(std::string(args.text("--out", "")));
-  const Size size = parse_size(args.text("--size", "1280x960"));
+  const Size size = parse_size(args.text("--size", "1280x960"), 16);
   const int samples = int(args.integer("--samples", 4, 1, 16));
   std::vector<const demos::Demo*> chosen;
   if (args.has("--only")) {

@@ -17,7 +17,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "keyframes.hpp"
+#include "demo_args.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/rotation.hpp"
 #include "quatviz/demos/demo.hpp"
@@ -58,23 +58,6 @@ examples:
 
 constexpr float kSidebar = 360;  // pixels
 constexpr float kTimeline = 64;
-
-struct Size {
-  int width, height;
-};
-
-Size parse_window_size(std::string_view text) {
-  const std::size_t x = text.find('x');
-  int w = 0, h = 0;
-  auto parse = [](std::string_view s, int& out) {
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-    return ec == std::errc() && end == s.data() + s.size();
-  };
-  if (x == std::string_view::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h) || w < 64 ||
-      h < 64 || w > 8192 || h > 8192)
-    throw Error("--size: '" + std::string(text) + "' is not WxH between 64x64 and 8192x8192");
-  return {w, h};
-}
 
 // The panel under a point of the window (fractions of it) when the figure is placed in `area`.
 std::optional<std::size_t> panel_at(const Figure& f, Rect area, float x, float y) {
@@ -410,22 +393,13 @@ int run_view(std::span<const std::string_view> argv) {
     named = true;
     argv = argv.subspan(1);
   }
-  std::vector<std::string_view> rest, sets;
-  for (std::size_t i = 0; i < argv.size(); ++i) {
-    if (argv[i] == "--set") {
-      if (i + 1 >= argv.size()) throw Error("--set needs NAME=VALUE");
-      sets.push_back(argv[++i]);
-    } else {
-      rest.push_back(argv[i]);
-    }
-  }
+  std::vector<std::string_view> rest;
+  const auto sets = take_sets(argv, rest);
   const Args args("view", rest, {"--size", "--screenshot", "--frames", "--script", "--time", "--keys", "--samples"},
                   {"--benchmark", "--print-params", "--widgets"});
   const demos::Demo& demo = demos::find_demo(name);
-  demos::Params params = demo.default_params();
-  if (args.has("--keys")) load_keyframes(params, args.text("--keys", ""));
-  for (std::string_view s : sets) params.assign(s);
-  const Size size = parse_window_size(args.text("--size", "1280x800"));
+  const demos::Params params = demo_params(demo, sets, args.text("--keys", ""));
+  const Size size = parse_size(args.text("--size", "1280x800"), 64);
   // MSAA by default, except in an interactive window on a software renderer, where it would
   // halve the frame rate (lines and spheres antialias their own edges without it).
   const bool samples_given = args.has("--samples");

@@ -149,7 +149,6 @@ struct Renderer::Impl {
     }
     glUseProgram(mesh_program);
     set_camera_uniforms(mesh_program);
-    glUniform1i(glGetUniformLocation(mesh_program, "u_color_source"), 1);
     glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), item.opacity);
     glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), item.lit ? 1 : 0);
     glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
@@ -159,9 +158,6 @@ struct Renderer::Impl {
     attribute(0, 3, 10, 0);
     attribute(1, 3, 10, 3);
     attribute(2, 4, 10, 6);
-    glDisableVertexAttribArray(3);
-    glDisableVertexAttribArray(4);
-    glVertexAttrib4f(3, 0, 0, 0, 1);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_stream.ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.triangles.size() * sizeof(m.triangles[0])), m.triangles.data(),
                  GL_STREAM_DRAW);
@@ -389,7 +385,9 @@ struct Renderer::Impl {
     for (const MeshItem& m : panel.meshes)
       if (m.opacity >= 1.0f) draw_mesh(m);
     for (const Spheres& s : panel.spheres) draw_spheres(s.centers, s.radii, s.colors);
-    std::vector<Polyline> lines = panel.lines;
+    draw_lines(panel.lines, 2e-4f);
+    // The reference spheres' great circles, their colour a darker, more opaque shade of theirs.
+    std::vector<Polyline> rings;
     for (const ReferenceSphere& r : panel.references) {
       if (!r.great_circles) continue;
       Rgba ring = r.color;
@@ -400,10 +398,10 @@ struct Renderer::Impl {
       for (int k = 0; k < 3; ++k) {
         Vec3<float> n{};
         n[k] = 1;
-        lines.push_back(circle_line(r.center, n, r.radius, ring, 1.2f));
+        rings.push_back(circle_line(r.center, n, r.radius, ring, 1.2f));
       }
     }
-    draw_lines(lines, 2e-4f);
+    draw_lines(rings, 2e-4f);
 
     // Translucent: back to front by the depth of each item's centre, back faces first.
     struct Item {
@@ -604,7 +602,8 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
                 reinterpret_cast<const char*>(version));
   Impl& r = *impl_;
   r.font = std::make_unique<FontAtlas>(options.font.empty() ? default_font_path() : options.font);
-  r.mesh_program = link("mesh", shaders::kMeshVertex, shaders::kMeshFragment);
+  const std::string prelude = std::string("#version 330 core\n") + shaders::kShading;
+  r.mesh_program = link("mesh", shaders::kMeshVertex, (prelude + shaders::kMeshFragmentMain).c_str());
   r.line_program = link("line", shaders::kLineVertex, shaders::kLineFragment);
   r.text_program = link("text", shaders::kTextVertex, shaders::kTextFragment);
   r.mesh_stream.create();
@@ -612,7 +611,7 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   r.text_stream.create();
 
   // The impostor square every sphere is drawn as, and its per-sphere attributes.
-  r.sphere_program = link("sphere", shaders::kSphereVertex, shaders::kSphereFragment);
+  r.sphere_program = link("sphere", shaders::kSphereVertex, (prelude + shaders::kSphereFragmentMain).c_str());
   const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
   glGenVertexArrays(1, &r.sphere_vao);
   glGenBuffers(1, &r.corner_vbo);
@@ -703,25 +702,31 @@ Image Renderer::render(const Figure& figure, int width, int height, int samples)
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.resolve_fbo);
   glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, r.resolve_fbo);
-  Image image;
-  image.width = width;
-  image.height = height;
-  image.rgba.resize(std::size_t(width) * std::size_t(height) * 4);
-  std::vector<std::uint8_t> rows(image.rgba.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  Image image = read_framebuffer(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  const std::size_t stride = std::size_t(width) * 4;
-  for (int row = 0; row < height; ++row)
-    std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(height - 1 - row) * stride), stride,
-                image.rgba.begin() + std::ptrdiff_t(std::size_t(row) * stride));
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw Error("render: OpenGL error 0x" + [&] {
       char b[16];
       std::snprintf(b, sizeof b, "%04x", e);
       return std::string(b);
     }());
+  return image;
+}
+
+Image read_framebuffer(int width, int height) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(std::size_t(width) * std::size_t(height) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  // GL's rows run bottom to top: swap them in place.
+  const std::size_t stride = std::size_t(width) * 4;
+  for (int row = 0; row < height / 2; ++row)
+    std::swap_ranges(image.rgba.begin() + std::ptrdiff_t(std::size_t(row) * stride),
+                     image.rgba.begin() + std::ptrdiff_t(std::size_t(row + 1) * stride),
+                     image.rgba.begin() + std::ptrdiff_t(std::size_t(height - 1 - row) * stride));
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
   return image;
 }
 

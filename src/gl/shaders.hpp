@@ -3,47 +3,12 @@
 
 namespace qv::gl::shaders {
 
-// Meshes and instanced spheres: a vertex is a_instance.xyz + a_instance.w · a_position (plain
-// meshes get the constant instance (0, 0, 0, 1)); headlight Blinn-Phong with a fill light,
-// two-sided (back faces shade with the flipped normal).
-inline constexpr const char* kMeshVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec3 a_normal;
-layout(location = 2) in vec4 a_color;
-layout(location = 3) in vec4 a_instance;
-layout(location = 4) in vec4 a_instance_color;
-uniform mat4 u_view;
-uniform mat4 u_projection;
-uniform int u_color_source;  // 0: u_color, 1: per vertex, 2: per instance
-uniform vec4 u_color;
-uniform float u_opacity;
-out vec3 v_normal;
-out vec3 v_eye;
-out vec4 v_color;
-void main() {
-  vec4 eye = u_view * vec4(a_instance.xyz + a_instance.w * a_position, 1.0);
-  v_eye = eye.xyz;
-  v_normal = mat3(u_view) * a_normal;
-  v_color = u_color_source == 2 ? a_instance_color : (u_color_source == 1 ? a_color : u_color);
-  v_color.a *= u_opacity;
-  gl_Position = u_projection * eye;
-}
-)";
-
-inline constexpr const char* kMeshFragment = R"(#version 330 core
-in vec3 v_normal;
-in vec3 v_eye;
-in vec4 v_color;
-uniform bool u_lit;
-uniform bool u_orthographic;
-out vec4 frag_color;
-// Powers by squaring: llvmpipe evaluates pow() as exp(log()), several times dearer per pixel.
+// The lighting every lit surface shares: a headlight key light and a fill light, Blinn–Phong
+// with a rim term, two-sided (the caller passes the normal facing the viewer). Powers by
+// squaring: llvmpipe evaluates pow() as exp(log()), several times dearer per pixel.
+inline constexpr const char* kShading = R"(
 float pow48(float x) { float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8; return x16 * x16 * x16; }
-void main() {
-  if (!u_lit) { frag_color = v_color; return; }
-  vec3 n = normalize(v_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 v = u_orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-v_eye);
+vec4 shade(vec3 n, vec3 v, vec4 color) {
   const vec3 key = vec3(0.2983, 0.4688, 0.8312);    // normalize(0.35, 0.55, 1.0)
   const vec3 fill = vec3(-0.7288, -0.3037, 0.6074);  // normalize(-0.6, -0.25, 0.5)
   float diffuse = max(dot(n, key), 0.0);
@@ -51,8 +16,44 @@ void main() {
   float edge = 1.0 - max(dot(n, v), 0.0);
   float rim = 0.10 * edge * edge;
   float specular = 0.30 * pow48(max(dot(n, normalize(key + v)), 0.0));
-  vec3 rgb = v_color.rgb * (0.30 + 0.62 * diffuse + fill_light) + vec3(specular + rim);
-  frag_color = vec4(min(rgb, vec3(1.0)), min(1.0, v_color.a + specular * v_color.a));
+  vec3 rgb = color.rgb * (0.30 + 0.62 * diffuse + fill_light) + vec3(specular + rim);
+  return vec4(min(rgb, vec3(1.0)), min(1.0, color.a + specular * color.a));
+}
+)";
+
+// Meshes: positions, normals and per-vertex colours, scaled by the item's opacity.
+inline constexpr const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform float u_opacity;
+out vec3 v_normal;
+out vec3 v_eye;
+out vec4 v_color;
+void main() {
+  vec4 eye = u_view * vec4(a_position, 1.0);
+  v_eye = eye.xyz;
+  v_normal = mat3(u_view) * a_normal;
+  v_color = vec4(a_color.rgb, a_color.a * u_opacity);
+  gl_Position = u_projection * eye;
+}
+)";
+
+// The fragment shaders' bodies; kShading goes between the version line and these.
+inline constexpr const char* kMeshFragmentMain = R"(
+in vec3 v_normal;
+in vec3 v_eye;
+in vec4 v_color;
+uniform bool u_lit;
+uniform bool u_orthographic;
+out vec4 frag_color;
+void main() {
+  if (!u_lit) { frag_color = v_color; return; }
+  vec3 n = normalize(v_normal);
+  if (!gl_FrontFacing) n = -n;
+  frag_color = shade(n, u_orthographic ? vec3(0.0, 0.0, 1.0) : normalize(-v_eye), v_color);
 }
 )";
 
@@ -89,7 +90,7 @@ void main() {
 }
 )";
 
-inline constexpr const char* kSphereFragment = R"(#version 330 core
+inline constexpr const char* kSphereFragmentMain = R"(
 in vec3 v_center;
 in float v_radius;
 in vec3 v_point;
@@ -99,7 +100,6 @@ uniform bool u_orthographic;
 uniform bool u_back;          // the far surface (a translucent ball's back half)
 uniform float u_pixel_world;  // world size of a pixel at unit depth (perspective) or anywhere (ortho)
 out vec4 frag_color;
-float pow48(float x) { float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8; return x16 * x16 * x16; }
 void main() {
   vec3 ro = u_orthographic ? vec3(v_point.xy, 0.0) : vec3(0.0);
   vec3 rd = u_orthographic ? vec3(0.0, 0.0, -1.0) : normalize(v_point);
@@ -116,16 +116,8 @@ void main() {
   if (u_back) n = -n;
   vec4 clip = u_projection * vec4(hit, 1.0);
   gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
-  vec3 v = -rd;
-  const vec3 key = vec3(0.2983, 0.4688, 0.8312);
-  const vec3 fill = vec3(-0.7288, -0.3037, 0.6074);
-  float diffuse = max(dot(n, key), 0.0);
-  float fill_light = 0.22 * max(dot(n, fill), 0.0);
-  float edge = 1.0 - max(dot(n, v), 0.0);
-  float rim = 0.10 * edge * edge;
-  float specular = 0.30 * pow48(max(dot(n, normalize(key + v)), 0.0));
-  vec3 rgb = v_color.rgb * (0.30 + 0.62 * diffuse + fill_light) + vec3(specular + rim);
-  frag_color = vec4(min(rgb, vec3(1.0)), min(1.0, v_color.a + specular * v_color.a) * coverage);
+  vec4 c = shade(n, -rd, v_color);
+  frag_color = vec4(c.rgb, c.a * coverage);
 }
 )";
 

@@ -12,6 +12,7 @@
 
 #include "../gl/gl_api.hpp"
 #include "quatviz/core/error.hpp"
+#include "quatviz/gl/renderer.hpp"
 
 namespace qv::platform {
 
@@ -144,21 +145,9 @@ bool Window::gui_wants_mouse() const { return ImGui::GetIO().WantCaptureMouse; }
 bool Window::key_pressed(int glfw_key) { return impl_->pressed.erase(glfw_key) > 0; }
 
 gl::Image Window::read_back_buffer() const {
-  gl::Image image;
-  image.width = framebuffer_width();
-  image.height = framebuffer_height();
-  std::vector<std::uint8_t> rows(std::size_t(image.width) * std::size_t(image.height) * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  image.rgba.resize(rows.size());
-  const std::size_t stride = std::size_t(image.width) * 4;
-  for (int row = 0; row < image.height; ++row)
-    std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(image.height - 1 - row) * stride), stride,
-                image.rgba.begin() + std::ptrdiff_t(std::size_t(row) * stride));
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-  return image;
+  return gl::read_framebuffer(framebuffer_width(), framebuffer_height());
 }
 
 bool Window::software_renderer() const {

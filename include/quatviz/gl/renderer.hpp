@@ -52,6 +52,10 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The bound read framebuffer's bottom-left width × height pixels as an opaque RGBA8 image, top
+/// row first. Precondition: a current context whose read framebuffer is at least that large.
+Image read_framebuffer(int width, int height);
+
 /// The default font file: $QUATVIZ_FONT if set, else the first DejaVu Sans found in Debian's
 /// font folders; empty if none.
 std::filesystem::path default_font_path();

@@ -1,0 +1,68 @@
+#pragma once
+// The arguments `render`, `gallery` and `view` share: a WxH size, the repeatable --set
+// NAME=VALUE, and a demo's parameters from --keys and --set.
+
+#include <charconv>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "keyframes.hpp"
+#include "quatviz/core/error.hpp"
+#include "quatviz/demos/demo.hpp"
+
+namespace qv::app {
+
+struct Size {
+  int width = 1280, height = 960;
+};
+
+// "WxH" with both sides in [min_side, 8192]; errors quote the text.
+inline Size parse_size(std::string_view text, int min_side) {
+  const std::size_t x = text.find('x');
+  int w = 0, h = 0;
+  auto parse = [](std::string_view s, int& out) {
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && end == s.data() + s.size();
+  };
+  if (x == std::string_view::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h))
+    throw Error("--size: '" + std::string(text) + "' is not WxH (e.g. 1280x960)");
+  if (w < min_side || h < min_side || w > 8192 || h > 8192)
+    throw Error("--size: " + std::string(text) + " is outside " + std::to_string(min_side) + "x" +
+                std::to_string(min_side) + " .. 8192x8192");
+  return {w, h};
+}
+
+// Splits out the repeatable --set NAME=VALUE arguments; the rest go to Args.
+inline std::vector<std::string_view> take_sets(std::span<const std::string_view> args,
+                                               std::vector<std::string_view>& rest) {
+  std::vector<std::string_view> sets;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--set") {
+      if (i + 1 >= args.size()) throw Error("--set needs NAME=VALUE");
+      sets.push_back(args[++i]);
+    } else {
+      rest.push_back(args[i]);
+    }
+  }
+  return sets;
+}
+
+// The demo's parameters: its defaults, then the keyframes of `keys_file` (if any), then each
+// --set in order; errors name the demo and the --set.
+inline demos::Params demo_params(const demos::Demo& demo, const std::vector<std::string_view>& sets,
+                                 std::string_view keys_file = {}) {
+  demos::Params params = demo.default_params();
+  if (!keys_file.empty()) load_keyframes(params, keys_file);
+  for (std::string_view s : sets) {
+    try {
+      params.assign(s);
+    } catch (const Error& e) {
+      throw Error("demo " + demo.name + ": --set " + std::string(s) + ": " + e.what());
+    }
+  }
+  return params;
+}
+
+}  // namespace qv::app
