@@ -1,0 +1,352 @@
+#pragma once
+// The vector types the batched kernels are written against (private to src/core): one small
+// struct per instruction set and scalar type, all with the same static functions, so a kernel
+// template written once over `S` compiles to AVX-512, AVX2 + FMA, SSE2 or plain scalar code.
+//
+// Every struct holds quaternions as four vectors (w, x, y, z) of S::kLanes lanes each:
+// load_quats / store_quats transpose kLanes array-of-structures quaternions in and out of that
+// layout in registers, lanes in the array's order, so per-element scalars load straight with
+// load and lane masks read back in order with bits.
+//
+// The AVX-512 and AVX2 structs are defined in regions compiled for those sets
+// (QV_SIMD_BEGIN_TARGET), and so must be every function that uses them: batch.cpp includes
+// batch_kernels.inl once per set inside such a region.
+
+#include <cmath>
+#include <cstddef>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define QV_SIMD_X86 1
+#include <immintrin.h>
+#else
+#define QV_SIMD_X86 0
+#endif
+
+#define QV_SIMD_INLINE inline __attribute__((always_inline))
+
+#if defined(__clang__)
+#define QV_SIMD_PRAGMA(x) _Pragma(#x)
+#define QV_SIMD_BEGIN_TARGET(isa) QV_SIMD_PRAGMA(clang attribute push(__attribute__((target(isa))), apply_to = function))
+#define QV_SIMD_END_TARGET QV_SIMD_PRAGMA(clang attribute pop)
+#else
+#define QV_SIMD_PRAGMA(x) _Pragma(#x)
+#define QV_SIMD_BEGIN_TARGET(isa) QV_SIMD_PRAGMA(GCC push_options) QV_SIMD_PRAGMA(GCC target(isa))
+#define QV_SIMD_END_TARGET QV_SIMD_PRAGMA(GCC pop_options)
+#endif
+
+namespace qv::simd {
+
+// One lane: the portable fallback where no x86 vector set exists.
+template <class Scalar>
+struct ScalarLanes {
+  using T = Scalar;
+  using V = Scalar;
+  using M = bool;
+  static constexpr int kLanes = 1;
+  static constexpr bool kHasFma = false;
+  static QV_SIMD_INLINE V set1(T v) { return v; }
+  static QV_SIMD_INLINE V load(const T* p) { return *p; }
+  static QV_SIMD_INLINE void store(T* p, V v) { *p = v; }
+  static QV_SIMD_INLINE V fma(V a, V b, V c) { return a * b + c; }
+  static QV_SIMD_INLINE V fms(V a, V b, V c) { return a * b - c; }
+  static QV_SIMD_INLINE V min(V a, V b) { return b < a ? b : a; }
+  static QV_SIMD_INLINE V max(V a, V b) { return a < b ? b : a; }
+  static QV_SIMD_INLINE M lt(V a, V b) { return a < b; }
+  static QV_SIMD_INLINE M gt(V a, V b) { return a > b; }
+  static QV_SIMD_INLINE M lor(M a, M b) { return a || b; }
+  static QV_SIMD_INLINE unsigned bits(M m) { return m ? 1u : 0u; }
+  static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return m ? if_true : if_false; }
+  static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) { return sign_source < T(0) ? -v : v; }
+  static QV_SIMD_INLINE V abs(V v) { return v < T(0) ? -v : v; }
+  static QV_SIMD_INLINE V rsqrt(V v) { return T(1) / std::sqrt(v); }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    w = p[0], x = p[1], y = p[2], z = p[3];
+  }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) { p[0] = w, p[1] = x, p[2] = y, p[3] = z; }
+};
+
+#if QV_SIMD_X86
+
+// ---- SSE2 (every x86-64): 4 floats, 2 doubles, no fused multiply-add ----
+
+struct Sse2Float {
+  using T = float;
+  using V = __m128;
+  using M = __m128;
+  static constexpr int kLanes = 4;
+  static constexpr bool kHasFma = false;
+  static QV_SIMD_INLINE V set1(T v) { return _mm_set1_ps(v); }
+  static QV_SIMD_INLINE V load(const T* p) { return _mm_loadu_ps(p); }
+  static QV_SIMD_INLINE void store(T* p, V v) { _mm_storeu_ps(p, v); }
+  static QV_SIMD_INLINE V fma(V a, V b, V c) { return _mm_add_ps(_mm_mul_ps(a, b), c); }
+  static QV_SIMD_INLINE V fms(V a, V b, V c) { return _mm_sub_ps(_mm_mul_ps(a, b), c); }
+  static QV_SIMD_INLINE V min(V a, V b) { return _mm_min_ps(a, b); }
+  static QV_SIMD_INLINE V max(V a, V b) { return _mm_max_ps(a, b); }
+  static QV_SIMD_INLINE M lt(V a, V b) { return _mm_cmplt_ps(a, b); }
+  static QV_SIMD_INLINE M gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
+  static QV_SIMD_INLINE M lor(M a, M b) { return _mm_or_ps(a, b); }
+  static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm_movemask_ps(m)); }
+  static QV_SIMD_INLINE V select(M m, V if_true, V if_false) {
+    return _mm_or_ps(_mm_and_ps(m, if_true), _mm_andnot_ps(m, if_false));
+  }
+  static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) {
+    return _mm_xor_ps(v, _mm_and_ps(sign_source, _mm_set1_ps(-0.0f)));
+  }
+  static QV_SIMD_INLINE V abs(V v) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), v); }
+  static QV_SIMD_INLINE V rsqrt(V v) { return _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(v)); }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    w = _mm_loadu_ps(p), x = _mm_loadu_ps(p + 4), y = _mm_loadu_ps(p + 8), z = _mm_loadu_ps(p + 12);
+    _MM_TRANSPOSE4_PS(w, x, y, z);
+  }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
+    _MM_TRANSPOSE4_PS(w, x, y, z);
+    _mm_storeu_ps(p, w), _mm_storeu_ps(p + 4, x), _mm_storeu_ps(p + 8, y), _mm_storeu_ps(p + 12, z);
+  }
+};
+
+struct Sse2Double {
+  using T = double;
+  using V = __m128d;
+  using M = __m128d;
+  static constexpr int kLanes = 2;
+  static constexpr bool kHasFma = false;
+  static QV_SIMD_INLINE V set1(T v) { return _mm_set1_pd(v); }
+  static QV_SIMD_INLINE V load(const T* p) { return _mm_loadu_pd(p); }
+  static QV_SIMD_INLINE void store(T* p, V v) { _mm_storeu_pd(p, v); }
+  static QV_SIMD_INLINE V fma(V a, V b, V c) { return _mm_add_pd(_mm_mul_pd(a, b), c); }
+  static QV_SIMD_INLINE V fms(V a, V b, V c) { return _mm_sub_pd(_mm_mul_pd(a, b), c); }
+  static QV_SIMD_INLINE V min(V a, V b) { return _mm_min_pd(a, b); }
+  static QV_SIMD_INLINE V max(V a, V b) { return _mm_max_pd(a, b); }
+  static QV_SIMD_INLINE M lt(V a, V b) { return _mm_cmplt_pd(a, b); }
+  static QV_SIMD_INLINE M gt(V a, V b) { return _mm_cmpgt_pd(a, b); }
+  static QV_SIMD_INLINE M lor(M a, M b) { return _mm_or_pd(a, b); }
+  static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm_movemask_pd(m)); }
+  static QV_SIMD_INLINE V select(M m, V if_true, V if_false) {
+    return _mm_or_pd(_mm_and_pd(m, if_true), _mm_andnot_pd(m, if_false));
+  }
+  static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) {
+    return _mm_xor_pd(v, _mm_and_pd(sign_source, _mm_set1_pd(-0.0)));
+  }
+  static QV_SIMD_INLINE V abs(V v) { return _mm_andnot_pd(_mm_set1_pd(-0.0), v); }
+  static QV_SIMD_INLINE V rsqrt(V v) { return _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(v)); }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    const V a0 = _mm_loadu_pd(p), a1 = _mm_loadu_pd(p + 2), b0 = _mm_loadu_pd(p + 4), b1 = _mm_loadu_pd(p + 6);
+    w = _mm_unpacklo_pd(a0, b0), x = _mm_unpackhi_pd(a0, b0), y = _mm_unpacklo_pd(a1, b1), z = _mm_unpackhi_pd(a1, b1);
+  }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
+    _mm_storeu_pd(p, _mm_unpacklo_pd(w, x)), _mm_storeu_pd(p + 2, _mm_unpacklo_pd(y, z));
+    _mm_storeu_pd(p + 4, _mm_unpackhi_pd(w, x)), _mm_storeu_pd(p + 6, _mm_unpackhi_pd(y, z));
+  }
+};
+
+// ---- AVX2 with FMA: 8 floats, 4 doubles ----
+QV_SIMD_BEGIN_TARGET("avx2,fma")
+
+struct Avx2Float {
+  using T = float;
+  using V = __m256;
+  using M = __m256;
+  static constexpr int kLanes = 8;
+  static constexpr bool kHasFma = true;
+  static QV_SIMD_INLINE V set1(T v) { return _mm256_set1_ps(v); }
+  static QV_SIMD_INLINE V load(const T* p) { return _mm256_loadu_ps(p); }
+  static QV_SIMD_INLINE void store(T* p, V v) { _mm256_storeu_ps(p, v); }
+  static QV_SIMD_INLINE V fma(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
+  static QV_SIMD_INLINE V fms(V a, V b, V c) { return _mm256_fmsub_ps(a, b, c); }
+  static QV_SIMD_INLINE V min(V a, V b) { return _mm256_min_ps(a, b); }
+  static QV_SIMD_INLINE V max(V a, V b) { return _mm256_max_ps(a, b); }
+  static QV_SIMD_INLINE M lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static QV_SIMD_INLINE M gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M lor(M a, M b) { return _mm256_or_ps(a, b); }
+  static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm256_movemask_ps(m)); }
+  static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm256_blendv_ps(if_false, if_true, m); }
+  static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) {
+    return _mm256_xor_ps(v, _mm256_and_ps(sign_source, _mm256_set1_ps(-0.0f)));
+  }
+  static QV_SIMD_INLINE V abs(V v) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), v); }
+  // rsqrtps is good to 1.5·2⁻¹²; two Newton steps take it to rounding.
+  static QV_SIMD_INLINE V rsqrt(V v) {
+    const V half_v = _mm256_mul_ps(v, _mm256_set1_ps(0.5f)), three_halves = _mm256_set1_ps(1.5f);
+    V y = _mm256_rsqrt_ps(v);
+    y = _mm256_mul_ps(y, _mm256_fnmadd_ps(_mm256_mul_ps(half_v, y), y, three_halves));
+    return _mm256_mul_ps(y, _mm256_fnmadd_ps(_mm256_mul_ps(half_v, y), y, three_halves));
+  }
+  // In-lane 4×4 transposes of rows regrouped so that lane 0 holds quaternions 0–3, lane 1 4–7.
+  static QV_SIMD_INLINE void transpose_lanes(V& a, V& b, V& c, V& d) {
+    const V t0 = _mm256_unpacklo_ps(a, b), t1 = _mm256_unpacklo_ps(c, d);
+    const V t2 = _mm256_unpackhi_ps(a, b), t3 = _mm256_unpackhi_ps(c, d);
+    a = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t1)));
+    b = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t0), _mm256_castps_pd(t1)));
+    c = _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(t2), _mm256_castps_pd(t3)));
+    d = _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(t2), _mm256_castps_pd(t3)));
+  }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    const V r0 = _mm256_loadu_ps(p), r1 = _mm256_loadu_ps(p + 8), r2 = _mm256_loadu_ps(p + 16),
+            r3 = _mm256_loadu_ps(p + 24);
+    w = _mm256_permute2f128_ps(r0, r2, 0x20);  // q0 | q4
+    x = _mm256_permute2f128_ps(r0, r2, 0x31);  // q1 | q5
+    y = _mm256_permute2f128_ps(r1, r3, 0x20);  // q2 | q6
+    z = _mm256_permute2f128_ps(r1, r3, 0x31);  // q3 | q7
+    transpose_lanes(w, x, y, z);
+  }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
+    transpose_lanes(w, x, y, z);  // w = q0 | q4, x = q1 | q5, y = q2 | q6, z = q3 | q7
+    _mm256_storeu_ps(p, _mm256_permute2f128_ps(w, x, 0x20));
+    _mm256_storeu_ps(p + 8, _mm256_permute2f128_ps(y, z, 0x20));
+    _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(w, x, 0x31));
+    _mm256_storeu_ps(p + 24, _mm256_permute2f128_ps(y, z, 0x31));
+  }
+};
+
+struct Avx2Double {
+  using T = double;
+  using V = __m256d;
+  using M = __m256d;
+  static constexpr int kLanes = 4;
+  static constexpr bool kHasFma = true;
+  static QV_SIMD_INLINE V set1(T v) { return _mm256_set1_pd(v); }
+  static QV_SIMD_INLINE V load(const T* p) { return _mm256_loadu_pd(p); }
+  static QV_SIMD_INLINE void store(T* p, V v) { _mm256_storeu_pd(p, v); }
+  static QV_SIMD_INLINE V fma(V a, V b, V c) { return _mm256_fmadd_pd(a, b, c); }
+  static QV_SIMD_INLINE V fms(V a, V b, V c) { return _mm256_fmsub_pd(a, b, c); }
+  static QV_SIMD_INLINE V min(V a, V b) { return _mm256_min_pd(a, b); }
+  static QV_SIMD_INLINE V max(V a, V b) { return _mm256_max_pd(a, b); }
+  static QV_SIMD_INLINE M lt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+  static QV_SIMD_INLINE M gt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M lor(M a, M b) { return _mm256_or_pd(a, b); }
+  static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm256_movemask_pd(m)); }
+  static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm256_blendv_pd(if_false, if_true, m); }
+  static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) {
+    return _mm256_xor_pd(v, _mm256_and_pd(sign_source, _mm256_set1_pd(-0.0)));
+  }
+  static QV_SIMD_INLINE V abs(V v) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v); }
+  static QV_SIMD_INLINE V rsqrt(V v) { return _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(v)); }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    const V r0 = _mm256_loadu_pd(p), r1 = _mm256_loadu_pd(p + 4), r2 = _mm256_loadu_pd(p + 8),
+            r3 = _mm256_loadu_pd(p + 12);
+    const V t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);  // w0 w1 | y0 y1, x0 x1 | z0 z1
+    const V t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+    w = _mm256_permute2f128_pd(t0, t2, 0x20), y = _mm256_permute2f128_pd(t0, t2, 0x31);
+    x = _mm256_permute2f128_pd(t1, t3, 0x20), z = _mm256_permute2f128_pd(t1, t3, 0x31);
+  }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
+    const V t0 = _mm256_permute2f128_pd(w, y, 0x20), t2 = _mm256_permute2f128_pd(w, y, 0x31);
+    const V t1 = _mm256_permute2f128_pd(x, z, 0x20), t3 = _mm256_permute2f128_pd(x, z, 0x31);
+    _mm256_storeu_pd(p, _mm256_unpacklo_pd(t0, t1)), _mm256_storeu_pd(p + 4, _mm256_unpackhi_pd(t0, t1));
+    _mm256_storeu_pd(p + 8, _mm256_unpacklo_pd(t2, t3)), _mm256_storeu_pd(p + 12, _mm256_unpackhi_pd(t2, t3));
+  }
+};
+
+QV_SIMD_END_TARGET
+
+// ---- AVX-512 (F) with FMA: 16 floats, 8 doubles ----
+QV_SIMD_BEGIN_TARGET("avx512f,fma")
+
+struct Avx512Float {
+  using T = float;
+  using V = __m512;
+  using M = __mmask16;
+  static constexpr int kLanes = 16;
+  static constexpr bool kHasFma = true;
+  static QV_SIMD_INLINE V set1(T v) { return _mm512_set1_ps(v); }
+  static QV_SIMD_INLINE V load(const T* p) { return _mm512_loadu_ps(p); }
+  static QV_SIMD_INLINE void store(T* p, V v) { _mm512_storeu_ps(p, v); }
+  static QV_SIMD_INLINE V fma(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
+  static QV_SIMD_INLINE V fms(V a, V b, V c) { return _mm512_fmsub_ps(a, b, c); }
+  static QV_SIMD_INLINE V min(V a, V b) { return _mm512_min_ps(a, b); }
+  static QV_SIMD_INLINE V max(V a, V b) { return _mm512_max_ps(a, b); }
+  static QV_SIMD_INLINE M lt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  static QV_SIMD_INLINE M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M lor(M a, M b) { return M(a | b); }
+  static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(m); }
+  static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm512_mask_blend_ps(m, if_false, if_true); }
+  static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) {
+    const __m512i sign = _mm512_and_si512(_mm512_castps_si512(sign_source), _mm512_set1_epi32(int(0x80000000u)));
+    return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(v), sign));
+  }
+  static QV_SIMD_INLINE V abs(V v) { return _mm512_abs_ps(v); }
+  // rsqrt14 is good to 2⁻¹⁴; one Newton step takes it to 1.5·2⁻²⁸.
+  static QV_SIMD_INLINE V rsqrt(V v) {
+    const V y = _mm512_rsqrt14_ps(v);
+    return _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(v, _mm512_set1_ps(0.5f)), y), y,
+                                             _mm512_set1_ps(1.5f)));
+  }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    // (r0, r1) hold quaternions 0–7 as 32 floats: pick [w0..w7, x0..x7] and [y0..y7, z0..z7];
+    // the same from (r2, r3) for 8–15, then join the halves.
+    const __m512i wx = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29);
+    const __m512i yz = _mm512_setr_epi32(2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31);
+    const V r0 = _mm512_loadu_ps(p), r1 = _mm512_loadu_ps(p + 16), r2 = _mm512_loadu_ps(p + 32),
+            r3 = _mm512_loadu_ps(p + 48);
+    const V a = _mm512_permutex2var_ps(r0, wx, r1), b = _mm512_permutex2var_ps(r0, yz, r1);
+    const V c = _mm512_permutex2var_ps(r2, wx, r3), d = _mm512_permutex2var_ps(r2, yz, r3);
+    w = _mm512_shuffle_f32x4(a, c, 0x44), x = _mm512_shuffle_f32x4(a, c, 0xEE);
+    y = _mm512_shuffle_f32x4(b, d, 0x44), z = _mm512_shuffle_f32x4(b, d, 0xEE);
+  }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
+    // a = [w0..w7, x0..x7], b = [y0..y7, z0..z7]; c, d the same for 8–15; then interleave.
+    const V a = _mm512_shuffle_f32x4(w, x, 0x44), c = _mm512_shuffle_f32x4(w, x, 0xEE);
+    const V b = _mm512_shuffle_f32x4(y, z, 0x44), d = _mm512_shuffle_f32x4(y, z, 0xEE);
+    const __m512i lo = _mm512_setr_epi32(0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27);
+    const __m512i hi = _mm512_setr_epi32(4, 12, 20, 28, 5, 13, 21, 29, 6, 14, 22, 30, 7, 15, 23, 31);
+    _mm512_storeu_ps(p, _mm512_permutex2var_ps(a, lo, b));
+    _mm512_storeu_ps(p + 16, _mm512_permutex2var_ps(a, hi, b));
+    _mm512_storeu_ps(p + 32, _mm512_permutex2var_ps(c, lo, d));
+    _mm512_storeu_ps(p + 48, _mm512_permutex2var_ps(c, hi, d));
+  }
+};
+
+struct Avx512Double {
+  using T = double;
+  using V = __m512d;
+  using M = __mmask8;
+  static constexpr int kLanes = 8;
+  static constexpr bool kHasFma = true;
+  static QV_SIMD_INLINE V set1(T v) { return _mm512_set1_pd(v); }
+  static QV_SIMD_INLINE V load(const T* p) { return _mm512_loadu_pd(p); }
+  static QV_SIMD_INLINE void store(T* p, V v) { _mm512_storeu_pd(p, v); }
+  static QV_SIMD_INLINE V fma(V a, V b, V c) { return _mm512_fmadd_pd(a, b, c); }
+  static QV_SIMD_INLINE V fms(V a, V b, V c) { return _mm512_fmsub_pd(a, b, c); }
+  static QV_SIMD_INLINE V min(V a, V b) { return _mm512_min_pd(a, b); }
+  static QV_SIMD_INLINE V max(V a, V b) { return _mm512_max_pd(a, b); }
+  static QV_SIMD_INLINE M lt(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
+  static QV_SIMD_INLINE M gt(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M lor(M a, M b) { return M(a | b); }
+  static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(m); }
+  static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm512_mask_blend_pd(m, if_false, if_true); }
+  static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) {
+    const __m512i sign =
+        _mm512_and_si512(_mm512_castpd_si512(sign_source), _mm512_set1_epi64((long long)(0x8000000000000000ull)));
+    return _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(v), sign));
+  }
+  static QV_SIMD_INLINE V abs(V v) { return _mm512_abs_pd(v); }
+  // rsqrt14 is good to 2⁻¹⁴; two Newton steps take it to about 2⁻⁵⁴ before rounding.
+  static QV_SIMD_INLINE V rsqrt(V v) {
+    const V half_v = _mm512_mul_pd(v, _mm512_set1_pd(0.5)), three_halves = _mm512_set1_pd(1.5);
+    V y = _mm512_rsqrt14_pd(v);
+    y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half_v, y), y, three_halves));
+    return _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half_v, y), y, three_halves));
+  }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    const __m512i wx = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13), yz = _mm512_setr_epi64(2, 6, 10, 14, 3, 7, 11, 15);
+    const V r0 = _mm512_loadu_pd(p), r1 = _mm512_loadu_pd(p + 8), r2 = _mm512_loadu_pd(p + 16),
+            r3 = _mm512_loadu_pd(p + 24);
+    const V a = _mm512_permutex2var_pd(r0, wx, r1), b = _mm512_permutex2var_pd(r0, yz, r1);  // [w0-3 x0-3], [y0-3 z0-3]
+    const V c = _mm512_permutex2var_pd(r2, wx, r3), d = _mm512_permutex2var_pd(r2, yz, r3);
+    w = _mm512_shuffle_f64x2(a, c, 0x44), x = _mm512_shuffle_f64x2(a, c, 0xEE);
+    y = _mm512_shuffle_f64x2(b, d, 0x44), z = _mm512_shuffle_f64x2(b, d, 0xEE);
+  }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
+    const __m512i lo = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13), hi = _mm512_setr_epi64(2, 6, 10, 14, 3, 7, 11, 15);
+    const V a = _mm512_shuffle_f64x2(w, x, 0x44), c = _mm512_shuffle_f64x2(w, x, 0xEE);
+    const V b = _mm512_shuffle_f64x2(y, z, 0x44), d = _mm512_shuffle_f64x2(y, z, 0xEE);
+    _mm512_storeu_pd(p, _mm512_permutex2var_pd(a, lo, b)), _mm512_storeu_pd(p + 8, _mm512_permutex2var_pd(a, hi, b));
+    _mm512_storeu_pd(p + 16, _mm512_permutex2var_pd(c, lo, d)), _mm512_storeu_pd(p + 24, _mm512_permutex2var_pd(c, hi, d));
+  }
+};
+
+QV_SIMD_END_TARGET
+
+#endif  // QV_SIMD_X86
+
+}  // namespace qv::simd
