@@ -147,6 +147,29 @@ void slerp_batch(std::span<const Quat<T>> a, std::span<const Quat<T>> b, std::sp
 }
 
 template <class T>
+std::size_t sample_cubic_dispatch(const detail::CubicSegmentConstants<T>& seg, const T* x, T* out, std::size_t n,
+                                  SlerpMode mode, std::uint32_t* fallback) {
+  if (n > detail::kCubicChunk)
+    throw Error("sample_cubic_segment: " + std::to_string(n) + " samples in one call, more than " +
+                std::to_string(detail::kCubicChunk));
+  const bool exact = mode == SlerpMode::kExact;
+  constexpr bool is_float = sizeof(T) == 4;
+#if QV_SIMD_X86
+  switch (active_isa()) {
+    case BatchIsa::kAvx512:
+      avx512_isa::sample_cubic(seg, x, out, n, exact, fallback);
+      return is_float ? avx512_isa::kFloatLanes : avx512_isa::kDoubleLanes;
+    case BatchIsa::kAvx2:
+      avx2_isa::sample_cubic(seg, x, out, n, exact, fallback);
+      return is_float ? avx2_isa::kFloatLanes : avx2_isa::kDoubleLanes;
+    case BatchIsa::kBaseline: break;
+  }
+#endif
+  baseline_isa::sample_cubic(seg, x, out, n, exact, fallback);
+  return is_float ? baseline_isa::kFloatLanes : baseline_isa::kDoubleLanes;
+}
+
+template <class T>
 [[gnu::always_inline]] inline void rotate_loop(const Quat<T>* q, const Vec3<T>* v, Vec3<T>* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = rotate(q[i], v[i]);
 }
@@ -165,6 +188,16 @@ QV_DISPATCHED(multiply_d, (const Quatd* a, const Quatd* b, Quatd* out, std::size
               multiply_loop(a, b, out, n);)
 
 }  // namespace
+
+std::size_t detail::sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out,
+                                         std::size_t n, SlerpMode mode, std::uint32_t* fallback) {
+  return sample_cubic_dispatch(seg, x, out, n, mode, fallback);
+}
+
+std::size_t detail::sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
+                                         std::size_t n, SlerpMode mode, std::uint32_t* fallback) {
+  return sample_cubic_dispatch(seg, x, out, n, mode, fallback);
+}
 
 BatchIsa batch_isa() noexcept { return active_isa(); }
 

@@ -3,6 +3,22 @@
 // after `using F = <its float struct>; using D = <its double struct>;` — so there is no include
 // guard, and nothing here may be used from outside the region but the plain functions at the end.
 
+// The scale μ of the series' last term that minimizes its largest error over the pieces it is
+// applied to (θ ≤ π/2 with no cut, ≤ π/4 after one, ≤ π/8 after two), found by a search over μ
+// against long double; the errors in the comments are those maxima of |c − sin(tθ)/sin θ|, t in
+// [0, 1]. No cut and 8 terms is Eberly's own μ (JGT 2011).
+constexpr double eberly_mu(int splits, int terms) {
+  if (splits == 0 && terms == 8) return 1.85298109240830;  // 1.9e-5
+  if (splits == 1 && terms == 3) return 1.1351872;         // 6.2e-6
+  if (splits == 1 && terms == 4) return 1.1421056;         // 6.5e-7
+  if (splits == 1 && terms == 6) return 1.1502016;         // 8.3e-9
+  if (splits == 2 && terms == 9) return 1.0364;            // 1.8e-17
+  return 1.0;
+}
+
+// cos(π/2^(k+1)): the largest piece the series takes after k cuts.
+constexpr double kPieceCos[4] = {0.0, 0.70710678118654752440, 0.92387953251128675613, 0.98078528040323044913};
+
 template <class S>
 struct Lanes4 {
   typename S::V w, x, y, z;
@@ -31,123 +47,277 @@ QV_SIMD_INLINE Lanes4<S> combine_lanes(typename S::V c0, const Lanes4<S>& a, typ
   return {S::fma(c1, b.w, c0 * a.w), S::fma(c1, b.x, c0 * a.x), S::fma(c1, b.y, c0 * a.y), S::fma(c1, b.z, c0 * a.z)};
 }
 
-template <class S>
-QV_SIMD_INLINE Lanes4<S> select_lanes(typename S::M m, const Lanes4<S>& if_true, const Lanes4<S>& if_false) {
-  return {S::select(m, if_true.w, if_false.w), S::select(m, if_true.x, if_false.x), S::select(m, if_true.y, if_false.y),
-          S::select(m, if_true.z, if_false.z)};
-}
-
 // Eberly's series for both coefficients at once: c1 = sin(sθ)/sin θ, c0 = sin((1−s)θ)/sin θ,
 // from xm1 = cos θ − 1: t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (u_i t² − v_i)(cos θ − 1),
-// u_i = 1/(i(2i+1)), v_i = i/(2i+1); with N = 8 the last term is scaled by Eberly's
-// μ = 1.85298109240830, which balances the truncation error. The products u_i·xm1, v_i·xm1 are
-// shared by the two series.
-template <class S, int N>
-QV_SIMD_INLINE void eberly_coefficients(typename S::V s, typename S::V xm1, typename S::V& c0, typename S::V& c1) {
+// u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last term scaled by μ (eberly_mu), which balances the
+// truncation error over the angles the series sees. The products u_i·xm1, v_i·xm1 are shared by
+// the two series; U independent vectors are stepped together so that their Horner chains overlap
+// in the pipeline.
+template <class S, int Splits, int N, int U>
+QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typename S::V (&xm1)[U],
+                                        typename S::V (&c0)[U], typename S::V (&c1)[U]) {
   using T = typename S::T;
   using V = typename S::V;
   const V one = S::set1(T(1));
-  const V r = one - s;
-  const V s2 = s * s, r2 = r * r;
-  V a = one, b = one;
+  V r[U], s2[U], r2[U], a[U], b[U];
+#pragma GCC unroll 4
+  for (int k = 0; k < U; ++k) r[k] = one - s[k], s2[k] = s[k] * s[k], r2[k] = r[k] * r[k], a[k] = b[k] = one;
 #pragma GCC unroll 16
   for (int i = N; i >= 1; --i) {
-    const T scale = (N == 8 && i == N) ? T(1.85298109240830) : T(1);
-    const V u = S::set1(scale / T(i * (2 * i + 1))) * xm1;
-    const V v = S::set1(scale * T(i) / T(2 * i + 1)) * xm1;
-    b = S::fma(S::fms(u, s2, v), b, one);
-    a = S::fma(S::fms(u, r2, v), a, one);
+    const T scale = i == N ? T(eberly_mu(Splits, N)) : T(1);
+    const V ui = S::set1(scale / T(i * (2 * i + 1))), vi = S::set1(scale * T(i) / T(2 * i + 1));
+#pragma GCC unroll 4
+    for (int k = 0; k < U; ++k) {
+      const V u = ui * xm1[k], v = vi * xm1[k];
+      b[k] = S::fma(S::fms(u, s2[k], v), b[k], one);
+      a[k] = S::fma(S::fms(u, r2[k], v), a[k], one);
+    }
   }
-  c1 = s * b;
-  c0 = r * a;
+#pragma GCC unroll 4
+  for (int k = 0; k < U; ++k) c1[k] = s[k] * b[k], c0[k] = r[k] * a[k];
 }
 
-// One vector of slerps by the polynomial: the arc from a to b (θ ≤ π/2 after the shortest-path
+// U vectors of slerps by the polynomial: the arc from a to b (θ ≤ π/2 after the shortest-path
 // flip) is cut at exact midpoints `Splits` times — m = (e₀ + e₁)/(2 cos(φ/2)) bisects an arc of
 // angle φ, cos(φ/2) = sqrt((1 + cos φ)/2) — and the series of N terms is applied on the piece
 // holding s. Pieces of θ/2 ≤ π/4 make 8 terms good to 1.4e-8, pieces of θ/4 ≤ π/8 make 10 terms
 // good to 2e-17, over a whole quarter circle 8 terms are good to 1.9e-5 (measured in long
-// double). Returns the lanes the series cannot do: a raw path across the equator, s outside [0, 1].
-template <class S, int Splits, int N>
-QV_SIMD_INLINE typename S::M slerp_lanes(Lanes4<S> a, Lanes4<S> b, typename S::V s, bool shortest, Lanes4<S>& out) {
+// double). The piece's end points are kept as their coefficients on a and b (e₀ = p₀₀a + p₀₁b,
+// e₁ = p₁₀a + p₁₁b: four scalars a lane, not eight), so the result is one combination αa + βb.
+// Sets the bits of the lanes the series cannot do (a raw path across the equator, s outside
+// [0, 1]) in outside[k].
+template <class S, int Splits, int N, int U>
+QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U], bool shortest,
+                                Lanes4<S> (&out)[U], unsigned (&outside)[U]) {
   using T = typename S::T;
   using V = typename S::V;
   const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
-  V d = dot_lanes(a, b);
-  typename S::M outside = S::lor(S::lt(s, zero), S::gt(s, one));
-  if (shortest) {
-    b = {S::negate_where_negative(b.w, d), S::negate_where_negative(b.x, d), S::negate_where_negative(b.y, d),
-         S::negate_where_negative(b.z, d)};
-    d = S::abs(d);
-  } else {
-    outside = S::lor(outside, S::lt(d, zero));
-  }
-  V c = S::min(S::max(d, zero), one);  // cos of the current piece
+  V c[U], p00[U], p01[U], p10[U], p11[U], xm1[U], c0[U], c1[U], dot_ab[U];
 #pragma GCC unroll 4
-  for (int k = 0; k < Splits; ++k) {
-    const V h2 = S::fma(c, half, half);
-    const V inv_half_angle_cos = S::rsqrt(h2);
-    c = h2 * inv_half_angle_cos;
-    const V inv = inv_half_angle_cos * half;
-    const Lanes4<S> m{(a.w + b.w) * inv, (a.x + b.x) * inv, (a.y + b.y) * inv, (a.z + b.z) * inv};
-    const typename S::M lower = S::lt(s, half);
-    a = select_lanes<S>(lower, a, m);
-    b = select_lanes<S>(lower, m, b);
-    s = (s + s) - S::select(lower, zero, one);
+  for (int k = 0; k < U; ++k) {
+    // The shortest path's flip of b is kept as the sign of b's coefficient (applied at the end).
+    dot_ab[k] = dot_lanes(a[k], b[k]);
+    typename S::M out_of_range = S::lor(S::lt(s[k], zero), S::gt(s[k], one));
+    V d = dot_ab[k];
+    if (shortest) {
+      d = S::abs(d);
+    } else {
+      out_of_range = S::lor(out_of_range, S::lt(d, zero));
+    }
+    outside[k] = S::bits(out_of_range);
+    c[k] = S::min(S::max(d, zero), one);  // cos of the current piece
+    p00[k] = one, p01[k] = zero, p10[k] = zero, p11[k] = one;
   }
-  V c0, c1;
-  eberly_coefficients<S, N>(s, c - one, c0, c1);
-  out = combine_lanes<S>(c0, a, c1, b);
-  return outside;
+  // Once every lane's piece is within the series' reach (θ ≤ π/2^(Splits+1)), further cuts
+  // change nothing but the rounding: stop (smooth curves' nearby keys rarely need one).
+  const V reach = S::set1(T(kPieceCos[Splits]));
+#pragma GCC unroll 4
+  for (int split = 0; split < Splits; ++split) {
+    unsigned far = 0;
+#pragma GCC unroll 4
+    for (int k = 0; k < U; ++k) far |= S::bits(S::lt(c[k], reach));
+    if (far == 0) break;
+#pragma GCC unroll 4
+    for (int k = 0; k < U; ++k) {
+      const V h2 = S::fma(c[k], half, half);
+      const V inv_cos_half = S::rsqrt(h2);
+      c[k] = h2 * inv_cos_half;
+      const V inv = inv_cos_half * half;
+      const V m0 = (p00[k] + p10[k]) * inv, m1 = (p01[k] + p11[k]) * inv;
+      const typename S::M lower = S::lt(s[k], half);
+      p00[k] = S::select(lower, p00[k], m0), p01[k] = S::select(lower, p01[k], m1);
+      p10[k] = S::select(lower, m0, p10[k]), p11[k] = S::select(lower, m1, p11[k]);
+      s[k] = (s[k] + s[k]) - S::select(lower, zero, one);
+    }
+  }
+#pragma GCC unroll 4
+  for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
+  eberly_coefficients<S, Splits, N, U>(s, xm1, c0, c1);
+#pragma GCC unroll 4
+  for (int k = 0; k < U; ++k) {
+    V alpha = c0[k], beta = c1[k];
+    if constexpr (Splits > 0) alpha = S::fma(c1[k], p10[k], c0[k] * p00[k]), beta = S::fma(c1[k], p11[k], c0[k] * p01[k]);
+    if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
+    out[k] = combine_lanes<S>(alpha, a[k], beta, b[k]);
+  }
 }
 
 // out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); bit j of
-// fallback[v] set marks element v·kLanes + j for the scalar slerp. A last partial vector runs on
-// padded copies.
+// fallback[v] set marks element v·kLanes + j for the scalar slerp. Two vectors a step; the last
+// partial ones run on padded copies.
 template <class S, int Splits, int N>
 QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, const typename S::T* t,
                                typename S::T* out, std::size_t n, bool shortest, std::uint32_t* fallback) {
   using T = typename S::T;
   constexpr std::size_t L = S::kLanes;
+  constexpr int U = 4;
   std::size_t i = 0;
-  for (; i + L <= n; i += L) {
-    Lanes4<S> q;
-    const auto m = slerp_lanes<S, Splits, N>(load_lanes4<S>(a + 4 * i), load_lanes4<S>(b + 4 * i), S::load(t + i),
-                                             shortest, q);
-    store_lanes4<S>(out + 4 * i, q);
-    fallback[i / L] = S::bits(m);
+  for (; i + U * L <= n; i += U * L) {
+    Lanes4<S> qa[U], qb[U], q[U];
+    typename S::V s[U];
+    unsigned bits[U];
+#pragma GCC unroll 4
+    for (int k = 0; k < U; ++k) {
+      qa[k] = load_lanes4<S>(a + 4 * (i + k * L));
+      qb[k] = load_lanes4<S>(b + 4 * (i + k * L));
+      s[k] = S::load(t + i + k * L);
+    }
+    slerp_lanes<S, Splits, N, U>(qa, qb, s, shortest, q, bits);
+#pragma GCC unroll 4
+    for (int k = 0; k < U; ++k) {
+      store_lanes4<S>(out + 4 * (i + k * L), q[k]);
+      fallback[i / L + k] = bits[k];
+    }
   }
-  if (i < n) {
+  for (; i < n; i += L) {
+    const std::size_t count = std::min(L, n - i);
     T pa[4 * L], pb[4 * L], pt[L], po[4 * L];
     for (std::size_t j = 0; j < 4 * L; ++j) pa[j] = pb[j] = (j % 4 == 0) ? T(1) : T(0);
     for (std::size_t j = 0; j < L; ++j) pt[j] = T(0);
-    for (std::size_t j = 0; j < 4 * (n - i); ++j) pa[j] = a[4 * i + j], pb[j] = b[4 * i + j];
-    for (std::size_t j = 0; j < n - i; ++j) pt[j] = t[i + j];
-    Lanes4<S> q;
-    const auto m = slerp_lanes<S, Splits, N>(load_lanes4<S>(pa), load_lanes4<S>(pb), S::load(pt), shortest, q);
-    store_lanes4<S>(po, q);
-    for (std::size_t j = 0; j < 4 * (n - i); ++j) out[4 * i + j] = po[j];
-    fallback[i / L] = S::bits(m) & ((1u << (n - i)) - 1u);
+    for (std::size_t j = 0; j < 4 * count; ++j) pa[j] = a[4 * i + j], pb[j] = b[4 * i + j];
+    for (std::size_t j = 0; j < count; ++j) pt[j] = t[i + j];
+    Lanes4<S> qa[1] = {load_lanes4<S>(pa)}, qb[1] = {load_lanes4<S>(pb)}, q[1];
+    typename S::V s[1] = {S::load(pt)};
+    unsigned bits[1];
+    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
+    store_lanes4<S>(po, q[0]);
+    for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
+    fallback[i / L] = bits[0] & unsigned((std::uint64_t(1) << count) - 1u);
   }
 }
 
-// The entry points batch.cpp dispatches to: exact float one split and 8 terms, exact double two
-// splits and 10 terms, fast both no split and 8 terms.
+// (−1)^(k/2)/k!, the Taylor coefficient of u^k in sin u (k odd) or cos u (k even).
+constexpr double taylor_coefficient(int k) {
+  double factorial = 1;
+  for (int i = 2; i <= k; ++i) factorial *= i;
+  return ((k / 2) % 2 ? -1.0 : 1.0) / factorial;
+}
+
+// sin u and cos u for |u| ≤ π/4 by their Taylor series: float to u⁹ and u¹⁰ (truncation below
+// 2e-9 and 2e-10), double to u¹⁷ and u¹⁶ (below 1e-19 and 3e-18).
+template <class S>
+QV_SIMD_INLINE void sincos_quarter_turn(typename S::V u, typename S::V& sn, typename S::V& cs) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr int kSinTerms = sizeof(T) == 4 ? 5 : 9, kCosTerms = sizeof(T) == 4 ? 6 : 9;
+  const V u2 = u * u;
+  V ps = S::set1(T(taylor_coefficient(2 * kSinTerms - 1)));
+#pragma GCC unroll 16
+  for (int k = kSinTerms - 2; k >= 0; --k) ps = S::fma(ps, u2, S::set1(T(taylor_coefficient(2 * k + 1))));
+  V pc = S::set1(T(taylor_coefficient(2 * kCosTerms - 2)));
+#pragma GCC unroll 16
+  for (int k = kCosTerms - 2; k >= 0; --k) pc = S::fma(pc, u2, S::set1(T(taylor_coefficient(2 * k))));
+  sn = ps * u;
+  cs = pc;
+}
+
+// The fused cubic kernel (batch_cubic.hpp): vectors of samples through the whole pyramid in
+// registers — six node parameters, three level-1 arcs by sin and cos about their midpoints,
+// then the level-2 slerps together and the level-3 ones by the polynomial of slerp_lanes. B
+// vectors are stepped together so that the three levels' latency chains overlap.
+template <class S, int Splits, int N, int B>
+QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
+                                  Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
+  using T = typename S::T;
+  using V = typename S::V;
+  const V zero = S::set1(T(0)), one = S::set1(T(1)), x_lo = S::set1(g.x_lo), x_hi = S::set1(g.x_hi);
+  Lanes4<S> a2[2 * B], b2[2 * B], q2[2 * B];
+  V s2[2 * B], s3[B];
+  unsigned unusable[B], bits2[2 * B], bits3[B];
+#pragma GCC unroll 4
+  for (int v = 0; v < B; ++v) {
+    typename S::M bad = S::unordered(xin[v], xin[v]);
+    const V x = S::min(S::max(xin[v], x_lo), x_hi);
+    V f[6];
+#pragma GCC unroll 6
+    for (int j = 0; j < 6; ++j) f[j] = S::fma(x, S::set1(g.scale[j]), S::set1(g.shift[j]));
+    Lanes4<S> l1[3];
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) {
+      bad = S::lor(bad, S::lor(S::lt(f[j], zero), S::gt(f[j], one)));
+      V sn, cs;
+      sincos_quarter_turn<S>(S::fma(f[j], S::set1(g.angle[j]), S::set1(T(-0.5) * g.angle[j])), sn, cs);
+      const T* m = g.mid[j];
+      const T* p = g.perp[j];
+      l1[j] = {S::fma(sn, S::set1(p[0]), cs * S::set1(m[0])), S::fma(sn, S::set1(p[1]), cs * S::set1(m[1])),
+               S::fma(sn, S::set1(p[2]), cs * S::set1(m[2])), S::fma(sn, S::set1(p[3]), cs * S::set1(m[3]))};
+    }
+    unusable[v] = S::bits(bad);
+    a2[2 * v] = l1[0], b2[2 * v] = l1[1], s2[2 * v] = f[3];
+    a2[2 * v + 1] = l1[1], b2[2 * v + 1] = l1[2], s2[2 * v + 1] = f[4];
+    s3[v] = f[5];
+  }
+  slerp_lanes<S, Splits, N, 2 * B>(a2, b2, s2, g.shortest, q2, bits2);
+  Lanes4<S> a3[B], b3[B];
+#pragma GCC unroll 4
+  for (int v = 0; v < B; ++v) a3[v] = q2[2 * v], b3[v] = q2[2 * v + 1];
+  slerp_lanes<S, Splits, N, B>(a3, b3, s3, g.shortest, result, bits3);
+#pragma GCC unroll 4
+  for (int v = 0; v < B; ++v) fallback[v] = unusable[v] | bits2[2 * v] | bits2[2 * v + 1] | bits3[v];
+}
+
+template <class S, int Splits, int N>
+QV_SIMD_INLINE void cubic_span(const detail::CubicSegmentConstants<typename S::T>& g, const typename S::T* xs,
+                               typename S::T* out, std::size_t n, std::uint32_t* fallback) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr std::size_t L = S::kLanes;
+  constexpr int B = 2;
+  std::size_t i = 0;
+  for (; i + B * L <= n; i += B * L) {
+    V x[B];
+    Lanes4<S> q[B];
+    unsigned bits[B];
+#pragma GCC unroll 4
+    for (int v = 0; v < B; ++v) x[v] = S::load(xs + i + v * L);
+    cubic_vectors<S, Splits, N, B>(g, x, q, bits);
+#pragma GCC unroll 4
+    for (int v = 0; v < B; ++v) {
+      store_lanes4<S>(out + 4 * (i + v * L), q[v]);
+      fallback[i / L + v] = bits[v];
+    }
+  }
+  for (; i < n; i += L) {
+    const std::size_t count = n - i < L ? n - i : L;
+    T padded[L], po[4 * L];
+    for (std::size_t j = 0; j < L; ++j) padded[j] = xs[i + (j < count ? j : 0)];
+    V x[1] = {S::load(padded)};
+    Lanes4<S> q[1];
+    unsigned bits[1];
+    cubic_vectors<S, Splits, N, 1>(g, x, q, bits);
+    store_lanes4<S>(po, q[0]);
+    for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
+    fallback[i / L] = bits[0] & unsigned((std::uint64_t(1) << count) - 1u);
+  }
+}
+
+// The entry points batch.cpp dispatches to: exact float one cut and 6 terms, exact double two
+// cuts and 9 terms, fast both one cut and 3 terms.
 void slerp_exact(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
-                        std::uint32_t* fallback) {
-  slerp_span<F, 1, 8>(a, b, t, out, n, shortest, fallback);
+                 std::uint32_t* fallback) {
+  slerp_span<F, 1, 6>(a, b, t, out, n, shortest, fallback);
 }
 void slerp_fast(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
-                       std::uint32_t* fallback) {
-  slerp_span<F, 0, 8>(a, b, t, out, n, shortest, fallback);
+                 std::uint32_t* fallback) {
+  slerp_span<F, 1, 3>(a, b, t, out, n, shortest, fallback);
 }
 void slerp_exact(const double* a, const double* b, const double* t, double* out, std::size_t n, bool shortest,
-                        std::uint32_t* fallback) {
-  slerp_span<D, 2, 10>(a, b, t, out, n, shortest, fallback);
+                 std::uint32_t* fallback) {
+  slerp_span<D, 2, 9>(a, b, t, out, n, shortest, fallback);
 }
 void slerp_fast(const double* a, const double* b, const double* t, double* out, std::size_t n, bool shortest,
-                       std::uint32_t* fallback) {
-  slerp_span<D, 0, 8>(a, b, t, out, n, shortest, fallback);
+                 std::uint32_t* fallback) {
+  slerp_span<D, 1, 3>(a, b, t, out, n, shortest, fallback);
+}
+void sample_cubic(const detail::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n, bool exact,
+                  std::uint32_t* fallback) {
+  if (exact) cubic_span<F, 1, 6>(g, x, out, n, fallback);
+  else cubic_span<F, 1, 3>(g, x, out, n, fallback);
+}
+void sample_cubic(const detail::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
+                  bool exact, std::uint32_t* fallback) {
+  if (exact) cubic_span<D, 2, 9>(g, x, out, n, fallback);
+  else cubic_span<D, 1, 3>(g, x, out, n, fallback);
 }
 constexpr std::size_t kFloatLanes = F::kLanes;
 constexpr std::size_t kDoubleLanes = D::kLanes;

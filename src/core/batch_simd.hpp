@@ -53,6 +53,7 @@ struct ScalarLanes {
   static QV_SIMD_INLINE V max(V a, V b) { return a < b ? b : a; }
   static QV_SIMD_INLINE M lt(V a, V b) { return a < b; }
   static QV_SIMD_INLINE M gt(V a, V b) { return a > b; }
+  static QV_SIMD_INLINE M unordered(V a, V b) { return a != a || b != b; }
   static QV_SIMD_INLINE M lor(M a, M b) { return a || b; }
   static QV_SIMD_INLINE unsigned bits(M m) { return m ? 1u : 0u; }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return m ? if_true : if_false; }
@@ -84,6 +85,7 @@ struct Sse2Float {
   static QV_SIMD_INLINE V max(V a, V b) { return _mm_max_ps(a, b); }
   static QV_SIMD_INLINE M lt(V a, V b) { return _mm_cmplt_ps(a, b); }
   static QV_SIMD_INLINE M gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
+  static QV_SIMD_INLINE M unordered(V a, V b) { return _mm_cmpunord_ps(a, b); }
   static QV_SIMD_INLINE M lor(M a, M b) { return _mm_or_ps(a, b); }
   static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm_movemask_ps(m)); }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) {
@@ -119,6 +121,7 @@ struct Sse2Double {
   static QV_SIMD_INLINE V max(V a, V b) { return _mm_max_pd(a, b); }
   static QV_SIMD_INLINE M lt(V a, V b) { return _mm_cmplt_pd(a, b); }
   static QV_SIMD_INLINE M gt(V a, V b) { return _mm_cmpgt_pd(a, b); }
+  static QV_SIMD_INLINE M unordered(V a, V b) { return _mm_cmpunord_pd(a, b); }
   static QV_SIMD_INLINE M lor(M a, M b) { return _mm_or_pd(a, b); }
   static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm_movemask_pd(m)); }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) {
@@ -157,6 +160,7 @@ struct Avx2Float {
   static QV_SIMD_INLINE V max(V a, V b) { return _mm256_max_ps(a, b); }
   static QV_SIMD_INLINE M lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
   static QV_SIMD_INLINE M gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M unordered(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_UNORD_Q); }
   static QV_SIMD_INLINE M lor(M a, M b) { return _mm256_or_ps(a, b); }
   static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm256_movemask_ps(m)); }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm256_blendv_ps(if_false, if_true, m); }
@@ -213,6 +217,7 @@ struct Avx2Double {
   static QV_SIMD_INLINE V max(V a, V b) { return _mm256_max_pd(a, b); }
   static QV_SIMD_INLINE M lt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
   static QV_SIMD_INLINE M gt(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M unordered(V a, V b) { return _mm256_cmp_pd(a, b, _CMP_UNORD_Q); }
   static QV_SIMD_INLINE M lor(M a, M b) { return _mm256_or_pd(a, b); }
   static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(_mm256_movemask_pd(m)); }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm256_blendv_pd(if_false, if_true, m); }
@@ -257,6 +262,7 @@ struct Avx512Float {
   static QV_SIMD_INLINE V max(V a, V b) { return _mm512_max_ps(a, b); }
   static QV_SIMD_INLINE M lt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
   static QV_SIMD_INLINE M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M unordered(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_UNORD_Q); }
   static QV_SIMD_INLINE M lor(M a, M b) { return M(a | b); }
   static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(m); }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm512_mask_blend_ps(m, if_false, if_true); }
@@ -311,6 +317,7 @@ struct Avx512Double {
   static QV_SIMD_INLINE V max(V a, V b) { return _mm512_max_pd(a, b); }
   static QV_SIMD_INLINE M lt(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_LT_OQ); }
   static QV_SIMD_INLINE M gt(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_GT_OQ); }
+  static QV_SIMD_INLINE M unordered(V a, V b) { return _mm512_cmp_pd_mask(a, b, _CMP_UNORD_Q); }
   static QV_SIMD_INLINE M lor(M a, M b) { return M(a | b); }
   static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(m); }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm512_mask_blend_pd(m, if_false, if_true); }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -21,6 +22,43 @@ std::string_view to_string(CurveSpace space) noexcept { return kSpaceNames[std::
 
 CurveSpace parse_curve_space(std::string_view name) { return CurveSpace(detail::parse_name(kSpaceNames, name, "space")); }
 
+
+namespace {
+
+// Reduces a batched segment to the fused kernel's constants (batch.hpp); not usable where the
+// kernel's polynomials do not reach: a level-1 arc longer than π/2 (a raw path), or level-1
+// nodes that extrapolate beyond one step (usable false).
+template <class T>
+detail::CubicSegmentConstants<T> fused_constants(const std::array<Quat<T>, 3>& start, const std::array<Quat<T>, 3>& end,
+                                                 const std::array<T, 6>& scale, const std::array<T, 6>& shift,
+                                                 bool usable, QuatPath path, T x_lo, T x_hi) {
+  detail::CubicSegmentConstants<T> c;
+  if (!usable) return c;
+  constexpr double kQuarterTurn = 1.57079632679489661923;
+  for (std::size_t j = 0; j < 3; ++j) {
+    const Quat<double> s{double(start[j].w), double(start[j].x), double(start[j].y), double(start[j].z)};
+    Quat<double> e{double(end[j].w), double(end[j].x), double(end[j].y), double(end[j].z)};
+    if (path == QuatPath::kShortest && dot(s, e) < 0) e = -e;
+    const Quat<double> sum = s + e, diff = e - s;
+    const double sum_norm = norm(sum), diff_norm = norm(diff);
+    // The angle from the chord and its complement: accurate at both ends.
+    const double angle = 2 * std::atan2(diff_norm, sum_norm);
+    if (!(angle <= kQuarterTurn * (1 + 1e-12))) return c;
+    const Quat<double> mid = sum * (1 / sum_norm);
+    const Quat<double> perp = diff_norm > 0 ? diff * (1 / diff_norm) : Quat<double>{0, 0, 0, 0};
+    const double m[4] = {mid.w, mid.x, mid.y, mid.z}, p[4] = {perp.w, perp.x, perp.y, perp.z};
+    for (int i = 0; i < 4; ++i) c.mid[j][i] = T(m[i]), c.perp[j][i] = T(p[i]);
+    c.angle[j] = T(angle);
+  }
+  for (std::size_t j = 0; j < 6; ++j) c.scale[j] = scale[j], c.shift[j] = shift[j];
+  c.x_lo = x_lo;
+  c.x_hi = x_hi;
+  c.shortest = path == QuatPath::kShortest;
+  c.usable = true;
+  return c;
+}
+
+}  // namespace
 
 template <class T>
 QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<T>& options, std::span<const T> times)
@@ -75,6 +113,17 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
   batched_ = space == CurveSpace::kSphere &&
              (so.scheme == SplineScheme::kBezier || so.scheme == SplineScheme::kCatmullRom ||
               so.scheme == SplineScheme::kBSpline || so.scheme == SplineScheme::kKochanekBartels);
+  if (batched_) {
+    const bool clamp = options_.outside == OutsideRange::kClamp;
+    const T inf = std::numeric_limits<T>::infinity();
+    const T x_lo = clamp ? domain_begin() : -inf, x_hi = clamp ? domain_end() : inf;
+    const QuatPath path = sphere_->interpolator().path;
+    fused_.reserve(sphere_->segment_count());
+    for (std::size_t k = 0; k < sphere_->segment_count(); ++k) {
+      const BatchedSegment g = batched_segment(k);
+      fused_.push_back(fused_constants(g.start, g.end, g.scale, g.shift, g.usable, path, x_lo, x_hi));
+    }
+  }
   if (analytic_) {
     const auto& s = *sphere_;
     const auto& last = s.segment(s.segment_count() - 1);
@@ -259,11 +308,52 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     return;
   }
   const auto& spline = *sphere_;
+  const bool clamp = options_.outside == OutsideRange::kClamp;
+  const T a = domain_begin(), b = domain_end();
+  auto clamped = [&](T x) { return clamp ? std::clamp(x, a, b) : x; };
+  // Shorter runs would leave most of a vector's lanes idle.
+  constexpr std::size_t kMinRun = 8;
+  std::vector<std::size_t> scattered;
+  std::uint32_t fallback[detail::kCubicChunk];
+  const std::size_t n = xs.size();
+  for (std::size_t i = 0; i < n;) {
+    const std::size_t k = spline.locate(clamped(xs[i])).segment;
+    const auto [x0, x1] = segment_span(k);
+    std::size_t j = i + 1;
+    while (j < n) {
+      const T y = clamped(xs[j]);
+      if (!(y >= x0 && y <= x1)) break;
+      ++j;
+    }
+    const detail::CubicSegmentConstants<T>& c = fused_[k];
+    if (j - i >= kMinRun && c.usable) {
+      for (std::size_t s = i; s < j; s += detail::kCubicChunk) {
+        const std::size_t m = std::min(detail::kCubicChunk, j - s);
+        const std::size_t lanes = detail::sample_cubic_segment(c, xs.data() + s, &out[s].w, m, mode, fallback);
+        for (std::size_t v = 0; v * lanes < m; ++v)
+          for (std::uint32_t bits = fallback[v]; bits != 0; bits &= bits - 1) {
+            const std::size_t at = s + v * lanes + std::size_t(__builtin_ctz(bits));
+            out[at] = (*this)(xs[at]);
+          }
+      }
+    } else {
+      for (std::size_t s = i; s < j; ++s) scattered.push_back(s);
+    }
+    i = j;
+  }
+  if (!scattered.empty()) sample_pyramid_batches(xs, scattered, out, mode);
+}
+
+template <class T>
+void QuatCurve<T>::sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices,
+                                          std::span<Quat<T>> out, SlerpMode mode) const {
+  const auto& spline = *sphere_;
   const QuatPath path = spline.interpolator().path;
   constexpr std::size_t kBlock = 512;
   // On the heap: for double the block's arrays are about 140 KB, too much for small thread stacks.
   std::vector<std::vector<Quat<T>>> ends(2, std::vector<Quat<T>>(kBlock)), l1(3, std::vector<Quat<T>>(kBlock)),
       l2(2, std::vector<Quat<T>>(kBlock));
+  std::vector<Quat<T>> result(kBlock);
   std::vector<std::vector<T>> f(6, std::vector<T>(kBlock));
   std::vector<std::size_t> seg(kBlock);
   // The segments the samples fall in, built as they are met (sorted samples build each once).
@@ -271,13 +361,15 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   std::vector<std::size_t> built_index;
   const T a = domain_begin(), b = domain_end();
   auto span_of = [](auto& v, std::size_t m) { return std::span(v.data(), m); };
-  auto cspan_of = [](const auto& v, std::size_t m) { return std::span<const typename std::decay_t<decltype(v)>::value_type>(v.data(), m); };
-  for (std::size_t start = 0; start < xs.size(); start += kBlock) {
-    const std::size_t m = std::min(kBlock, xs.size() - start);
+  auto cspan_of = [](const auto& v, std::size_t m) {
+    return std::span<const typename std::decay_t<decltype(v)>::value_type>(v.data(), m);
+  };
+  for (std::size_t start = 0; start < indices.size(); start += kBlock) {
+    const std::size_t m = std::min(kBlock, indices.size() - start);
     built.clear();
     built_index.clear();
     for (std::size_t i = 0; i < m; ++i) {
-      T x = xs[start + i];
+      T x = xs[indices[start + i]];
       if (options_.outside == OutsideRange::kClamp) x = std::clamp(x, a, b);
       const std::size_t k = spline.locate(x).segment;
       if (built_index.empty() || built_index.back() != k) {
@@ -297,10 +389,12 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     }
     slerp(cspan_of(l1[0], m), cspan_of(l1[1], m), cspan_of(f[3], m), span_of(l2[0], m), path, mode);
     slerp(cspan_of(l1[1], m), cspan_of(l1[2], m), cspan_of(f[4], m), span_of(l2[1], m), path, mode);
-    slerp(cspan_of(l2[0], m), cspan_of(l2[1], m), cspan_of(f[5], m), out.subspan(start, m), path, mode);
-    // Segments whose level-1 nodes extrapolate beyond one step (extreme knots) are done directly.
-    for (std::size_t i = 0; i < m; ++i)
-      if (!built[seg[i]].usable) out[start + i] = (*this)(xs[start + i]);
+    slerp(cspan_of(l2[0], m), cspan_of(l2[1], m), cspan_of(f[5], m), span_of(result, m), path, mode);
+    for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t at = indices[start + i];
+      // Segments whose level-1 nodes extrapolate beyond one step (extreme knots) are done directly.
+      out[at] = built[seg[i]].usable ? result[i] : (*this)(xs[at]);
+    }
   }
 }
 

@@ -15,6 +15,8 @@
 /// extrapolation) are computed by the scalar slerp of sphere.hpp. Bounds measured against long
 /// double in tests/core/batch_test.cpp.
 ///
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -56,5 +58,38 @@ void rotate(std::span<const Quatd> q, std::span<const Vec3<double>> v, std::span
 void multiply(std::span<const Quatf> a, std::span<const Quatf> b, std::span<Quatf> out);
 /// The double overload.
 void multiply(std::span<const Quatd> a, std::span<const Quatd> b, std::span<Quatd> out);
+
+namespace detail {
+
+/// One segment of Schlag's cubic pyramid of slerps, reduced to constants: its three level-1 nodes
+/// are slerps between fixed end points, written as arcs about their midpoints,
+/// l1_j(f) = cos(u) mid_j + sin(u) perp_j with u = (f − ½)·angle_j (angle_j ≤ π/2, so |u| ≤ π/4
+/// and a short Taylor polynomial gives sin and cos to rounding); every node's parameter is an
+/// affine function of the global parameter x, f_j = x·scale_j + shift_j (nodes (1,0), (1,1), (1,2),
+/// (2,0), (2,1), (3,0)); levels 2 and 3 are the batched slerp's polynomial (batch_kernels.inl).
+/// A vector of samples runs the whole pyramid in registers. (Used by QuatCurve::sample_batched.)
+template <class T>
+struct CubicSegmentConstants {
+  T mid[3][4]{}, perp[3][4]{};  // w, x, y, z
+  T angle[3]{};
+  T scale[6]{}, shift[6]{};
+  T x_lo{}, x_hi{};  // x is clamped to [x_lo, x_hi] first (±infinity: not at all)
+  bool shortest = true;
+  bool usable = false;  // false: the polynomials do not reach (an arc over π/2, extreme knots)
+};
+
+/// The number of samples the fused kernel can take in one call (its fallback buffer's reach).
+inline constexpr std::size_t kCubicChunk = 1024;
+
+/// out (n quaternions as 4 scalars each) = the segment's curve at x[0 … n); n ≤ kCubicChunk. Bit j
+/// of fallback[v] set marks sample v·lanes + j, which the polynomials cannot do (a node parameter
+/// outside [0, 1]: extrapolation), for the caller to evaluate otherwise. Returns lanes.
+std::size_t sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+                                 SlerpMode mode, std::uint32_t* fallback);
+/// The double overload.
+std::size_t sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
+                                 std::size_t n, SlerpMode mode, std::uint32_t* fallback);
+
+}  // namespace detail
 
 }  // namespace qv

@@ -110,12 +110,17 @@ class QuatCurve {
   void sample(std::span<const T> xs, std::span<CurveSample<T>> out, int order = 2) const;
   /// N samples at x = begin + (end − begin) k / (N − 1), k = 0 … N − 1.
   void sample_uniform(std::span<Quat<T>> out) const;
-  /// The curve at each x of xs into out, through the batched slerp kernels (batch.hpp) where the
+  /// The curve at each x of xs into out, through the batched kernels (batch.hpp) where the
   /// construction is a cubic pyramid of slerps (the sphere space: Bezier, Catmull-Rom, B-spline,
-  /// Kochanek–Bartels, any knots): the six slerps of each sample run as six vectorized batches
-  /// over blocks of samples, level-1 nodes that extrapolate (Catmull-Rom's t ± 1) rewritten once
-  /// per segment as interpolations between extrapolated end points. Other constructions fall
-  /// back to evaluate(). Accuracy: the kernel's bound per slerp (batch.hpp) on top of the curve's.
+  /// Kochanek–Bartels, any knots, uniform or timed). Runs of 8 or more consecutive samples in one
+  /// segment (sorted samples: the common case) go through a fused kernel that keeps a vector of
+  /// samples in registers through the whole pyramid, the segment reduced to constants once (its
+  /// three level-1 nodes as arcs about their midpoints, by sin and cos; every node's parameter an
+  /// affine function of x, both built with the curve); the key search is one look-up per run. Other samples run the six
+  /// slerps of each as six batched calls, level-1 nodes that extrapolate (Catmull-Rom's t ± 1)
+  /// rewritten once per segment as interpolations. Other constructions fall back to evaluate().
+  /// Accuracy: the kernel's bound per slerp (batch.hpp) on top of the curve's (tests: within
+  /// 1e-6 rad of evaluate() in float, exact mode).
   void sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
 
  private:
@@ -151,7 +156,13 @@ class QuatCurve {
   // Built on demand by sample_batched for the segments its samples fall in, so constructing a
   // curve costs nothing for it.
   BatchedSegment batched_segment(std::size_t k) const;
+  // The six batched slerps for the samples at `indices` (those outside long runs).
+  void sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices, std::span<Quat<T>> out,
+                              SlerpMode mode) const;
   bool batched_ = false;  // the curve is a cubic pyramid of slerps (the sphere space)
+  // The fused kernel's constants for every segment (batched_ only), built with the curve: about
+  // a microsecond a segment, which sampling would otherwise pay once per run of samples.
+  std::vector<detail::CubicSegmentConstants<T>> fused_;
 };
 
 /// A keyframe: a time and an orientation.
