@@ -369,6 +369,39 @@ void cubic_eigen(benchmark::State& state) {
 }
 BENCHMARK(cubic_eigen)->Name("cubic/float/eigen");
 
+// The same 31 keys as a timed track (times 0.25–1.25 s apart, the key search included) and in
+// the exponential-map spaces (the cumulative form of Kim, Kim and Shin, and expmap-base):
+// batched sampling against per-sample evaluation, 4096 sorted samples over the track.
+void curve_quatviz(benchmark::State& state, CurveSpace space, bool timed, bool batched) {
+  auto& d = cubic_data();
+  QuatCurveOptions<float> o;
+  o.spline.scheme = SplineScheme::kCatmullRom;
+  o.space = space;
+  std::vector<float> times;
+  for (std::size_t i = 0; i < d.keys.size(); ++i) times.push_back(times.empty() ? 3.0f : times.back() + 0.25f + 0.1f * float(i % 11));
+  const QuatCurve<float> curve(d.keys, o, timed ? std::span<const float>(times) : std::span<const float>());
+  std::vector<float> xs(kN);
+  const float a = curve.domain_begin(), b = curve.domain_end();
+  for (std::size_t i = 0; i < kN; ++i) xs[i] = a + (b - a) * float(i) / float(kN - 1);
+  run_batch(state, kN, [&] {
+    if (batched) curve.sample_batched(xs, d.out);
+    else curve.sample(std::span<const float>(xs), std::span<Quatf>(d.out));
+    benchmark::DoNotOptimize(d.out.data());
+  });
+}
+void track_batched(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, true); }
+void track_per_sample(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, false); }
+void expmap_batched(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMap, false, true); }
+void expmap_per_sample(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMap, false, false); }
+void expmap_base_batched(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMapBase, false, true); }
+void expmap_base_per_sample(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMapBase, false, false); }
+BENCHMARK(track_batched)->Name("track/float/quatviz_exact");
+BENCHMARK(track_per_sample)->Name("track/float/quatviz_per_sample");
+BENCHMARK(expmap_batched)->Name("expmap/float/quatviz_exact");
+BENCHMARK(expmap_per_sample)->Name("expmap/float/quatviz_per_sample");
+BENCHMARK(expmap_base_batched)->Name("expmap-base/float/quatviz_exact");
+BENCHMARK(expmap_base_per_sample)->Name("expmap-base/float/quatviz_per_sample");
+
 BENCHMARK(quatviz_rotate<float>)->Name("rotate/float/quatviz");
 BENCHMARK(eigen_rotate<float>)->Name("rotate/float/eigen");
 BENCHMARK(quatviz_multiply<float>)->Name("multiply/float/quatviz");

@@ -170,6 +170,28 @@ std::size_t sample_cubic_dispatch(const detail::CubicSegmentConstants<T>& seg, c
 }
 
 template <class T>
+std::size_t sample_exp_dispatch(const detail::ExpSegmentConstants<T>& seg, const T* x, T* out, std::size_t n,
+                                std::uint32_t* fallback) {
+  if (n > detail::kCubicChunk)
+    throw Error("sample_exp_segment: " + std::to_string(n) + " samples in one call, more than " +
+                std::to_string(detail::kCubicChunk));
+  constexpr bool is_float = sizeof(T) == 4;
+#if QV_SIMD_X86
+  switch (active_isa()) {
+    case BatchIsa::kAvx512:
+      avx512_isa::sample_exp(seg, x, out, n, fallback);
+      return is_float ? avx512_isa::kFloatLanes : avx512_isa::kDoubleLanes;
+    case BatchIsa::kAvx2:
+      avx2_isa::sample_exp(seg, x, out, n, fallback);
+      return is_float ? avx2_isa::kFloatLanes : avx2_isa::kDoubleLanes;
+    case BatchIsa::kBaseline: break;
+  }
+#endif
+  baseline_isa::sample_exp(seg, x, out, n, fallback);
+  return is_float ? baseline_isa::kFloatLanes : baseline_isa::kDoubleLanes;
+}
+
+template <class T>
 [[gnu::always_inline]] inline void rotate_loop(const Quat<T>* q, const Vec3<T>* v, Vec3<T>* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = rotate(q[i], v[i]);
 }
@@ -197,6 +219,16 @@ std::size_t detail::sample_cubic_segment(const CubicSegmentConstants<float>& seg
 std::size_t detail::sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
                                          std::size_t n, SlerpMode mode, std::uint32_t* fallback) {
   return sample_cubic_dispatch(seg, x, out, n, mode, fallback);
+}
+
+std::size_t detail::sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out,
+                                       std::size_t n, std::uint32_t* fallback) {
+  return sample_exp_dispatch(seg, x, out, n, fallback);
+}
+
+std::size_t detail::sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out,
+                                       std::size_t n, std::uint32_t* fallback) {
+  return sample_exp_dispatch(seg, x, out, n, fallback);
 }
 
 BatchIsa batch_isa() noexcept { return active_isa(); }

@@ -227,7 +227,7 @@ QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S
 #pragma GCC unroll 4
   for (int v = 0; v < B; ++v) {
     typename S::M bad = S::unordered(xin[v], xin[v]);
-    const V x = S::min(S::max(xin[v], x_lo), x_hi);
+    const V x = S::min(S::max(xin[v], x_lo), x_hi) - S::set1(g.x_begin);
     V f[6];
 #pragma GCC unroll 6
     for (int j = 0; j < 6; ++j) f[j] = S::fma(x, S::set1(g.scale[j]), S::set1(g.shift[j]));
@@ -291,6 +291,96 @@ QV_SIMD_INLINE void cubic_span(const detail::CubicSegmentConstants<typename S::T
   }
 }
 
+// cos √y and sin √y / √y for 0 ≤ y ≤ 4 from the half angle: with h = y/4, S = sinc(√y/2) and
+// C = cos(√y/2) by their series in h (float 6 terms each, truncation below 3e-9; double 10,
+// below 5e-19), cos √y = 1 − 2hS² and sin √y / √y = S·C.
+template <class S>
+QV_SIMD_INLINE void exp_coefficients(typename S::V y, typename S::V& cos_root, typename S::V& sinc_root) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr int kTerms = sizeof(T) == 4 ? 6 : 10;
+  const V h = y * S::set1(T(0.25));
+  V sn = S::set1(T(taylor_coefficient(2 * kTerms - 1))), cs = S::set1(T(taylor_coefficient(2 * kTerms - 2)));
+#pragma GCC unroll 16
+  for (int k = kTerms - 2; k >= 0; --k) {
+    sn = S::fma(sn, h, S::set1(T(taylor_coefficient(2 * k + 1))));
+    cs = S::fma(cs, h, S::set1(T(taylor_coefficient(2 * k))));
+  }
+  cos_root = S::fma(S::set1(T(-2)) * h, sn * sn, S::set1(T(1)));
+  sinc_root = sn * cs;
+}
+
+template <class S>
+QV_SIMD_INLINE typename S::V cubic_in(const typename S::T (&c)[4], typename S::V t) {
+  return S::fma(S::fma(S::fma(S::set1(c[3]), t, S::set1(c[2])), t, S::set1(c[1])), t, S::set1(c[0]));
+}
+
+// The fused exponential-map kernel (batch.hpp, ExpSegmentConstants): one vector of samples.
+template <class S, bool Cumulative>
+QV_SIMD_INLINE Lanes4<S> exp_vector(const detail::ExpSegmentConstants<typename S::T>& g, typename S::V x,
+                                    unsigned& fallback) {
+  using T = typename S::T;
+  using V = typename S::V;
+  const V zero = S::set1(T(0)), one = S::set1(T(1));
+  typename S::M bad = S::unordered(x, x);
+  x = S::min(S::max(x, S::set1(g.x_lo)), S::set1(g.x_hi));
+  const V sigma = (x - S::set1(g.x_begin)) * S::set1(g.inv_span);
+  bad = S::lor(bad, S::lor(S::lt(sigma, zero), S::gt(sigma, one)));
+  fallback = S::bits(bad);
+  if constexpr (Cumulative) {
+    V c[3], sn[3];
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; ++j) {
+      const V u = cubic_in<S>(g.poly[j], sigma);
+      V cos_u, sinc_u;
+      exp_coefficients<S>(u * u, cos_u, sinc_u);
+      c[j] = cos_u, sn[j] = u * sinc_u;
+    }
+    const V pair[4] = {c[0] * c[1], c[0] * sn[1], sn[0] * c[1], sn[0] * sn[1]};
+    Lanes4<S> q{zero, zero, zero, zero};
+#pragma GCC unroll 8
+    for (int abc = 0; abc < 8; ++abc) {
+      const V w = pair[abc >> 1] * ((abc & 1) ? sn[2] : c[2]);
+      const T* k = g.k[abc];
+      q = {S::fma(w, S::set1(k[0]), q.w), S::fma(w, S::set1(k[1]), q.x), S::fma(w, S::set1(k[2]), q.y),
+           S::fma(w, S::set1(k[3]), q.z)};
+    }
+    return q;
+  } else {
+    const V vx = cubic_in<S>(g.poly[0], sigma), vy = cubic_in<S>(g.poly[1], sigma), vz = cubic_in<S>(g.poly[2], sigma);
+    V cos_v, sinc_v;
+    exp_coefficients<S>(S::fma(vz, vz, S::fma(vy, vy, vx * vx)), cos_v, sinc_v);
+    const V ew = cos_v, ex = sinc_v * vx, ey = sinc_v * vy, ez = sinc_v * vz;
+    const V bw = S::set1(g.k[0][0]), bx = S::set1(g.k[0][1]), by = S::set1(g.k[0][2]), bz = S::set1(g.k[0][3]);
+    // base * e (Hamilton).
+    return {S::fma(bw, ew, S::fma(S::set1(T(-1)) * bx, ex, S::fms(S::set1(T(-1)) * by, ey, bz * ez))),
+            S::fma(bw, ex, S::fma(bx, ew, S::fms(by, ez, bz * ey))),
+            S::fma(bw, ey, S::fma(by, ew, S::fms(bz, ex, bx * ez))),
+            S::fma(bw, ez, S::fma(bz, ew, S::fms(bx, ey, by * ex)))};
+  }
+}
+
+template <class S, bool Cumulative>
+QV_SIMD_INLINE void exp_span(const detail::ExpSegmentConstants<typename S::T>& g, const typename S::T* xs,
+                             typename S::T* out, std::size_t n, std::uint32_t* fallback) {
+  using T = typename S::T;
+  constexpr std::size_t L = S::kLanes;
+  for (std::size_t i = 0; i < n; i += L) {
+    const std::size_t count = n - i < L ? n - i : L;
+    unsigned bits;
+    if (count == L) {
+      store_lanes4<S>(out + 4 * i, exp_vector<S, Cumulative>(g, S::load(xs + i), bits));
+      fallback[i / L] = bits;
+    } else {
+      T padded[L], po[4 * L];
+      for (std::size_t j = 0; j < L; ++j) padded[j] = xs[i + (j < count ? j : 0)];
+      store_lanes4<S>(po, exp_vector<S, Cumulative>(g, S::load(padded), bits));
+      for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
+      fallback[i / L] = bits & unsigned((std::uint64_t(1) << count) - 1u);
+    }
+  }
+}
+
 // The entry points batch.cpp dispatches to: exact float one cut and 6 terms, exact double two
 // cuts and 9 terms, fast both one cut and 3 terms.
 void slerp_exact(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
@@ -318,6 +408,16 @@ void sample_cubic(const detail::CubicSegmentConstants<double>& g, const double* 
                   bool exact, std::uint32_t* fallback) {
   if (exact) cubic_span<D, 2, 9>(g, x, out, n, fallback);
   else cubic_span<D, 1, 3>(g, x, out, n, fallback);
+}
+void sample_exp(const detail::ExpSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
+                std::uint32_t* fallback) {
+  if (g.cumulative) exp_span<F, true>(g, x, out, n, fallback);
+  else exp_span<F, false>(g, x, out, n, fallback);
+}
+void sample_exp(const detail::ExpSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
+                std::uint32_t* fallback) {
+  if (g.cumulative) exp_span<D, true>(g, x, out, n, fallback);
+  else exp_span<D, false>(g, x, out, n, fallback);
 }
 constexpr std::size_t kFloatLanes = F::kLanes;
 constexpr std::size_t kDoubleLanes = D::kLanes;

@@ -30,8 +30,9 @@ namespace {
 // nodes that extrapolate beyond one step (usable false).
 template <class T>
 detail::CubicSegmentConstants<T> fused_constants(const std::array<Quat<T>, 3>& start, const std::array<Quat<T>, 3>& end,
-                                                 const std::array<T, 6>& scale, const std::array<T, 6>& shift,
-                                                 bool usable, QuatPath path, T x_lo, T x_hi) {
+                                                 T x_begin, const std::array<T, 6>& scale,
+                                                 const std::array<T, 6>& shift, bool usable, QuatPath path, T x_lo,
+                                                 T x_hi) {
   detail::CubicSegmentConstants<T> c;
   if (!usable) return c;
   constexpr double kQuarterTurn = 1.57079632679489661923;
@@ -51,6 +52,7 @@ detail::CubicSegmentConstants<T> fused_constants(const std::array<Quat<T>, 3>& s
     c.angle[j] = T(angle);
   }
   for (std::size_t j = 0; j < 6; ++j) c.scale[j] = scale[j], c.shift[j] = shift[j];
+  c.x_begin = x_begin;
   c.x_lo = x_lo;
   c.x_hi = x_hi;
   c.shortest = path == QuatPath::kShortest;
@@ -58,7 +60,113 @@ detail::CubicSegmentConstants<T> fused_constants(const std::array<Quat<T>, 3>& s
   return c;
 }
 
+// The cubic a + bσ + cσ² + dσ³ through f at σ = 0, 1/3, 2/3, 1 (Newton's forward differences,
+// then expanded).
+std::array<double, 4> cubic_through(const std::array<double, 4>& f) {
+  const double d1 = f[1] - f[0], d2 = f[2] - 2 * f[1] + f[0], d3 = f[3] - 3 * f[2] + 3 * f[1] - f[0];
+  // f(σ) = f0 + d1·u + d2·u(u−1)/2 + d3·u(u−1)(u−2)/6 with u = 3σ.
+  const double a = f[0];
+  const double b = 3 * (d1 - d2 / 2 + d3 / 3);
+  const double c = 9 * (d2 / 2 - d3 / 2);
+  const double d = 27 * (d3 / 6);
+  return {a, b, c, d};
+}
+
+double cubic_value(const std::array<double, 4>& p, double sigma) {
+  return ((p[3] * sigma + p[2]) * sigma + p[1]) * sigma + p[0];
+}
+
 }  // namespace
+
+template <class T>
+detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k, T x_lo, T x_hi) const {
+  detail::ExpSegmentConstants<T> c;
+  const auto [x0, x1] = segment_span(k);
+  if (!(x1 > x0)) return c;
+  // The fitted polynomials must reproduce the construction (tolerance) and keep every angle
+  // within the series' reach (batch_kernels.inl: |u| ≤ 2; 1.9 leaves room for rounding).
+  const double tolerance = sizeof(T) == 4 ? 1e-5 : 1e-11, reach = 1.9;
+  c.x_begin = x0;
+  c.inv_span = T(1) / (x1 - x0);
+  c.x_lo = x_lo;
+  c.x_hi = x_hi;
+  auto at = [&](double sigma) { return T(double(x0) + sigma * double(x1 - x0)); };
+  // values(σ) gives the three polynomials' target values at σ.
+  auto fit = [&](auto values) {
+    std::array<std::array<double, 4>, 3> f{};
+    for (int i = 0; i < 4; ++i) {
+      const std::array<double, 3> v = values(i / 3.0);
+      for (int j = 0; j < 3; ++j) f[std::size_t(j)][std::size_t(i)] = v[std::size_t(j)];
+    }
+    std::array<std::array<double, 4>, 3> poly{};
+    for (std::size_t j = 0; j < 3; ++j) poly[j] = cubic_through(f[j]);
+    for (double sigma : {1.0 / 6, 0.5, 5.0 / 6}) {
+      const std::array<double, 3> v = values(sigma);
+      for (std::size_t j = 0; j < 3; ++j)
+        if (!(std::abs(cubic_value(poly[j], sigma) - v[j]) <= tolerance * (1 + std::abs(v[j])))) return false;
+    }
+    for (int i = 0; i <= 32; ++i) {
+      double squares = 0;
+      for (std::size_t j = 0; j < 3; ++j) {
+        const double p = cubic_value(poly[j], i / 32.0);
+        squares += p * p;
+        if (c.cumulative && !(std::abs(p) <= reach)) return false;
+      }
+      if (!c.cumulative && !(std::sqrt(squares) <= reach)) return false;
+    }
+    for (std::size_t j = 0; j < 3; ++j)
+      for (std::size_t i = 0; i < 4; ++i) c.poly[j][i] = T(poly[j][i]);
+    return true;
+  };
+  auto widen = [](const Quat<T>& q) { return Quat<double>{double(q.w), double(q.x), double(q.y), double(q.z)}; };
+  auto store = [&](int index, const Quat<double>& q) {
+    c.k[index][0] = T(q.w), c.k[index][1] = T(q.x), c.k[index][2] = T(q.y), c.k[index][3] = T(q.z);
+  };
+  if (analytic_) {
+    const auto& spline = *sphere_;
+    const auto& segment = spline.segment(k);
+    const auto pts = spline.segment_points(k);
+    if (pts.size() < 2 || pts.size() > 4) return c;
+    c.cumulative = true;
+    std::array<double, 3> theta{};
+    std::array<Quat<double>, 3> axis{Quat<double>{0, 0, 0, 0}, Quat<double>{0, 0, 0, 0}, Quat<double>{0, 0, 0, 0}};
+    for (std::size_t j = 1; j < pts.size(); ++j) {
+      const Vec3<T>& w = omegas_[segment.first + j];
+      const double t = std::sqrt(double(w[0]) * w[0] + double(w[1]) * w[1] + double(w[2]) * w[2]);
+      theta[j - 1] = t;
+      if (t > 0) axis[j - 1] = Quat<double>{0, w[0] / t, w[1] / t, w[2] / t};
+    }
+    std::array<Jet<T>, 4> weights{};
+    const auto angles = [&](double sigma) {
+      pyramid_weights(segment.pyramid, spline.s_at(k, at(sigma)), std::span<Jet<T>>(weights.data(), pts.size()));
+      std::array<double, 3> u{};
+      double tail = 0;
+      for (std::size_t j = pts.size(); j-- > 1;) {
+        tail += double(weights[j].v);
+        u[j - 1] = theta[j - 1] * tail;
+      }
+      return u;
+    };
+    if (!fit(angles)) return c;
+    const Quat<double> x_first = widen(pts[0]);
+    for (int abc = 0; abc < 8; ++abc) {
+      Quat<double> q = x_first;
+      for (int j = 0; j < 3; ++j)
+        if (abc & (4 >> j)) q = q * axis[std::size_t(j)];
+      store(abc, q);
+    }
+  } else {
+    c.cumulative = false;
+    const auto logs = [&](double sigma) {
+      const Vec3<T> v = base_->evaluate_segment(k, base_->s_at(k, at(sigma)));
+      return std::array<double, 3>{double(v[0]), double(v[1]), double(v[2])};
+    };
+    if (!fit(logs)) return c;
+    store(0, widen(base_point_));
+  }
+  c.usable = true;
+  return c;
+}
 
 template <class T>
 QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<T>& options, std::span<const T> times)
@@ -121,7 +229,7 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     fused_.reserve(sphere_->segment_count());
     for (std::size_t k = 0; k < sphere_->segment_count(); ++k) {
       const BatchedSegment g = batched_segment(k);
-      fused_.push_back(fused_constants(g.start, g.end, g.scale, g.shift, g.usable, path, x_lo, x_hi));
+      fused_.push_back(fused_constants(g.start, g.end, g.x_begin, g.scale, g.shift, g.usable, path, x_lo, x_hi));
     }
   }
   if (analytic_) {
@@ -133,6 +241,14 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
       for (std::size_t j = 1; j < pts.size(); ++j)
         omegas_[s.segment(k).first + j] = log_map(conjugate(pts[j - 1]) * pts[j]);
     }
+  }
+  if (analytic_ || base_) {
+    const bool clamp = options_.outside == OutsideRange::kClamp;
+    const T inf = std::numeric_limits<T>::infinity();
+    const T x_lo = clamp ? domain_begin() : -inf, x_hi = clamp ? domain_end() : inf;
+    const std::size_t segments = segment_count();
+    exp_fused_.reserve(segments);
+    for (std::size_t k = 0; k < segments; ++k) exp_fused_.push_back(exp_segment_constants(k, x_lo, x_hi));
   }
 }
 
@@ -276,23 +392,36 @@ typename QuatCurve<T>::BatchedSegment QuatCurve<T>::batched_segment(std::size_t 
   const auto pts = spline.segment_points(k);
   BatchedSegment b;
   b.usable = true;
+  b.x_begin = g.x_begin;
   const int levels[6][2] = {{1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {3, 0}};
   for (std::size_t j = 0; j < 6; ++j) {
     // f = (s − a)/(b − a) with s = s_begin + (x − x_begin)·s_per_x, as x·scale + shift.
     const auto n = pyr.node(levels[j][0], levels[j][1]);
     const T inv = T(1) / (n.b - n.a);
     b.scale[j] = g.s_per_x * inv;
-    b.shift[j] = (g.s_begin - g.x_begin * g.s_per_x - n.a) * inv;
+    b.shift[j] = (g.s_begin - n.a) * inv;
     if (j < 3) {
       // A level-1 node whose f stays in [m, m + 1] over the segment is the slerp between its
-      // points at f = m and m + 1 (Catmull-Rom's t ± 1 become interpolations).
-      const T f_lo = (pyr.lo() - n.a) * inv, f_hi = (pyr.hi() - n.a) * inv;
-      const T m = std::floor(std::min(f_lo, f_hi) + T(1e-9));
-      if (std::max(f_lo, f_hi) > m + T(1) + T(1e-9)) b.usable = false;
+      // points at f = m and m + 1 (Catmull-Rom's t ± 1 become interpolations). One whose f
+      // spans more (non-uniform knots) is the slerp between its points at the ends of that
+      // span, the parameter rescaled; usable while that arc is within a quarter turn on S^3,
+      // where the shortest path between its ends is the arc itself.
+      const T f_a = (pyr.lo() - n.a) * inv, f_b = (pyr.hi() - n.a) * inv;
+      const T lo = std::min(f_a, f_b), hi = std::max(f_a, f_b);
+      const T m = std::floor(lo + T(1e-9));
       const Slerp<Quat<T>>& L = spline.interpolator();
-      b.start[j] = L(pts[j], pts[j + 1], m);
-      b.end[j] = L(pts[j], pts[j + 1], m + T(1));
-      b.shift[j] -= m;
+      if (hi <= m + T(1) + T(1e-9)) {
+        b.start[j] = L(pts[j], pts[j + 1], m);
+        b.end[j] = L(pts[j], pts[j + 1], m + T(1));
+        b.shift[j] -= m;
+      } else {
+        b.start[j] = L(pts[j], pts[j + 1], lo);
+        b.end[j] = L(pts[j], pts[j + 1], hi);
+        const T rescale = T(1) / (hi - lo);
+        b.scale[j] *= rescale;
+        b.shift[j] = (b.shift[j] - lo) * rescale;
+        if (dot(b.start[j], b.end[j]) < T(0)) b.usable = false;
+      }
     }
   }
   return b;
@@ -303,11 +432,11 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   if (xs.size() != out.size())
     throw Error("QuatCurve::sample_batched: " + std::to_string(xs.size()) + " parameters but room for " +
                 std::to_string(out.size()) + " samples");
-  if (!batched_) {
+  const bool sphere_fused = batched_, exp_fused = !exp_fused_.empty();
+  if (!sphere_fused && !exp_fused) {
     for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
     return;
   }
-  const auto& spline = *sphere_;
   const bool clamp = options_.outside == OutsideRange::kClamp;
   const T a = domain_begin(), b = domain_end();
   auto clamped = [&](T x) { return clamp ? std::clamp(x, a, b) : x; };
@@ -317,7 +446,8 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   std::uint32_t fallback[detail::kCubicChunk];
   const std::size_t n = xs.size();
   for (std::size_t i = 0; i < n;) {
-    const std::size_t k = spline.locate(clamped(xs[i])).segment;
+    const T first = clamped(xs[i]);
+    const std::size_t k = with_spline([first](const auto& s) { return s.locate(first).segment; });
     const auto [x0, x1] = segment_span(k);
     std::size_t j = i + 1;
     while (j < n) {
@@ -325,11 +455,13 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
       if (!(y >= x0 && y <= x1)) break;
       ++j;
     }
-    const detail::CubicSegmentConstants<T>& c = fused_[k];
-    if (j - i >= kMinRun && c.usable) {
+    const bool usable = sphere_fused ? fused_[k].usable : exp_fused_[k].usable;
+    if (j - i >= kMinRun && usable) {
       for (std::size_t s = i; s < j; s += detail::kCubicChunk) {
         const std::size_t m = std::min(detail::kCubicChunk, j - s);
-        const std::size_t lanes = detail::sample_cubic_segment(c, xs.data() + s, &out[s].w, m, mode, fallback);
+        const std::size_t lanes =
+            sphere_fused ? detail::sample_cubic_segment(fused_[k], xs.data() + s, &out[s].w, m, mode, fallback)
+                         : detail::sample_exp_segment(exp_fused_[k], xs.data() + s, &out[s].w, m, fallback);
         for (std::size_t v = 0; v * lanes < m; ++v)
           for (std::uint32_t bits = fallback[v]; bits != 0; bits &= bits - 1) {
             const std::size_t at = s + v * lanes + std::size_t(__builtin_ctz(bits));
@@ -341,7 +473,12 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     }
     i = j;
   }
-  if (!scattered.empty()) sample_pyramid_batches(xs, scattered, out, mode);
+  if (scattered.empty()) return;
+  if (sphere_fused) {
+    sample_pyramid_batches(xs, scattered, out, mode);
+  } else {
+    for (std::size_t at : scattered) out[at] = (*this)(xs[at]);
+  }
 }
 
 template <class T>
@@ -378,7 +515,7 @@ void QuatCurve<T>::sample_pyramid_batches(std::span<const T> xs, std::span<const
       }
       seg[i] = built.size() - 1;
       const BatchedSegment& g = built.back();
-      for (std::size_t j = 0; j < 6; ++j) f[j][i] = x * g.scale[j] + g.shift[j];
+      for (std::size_t j = 0; j < 6; ++j) f[j][i] = (x - g.x_begin) * g.scale[j] + g.shift[j];
     }
     for (std::size_t j = 0; j < 3; ++j) {
       for (std::size_t i = 0; i < m; ++i) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/batch_isa.hpp"
 #include "../support/generators.hpp"
 #include "../support/typed.hpp"
 #include "quatviz/core/double_cover.hpp"
@@ -18,19 +19,7 @@ namespace {
 
 QV_FLOATING_TEST_SUITE(BatchTest);
 
-// Runs f once per instruction set this processor has (baseline without FMA, AVX2 and AVX-512
-// with it), so every compiled path is held to the same bounds.
-template <class F>
-void for_each_isa(F&& f) {
-  const BatchIsa saved = batch_isa();
-  for (BatchIsa isa : {BatchIsa::kBaseline, BatchIsa::kAvx2, BatchIsa::kAvx512}) {
-    if (int(isa) > int(best_batch_isa())) continue;
-    set_batch_isa(isa);
-    SCOPED_TRACE(std::string(to_string(isa)));
-    f();
-  }
-  set_batch_isa(saved);
-}
+using test::for_each_batch_isa;
 
 template <class T>
 Quat<long double> widen(const Quat<T>& q) {
@@ -108,7 +97,7 @@ TYPED_TEST(BatchTest, SlerpModesHoldTheirBounds) {
   const Inputs<T> in = inputs<T>();
   const long double exact_bound = sizeof(T) == 4 ? 4e-7L : 2e-15L;
   std::string report;
-  for_each_isa([&] {
+  for_each_batch_isa([&] {
     const long double exact = check_mode(in, SlerpMode::kExact, exact_bound, exact_bound + 4 * test::kEps<T>);
     const long double fast = check_mode(in, SlerpMode::kFast, 2e-5L, 4e-5L);
     char text[96];
@@ -126,7 +115,7 @@ TYPED_TEST(BatchTest, OutsideThePolynomialIsTheScalarSlerp) {
   Inputs<T> in = inputs<T>();
   for (std::size_t i = 0; i < in.t.size(); i += 3) in.t[i] = T(1.5);
   std::vector<Quat<T>> out(in.a.size());
-  for_each_isa([&] {
+  for_each_batch_isa([&] {
   for (SlerpMode mode : {SlerpMode::kExact, SlerpMode::kFast}) {
     slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(in.t), std::span<Quat<T>>(out),
           QuatPath::kRaw, mode);
@@ -150,7 +139,7 @@ TYPED_TEST(BatchTest, RotateAndMultiplyAreTheScalarOnes) {
     b[i] = test::random_unit<T>(rng);
     v[i] = test::random_unit_vec3<T>(rng);
   }
-  for_each_isa([&] {
+  for_each_batch_isa([&] {
     multiply(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<Quat<T>>(ab));
     rotate(std::span<const Quat<T>>(a), std::span<const Vec3<T>>(v), std::span<Vec3<T>>(rv));
     for (std::size_t i = 0; i < a.size(); ++i) {

@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <vector>
 
+#include "../support/batch_isa.hpp"
 #include "../support/generators.hpp"
 #include "quatviz/core/min_accel.hpp"
 #include "quatviz/core/rotation.hpp"
@@ -284,6 +287,93 @@ TEST(QuatCurve, FloatCurvesWork) {
   EXPECT_LE(geodesic_distance(out.front(), keys[1]), 1e-6f);
   EXPECT_EQ(parse_curve_space("expmap-base"), CurveSpace::kExpMapBase);
   EXPECT_THROW(parse_curve_space("log"), Error);
+}
+
+// Every path of sample_batched — the fused sphere kernel, the fused expmap and expmap-base
+// kernels, the six-batch path for scattered samples, extrapolated samples sent to evaluate() —
+// on every instruction set, against evaluate() in the same precision: float within 1e-6 rad in
+// exact mode (the performance issue's bound) and 2e-5 rad in fast mode, double within 1e-13 rad,
+// unit norm within 1e-6. Timed keys start at t = 2 so that the segments' parameters are not
+// small numbers.
+TEST(QuatCurve, BatchedSamplingHoldsItsBoundsOnEveryPath) {
+  // Float keys and times, and the same values in double for the reference.
+  std::vector<Quatf> fkeys;
+  std::vector<float> ftimes;
+  for (const Quatd& q : walk(13, 0.9, 141)) fkeys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  for (std::size_t i = 0; i < fkeys.size(); ++i) ftimes.push_back(2.0f + 0.5f * float(i) + 0.2f * float(i % 3));
+  std::vector<Quatd> keys;
+  for (const Quatf& q : fkeys) keys.push_back(Quatd{q.w, q.x, q.y, q.z});
+  const std::vector<double> times(ftimes.begin(), ftimes.end());
+  struct BatchCase {
+    SplineScheme scheme;
+    SplineEnds ends;
+    CurveSpace space;
+    bool timed;
+    OutsideRange outside;
+  };
+  const BatchCase cases[] = {
+      {SplineScheme::kCatmullRom, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kClamp},
+      {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, CurveSpace::kSphere, true, OutsideRange::kExtrapolate},
+      {SplineScheme::kBSpline, SplineEnds::kClosed, CurveSpace::kSphere, false, OutsideRange::kClamp},
+      {SplineScheme::kBezier, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kExtrapolate},
+      {SplineScheme::kKochanekBartels, SplineEnds::kOpen, CurveSpace::kSphere, true, OutsideRange::kClamp},
+      {SplineScheme::kCatmullRom, SplineEnds::kOpen, CurveSpace::kExpMap, false, OutsideRange::kClamp},
+      {SplineScheme::kBSpline, SplineEnds::kOpen, CurveSpace::kExpMap, true, OutsideRange::kExtrapolate},
+      {SplineScheme::kBezier, SplineEnds::kOpen, CurveSpace::kExpMap, false, OutsideRange::kClamp},
+      {SplineScheme::kSlerp, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kClamp},
+      {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, CurveSpace::kExpMapBase, false, OutsideRange::kExtrapolate},
+      {SplineScheme::kBSpline, SplineEnds::kClosed, CurveSpace::kExpMapBase, true, OutsideRange::kClamp}};
+  std::mt19937_64 rng(142);
+  for (const BatchCase& c : cases) {
+    SCOPED_TRACE(std::string(to_string(c.scheme)) + " " + std::string(to_string(c.space)) + (c.timed ? " timed" : ""));
+    QuatCurveOptions<double> od = options(c.scheme, c.space, c.ends);
+    od.outside = c.outside;
+    od.spline.period = 7.5;
+    QuatCurveOptions<float> of;
+    of.spline.scheme = c.scheme;
+    of.spline.ends = c.ends;
+    of.spline.period = 7.5f;
+    of.space = c.space;
+    of.outside = c.outside;
+    const QuatCurve<double> dcurve(keys, od, c.timed ? std::span<const double>(times) : std::span<const double>());
+    const QuatCurve<float> fcurve(fkeys, of, c.timed ? std::span<const float>(ftimes) : std::span<const float>());
+    // Sorted samples (long runs: the fused kernels), a margin outside the domain, then a
+    // shuffled copy (runs of one: the scattered paths).
+    const double a = dcurve.domain_begin(), b = dcurve.domain_end(), margin = 0.05 * (b - a);
+    std::vector<double> dx;
+    for (int i = 0; i <= 1500; ++i) dx.push_back(a - margin + (b - a + 2 * margin) * i / 1500.0);
+    std::vector<double> shuffled = dx;
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    dx.insert(dx.end(), shuffled.begin(), shuffled.end());
+    std::vector<float> fx(dx.begin(), dx.end());
+    test::for_each_batch_isa([&] {
+      std::vector<Quatd> dout(dx.size());
+      std::vector<Quatf> exact(fx.size()), fast(fx.size());
+      dcurve.sample_batched(dx, dout);
+      fcurve.sample_batched(fx, exact, SlerpMode::kExact);
+      fcurve.sample_batched(fx, fast, SlerpMode::kFast);
+      double worst_double = 0, worst_exact = 0, worst_fast = 0, worst_norm = 0;
+      auto widen = [](const Quatf& q) { return Quatd{q.w, q.x, q.y, q.z}; };
+      for (std::size_t i = 0; i < dx.size(); ++i) {
+        const Quatd want = widen(fcurve(fx[i]));
+        worst_double = std::max(worst_double, rotation_angle(dout[i], dcurve(dx[i])));
+        worst_norm = std::max(worst_norm, std::abs(norm(widen(exact[i])) - 1));
+        if (fx[i] >= fcurve.domain_begin() && fx[i] <= fcurve.domain_end()) {
+          worst_exact = std::max(worst_exact, rotation_angle(widen(exact[i]), want));
+          worst_fast = std::max(worst_fast, rotation_angle(widen(fast[i]), want));
+        } else {
+          // Extrapolating a float curve is ill-conditioned (evaluate() itself is 1e-4 rad from the
+          // double curve there): the batched result may be no further from the double curve.
+          const Quatd truth = dcurve(double(fx[i]));
+          EXPECT_LE(rotation_angle(widen(exact[i]), truth), 2 * rotation_angle(want, truth) + 1e-6) << fx[i];
+        }
+      }
+      EXPECT_LE(worst_double, 1e-13);
+      EXPECT_LE(worst_exact, 1e-6);
+      EXPECT_LE(worst_fast, 2e-5);
+      EXPECT_LE(worst_norm, 1e-6);
+    });
+  }
 }
 
 }  // namespace

@@ -65,13 +65,14 @@ namespace detail {
 /// are slerps between fixed end points, written as arcs about their midpoints,
 /// l1_j(f) = cos(u) mid_j + sin(u) perp_j with u = (f − ½)·angle_j (angle_j ≤ π/2, so |u| ≤ π/4
 /// and a short Taylor polynomial gives sin and cos to rounding); every node's parameter is an
-/// affine function of the global parameter x, f_j = x·scale_j + shift_j (nodes (1,0), (1,1), (1,2),
+/// affine function of the global parameter x, f_j = (x − x_begin)·scale_j + shift_j (nodes (1,0), (1,1), (1,2),
 /// (2,0), (2,1), (3,0)); levels 2 and 3 are the batched slerp's polynomial (batch_kernels.inl).
 /// A vector of samples runs the whole pyramid in registers. (Used by QuatCurve::sample_batched.)
 template <class T>
 struct CubicSegmentConstants {
   T mid[3][4]{}, perp[3][4]{};  // w, x, y, z
   T angle[3]{};
+  T x_begin{};
   T scale[6]{}, shift[6]{};
   T x_lo{}, x_hi{};  // x is clamped to [x_lo, x_hi] first (±infinity: not at all)
   bool shortest = true;
@@ -89,6 +90,33 @@ std::size_t sample_cubic_segment(const CubicSegmentConstants<float>& seg, const 
 /// The double overload.
 std::size_t sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
                                  std::size_t n, SlerpMode mode, std::uint32_t* fallback);
+
+/// One segment of an exponential-map curve (quat_curve.hpp), reduced to constants. With σ =
+/// (x − x_begin)·inv_span ∈ [0, 1] the segment's local parameter and p_i(σ) = Σ_k poly[i][k] σ^k:
+///  - cumulative (Kim, Kim and Shin): u_j = p_j(σ) = |ω_j| B̃_j, the angle of the factor
+///    exp(ω_j B̃_j) = cos u_j + sin u_j (0, ω̂_j), and q = x_0 ∏_j (cos u_j + sin u_j N_j) expanded:
+///    q = Σ_{abc} w_a(u_1) w_b(u_2) w_c(u_3) K_{abc}, w_0 = cos, w_1 = sin, K_{abc} = x_0 N_1^a N_2^b N_3^c;
+///  - base: v = (p_0, p_1, p_2)(σ) the Euclidean spline of logs, q = K_000 exp(v).
+/// The cubic basis within a segment is a cubic polynomial in σ (each level of the pyramid is
+/// affine in it), fitted from four evaluations and checked at three more; |u_j|, |v| ≤ 1.9 on
+/// the segment, where cos and sin come from one short series (batch_kernels.inl).
+template <class T>
+struct ExpSegmentConstants {
+  T poly[3][4]{};
+  T k[8][4]{};  // K_abc at index 4a + 2b + c; w, x, y, z
+  T x_begin{}, inv_span{};
+  T x_lo{}, x_hi{};
+  bool cumulative = true;
+  bool usable = false;
+};
+
+/// out = the exponential-map segment's curve at x[0 … n); n ≤ kCubicChunk; fallback bits as for
+/// sample_cubic_segment (samples outside the segment). Returns lanes.
+std::size_t sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+                               std::uint32_t* fallback);
+/// The double overload.
+std::size_t sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
+                               std::uint32_t* fallback);
 
 }  // namespace detail
 

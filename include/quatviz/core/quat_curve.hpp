@@ -110,17 +110,21 @@ class QuatCurve {
   void sample(std::span<const T> xs, std::span<CurveSample<T>> out, int order = 2) const;
   /// N samples at x = begin + (end − begin) k / (N − 1), k = 0 … N − 1.
   void sample_uniform(std::span<Quat<T>> out) const;
-  /// The curve at each x of xs into out, through the batched kernels (batch.hpp) where the
-  /// construction is a cubic pyramid of slerps (the sphere space: Bezier, Catmull-Rom, B-spline,
-  /// Kochanek–Bartels, any knots, uniform or timed). Runs of 8 or more consecutive samples in one
-  /// segment (sorted samples: the common case) go through a fused kernel that keeps a vector of
-  /// samples in registers through the whole pyramid, the segment reduced to constants once (its
-  /// three level-1 nodes as arcs about their midpoints, by sin and cos; every node's parameter an
-  /// affine function of x, both built with the curve); the key search is one look-up per run. Other samples run the six
-  /// slerps of each as six batched calls, level-1 nodes that extrapolate (Catmull-Rom's t ± 1)
-  /// rewritten once per segment as interpolations. Other constructions fall back to evaluate().
-  /// Accuracy: the kernel's bound per slerp (batch.hpp) on top of the curve's (tests: within
-  /// 1e-6 rad of evaluate() in float, exact mode).
+  /// The curve at each x of xs into out, through the batched kernels (batch.hpp), for the cubic
+  /// pyramids of slerps (the sphere space: Bezier, Catmull-Rom, B-spline, Kochanek–Bartels, any
+  /// knots, uniform or timed) and the exponential-map spaces (expmap's cumulative form with any
+  /// scheme, the optimizing spline included, and expmap-base). Runs of 8 or more consecutive
+  /// samples in one segment (sorted samples: the common case) go through fused kernels that keep
+  /// a vector of samples in registers through the whole construction, from constants built with
+  /// the curve: sphere, the three level-1 nodes as arcs about their midpoints (sin and cos) and
+  /// every node's parameter affine in x, then levels 2 and 3 by the batched slerp's polynomial;
+  /// expmap, the cumulative basis as cubic polynomials and the product x_0 ∏ exp(ω_j B̃_j)
+  /// expanded over eight constant quaternions; expmap-base, the spline of logs as a cubic
+  /// polynomial and one exp. The key search is one look-up per run. Other sphere-space samples
+  /// run the six slerps of each as six batched calls (level-1 nodes that extrapolate rewritten as
+  /// interpolations); everything else (other constructions, extrapolated samples, segments the
+  /// polynomials do not reach) is evaluate(). Accuracy (tests, against evaluate): float within
+  /// 1e-6 rad in exact mode, double within 1e-13 rad; fast mode's slerps within their bound.
   void sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
 
  private:
@@ -147,11 +151,13 @@ class QuatCurve {
   bool analytic_ = false;
   // sample_batched: a segment of a cubic pyramid of slerps with its three level-1 nodes as
   // slerps between fixed end points, and every node's parameter as an affine function of the
-  // global parameter x (f = x·scale + shift, the level-1 ones already reduced to [0, 1]).
+  // global parameter x (f = (x − x_begin)·scale + shift, the level-1 ones already reduced to
+  // [0, 1]; measured from the segment's start so that late times keep their digits).
   struct BatchedSegment {
     std::array<Quat<T>, 3> start{}, end{};
+    T x_begin{};
     std::array<T, 6> scale{}, shift{};  // nodes (1,0), (1,1), (1,2), (2,0), (2,1), (3,0)
-    bool usable = false;                // false: a level-1 node's f spans more than [m, m + 1]
+    bool usable = false;                // false: a level-1 arc over a quarter turn on S^3
   };
   // Built on demand by sample_batched for the segments its samples fall in, so constructing a
   // curve costs nothing for it.
@@ -163,6 +169,9 @@ class QuatCurve {
   // The fused kernel's constants for every segment (batched_ only), built with the curve: about
   // a microsecond a segment, which sampling would otherwise pay once per run of samples.
   std::vector<detail::CubicSegmentConstants<T>> fused_;
+  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base).
+  std::vector<detail::ExpSegmentConstants<T>> exp_fused_;
+  detail::ExpSegmentConstants<T> exp_segment_constants(std::size_t k, T x_lo, T x_hi) const;
 };
 
 /// A keyframe: a time and an orientation.
