@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-#include <utility>
 #include <cmath>
 #include <string>
 
@@ -98,28 +97,29 @@ using D = simd::ScalarLanes<double>;
 static_assert(sizeof(Quatf) == 4 * sizeof(float) && sizeof(Quatd) == 4 * sizeof(double),
               "the kernels read quaternions as four packed scalars");
 
-template <class T>
-using SlerpKernel = void (*)(const T*, const T*, const T*, T*, std::size_t, bool, std::uint32_t*);
-
-// The kernel for the active instruction set, and its lane count.
-template <class T>
-std::pair<SlerpKernel<T>, std::size_t> slerp_kernel(SlerpMode mode) {
-  const bool exact = mode == SlerpMode::kExact;
-  constexpr bool is_float = sizeof(T) == 4;
+// Calls f with the entry points (batch_kernels.inl's Entry) of the active instruction set.
+template <class F>
+decltype(auto) with_active_isa(F&& f) {
 #if QV_SIMD_X86
   switch (active_isa()) {
-    case BatchIsa::kAvx512:
-      return {exact ? SlerpKernel<T>(&avx512_isa::slerp_exact) : SlerpKernel<T>(&avx512_isa::slerp_fast),
-              is_float ? avx512_isa::kFloatLanes : avx512_isa::kDoubleLanes};
-    case BatchIsa::kAvx2:
-      return {exact ? SlerpKernel<T>(&avx2_isa::slerp_exact) : SlerpKernel<T>(&avx2_isa::slerp_fast),
-              is_float ? avx2_isa::kFloatLanes : avx2_isa::kDoubleLanes};
+    case BatchIsa::kAvx512: return f(avx512_isa::Entry{});
+    case BatchIsa::kAvx2: return f(avx2_isa::Entry{});
     case BatchIsa::kBaseline: break;
   }
 #endif
-  return {exact ? SlerpKernel<T>(&baseline_isa::slerp_exact) : SlerpKernel<T>(&baseline_isa::slerp_fast),
-          is_float ? baseline_isa::kFloatLanes : baseline_isa::kDoubleLanes};
+  return f(baseline_isa::Entry{});
 }
+
+// Calls fix(i) for every element marked in the bitmap of n elements.
+template <class F>
+void for_each_mark(const std::uint64_t* marks, std::size_t n, F&& fix) {
+  for (std::size_t w = 0; w < (n + 63) / 64; ++w)
+    for (std::uint64_t bits = marks[w]; bits != 0; bits &= bits - 1) fix(w * 64 + std::size_t(__builtin_ctzll(bits)));
+}
+
+// Batches from this many bytes of output are written with non-temporal stores: far larger than
+// the caches, they would only evict the inputs still to be read.
+constexpr std::size_t kStreamBytes = std::size_t(8) << 20;
 
 template <class T>
 void slerp_batch(std::span<const Quat<T>> a, std::span<const Quat<T>> b, std::span<const T> t, std::span<Quat<T>> out,
@@ -127,68 +127,25 @@ void slerp_batch(std::span<const Quat<T>> a, std::span<const Quat<T>> b, std::sp
   check_sizes("slerp", a.size(), b.size(), t.size(), out.size());
   const std::size_t n = a.size();
   const bool shortest = path == QuatPath::kShortest;
-  const auto [kernel, lanes] = slerp_kernel<T>(mode);
-  // Blocks keep the fallback masks (one word per vector) in a small stack buffer.
+  const bool stream = n * sizeof(Quat<T>) >= kStreamBytes;
+  // Blocks keep the fallback marks in a small stack buffer.
   constexpr std::size_t kBlock = 1024;
-  std::uint32_t fallback[kBlock];
+  std::uint64_t fallback[kBlock / 64];
   for (std::size_t start = 0; start < n; start += kBlock) {
     const std::size_t m = std::min(kBlock, n - start);
     const Quat<T>* pa = a.data() + start;
     const Quat<T>* pb = b.data() + start;
     const T* pt = t.data() + start;
     Quat<T>* po = out.data() + start;
-    kernel(&pa->w, &pb->w, pt, &po->w, m, shortest, fallback);
-    for (std::size_t v = 0; v * lanes < m; ++v)
-      for (std::uint32_t bits = fallback[v]; bits != 0; bits &= bits - 1) {
-        const std::size_t i = v * lanes + std::size_t(__builtin_ctz(bits));
-        po[i] = slerp(pa[i], pb[i], pt[i], path);
-      }
+    with_active_isa([&](auto entry) { entry.slerp(&pa->w, &pb->w, pt, &po->w, m, shortest, mode, stream, fallback); });
+    for_each_mark(fallback, m, [&](std::size_t i) { po[i] = slerp(pa[i], pb[i], pt[i], path); });
   }
 }
 
-template <class T>
-std::size_t sample_cubic_dispatch(const detail::CubicSegmentConstants<T>& seg, const T* x, T* out, std::size_t n,
-                                  SlerpMode mode, std::uint32_t* fallback) {
+void check_chunk(const char* what, std::size_t n) {
   if (n > detail::kCubicChunk)
-    throw Error("sample_cubic_segment: " + std::to_string(n) + " samples in one call, more than " +
+    throw Error(std::string(what) + ": " + std::to_string(n) + " samples in one call, more than " +
                 std::to_string(detail::kCubicChunk));
-  const bool exact = mode == SlerpMode::kExact;
-  constexpr bool is_float = sizeof(T) == 4;
-#if QV_SIMD_X86
-  switch (active_isa()) {
-    case BatchIsa::kAvx512:
-      avx512_isa::sample_cubic(seg, x, out, n, exact, fallback);
-      return is_float ? avx512_isa::kFloatLanes : avx512_isa::kDoubleLanes;
-    case BatchIsa::kAvx2:
-      avx2_isa::sample_cubic(seg, x, out, n, exact, fallback);
-      return is_float ? avx2_isa::kFloatLanes : avx2_isa::kDoubleLanes;
-    case BatchIsa::kBaseline: break;
-  }
-#endif
-  baseline_isa::sample_cubic(seg, x, out, n, exact, fallback);
-  return is_float ? baseline_isa::kFloatLanes : baseline_isa::kDoubleLanes;
-}
-
-template <class T>
-std::size_t sample_exp_dispatch(const detail::ExpSegmentConstants<T>& seg, const T* x, T* out, std::size_t n,
-                                std::uint32_t* fallback) {
-  if (n > detail::kCubicChunk)
-    throw Error("sample_exp_segment: " + std::to_string(n) + " samples in one call, more than " +
-                std::to_string(detail::kCubicChunk));
-  constexpr bool is_float = sizeof(T) == 4;
-#if QV_SIMD_X86
-  switch (active_isa()) {
-    case BatchIsa::kAvx512:
-      avx512_isa::sample_exp(seg, x, out, n, fallback);
-      return is_float ? avx512_isa::kFloatLanes : avx512_isa::kDoubleLanes;
-    case BatchIsa::kAvx2:
-      avx2_isa::sample_exp(seg, x, out, n, fallback);
-      return is_float ? avx2_isa::kFloatLanes : avx2_isa::kDoubleLanes;
-    case BatchIsa::kBaseline: break;
-  }
-#endif
-  baseline_isa::sample_exp(seg, x, out, n, fallback);
-  return is_float ? baseline_isa::kFloatLanes : baseline_isa::kDoubleLanes;
 }
 
 template <class T>
@@ -211,24 +168,28 @@ QV_DISPATCHED(multiply_d, (const Quatd* a, const Quatd* b, Quatd* out, std::size
 
 }  // namespace
 
-std::size_t detail::sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out,
-                                         std::size_t n, SlerpMode mode, std::uint32_t* fallback) {
-  return sample_cubic_dispatch(seg, x, out, n, mode, fallback);
+void detail::sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+                                  SlerpMode mode, std::uint64_t* fallback) {
+  check_chunk("sample_cubic_segment", n);
+  with_active_isa([&](auto entry) { entry.cubic(seg, x, out, n, mode, fallback); });
 }
 
-std::size_t detail::sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
-                                         std::size_t n, SlerpMode mode, std::uint32_t* fallback) {
-  return sample_cubic_dispatch(seg, x, out, n, mode, fallback);
+void detail::sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
+                                  std::size_t n, SlerpMode mode, std::uint64_t* fallback) {
+  check_chunk("sample_cubic_segment", n);
+  with_active_isa([&](auto entry) { entry.cubic(seg, x, out, n, mode, fallback); });
 }
 
-std::size_t detail::sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out,
-                                       std::size_t n, std::uint32_t* fallback) {
-  return sample_exp_dispatch(seg, x, out, n, fallback);
+void detail::sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+                                std::uint64_t* fallback) {
+  check_chunk("sample_exp_segment", n);
+  with_active_isa([&](auto entry) { entry.exp(seg, x, out, n, fallback); });
 }
 
-std::size_t detail::sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out,
-                                       std::size_t n, std::uint32_t* fallback) {
-  return sample_exp_dispatch(seg, x, out, n, fallback);
+void detail::sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
+                                std::uint64_t* fallback) {
+  check_chunk("sample_exp_segment", n);
+  with_active_isa([&](auto entry) { entry.exp(seg, x, out, n, fallback); });
 }
 
 BatchIsa batch_isa() noexcept { return active_isa(); }

@@ -19,6 +19,19 @@ constexpr double eberly_mu(int splits, int terms) {
 // cos(π/2^(k+1)): the largest piece the series takes after k cuts.
 constexpr double kPieceCos[4] = {0.0, 0.70710678118654752440, 0.92387953251128675613, 0.98078528040323044913};
 
+// The fallback marks: an element bitmap, bit i of marks[i / 64].
+QV_SIMD_INLINE void clear_marks(std::uint64_t* marks, std::size_t n) {
+  for (std::size_t w = 0; w < (n + 63) / 64; ++w) marks[w] = 0;
+}
+
+// Marks elements first … first + count − 1 (count ≤ 32) where the low bits of `bits` are set.
+QV_SIMD_INLINE void mark_lanes(std::uint64_t* marks, std::size_t first, unsigned bits, std::size_t count) {
+  const std::uint64_t b = std::uint64_t(bits) & ((std::uint64_t(1) << count) - 1u);
+  if (b == 0) return;
+  marks[first / 64] |= b << (first % 64);
+  if (first % 64 + count > 64) marks[first / 64 + 1] |= b >> (64 - first % 64);
+}
+
 template <class S>
 struct Lanes4 {
   typename S::V w, x, y, z;
@@ -142,16 +155,42 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   }
 }
 
-// out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); bit j of
-// fallback[v] set marks element v·kLanes + j for the scalar slerp. Two vectors a step; the last
-// partial ones run on padded copies.
-template <class S, int Splits, int N>
+// out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); the elements
+// left for the scalar slerp are marked in the bitmap `fallback`. Two vectors a step; partial
+// vectors (the tail, and with Stream the head up to the first aligned element) run on padded
+// copies. Stream writes the output with non-temporal stores (for batches far larger than the
+// caches: no read of the lines written); off when out is not aligned to whole elements.
+template <class S, int Splits, int N, bool Stream>
 QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, const typename S::T* t,
-                               typename S::T* out, std::size_t n, bool shortest, std::uint32_t* fallback) {
+                               typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
   using T = typename S::T;
   constexpr std::size_t L = S::kLanes;
-  constexpr int U = 4;
+  constexpr int U = 2;
+  clear_marks(fallback, n);
+  auto padded = [&](std::size_t i, std::size_t count) {
+    T pa[4 * L], pb[4 * L], pt[L], po[4 * L];
+    for (std::size_t j = 0; j < 4 * L; ++j) pa[j] = pb[j] = (j % 4 == 0) ? T(1) : T(0);
+    for (std::size_t j = 0; j < L; ++j) pt[j] = T(0);
+    for (std::size_t j = 0; j < 4 * count; ++j) pa[j] = a[4 * i + j], pb[j] = b[4 * i + j];
+    for (std::size_t j = 0; j < count; ++j) pt[j] = t[i + j];
+    Lanes4<S> qa[1] = {load_lanes4<S>(pa)}, qb[1] = {load_lanes4<S>(pb)}, q[1];
+    typename S::V s[1] = {S::load(pt)};
+    unsigned bits[1];
+    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
+    store_lanes4<S>(po, q[0]);
+    for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
+    mark_lanes(fallback, i, bits[0], count);
+  };
   std::size_t i = 0;
+  bool stream = false;
+  if constexpr (Stream && S::kStreamAlign > 0) {
+    const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(out), element = 4 * sizeof(T);
+    if (address % element == 0) {
+      const std::size_t head = ((S::kStreamAlign - address % S::kStreamAlign) % S::kStreamAlign) / element;
+      if (head > 0 && head < n) padded(0, head), i = head;
+      stream = head < n;
+    }
+  }
   for (; i + U * L <= n; i += U * L) {
     Lanes4<S> qa[U], qb[U], q[U];
     typename S::V s[U];
@@ -165,25 +204,16 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
     slerp_lanes<S, Splits, N, U>(qa, qb, s, shortest, q, bits);
 #pragma GCC unroll 4
     for (int k = 0; k < U; ++k) {
-      store_lanes4<S>(out + 4 * (i + k * L), q[k]);
-      fallback[i / L + k] = bits[k];
+      if (stream) {
+        S::template store_quats<true>(out + 4 * (i + k * L), q[k].w, q[k].x, q[k].y, q[k].z);
+      } else {
+        store_lanes4<S>(out + 4 * (i + k * L), q[k]);
+      }
+      mark_lanes(fallback, i + k * L, bits[k], L);
     }
   }
-  for (; i < n; i += L) {
-    const std::size_t count = std::min(L, n - i);
-    T pa[4 * L], pb[4 * L], pt[L], po[4 * L];
-    for (std::size_t j = 0; j < 4 * L; ++j) pa[j] = pb[j] = (j % 4 == 0) ? T(1) : T(0);
-    for (std::size_t j = 0; j < L; ++j) pt[j] = T(0);
-    for (std::size_t j = 0; j < 4 * count; ++j) pa[j] = a[4 * i + j], pb[j] = b[4 * i + j];
-    for (std::size_t j = 0; j < count; ++j) pt[j] = t[i + j];
-    Lanes4<S> qa[1] = {load_lanes4<S>(pa)}, qb[1] = {load_lanes4<S>(pb)}, q[1];
-    typename S::V s[1] = {S::load(pt)};
-    unsigned bits[1];
-    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
-    store_lanes4<S>(po, q[0]);
-    for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
-    fallback[i / L] = bits[0] & unsigned((std::uint64_t(1) << count) - 1u);
-  }
+  if (stream) S::stream_fence();
+  for (; i < n; i += L) padded(i, n - i < L ? n - i : L);
 }
 
 // (−1)^(k/2)/k!, the Taylor coefficient of u^k in sin u (k odd) or cos u (k even).
@@ -258,10 +288,11 @@ QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S
 
 template <class S, int Splits, int N>
 QV_SIMD_INLINE void cubic_span(const detail::CubicSegmentConstants<typename S::T>& g, const typename S::T* xs,
-                               typename S::T* out, std::size_t n, std::uint32_t* fallback) {
+                               typename S::T* out, std::size_t n, std::uint64_t* fallback) {
   using T = typename S::T;
   using V = typename S::V;
   constexpr std::size_t L = S::kLanes;
+  clear_marks(fallback, n);
   constexpr int B = 2;
   std::size_t i = 0;
   for (; i + B * L <= n; i += B * L) {
@@ -274,7 +305,7 @@ QV_SIMD_INLINE void cubic_span(const detail::CubicSegmentConstants<typename S::T
 #pragma GCC unroll 4
     for (int v = 0; v < B; ++v) {
       store_lanes4<S>(out + 4 * (i + v * L), q[v]);
-      fallback[i / L + v] = bits[v];
+      mark_lanes(fallback, i + v * L, bits[v], L);
     }
   }
   for (; i < n; i += L) {
@@ -287,7 +318,7 @@ QV_SIMD_INLINE void cubic_span(const detail::CubicSegmentConstants<typename S::T
     cubic_vectors<S, Splits, N, 1>(g, x, q, bits);
     store_lanes4<S>(po, q[0]);
     for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
-    fallback[i / L] = bits[0] & unsigned((std::uint64_t(1) << count) - 1u);
+    mark_lanes(fallback, i, bits[0], count);
   }
 }
 
@@ -362,62 +393,67 @@ QV_SIMD_INLINE Lanes4<S> exp_vector(const detail::ExpSegmentConstants<typename S
 
 template <class S, bool Cumulative>
 QV_SIMD_INLINE void exp_span(const detail::ExpSegmentConstants<typename S::T>& g, const typename S::T* xs,
-                             typename S::T* out, std::size_t n, std::uint32_t* fallback) {
+                             typename S::T* out, std::size_t n, std::uint64_t* fallback) {
   using T = typename S::T;
   constexpr std::size_t L = S::kLanes;
+  clear_marks(fallback, n);
   for (std::size_t i = 0; i < n; i += L) {
     const std::size_t count = n - i < L ? n - i : L;
     unsigned bits;
     if (count == L) {
       store_lanes4<S>(out + 4 * i, exp_vector<S, Cumulative>(g, S::load(xs + i), bits));
-      fallback[i / L] = bits;
+      mark_lanes(fallback, i, bits, L);
     } else {
       T padded[L], po[4 * L];
       for (std::size_t j = 0; j < L; ++j) padded[j] = xs[i + (j < count ? j : 0)];
       store_lanes4<S>(po, exp_vector<S, Cumulative>(g, S::load(padded), bits));
       for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
-      fallback[i / L] = bits & unsigned((std::uint64_t(1) << count) - 1u);
+      mark_lanes(fallback, i, bits, count);
     }
   }
 }
 
 // The entry points batch.cpp dispatches to: exact float one cut and 6 terms, exact double two
 // cuts and 9 terms, fast both one cut and 3 terms.
-void slerp_exact(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
-                 std::uint32_t* fallback) {
-  slerp_span<F, 1, 6>(a, b, t, out, n, shortest, fallback);
-}
-void slerp_fast(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
-                 std::uint32_t* fallback) {
-  slerp_span<F, 1, 3>(a, b, t, out, n, shortest, fallback);
-}
-void slerp_exact(const double* a, const double* b, const double* t, double* out, std::size_t n, bool shortest,
-                 std::uint32_t* fallback) {
-  slerp_span<D, 2, 9>(a, b, t, out, n, shortest, fallback);
-}
-void slerp_fast(const double* a, const double* b, const double* t, double* out, std::size_t n, bool shortest,
-                 std::uint32_t* fallback) {
-  slerp_span<D, 1, 3>(a, b, t, out, n, shortest, fallback);
-}
-void sample_cubic(const detail::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n, bool exact,
-                  std::uint32_t* fallback) {
-  if (exact) cubic_span<F, 1, 6>(g, x, out, n, fallback);
-  else cubic_span<F, 1, 3>(g, x, out, n, fallback);
-}
-void sample_cubic(const detail::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
-                  bool exact, std::uint32_t* fallback) {
-  if (exact) cubic_span<D, 2, 9>(g, x, out, n, fallback);
-  else cubic_span<D, 1, 3>(g, x, out, n, fallback);
-}
-void sample_exp(const detail::ExpSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
-                std::uint32_t* fallback) {
-  if (g.cumulative) exp_span<F, true>(g, x, out, n, fallback);
-  else exp_span<F, false>(g, x, out, n, fallback);
-}
-void sample_exp(const detail::ExpSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
-                std::uint32_t* fallback) {
-  if (g.cumulative) exp_span<D, true>(g, x, out, n, fallback);
-  else exp_span<D, false>(g, x, out, n, fallback);
-}
-constexpr std::size_t kFloatLanes = F::kLanes;
-constexpr std::size_t kDoubleLanes = D::kLanes;
+struct Entry {
+  static void slerp(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
+                    SlerpMode mode, bool stream, std::uint64_t* fallback) {
+    if (mode == SlerpMode::kExact) {
+      if (stream) slerp_span<F, 1, 6, true>(a, b, t, out, n, shortest, fallback);
+      else slerp_span<F, 1, 6, false>(a, b, t, out, n, shortest, fallback);
+    } else {
+      if (stream) slerp_span<F, 1, 3, true>(a, b, t, out, n, shortest, fallback);
+      else slerp_span<F, 1, 3, false>(a, b, t, out, n, shortest, fallback);
+    }
+  }
+  static void slerp(const double* a, const double* b, const double* t, double* out, std::size_t n, bool shortest,
+                    SlerpMode mode, bool stream, std::uint64_t* fallback) {
+    if (mode == SlerpMode::kExact) {
+      if (stream) slerp_span<D, 2, 9, true>(a, b, t, out, n, shortest, fallback);
+      else slerp_span<D, 2, 9, false>(a, b, t, out, n, shortest, fallback);
+    } else {
+      if (stream) slerp_span<D, 1, 3, true>(a, b, t, out, n, shortest, fallback);
+      else slerp_span<D, 1, 3, false>(a, b, t, out, n, shortest, fallback);
+    }
+  }
+  static void cubic(const detail::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
+                    SlerpMode mode, std::uint64_t* fallback) {
+    if (mode == SlerpMode::kExact) cubic_span<F, 1, 6>(g, x, out, n, fallback);
+    else cubic_span<F, 1, 3>(g, x, out, n, fallback);
+  }
+  static void cubic(const detail::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
+                    SlerpMode mode, std::uint64_t* fallback) {
+    if (mode == SlerpMode::kExact) cubic_span<D, 2, 9>(g, x, out, n, fallback);
+    else cubic_span<D, 1, 3>(g, x, out, n, fallback);
+  }
+  static void exp(const detail::ExpSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
+                  std::uint64_t* fallback) {
+    if (g.cumulative) exp_span<F, true>(g, x, out, n, fallback);
+    else exp_span<F, false>(g, x, out, n, fallback);
+  }
+  static void exp(const detail::ExpSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
+                  std::uint64_t* fallback) {
+    if (g.cumulative) exp_span<D, true>(g, x, out, n, fallback);
+    else exp_span<D, false>(g, x, out, n, fallback);
+  }
+};

@@ -63,6 +63,9 @@ struct ScalarLanes {
   static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
     w = p[0], x = p[1], y = p[2], z = p[3];
   }
+  static constexpr std::size_t kStreamAlign = 0;  // no streaming stores
+  static QV_SIMD_INLINE void stream_fence() {}
+  template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) { p[0] = w, p[1] = x, p[2] = y, p[3] = z; }
 };
 
@@ -100,9 +103,18 @@ struct Sse2Float {
     w = _mm_loadu_ps(p), x = _mm_loadu_ps(p + 4), y = _mm_loadu_ps(p + 8), z = _mm_loadu_ps(p + 12);
     _MM_TRANSPOSE4_PS(w, x, y, z);
   }
+  // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
+  static constexpr std::size_t kStreamAlign = 16;
+  template <bool Stream>
+  static QV_SIMD_INLINE void put(T* p, V v) {
+    if constexpr (Stream) _mm_stream_ps(p, v);
+    else _mm_storeu_ps(p, v);
+  }
+  static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
+  template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
     _MM_TRANSPOSE4_PS(w, x, y, z);
-    _mm_storeu_ps(p, w), _mm_storeu_ps(p + 4, x), _mm_storeu_ps(p + 8, y), _mm_storeu_ps(p + 12, z);
+    put<Stream>(p, w), put<Stream>(p + 4, x), put<Stream>(p + 8, y), put<Stream>(p + 12, z);
   }
 };
 
@@ -136,9 +148,18 @@ struct Sse2Double {
     const V a0 = _mm_loadu_pd(p), a1 = _mm_loadu_pd(p + 2), b0 = _mm_loadu_pd(p + 4), b1 = _mm_loadu_pd(p + 6);
     w = _mm_unpacklo_pd(a0, b0), x = _mm_unpackhi_pd(a0, b0), y = _mm_unpacklo_pd(a1, b1), z = _mm_unpackhi_pd(a1, b1);
   }
+  // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
+  static constexpr std::size_t kStreamAlign = 16;
+  template <bool Stream>
+  static QV_SIMD_INLINE void put(T* p, V v) {
+    if constexpr (Stream) _mm_stream_pd(p, v);
+    else _mm_storeu_pd(p, v);
+  }
+  static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
+  template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
-    _mm_storeu_pd(p, _mm_unpacklo_pd(w, x)), _mm_storeu_pd(p + 2, _mm_unpacklo_pd(y, z));
-    _mm_storeu_pd(p + 4, _mm_unpackhi_pd(w, x)), _mm_storeu_pd(p + 6, _mm_unpackhi_pd(y, z));
+    put<Stream>(p, _mm_unpacklo_pd(w, x)), put<Stream>(p + 2, _mm_unpacklo_pd(y, z));
+    put<Stream>(p + 4, _mm_unpackhi_pd(w, x)), put<Stream>(p + 6, _mm_unpackhi_pd(y, z));
   }
 };
 
@@ -193,12 +214,21 @@ struct Avx2Float {
     z = _mm256_permute2f128_ps(r1, r3, 0x31);  // q3 | q7
     transpose_lanes(w, x, y, z);
   }
+  // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
+  static constexpr std::size_t kStreamAlign = 32;
+  template <bool Stream>
+  static QV_SIMD_INLINE void put(T* p, V v) {
+    if constexpr (Stream) _mm256_stream_ps(p, v);
+    else _mm256_storeu_ps(p, v);
+  }
+  static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
+  template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
     transpose_lanes(w, x, y, z);  // w = q0 | q4, x = q1 | q5, y = q2 | q6, z = q3 | q7
-    _mm256_storeu_ps(p, _mm256_permute2f128_ps(w, x, 0x20));
-    _mm256_storeu_ps(p + 8, _mm256_permute2f128_ps(y, z, 0x20));
-    _mm256_storeu_ps(p + 16, _mm256_permute2f128_ps(w, x, 0x31));
-    _mm256_storeu_ps(p + 24, _mm256_permute2f128_ps(y, z, 0x31));
+    put<Stream>(p, _mm256_permute2f128_ps(w, x, 0x20));
+    put<Stream>(p + 8, _mm256_permute2f128_ps(y, z, 0x20));
+    put<Stream>(p + 16, _mm256_permute2f128_ps(w, x, 0x31));
+    put<Stream>(p + 24, _mm256_permute2f128_ps(y, z, 0x31));
   }
 };
 
@@ -234,11 +264,20 @@ struct Avx2Double {
     w = _mm256_permute2f128_pd(t0, t2, 0x20), y = _mm256_permute2f128_pd(t0, t2, 0x31);
     x = _mm256_permute2f128_pd(t1, t3, 0x20), z = _mm256_permute2f128_pd(t1, t3, 0x31);
   }
+  // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
+  static constexpr std::size_t kStreamAlign = 32;
+  template <bool Stream>
+  static QV_SIMD_INLINE void put(T* p, V v) {
+    if constexpr (Stream) _mm256_stream_pd(p, v);
+    else _mm256_storeu_pd(p, v);
+  }
+  static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
+  template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
     const V t0 = _mm256_permute2f128_pd(w, y, 0x20), t2 = _mm256_permute2f128_pd(w, y, 0x31);
     const V t1 = _mm256_permute2f128_pd(x, z, 0x20), t3 = _mm256_permute2f128_pd(x, z, 0x31);
-    _mm256_storeu_pd(p, _mm256_unpacklo_pd(t0, t1)), _mm256_storeu_pd(p + 4, _mm256_unpackhi_pd(t0, t1));
-    _mm256_storeu_pd(p + 8, _mm256_unpacklo_pd(t2, t3)), _mm256_storeu_pd(p + 12, _mm256_unpackhi_pd(t2, t3));
+    put<Stream>(p, _mm256_unpacklo_pd(t0, t1)), put<Stream>(p + 4, _mm256_unpackhi_pd(t0, t1));
+    put<Stream>(p + 8, _mm256_unpacklo_pd(t2, t3)), put<Stream>(p + 12, _mm256_unpackhi_pd(t2, t3));
   }
 };
 
@@ -289,16 +328,25 @@ struct Avx512Float {
     w = _mm512_shuffle_f32x4(a, c, 0x44), x = _mm512_shuffle_f32x4(a, c, 0xEE);
     y = _mm512_shuffle_f32x4(b, d, 0x44), z = _mm512_shuffle_f32x4(b, d, 0xEE);
   }
+  // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
+  static constexpr std::size_t kStreamAlign = 64;
+  template <bool Stream>
+  static QV_SIMD_INLINE void put(T* p, V v) {
+    if constexpr (Stream) _mm512_stream_ps(p, v);
+    else _mm512_storeu_ps(p, v);
+  }
+  static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
+  template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
     // a = [w0..w7, x0..x7], b = [y0..y7, z0..z7]; c, d the same for 8–15; then interleave.
     const V a = _mm512_shuffle_f32x4(w, x, 0x44), c = _mm512_shuffle_f32x4(w, x, 0xEE);
     const V b = _mm512_shuffle_f32x4(y, z, 0x44), d = _mm512_shuffle_f32x4(y, z, 0xEE);
     const __m512i lo = _mm512_setr_epi32(0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27);
     const __m512i hi = _mm512_setr_epi32(4, 12, 20, 28, 5, 13, 21, 29, 6, 14, 22, 30, 7, 15, 23, 31);
-    _mm512_storeu_ps(p, _mm512_permutex2var_ps(a, lo, b));
-    _mm512_storeu_ps(p + 16, _mm512_permutex2var_ps(a, hi, b));
-    _mm512_storeu_ps(p + 32, _mm512_permutex2var_ps(c, lo, d));
-    _mm512_storeu_ps(p + 48, _mm512_permutex2var_ps(c, hi, d));
+    put<Stream>(p, _mm512_permutex2var_ps(a, lo, b));
+    put<Stream>(p + 16, _mm512_permutex2var_ps(a, hi, b));
+    put<Stream>(p + 32, _mm512_permutex2var_ps(c, lo, d));
+    put<Stream>(p + 48, _mm512_permutex2var_ps(c, hi, d));
   }
 };
 
@@ -343,12 +391,21 @@ struct Avx512Double {
     w = _mm512_shuffle_f64x2(a, c, 0x44), x = _mm512_shuffle_f64x2(a, c, 0xEE);
     y = _mm512_shuffle_f64x2(b, d, 0x44), z = _mm512_shuffle_f64x2(b, d, 0xEE);
   }
+  // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
+  static constexpr std::size_t kStreamAlign = 64;
+  template <bool Stream>
+  static QV_SIMD_INLINE void put(T* p, V v) {
+    if constexpr (Stream) _mm512_stream_pd(p, v);
+    else _mm512_storeu_pd(p, v);
+  }
+  static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
+  template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
     const __m512i lo = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13), hi = _mm512_setr_epi64(2, 6, 10, 14, 3, 7, 11, 15);
     const V a = _mm512_shuffle_f64x2(w, x, 0x44), c = _mm512_shuffle_f64x2(w, x, 0xEE);
     const V b = _mm512_shuffle_f64x2(y, z, 0x44), d = _mm512_shuffle_f64x2(y, z, 0xEE);
-    _mm512_storeu_pd(p, _mm512_permutex2var_pd(a, lo, b)), _mm512_storeu_pd(p + 8, _mm512_permutex2var_pd(a, hi, b));
-    _mm512_storeu_pd(p + 16, _mm512_permutex2var_pd(c, lo, d)), _mm512_storeu_pd(p + 24, _mm512_permutex2var_pd(c, hi, d));
+    put<Stream>(p, _mm512_permutex2var_pd(a, lo, b)), put<Stream>(p + 8, _mm512_permutex2var_pd(a, hi, b));
+    put<Stream>(p + 16, _mm512_permutex2var_pd(c, lo, d)), put<Stream>(p + 24, _mm512_permutex2var_pd(c, hi, d));
   }
 };
 

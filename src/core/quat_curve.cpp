@@ -443,7 +443,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   // Shorter runs would leave most of a vector's lanes idle.
   constexpr std::size_t kMinRun = 8;
   std::vector<std::size_t> scattered;
-  std::uint32_t fallback[detail::kCubicChunk];
+  std::uint64_t fallback[detail::kCubicChunk / 64];
   const std::size_t n = xs.size();
   for (std::size_t i = 0; i < n;) {
     const T first = clamped(xs[i]);
@@ -459,12 +459,11 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     if (j - i >= kMinRun && usable) {
       for (std::size_t s = i; s < j; s += detail::kCubicChunk) {
         const std::size_t m = std::min(detail::kCubicChunk, j - s);
-        const std::size_t lanes =
-            sphere_fused ? detail::sample_cubic_segment(fused_[k], xs.data() + s, &out[s].w, m, mode, fallback)
-                         : detail::sample_exp_segment(exp_fused_[k], xs.data() + s, &out[s].w, m, fallback);
-        for (std::size_t v = 0; v * lanes < m; ++v)
-          for (std::uint32_t bits = fallback[v]; bits != 0; bits &= bits - 1) {
-            const std::size_t at = s + v * lanes + std::size_t(__builtin_ctz(bits));
+        if (sphere_fused) detail::sample_cubic_segment(fused_[k], xs.data() + s, &out[s].w, m, mode, fallback);
+        else detail::sample_exp_segment(exp_fused_[k], xs.data() + s, &out[s].w, m, fallback);
+        for (std::size_t w = 0; w < (m + 63) / 64; ++w)
+          for (std::uint64_t bits = fallback[w]; bits != 0; bits &= bits - 1) {
+            const std::size_t at = s + w * 64 + std::size_t(__builtin_ctzll(bits));
             out[at] = (*this)(xs[at]);
           }
       }

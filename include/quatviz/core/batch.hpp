@@ -82,14 +82,15 @@ struct CubicSegmentConstants {
 /// The number of samples the fused kernel can take in one call (its fallback buffer's reach).
 inline constexpr std::size_t kCubicChunk = 1024;
 
-/// out (n quaternions as 4 scalars each) = the segment's curve at x[0 … n); n ≤ kCubicChunk. Bit j
-/// of fallback[v] set marks sample v·lanes + j, which the polynomials cannot do (a node parameter
-/// outside [0, 1]: extrapolation), for the caller to evaluate otherwise. Returns lanes.
-std::size_t sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
-                                 SlerpMode mode, std::uint32_t* fallback);
+/// out (n quaternions as 4 scalars each) = the segment's curve at x[0 … n); n ≤ kCubicChunk
+/// (qv::Error otherwise). Bit i % 64 of fallback[i / 64] (n bits) set marks sample i, which the
+/// polynomials cannot do (a node parameter outside [0, 1]: extrapolation; a NaN), for the
+/// caller to evaluate otherwise.
+void sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+                          SlerpMode mode, std::uint64_t* fallback);
 /// The double overload.
-std::size_t sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
-                                 std::size_t n, SlerpMode mode, std::uint32_t* fallback);
+void sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
+                          SlerpMode mode, std::uint64_t* fallback);
 
 /// One segment of an exponential-map curve (quat_curve.hpp), reduced to constants. With σ =
 /// (x − x_begin)·inv_span ∈ [0, 1] the segment's local parameter and p_i(σ) = Σ_k poly[i][k] σ^k:
@@ -111,12 +112,12 @@ struct ExpSegmentConstants {
 };
 
 /// out = the exponential-map segment's curve at x[0 … n); n ≤ kCubicChunk; fallback bits as for
-/// sample_cubic_segment (samples outside the segment). Returns lanes.
-std::size_t sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
-                               std::uint32_t* fallback);
+/// sample_cubic_segment (samples outside the segment, NaN).
+void sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+                        std::uint64_t* fallback);
 /// The double overload.
-std::size_t sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
-                               std::uint32_t* fallback);
+void sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
+                        std::uint64_t* fallback);
 
 }  // namespace detail
 
