@@ -13,7 +13,10 @@ quatviz_add_library(core
     frames.cpp
     quat_surface.cpp)
 
-# The batched kernels' loops vectorize only when sqrt need not set errno (its inputs are never
-# negative there) and floating-point operations may be speculated past a select (no code here
-# reads the floating-point exception flags).
-set_source_files_properties(batch.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# The batched kernels' plain loops (rotate, multiply) vectorize only when sqrt need not set
+# errno and floating-point operations may be speculated past a select (no code here reads the
+# floating-point exception flags). GCC 12's AVX-512 intrinsic headers start some intrinsics from
+# a deliberately undefined register (_mm512_undefined_ps), which -Wmaybe-uninitialized reports at
+# -O2 under the sanitizers: a false positive in the compiler's own header.
+set_source_files_properties(batch.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")

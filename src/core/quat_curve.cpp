@@ -81,7 +81,8 @@ double cubic_value(const std::array<double, 4>& p, double sigma) {
 template <class T>
 detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k, T x_lo, T x_hi) const {
   detail::ExpSegmentConstants<T> c;
-  const auto [x0, x1] = segment_span(k);
+  const std::pair<T, T> span = segment_span(k);
+  const T x0 = span.first, x1 = span.second;
   if (!(x1 > x0)) return c;
   // The fitted polynomials must reproduce the construction (tolerance) and keep every angle
   // within the series' reach (batch_kernels.inl: |u| ≤ 2; 1.9 leaves room for rounding).

@@ -1,19 +1,27 @@
 #pragma once
 /// @file
 /// Batched kernels over spans, behind the same names as the scalar code: slerp of many pairs,
-/// rotation of many vectors, many quaternion products. The hot loops are compiled for AVX-512
-/// (with FMA), AVX2 (with FMA) and baseline x86-64 (SSE2, no FMA) and the widest the processor
-/// has is chosen at run time, so a default build with no -march flag still runs the wide code;
-/// set_batch_isa forces a narrower one (tests run every path, benchmarks compare them).
+/// rotation of many vectors, many quaternion products; and (namespace detail) the fused kernels
+/// behind QuatCurve::sample_batched. The slerp and curve kernels are written once over small
+/// vector structs (src/core/batch_simd.hpp: AVX-512, AVX2 with FMA, SSE2, plain scalar off x86)
+/// and compiled for each; rotation and products are plain loops compiled for each set. The
+/// widest set the processor has is chosen at run time, so a default build with no -march flag
+/// still runs the wide code; set_batch_isa forces a narrower one (tests run every path,
+/// benchmarks compare them).
 ///
 /// Slerp, both modes Eberly's polynomial ("A Fast and Accurate Algorithm for Computing SLERP",
 /// JGT 2011): sin(tθ)/sin θ = t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (t²/(i(2i+1)) − i/(2i+1))(cos θ − 1),
+/// the last term scaled by the μ that minimizes the largest error on the pieces it sees,
 /// q = c(1−t) a + c(t) b, on pieces of the arc cut at exact midpoints (e₀ + e₁)/(2 cos(φ/2)):
-///  - kExact: float one cut and 8 terms (≤ 4e-7 rad), double two cuts and 10 terms (≤ 2e-15 rad);
-///  - kFast: no cut, 8 terms with Eberly's μ (≤ 2e-5 rad).
-/// Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator,
-/// extrapolation) are computed by the scalar slerp of sphere.hpp. Bounds measured against long
-/// double in tests/core/batch_test.cpp.
+///  - kExact: float one cut and 6 terms (series error 8e-9; ≤ 4e-7 rad with rounding), double two
+///    cuts and 9 terms (2e-17; ≤ 2e-15 rad);
+///  - kFast: one cut and 3 terms (6e-6; ≤ 2e-5 rad, measured 3.9e-6).
+/// Cuts stop early when every lane of a vector is already within the series' reach (nearby
+/// keys). Quaternions are read as array-of-structures and transposed in registers; batches of
+/// 8 MB of output or more are written with non-temporal stores. Valid for cos θ ≥ 0 and
+/// t ∈ [0, 1]; elements outside that (a raw path across the equator, extrapolation) are computed
+/// by the scalar slerp of sphere.hpp. Bounds measured against long double in
+/// tests/core/batch_test.cpp, on every instruction set.
 ///
 #include <cstddef>
 #include <cstdint>
