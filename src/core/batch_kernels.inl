@@ -165,7 +165,7 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
                                typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
   using T = typename S::T;
   constexpr std::size_t L = S::kLanes;
-  constexpr int U = 2;
+  constexpr int U = Stream ? 1 : 2;  // streaming: short steps keep the next loads in the window
   clear_marks(fallback, n);
   auto padded = [&](std::size_t i, std::size_t count) {
     T pa[4 * L], pb[4 * L], pt[L], po[4 * L];
@@ -195,6 +195,22 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
     Lanes4<S> qa[U], qb[U], q[U];
     typename S::V s[U];
     unsigned bits[U];
+    if constexpr (Stream) {
+      // Streaming from memory: ask for the inputs kAhead elements on early, so that the misses
+      // overlap the arithmetic of the elements before them (by address: a prefetch past the end
+      // of the batch is harmless, a pointer there would not be).
+      constexpr std::size_t kAhead = 256, kLine = 64;
+      const std::uintptr_t pa = reinterpret_cast<std::uintptr_t>(a + 4 * i) + 4 * kAhead * sizeof(T),
+                           pb = reinterpret_cast<std::uintptr_t>(b + 4 * i) + 4 * kAhead * sizeof(T),
+                           pt = reinterpret_cast<std::uintptr_t>(t + i) + kAhead * sizeof(T);
+#pragma GCC unroll 16
+      for (std::size_t j = 0; j < 4 * U * L * sizeof(T); j += kLine) {
+        __builtin_prefetch(reinterpret_cast<const void*>(pa + j));
+        __builtin_prefetch(reinterpret_cast<const void*>(pb + j));
+      }
+#pragma GCC unroll 4
+      for (std::size_t j = 0; j < U * L * sizeof(T); j += kLine) __builtin_prefetch(reinterpret_cast<const void*>(pt + j));
+    }
 #pragma GCC unroll 4
     for (int k = 0; k < U; ++k) {
       qa[k] = load_lanes4<S>(a + 4 * (i + k * L));

@@ -5,8 +5,8 @@
 //
 // Every struct holds quaternions as four vectors (w, x, y, z) of S::kLanes lanes each:
 // load_quats / store_quats transpose kLanes array-of-structures quaternions in and out of that
-// layout in registers, lanes in the array's order, so per-element scalars load straight with
-// load and lane masks read back in order with bits.
+// layout in registers; per-element scalars load with load in the same lane order, and bits reads
+// a lane mask back in the array's order (AVX-512 float keeps the cheaper in-lane order).
 //
 // The AVX-512 and AVX2 structs are defined in regions compiled for those sets
 // (QV_SIMD_BEGIN_TARGET), and so must be every function that uses them: batch.cpp includes
@@ -293,7 +293,13 @@ struct Avx512Float {
   static constexpr int kLanes = 16;
   static constexpr bool kHasFma = true;
   static QV_SIMD_INLINE V set1(T v) { return _mm512_set1_ps(v); }
-  static QV_SIMD_INLINE V load(const T* p) { return _mm512_loadu_ps(p); }
+  // Lanes hold quaternions in the order of the in-lane transpose (load_quats): lane 4k + i is
+  // element 4i + k; per-element scalars load through the same permutation and masks read back
+  // through the inverse one, so callers see elements in array order.
+  static QV_SIMD_INLINE V load(const T* p) {
+    return _mm512_permutexvar_ps(_mm512_setr_epi32(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15),
+                                 _mm512_loadu_ps(p));
+  }
   static QV_SIMD_INLINE void store(T* p, V v) { _mm512_storeu_ps(p, v); }
   static QV_SIMD_INLINE V fma(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
   static QV_SIMD_INLINE V fms(V a, V b, V c) { return _mm512_fmsub_ps(a, b, c); }
@@ -303,7 +309,13 @@ struct Avx512Float {
   static QV_SIMD_INLINE M gt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
   static QV_SIMD_INLINE M unordered(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_UNORD_Q); }
   static QV_SIMD_INLINE M lor(M a, M b) { return M(a | b); }
-  static QV_SIMD_INLINE unsigned bits(M m) { return unsigned(m); }
+  // The 4×4 bit-matrix transpose of the lane order.
+  static QV_SIMD_INLINE unsigned bits(M m) {
+    unsigned x = m, t = (x ^ (x >> 3)) & 0x0A0Au;
+    x ^= t ^ (t << 3);
+    t = (x ^ (x >> 6)) & 0x00CCu;
+    return x ^ t ^ (t << 6);
+  }
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return _mm512_mask_blend_ps(m, if_false, if_true); }
   static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) {
     const __m512i sign = _mm512_and_si512(_mm512_castps_si512(sign_source), _mm512_set1_epi32(int(0x80000000u)));
@@ -316,18 +328,6 @@ struct Avx512Float {
     return _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(v, _mm512_set1_ps(0.5f)), y), y,
                                              _mm512_set1_ps(1.5f)));
   }
-  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
-    // (r0, r1) hold quaternions 0–7 as 32 floats: pick [w0..w7, x0..x7] and [y0..y7, z0..z7];
-    // the same from (r2, r3) for 8–15, then join the halves.
-    const __m512i wx = _mm512_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29);
-    const __m512i yz = _mm512_setr_epi32(2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31);
-    const V r0 = _mm512_loadu_ps(p), r1 = _mm512_loadu_ps(p + 16), r2 = _mm512_loadu_ps(p + 32),
-            r3 = _mm512_loadu_ps(p + 48);
-    const V a = _mm512_permutex2var_ps(r0, wx, r1), b = _mm512_permutex2var_ps(r0, yz, r1);
-    const V c = _mm512_permutex2var_ps(r2, wx, r3), d = _mm512_permutex2var_ps(r2, yz, r3);
-    w = _mm512_shuffle_f32x4(a, c, 0x44), x = _mm512_shuffle_f32x4(a, c, 0xEE);
-    y = _mm512_shuffle_f32x4(b, d, 0x44), z = _mm512_shuffle_f32x4(b, d, 0xEE);
-  }
   // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
   static constexpr std::size_t kStreamAlign = 64;
   template <bool Stream>
@@ -336,17 +336,24 @@ struct Avx512Float {
     else _mm512_storeu_ps(p, v);
   }
   static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
+  // Four 4×4 transposes, one in each 128-bit lane (in-lane unpacks only): after it register c
+  // lane k position i holds component c of quaternion 4i + k, and the same steps undo it.
+  static QV_SIMD_INLINE void transpose_lanes(V& a, V& b, V& c, V& d) {
+    const V t0 = _mm512_unpacklo_ps(a, b), t1 = _mm512_unpackhi_ps(a, b);
+    const V t2 = _mm512_unpacklo_ps(c, d), t3 = _mm512_unpackhi_ps(c, d);
+    a = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+    b = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+    c = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+    d = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+  }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    w = _mm512_loadu_ps(p), x = _mm512_loadu_ps(p + 16), y = _mm512_loadu_ps(p + 32), z = _mm512_loadu_ps(p + 48);
+    transpose_lanes(w, x, y, z);
+  }
   template <bool Stream = false>
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
-    // a = [w0..w7, x0..x7], b = [y0..y7, z0..z7]; c, d the same for 8–15; then interleave.
-    const V a = _mm512_shuffle_f32x4(w, x, 0x44), c = _mm512_shuffle_f32x4(w, x, 0xEE);
-    const V b = _mm512_shuffle_f32x4(y, z, 0x44), d = _mm512_shuffle_f32x4(y, z, 0xEE);
-    const __m512i lo = _mm512_setr_epi32(0, 8, 16, 24, 1, 9, 17, 25, 2, 10, 18, 26, 3, 11, 19, 27);
-    const __m512i hi = _mm512_setr_epi32(4, 12, 20, 28, 5, 13, 21, 29, 6, 14, 22, 30, 7, 15, 23, 31);
-    put<Stream>(p, _mm512_permutex2var_ps(a, lo, b));
-    put<Stream>(p + 16, _mm512_permutex2var_ps(a, hi, b));
-    put<Stream>(p + 32, _mm512_permutex2var_ps(c, lo, d));
-    put<Stream>(p + 48, _mm512_permutex2var_ps(c, hi, d));
+    transpose_lanes(w, x, y, z);
+    put<Stream>(p, w), put<Stream>(p + 16, x), put<Stream>(p + 32, y), put<Stream>(p + 48, z);
   }
 };
 

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -126,6 +128,40 @@ TYPED_TEST(BatchTest, OutsideThePolynomialIsTheScalarSlerp) {
       }
     }
   }
+  });
+}
+
+// Batches of 8 MB of output and more are written with non-temporal stores (and, when the output
+// does not start on a vector boundary, a padded head first): the results are those of the same
+// elements in small batches, on every instruction set, in both modes, within the mode's bound
+// (not bit for bit: a vector skips its midpoint cut when all its lanes are near, and the
+// streaming loop steps one vector at a time where the cached one steps two together).
+TYPED_TEST(BatchTest, LargeBatchesStreamTheSameResults) {
+  using T = TypeParam;
+  const std::size_t n = (std::size_t(8) << 20) / sizeof(Quat<T>) + 77;
+  std::mt19937_64 rng(123);
+  std::uniform_real_distribution<double> u(-0.25, 1.25);
+  std::vector<Quat<T>> a(n), b(n);
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) a[i] = test::random_unit<T>(rng), b[i] = test::random_unit<T>(rng), t[i] = T(u(rng));
+  std::vector<Quat<T>> streamed(n + 1), reference(n);
+  for_each_batch_isa([&] {
+    for (SlerpMode mode : {SlerpMode::kExact, SlerpMode::kFast}) {
+      for (std::size_t offset : {std::size_t(0), std::size_t(1)}) {
+        slerp(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<const T>(t),
+              std::span<Quat<T>>(streamed).subspan(offset, n), QuatPath::kShortest, mode);
+        for (std::size_t start = 0; start < n; start += 4096) {
+          const std::size_t m = std::min<std::size_t>(4096, n - start);
+          slerp(std::span<const Quat<T>>(a).subspan(start, m), std::span<const Quat<T>>(b).subspan(start, m),
+                std::span<const T>(t).subspan(start, m), std::span<Quat<T>>(reference).subspan(start, m),
+                QuatPath::kShortest, mode);
+        }
+        const double bound = mode == SlerpMode::kFast ? 2e-5 : (sizeof(T) == 4 ? 4e-7 : 2e-15);
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < n; ++i) differ += !(double(rotation_angle(streamed[offset + i], reference[i])) <= bound);
+        EXPECT_EQ(differ, 0u) << "offset " << offset;
+      }
+    }
   });
 }
 
