@@ -165,18 +165,30 @@ void eigen_multiply(benchmark::State& state) {
   });
 }
 
-// The same kernels forced onto the baseline (SSE2, no FMA) path: what a processor without AVX2 gets.
+// The same kernels forced onto the narrower paths: AVX2 with FMA (what a processor without
+// AVX-512 gets) and the baseline (SSE2, no FMA: without AVX2). Skipped where the processor lacks
+// the set.
 template <class T>
-void quatviz_slerp_baseline(benchmark::State& state, SlerpMode mode) {
+void quatviz_slerp_on(benchmark::State& state, BatchIsa isa, SlerpMode mode) {
+  if (int(isa) > int(best_batch_isa())) {
+    state.SkipWithError("this processor lacks the instruction set");
+    return;
+  }
   const BatchIsa saved = batch_isa();
-  set_batch_isa(BatchIsa::kBaseline);
+  set_batch_isa(isa);
   quatviz_slerp<T>(state, mode);
   set_batch_isa(saved);
 }
-void slerp_float_exact_baseline(benchmark::State& s) { quatviz_slerp_baseline<float>(s, SlerpMode::kExact); }
-void slerp_double_exact_baseline(benchmark::State& s) { quatviz_slerp_baseline<double>(s, SlerpMode::kExact); }
+void slerp_float_exact_baseline(benchmark::State& s) { quatviz_slerp_on<float>(s, BatchIsa::kBaseline, SlerpMode::kExact); }
+void slerp_double_exact_baseline(benchmark::State& s) { quatviz_slerp_on<double>(s, BatchIsa::kBaseline, SlerpMode::kExact); }
+void slerp_float_exact_avx2(benchmark::State& s) { quatviz_slerp_on<float>(s, BatchIsa::kAvx2, SlerpMode::kExact); }
+void slerp_float_fast_avx2(benchmark::State& s) { quatviz_slerp_on<float>(s, BatchIsa::kAvx2, SlerpMode::kFast); }
+void slerp_double_exact_avx2(benchmark::State& s) { quatviz_slerp_on<double>(s, BatchIsa::kAvx2, SlerpMode::kExact); }
 BENCHMARK(slerp_float_exact_baseline)->Name("slerp/float/quatviz_exact_sse2");
+BENCHMARK(slerp_float_exact_avx2)->Name("slerp/float/quatviz_exact_avx2");
+BENCHMARK(slerp_float_fast_avx2)->Name("slerp/float/quatviz_fast_avx2");
 BENCHMARK(slerp_double_exact_baseline)->Name("slerp/double/quatviz_exact_sse2");
+BENCHMARK(slerp_double_exact_avx2)->Name("slerp/double/quatviz_exact_avx2");
 void slerp_float_exact(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kExact); }
 void slerp_float_fast(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kFast); }
 void slerp_double_exact(benchmark::State& s) { quatviz_slerp<double>(s, SlerpMode::kExact); }

@@ -11,6 +11,7 @@ constexpr double eberly_mu(int splits, int terms) {
   if (splits == 0 && terms == 8) return 1.85298109240830;  // 1.9e-5
   if (splits == 1 && terms == 3) return 1.1351872;         // 6.2e-6
   if (splits == 1 && terms == 4) return 1.1421056;         // 6.5e-7
+  if (splits == 1 && terms == 5) return 1.1468032;         // 7.2e-8
   if (splits == 1 && terms == 6) return 1.1502016;         // 8.3e-9
   if (splits == 2 && terms == 9) return 1.0364;            // 1.8e-17
   return 1.0;
@@ -452,9 +453,11 @@ struct Entry {
       else slerp_span<D, 1, 3, false>(a, b, t, out, n, shortest, fallback);
     }
   }
+  // The cubic's exact float slerps take 5 terms (series error 7e-8): with the rounding of its three
+  // levels that stays inside the curve's 1e-6 rad (tests), and a slerp's sixth term is 10 flops.
   static void cubic(const detail::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
-    if (mode == SlerpMode::kExact) cubic_span<F, 1, 6>(g, x, out, n, fallback);
+    if (mode == SlerpMode::kExact) cubic_span<F, 1, 5>(g, x, out, n, fallback);
     else cubic_span<F, 1, 3>(g, x, out, n, fallback);
   }
   static void cubic(const detail::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
