@@ -7,3 +7,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
 add_executable(quatviz_kernels_bench kernels_bench.cpp)
 target_link_libraries(quatviz_kernels_bench PRIVATE quatviz::core benchmark::benchmark Eigen3::Eigen glm::glm quatviz_build_flags)
+
+# The table of Eberly's last-term scales used by the batched slerp kernels (eberly_mu).
+add_executable(quatviz_eberly_mu eberly_mu.cpp)
+target_link_libraries(quatviz_eberly_mu PRIVATE quatviz_build_flags)

@@ -1,12 +1,12 @@
 // The batched kernels, written once over a vector struct S of batch_simd.hpp. batch.cpp includes
 // this file once per instruction set, inside that set's namespace and a region compiled for it,
 // after `using F = <its float struct>; using D = <its double struct>;` — so there is no include
-// guard, and nothing here may be used from outside the region but the plain functions at the end.
+// guard, and nothing here may be used from outside the region but the Entry struct at the end.
 
 // The scale μ of the series' last term that minimizes its largest error over the pieces it is
 // applied to (θ ≤ π/2 with no cut, ≤ π/4 after one, ≤ π/8 after two), found by a search over μ
-// against long double; the errors in the comments are those maxima of |c − sin(tθ)/sin θ|, t in
-// [0, 1]. No cut and 8 terms is Eberly's own μ (JGT 2011).
+// against long double (bench/eberly_mu.cpp prints this table); the errors in the comments are
+// those maxima of |c − sin(tθ)/sin θ|, t in [0, 1]. No cut and 8 terms is Eberly's own μ (JGT 2011).
 constexpr double eberly_mu(int splits, int terms) {
   if (splits == 0 && terms == 8) return 1.85298109240830;  // 1.9e-5
   if (splits == 1 && terms == 3) return 1.1351872;         // 6.2e-6
