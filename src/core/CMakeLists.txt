@@ -16,7 +16,8 @@ quatviz_add_library(core
 # The batched kernels' plain loops (rotate, multiply) vectorize only when sqrt need not set
 # errno and floating-point operations may be speculated past a select (no code here reads the
 # floating-point exception flags). GCC 12's AVX-512 intrinsic headers start some intrinsics from
-# a deliberately undefined register (_mm512_undefined_ps), which -Wmaybe-uninitialized reports at
-# -O2 under the sanitizers: a false positive in the compiler's own header.
+# a deliberately undefined register (_mm512_undefined_ps), which -Wuninitialized and
+# -Wmaybe-uninitialized report once inlined at -O2 (under the sanitizers): false positives in the
+# compiler's own header, reported at its lines, so a diagnostic pragma here cannot reach them.
 set_source_files_properties(batch.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
+  "-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized>")

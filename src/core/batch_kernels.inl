@@ -125,8 +125,31 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   // Once every lane's piece is within the series' reach (θ ≤ π/2^(Splits+1)), further cuts
   // change nothing but the rounding: stop (smooth curves' nearby keys rarely need one).
   const V reach = S::set1(T(kPieceCos[Splits]));
+  // One cut (the float modes) keeps only the cut's scale and side a lane, not four coefficients.
+  V cut_inv[U];
+  typename S::M cut_lower[U];
 #pragma GCC unroll 4
-  for (int split = 0; split < Splits; ++split) {
+  for (int k = 0; k < U; ++k) cut_inv[k] = one, cut_lower[k] = S::lt(zero, zero);
+  bool cut = false;
+  if constexpr (Splits == 1) {
+    unsigned far = 0;
+#pragma GCC unroll 4
+    for (int k = 0; k < U; ++k) far |= S::bits(S::lt(c[k], reach));
+    cut = far != 0;
+    if (cut) {
+#pragma GCC unroll 4
+      for (int k = 0; k < U; ++k) {
+        const V h2 = S::fma(c[k], half, half);
+        const V inv_cos_half = S::rsqrt(h2);
+        c[k] = h2 * inv_cos_half;
+        cut_inv[k] = inv_cos_half * half;
+        cut_lower[k] = S::lt(s[k], half);
+        s[k] = (s[k] + s[k]) - S::select(cut_lower[k], zero, one);
+      }
+    }
+  }
+#pragma GCC unroll 4
+  for (int split = 0; split < (Splits == 1 ? 0 : Splits); ++split) {
     unsigned far = 0;
 #pragma GCC unroll 4
     for (int k = 0; k < U; ++k) far |= S::bits(S::lt(c[k], reach));
@@ -150,7 +173,17 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
 #pragma GCC unroll 4
   for (int k = 0; k < U; ++k) {
     V alpha = c0[k], beta = c1[k];
-    if constexpr (Splits > 0) alpha = S::fma(c1[k], p10[k], c0[k] * p00[k]), beta = S::fma(c1[k], p11[k], c0[k] * p01[k]);
+    if constexpr (Splits == 1) {
+      // The lower piece [a, m]: α = c0 + c1·inv, β = c1·inv; the upper [m, b]: α = c0·inv,
+      // β = c0·inv + c1 (m = inv·(a + b)).
+      if (cut) {
+        const V g = S::select(cut_lower[k], c1[k], c0[k]) * cut_inv[k];
+        alpha = g + S::select(cut_lower[k], c0[k], zero);
+        beta = g + S::select(cut_lower[k], zero, c1[k]);
+      }
+    } else if constexpr (Splits > 1) {
+      alpha = S::fma(c1[k], p10[k], c0[k] * p00[k]), beta = S::fma(c1[k], p11[k], c0[k] * p01[k]);
+    }
     if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
     out[k] = combine_lanes<S>(alpha, a[k], beta, b[k]);
   }
