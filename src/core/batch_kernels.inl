@@ -74,20 +74,20 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
   using V = typename S::V;
   const V one = S::set1(T(1));
   V r[U], s2[U], r2[U], a[U], b[U];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int k = 0; k < U; ++k) r[k] = one - s[k], s2[k] = s[k] * s[k], r2[k] = r[k] * r[k], a[k] = b[k] = one;
 #pragma GCC unroll 16
   for (int i = N; i >= 1; --i) {
     const T scale = i == N ? T(eberly_mu(Splits, N)) : T(1);
     const V ui = S::set1(scale / T(i * (2 * i + 1))), vi = S::set1(scale * T(i) / T(2 * i + 1));
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
       const V u = ui * xm1[k], v = vi * xm1[k];
       b[k] = S::fma(S::fms(u, s2[k], v), b[k], one);
       a[k] = S::fma(S::fms(u, r2[k], v), a[k], one);
     }
   }
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int k = 0; k < U; ++k) c1[k] = s[k] * b[k], c0[k] = r[k] * a[k];
 }
 
@@ -107,7 +107,7 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   using V = typename S::V;
   const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
   V c[U], p00[U], p01[U], p10[U], p11[U], xm1[U], c0[U], c1[U], dot_ab[U];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int k = 0; k < U; ++k) {
     // The shortest path's flip of b is kept as the sign of b's coefficient (applied at the end).
     dot_ab[k] = dot_lanes(a[k], b[k]);
@@ -128,16 +128,16 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   // One cut (the float modes) keeps only the cut's scale and side a lane, not four coefficients.
   V cut_inv[U];
   typename S::M cut_lower[U];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int k = 0; k < U; ++k) cut_inv[k] = one, cut_lower[k] = S::lt(zero, zero);
   bool cut = false;
   if constexpr (Splits == 1) {
     unsigned far = 0;
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int k = 0; k < U; ++k) far |= S::bits(S::lt(c[k], reach));
     cut = far != 0;
     if (cut) {
-#pragma GCC unroll 4
+#pragma GCC unroll 8
       for (int k = 0; k < U; ++k) {
         const V h2 = S::fma(c[k], half, half);
         const V inv_cos_half = S::rsqrt(h2);
@@ -148,13 +148,13 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
       }
     }
   }
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int split = 0; split < (Splits == 1 ? 0 : Splits); ++split) {
     unsigned far = 0;
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int k = 0; k < U; ++k) far |= S::bits(S::lt(c[k], reach));
     if (far == 0) break;
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
       const V h2 = S::fma(c[k], half, half);
       const V inv_cos_half = S::rsqrt(h2);
@@ -167,10 +167,10 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
       s[k] = (s[k] + s[k]) - S::select(lower, zero, one);
     }
   }
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
   eberly_coefficients<S, Splits, N, U>(s, xm1, c0, c1);
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int k = 0; k < U; ++k) {
     V alpha = c0[k], beta = c1[k];
     if constexpr (Splits == 1) {
@@ -190,8 +190,8 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
 }
 
 // out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); the elements
-// left for the scalar slerp are marked in the bitmap `fallback`. Two vectors a step; partial
-// vectors (the tail, and with Stream the head up to the first aligned element) run on padded
+// left for the scalar slerp are marked in the bitmap `fallback`. Four vectors a step, then one;
+// partial vectors (the tail, and with Stream the head up to the first aligned element) run on padded
 // copies. Stream writes the output with non-temporal stores (for batches far larger than the
 // caches: no read of the lines written); off when out is not aligned to whole elements.
 template <class S, int Splits, int N, bool Stream>
@@ -199,7 +199,7 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
                                typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
   using T = typename S::T;
   constexpr std::size_t L = S::kLanes;
-  constexpr int U = Stream ? 1 : 2;  // streaming: short steps keep the next loads in the window
+  constexpr int U = Stream ? 1 : 4;  // streaming: short steps keep the next loads in the window
   clear_marks(fallback, n);
   auto padded = [&](std::size_t i, std::size_t count) {
     T pa[4 * L], pb[4 * L], pt[L], po[4 * L];
@@ -242,17 +242,17 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
         __builtin_prefetch(reinterpret_cast<const void*>(pa + j));
         __builtin_prefetch(reinterpret_cast<const void*>(pb + j));
       }
-#pragma GCC unroll 4
+#pragma GCC unroll 8
       for (std::size_t j = 0; j < U * L * sizeof(T); j += kLine) __builtin_prefetch(reinterpret_cast<const void*>(pt + j));
     }
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
       qa[k] = load_lanes4<S>(a + 4 * (i + k * L));
       qb[k] = load_lanes4<S>(b + 4 * (i + k * L));
       s[k] = S::load(t + i + k * L);
     }
     slerp_lanes<S, Splits, N, U>(qa, qb, s, shortest, q, bits);
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
       if (stream) {
         S::template store_quats<true>(out + 4 * (i + k * L), q[k].w, q[k].x, q[k].y, q[k].z);
@@ -263,7 +263,16 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
     }
   }
   if (stream) S::stream_fence();
-  for (; i < n; i += L) padded(i, n - i < L ? n - i : L);
+  for (; i + L <= n; i += L) {
+    const Lanes4<S> qa[1] = {load_lanes4<S>(a + 4 * i)}, qb[1] = {load_lanes4<S>(b + 4 * i)};
+    Lanes4<S> q[1];
+    typename S::V s[1] = {S::load(t + i)};
+    unsigned bits[1];
+    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
+    store_lanes4<S>(out + 4 * i, q[0]);
+    mark_lanes(fallback, i, bits[0], L);
+  }
+  if (i < n) padded(i, n - i);
 }
 
 // (−1)^(k/2)/k!, the Taylor coefficient of u^k in sin u (k odd) or cos u (k even).
@@ -304,7 +313,7 @@ QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S
   Lanes4<S> a2[2 * B], b2[2 * B], q2[2 * B];
   V s2[2 * B], s3[B];
   unsigned unusable[B], bits2[2 * B], bits3[B];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int v = 0; v < B; ++v) {
     typename S::M bad = S::unordered(xin[v], xin[v]);
     const V x = S::min(S::max(xin[v], x_lo), x_hi) - S::set1(g.x_begin);
@@ -329,10 +338,10 @@ QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S
   }
   slerp_lanes<S, Splits, N, 2 * B>(a2, b2, s2, g.shortest, q2, bits2);
   Lanes4<S> a3[B], b3[B];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int v = 0; v < B; ++v) a3[v] = q2[2 * v], b3[v] = q2[2 * v + 1];
   slerp_lanes<S, Splits, N, B>(a3, b3, s3, g.shortest, result, bits3);
-#pragma GCC unroll 4
+#pragma GCC unroll 8
   for (int v = 0; v < B; ++v) fallback[v] = unusable[v] | bits2[2 * v] | bits2[2 * v + 1] | bits3[v];
 }
 
@@ -349,10 +358,10 @@ QV_SIMD_INLINE void cubic_span(const detail::CubicSegmentConstants<typename S::T
     V x[B];
     Lanes4<S> q[B];
     unsigned bits[B];
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int v = 0; v < B; ++v) x[v] = S::load(xs + i + v * L);
     cubic_vectors<S, Splits, N, B>(g, x, q, bits);
-#pragma GCC unroll 4
+#pragma GCC unroll 8
     for (int v = 0; v < B; ++v) {
       store_lanes4<S>(out + 4 * (i + v * L), q[v]);
       mark_lanes(fallback, i + v * L, bits[v], L);
