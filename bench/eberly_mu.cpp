@@ -24,7 +24,8 @@ long double largest_error(int terms, long double mu, long double theta_max) {
     const long double theta = theta_max * a / 400;
     for (int b = 0; b <= 200; ++b) {
       const long double t = b / 200.0L;
-      worst = std::fmax(worst, std::fabs(series(t, std::cos(theta), terms, mu) - std::sin(t * theta) / std::sin(theta)));
+      worst =
+          std::fmax(worst, std::fabs(series(t, std::cos(theta), terms, mu) - std::sin(t * theta) / std::sin(theta)));
     }
   }
   return worst;

@@ -243,7 +243,8 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
         __builtin_prefetch(reinterpret_cast<const void*>(pb + j));
       }
 #pragma GCC unroll 8
-      for (std::size_t j = 0; j < U * L * sizeof(T); j += kLine) __builtin_prefetch(reinterpret_cast<const void*>(pt + j));
+      for (std::size_t j = 0; j < U * L * sizeof(T); j += kLine)
+        __builtin_prefetch(reinterpret_cast<const void*>(pt + j));
     }
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
@@ -478,43 +479,59 @@ struct Entry {
   static void slerp(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
                     SlerpMode mode, bool stream, std::uint64_t* fallback) {
     if (mode == SlerpMode::kExact) {
-      if (stream) slerp_span<F, 1, 6, true>(a, b, t, out, n, shortest, fallback);
-      else slerp_span<F, 1, 6, false>(a, b, t, out, n, shortest, fallback);
+      if (stream)
+        slerp_span<F, 1, 6, true>(a, b, t, out, n, shortest, fallback);
+      else
+        slerp_span<F, 1, 6, false>(a, b, t, out, n, shortest, fallback);
     } else {
-      if (stream) slerp_span<F, 1, 3, true>(a, b, t, out, n, shortest, fallback);
-      else slerp_span<F, 1, 3, false>(a, b, t, out, n, shortest, fallback);
+      if (stream)
+        slerp_span<F, 1, 3, true>(a, b, t, out, n, shortest, fallback);
+      else
+        slerp_span<F, 1, 3, false>(a, b, t, out, n, shortest, fallback);
     }
   }
   static void slerp(const double* a, const double* b, const double* t, double* out, std::size_t n, bool shortest,
                     SlerpMode mode, bool stream, std::uint64_t* fallback) {
     if (mode == SlerpMode::kExact) {
-      if (stream) slerp_span<D, 2, 9, true>(a, b, t, out, n, shortest, fallback);
-      else slerp_span<D, 2, 9, false>(a, b, t, out, n, shortest, fallback);
+      if (stream)
+        slerp_span<D, 2, 9, true>(a, b, t, out, n, shortest, fallback);
+      else
+        slerp_span<D, 2, 9, false>(a, b, t, out, n, shortest, fallback);
     } else {
-      if (stream) slerp_span<D, 1, 3, true>(a, b, t, out, n, shortest, fallback);
-      else slerp_span<D, 1, 3, false>(a, b, t, out, n, shortest, fallback);
+      if (stream)
+        slerp_span<D, 1, 3, true>(a, b, t, out, n, shortest, fallback);
+      else
+        slerp_span<D, 1, 3, false>(a, b, t, out, n, shortest, fallback);
     }
   }
   // The cubic's exact float slerps take 5 terms (series error 7e-8): with the rounding of its three
   // levels that stays inside the curve's 1e-6 rad (tests), and a slerp's sixth term is 10 flops.
   static void cubic(const detail::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
-    if (mode == SlerpMode::kExact) cubic_span<F, 1, 5>(g, x, out, n, fallback);
-    else cubic_span<F, 1, 3>(g, x, out, n, fallback);
+    if (mode == SlerpMode::kExact)
+      cubic_span<F, 1, 5>(g, x, out, n, fallback);
+    else
+      cubic_span<F, 1, 3>(g, x, out, n, fallback);
   }
   static void cubic(const detail::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
-    if (mode == SlerpMode::kExact) cubic_span<D, 2, 9>(g, x, out, n, fallback);
-    else cubic_span<D, 1, 3>(g, x, out, n, fallback);
+    if (mode == SlerpMode::kExact)
+      cubic_span<D, 2, 9>(g, x, out, n, fallback);
+    else
+      cubic_span<D, 1, 3>(g, x, out, n, fallback);
   }
   static void exp(const detail::ExpSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                   std::uint64_t* fallback) {
-    if (g.cumulative) exp_span<F, true>(g, x, out, n, fallback);
-    else exp_span<F, false>(g, x, out, n, fallback);
+    if (g.cumulative)
+      exp_span<F, true>(g, x, out, n, fallback);
+    else
+      exp_span<F, false>(g, x, out, n, fallback);
   }
   static void exp(const detail::ExpSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
                   std::uint64_t* fallback) {
-    if (g.cumulative) exp_span<D, true>(g, x, out, n, fallback);
-    else exp_span<D, false>(g, x, out, n, fallback);
+    if (g.cumulative)
+      exp_span<D, true>(g, x, out, n, fallback);
+    else
+      exp_span<D, false>(g, x, out, n, fallback);
   }
 };

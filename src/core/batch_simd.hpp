@@ -26,7 +26,8 @@
 
 #if defined(__clang__)
 #define QV_SIMD_PRAGMA(x) _Pragma(#x)
-#define QV_SIMD_BEGIN_TARGET(isa) QV_SIMD_PRAGMA(clang attribute push(__attribute__((target(isa))), apply_to = function))
+#define QV_SIMD_BEGIN_TARGET(isa) \
+  QV_SIMD_PRAGMA(clang attribute push(__attribute__((target(isa))), apply_to = function))
 #define QV_SIMD_END_TARGET QV_SIMD_PRAGMA(clang attribute pop)
 #else
 #define QV_SIMD_PRAGMA(x) _Pragma(#x)
@@ -60,13 +61,13 @@ struct ScalarLanes {
   static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) { return sign_source < T(0) ? -v : v; }
   static QV_SIMD_INLINE V abs(V v) { return v < T(0) ? -v : v; }
   static QV_SIMD_INLINE V rsqrt(V v) { return T(1) / std::sqrt(v); }
-  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
-    w = p[0], x = p[1], y = p[2], z = p[3];
-  }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) { w = p[0], x = p[1], y = p[2], z = p[3]; }
   static constexpr std::size_t kStreamAlign = 0;  // no streaming stores
   static QV_SIMD_INLINE void stream_fence() {}
   template <bool Stream = false>
-  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) { p[0] = w, p[1] = x, p[2] = y, p[3] = z; }
+  static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
+    p[0] = w, p[1] = x, p[2] = y, p[3] = z;
+  }
 };
 
 #if QV_SIMD_X86
@@ -107,8 +108,10 @@ struct Sse2Float {
   static constexpr std::size_t kStreamAlign = 16;
   template <bool Stream>
   static QV_SIMD_INLINE void put(T* p, V v) {
-    if constexpr (Stream) _mm_stream_ps(p, v);
-    else _mm_storeu_ps(p, v);
+    if constexpr (Stream)
+      _mm_stream_ps(p, v);
+    else
+      _mm_storeu_ps(p, v);
   }
   static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
   template <bool Stream = false>
@@ -152,8 +155,10 @@ struct Sse2Double {
   static constexpr std::size_t kStreamAlign = 16;
   template <bool Stream>
   static QV_SIMD_INLINE void put(T* p, V v) {
-    if constexpr (Stream) _mm_stream_pd(p, v);
-    else _mm_storeu_pd(p, v);
+    if constexpr (Stream)
+      _mm_stream_pd(p, v);
+    else
+      _mm_storeu_pd(p, v);
   }
   static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
   template <bool Stream = false>
@@ -218,8 +223,10 @@ struct Avx2Float {
   static constexpr std::size_t kStreamAlign = 32;
   template <bool Stream>
   static QV_SIMD_INLINE void put(T* p, V v) {
-    if constexpr (Stream) _mm256_stream_ps(p, v);
-    else _mm256_storeu_ps(p, v);
+    if constexpr (Stream)
+      _mm256_stream_ps(p, v);
+    else
+      _mm256_storeu_ps(p, v);
   }
   static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
   template <bool Stream = false>
@@ -268,8 +275,10 @@ struct Avx2Double {
   static constexpr std::size_t kStreamAlign = 32;
   template <bool Stream>
   static QV_SIMD_INLINE void put(T* p, V v) {
-    if constexpr (Stream) _mm256_stream_pd(p, v);
-    else _mm256_storeu_pd(p, v);
+    if constexpr (Stream)
+      _mm256_stream_pd(p, v);
+    else
+      _mm256_storeu_pd(p, v);
   }
   static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
   template <bool Stream = false>
@@ -325,15 +334,17 @@ struct Avx512Float {
   // rsqrt14 is good to 2⁻¹⁴; one Newton step takes it to 1.5·2⁻²⁸.
   static QV_SIMD_INLINE V rsqrt(V v) {
     const V y = _mm512_rsqrt14_ps(v);
-    return _mm512_mul_ps(y, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(v, _mm512_set1_ps(0.5f)), y), y,
-                                             _mm512_set1_ps(1.5f)));
+    return _mm512_mul_ps(
+        y, _mm512_fnmadd_ps(_mm512_mul_ps(_mm512_mul_ps(v, _mm512_set1_ps(0.5f)), y), y, _mm512_set1_ps(1.5f)));
   }
   // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
   static constexpr std::size_t kStreamAlign = 64;
   template <bool Stream>
   static QV_SIMD_INLINE void put(T* p, V v) {
-    if constexpr (Stream) _mm512_stream_ps(p, v);
-    else _mm512_storeu_ps(p, v);
+    if constexpr (Stream)
+      _mm512_stream_ps(p, v);
+    else
+      _mm512_storeu_ps(p, v);
   }
   static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
   // Four 4×4 transposes, one in each 128-bit lane (in-lane unpacks only): after it register c
@@ -402,8 +413,10 @@ struct Avx512Double {
   static constexpr std::size_t kStreamAlign = 64;
   template <bool Stream>
   static QV_SIMD_INLINE void put(T* p, V v) {
-    if constexpr (Stream) _mm512_stream_pd(p, v);
-    else _mm512_storeu_pd(p, v);
+    if constexpr (Stream)
+      _mm512_stream_pd(p, v);
+    else
+      _mm512_storeu_pd(p, v);
   }
   static QV_SIMD_INLINE void stream_fence() { _mm_sfence(); }
   template <bool Stream = false>

@@ -74,9 +74,10 @@ namespace detail {
 /// are slerps between fixed end points, written as arcs about their midpoints,
 /// l1_j(f) = cos(u) mid_j + sin(u) perp_j with u = (f − ½)·angle_j (angle_j ≤ π/2, so |u| ≤ π/4
 /// and a short Taylor polynomial gives sin and cos to rounding); every node's parameter is an
-/// affine function of the global parameter x, f_j = (x − x_begin)·scale_j + shift_j (nodes (1,0), (1,1), (1,2),
-/// (2,0), (2,1), (3,0)); levels 2 and 3 are the batched slerp's polynomial (batch_kernels.inl).
-/// A vector of samples runs the whole pyramid in registers. (Used by QuatCurve::sample_batched.)
+/// affine function of the global parameter x, f_j = (x − x_begin)·scale_j + shift_j (nodes
+/// (1,0), (1,1), (1,2), (2,0), (2,1), (3,0)); levels 2 and 3 are the batched slerp's polynomial
+/// (batch_kernels.inl). A vector of samples runs the whole pyramid in registers. (Used by
+/// QuatCurve::sample_batched.)
 template <class T>
 struct CubicSegmentConstants {
   T mid[3][4]{}, perp[3][4]{};  // w, x, y, z
