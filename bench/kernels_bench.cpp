@@ -8,6 +8,8 @@
 
 #include <Eigen/Geometry>
 #include <glm/gtc/quaternion.hpp>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -80,6 +82,53 @@ double max_error(const Data<T>& d, const std::vector<Quat<T>>& out) {
   return double(worst);
 }
 
+// The small-angle set: pairs 1e-6 to 0.5 rad apart (log-uniform) and identical pairs, t uniform
+// in [0, 1]; each implementation's largest error on it is the counter max_err_small_rad (NaN
+// where an implementation returns NaN).
+template <class T>
+struct SmallAngles {
+  std::vector<Quat<T>> a, b, out;
+  std::vector<T> t;
+  SmallAngles() {
+    std::mt19937_64 rng(6);
+    std::normal_distribution<double> g;
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::size_t i = 0; i < 1024; ++i) {
+      const Quat<double> p = normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)});
+      const Vec3<double> axis = normalized(Vec3<double>{{g(rng), g(rng), g(rng)}});
+      const double angle = i % 16 == 0 ? 0.0 : 1e-6 * std::pow(0.5 / 1e-6, u(rng));
+      const Quat<double> q = normalized(p * from_axis_angle(axis, angle));
+      a.push_back(Quat<T>{T(p.w), T(p.x), T(p.y), T(p.z)});
+      b.push_back(i % 16 == 0 ? a.back() : Quat<T>{T(q.w), T(q.x), T(q.y), T(q.z)});
+      t.push_back(T(u(rng)));
+    }
+    out.resize(a.size());
+  }
+};
+
+template <class T>
+SmallAngles<T>& small_angles() {
+  static SmallAngles<T> s;
+  return s;
+}
+
+// The largest error over the small-angle set of `run(a, b, t) → Quat<T>`, one pair at a time.
+template <class T, class F>
+double small_angle_error(F run) {
+  const SmallAngles<T>& s = small_angles<T>();
+  long double worst = 0;
+  for (std::size_t i = 0; i < s.a.size(); ++i) {
+    const Quat<long double> a{s.a[i].w, s.a[i].x, s.a[i].y, s.a[i].z}, b{s.b[i].w, s.b[i].x, s.b[i].y, s.b[i].z};
+    const Quat<long double> want = slerp(a, b, (long double)s.t[i], QuatPath::kShortest);
+    const Quat<T> q = run(s.a[i], s.b[i], s.t[i]);
+    const Quat<long double> got{q.w, q.x, q.y, q.z};
+    const long double e = rotation_angle(normalized(got), want);
+    if (!(e == e)) return std::numeric_limits<double>::quiet_NaN();
+    worst = std::max(worst, e);
+  }
+  return double(worst);
+}
+
 template <class T>
 void quatviz_slerp(benchmark::State& state, SlerpMode mode) {
   auto& d = data<T>();
@@ -89,6 +138,12 @@ void quatviz_slerp(benchmark::State& state, SlerpMode mode) {
     benchmark::DoNotOptimize(d.out.data());
   });
   state.counters["max_err_rad"] = max_error(d, d.out);
+  // The small-angle set as one batch, as it would be used.
+  SmallAngles<T>& s = small_angles<T>();
+  slerp(std::span<const Quat<T>>(s.a), std::span<const Quat<T>>(s.b), std::span<const T>(s.t), std::span<Quat<T>>(s.out),
+        QuatPath::kShortest, mode);
+  std::size_t i = 0;
+  state.counters["max_err_small_rad"] = small_angle_error<T>([&](const Quat<T>&, const Quat<T>&, T) { return s.out[i++]; });
 }
 
 template <class T>
@@ -103,6 +158,10 @@ void eigen_slerp(benchmark::State& state) {
   std::vector<Quat<T>> back(kN);
   for (std::size_t i = 0; i < kN; ++i) back[i] = Quat<T>{out[i].w(), out[i].x(), out[i].y(), out[i].z()};
   state.counters["max_err_rad"] = max_error(d, back);
+  state.counters["max_err_small_rad"] = small_angle_error<T>([](const Quat<T>& p, const Quat<T>& q, T t) {
+    const Eigen::Quaternion<T> r = Eigen::Quaternion<T>(p.w, p.x, p.y, p.z).slerp(t, Eigen::Quaternion<T>(q.w, q.x, q.y, q.z));
+    return Quat<T>{r.w(), r.x(), r.y(), r.z()};
+  });
 }
 
 template <class T>
@@ -121,6 +180,10 @@ void glm_slerp(benchmark::State& state) {
   std::vector<Quat<T>> back(kN);
   for (std::size_t i = 0; i < kN; ++i) back[i] = Quat<T>{out[i].w, out[i].x, out[i].y, out[i].z};
   state.counters["max_err_rad"] = max_error(d, back);
+  state.counters["max_err_small_rad"] = small_angle_error<T>([](const Quat<T>& p, const Quat<T>& q, T t) {
+    const Q r = glm::slerp(Q(p.w, p.x, p.y, p.z), Q(q.w, q.x, q.y, q.z), t);
+    return Quat<T>{r.w, r.x, r.y, r.z};
+  });
 }
 
 template <class T>
