@@ -166,10 +166,11 @@ class QuatCurve {
   void sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices, std::span<Quat<T>> out,
                               SlerpMode mode) const;
   bool batched_ = false;  // the curve is a cubic pyramid of slerps (the sphere space)
-  // The fused kernel's constants for every segment (batched_ only), built with the curve: about
-  // a microsecond a segment, which sampling would otherwise pay once per run of samples.
+  // The fused kernel's constants for every segment (batched_ only), built with the curve (about
+  // 0.26 µs a segment in float, measured), which sampling would otherwise pay once per run.
   std::vector<detail::CubicSegmentConstants<T>> fused_;
-  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base).
+  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base; about 0.6
+  // and 0.3 µs a segment).
   std::vector<detail::ExpSegmentConstants<T>> exp_fused_;
   detail::ExpSegmentConstants<T> exp_segment_constants(std::size_t k, T x_lo, T x_hi) const;
 };
