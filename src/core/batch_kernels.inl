@@ -14,7 +14,7 @@ constexpr double eberly_mu(int splits, int terms) {
   if (splits == 1 && terms == 5) return 1.1468032;         // 7.2e-8
   if (splits == 1 && terms == 6) return 1.1502016;         // 8.3e-9
   if (splits == 2 && terms == 9) return 1.0364;            // 1.8e-17
-  return 1.0;
+  return 0.0;                                                // not searched: refused below
 }
 
 // cos(π/2^(k+1)): the largest piece the series takes after k cuts.
@@ -72,13 +72,15 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
                                         typename S::V (&c0)[U], typename S::V (&c1)[U]) {
   using T = typename S::T;
   using V = typename S::V;
+  constexpr double kMu = eberly_mu(Splits, N);
+  static_assert(kMu > 0, "no last-term scale searched for this (cuts, terms): run bench/eberly_mu.cpp");
   const V one = S::set1(T(1));
   V r[U], s2[U], r2[U], a[U], b[U];
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) r[k] = one - s[k], s2[k] = s[k] * s[k], r2[k] = r[k] * r[k], a[k] = b[k] = one;
 #pragma GCC unroll 16
   for (int i = N; i >= 1; --i) {
-    const T scale = i == N ? T(eberly_mu(Splits, N)) : T(1);
+    const T scale = i == N ? T(kMu) : T(1);
     const V ui = S::set1(scale / T(i * (2 * i + 1))), vi = S::set1(scale * T(i) / T(2 * i + 1));
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {

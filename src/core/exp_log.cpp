@@ -22,7 +22,7 @@ Quat<T> exp(const Quat<T>& q) noexcept {
 template <class T>
 Quat<T> log(const Quat<T>& q) {
   if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-    throw Error("log: the quaternion " + to_string(Quat<double>{double(q.w), double(q.x), double(q.y), double(q.z)}) +
+    throw Error("log: the quaternion " + to_string(quat_cast<double>(q)) +
                 " is not finite");
   const T n = stable_norm(q.vec());
   const T r = std::hypot(q.w, n);

@@ -37,8 +37,8 @@ detail::CubicSegmentConstants<T> fused_constants(const std::array<Quat<T>, 3>& s
   if (!usable) return c;
   constexpr double kQuarterTurn = 1.57079632679489661923;
   for (std::size_t j = 0; j < 3; ++j) {
-    const Quat<double> s{double(start[j].w), double(start[j].x), double(start[j].y), double(start[j].z)};
-    Quat<double> e{double(end[j].w), double(end[j].x), double(end[j].y), double(end[j].z)};
+    const Quat<double> s = quat_cast<double>(start[j]);
+    Quat<double> e = quat_cast<double>(end[j]);
     if (path == QuatPath::kShortest && dot(s, e) < 0) e = -e;
     const Quat<double> sum = s + e, diff = e - s;
     const double sum_norm = norm(sum), diff_norm = norm(diff);
@@ -119,7 +119,6 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
       for (std::size_t i = 0; i < 4; ++i) c.poly[j][i] = T(poly[j][i]);
     return true;
   };
-  auto widen = [](const Quat<T>& q) { return Quat<double>{double(q.w), double(q.x), double(q.y), double(q.z)}; };
   auto store = [&](int index, const Quat<double>& q) {
     c.k[index][0] = T(q.w), c.k[index][1] = T(q.x), c.k[index][2] = T(q.y), c.k[index][3] = T(q.z);
   };
@@ -149,7 +148,7 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
       return u;
     };
     if (!fit(angles)) return c;
-    const Quat<double> x_first = widen(pts[0]);
+    const Quat<double> x_first = quat_cast<double>(pts[0]);
     for (int abc = 0; abc < 8; ++abc) {
       Quat<double> q = x_first;
       for (int j = 0; j < 3; ++j)
@@ -163,7 +162,7 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
       return std::array<double, 3>{double(v[0]), double(v[1]), double(v[2])};
     };
     if (!fit(logs)) return c;
-    store(0, widen(base_point_));
+    store(0, quat_cast<double>(base_point_));
   }
   c.usable = true;
   return c;
@@ -178,7 +177,7 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     const T n = norm(q);
     if (!(n > T(0)) || !std::isfinite(n))
       throw Error("control point " + std::to_string(i) + " " +
-                  to_string(Quat<double>{double(q.w), double(q.x), double(q.y), double(q.z)}) +
+                  to_string(quat_cast<double>(q)) +
                   " is zero or not finite");
     points_.push_back(q * (T(1) / n));
   }
@@ -219,10 +218,10 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     base_.emplace(std::span<const Vec3<T>>(logs), so, Lerp<Vec3<T>>{}, times);
   }
   analytic_ = space == CurveSpace::kExpMap || (space == CurveSpace::kSphere && so.scheme == SplineScheme::kSlerp);
-  batched_ = space == CurveSpace::kSphere &&
+  const bool pyramid_of_slerps = space == CurveSpace::kSphere &&
              (so.scheme == SplineScheme::kBezier || so.scheme == SplineScheme::kCatmullRom ||
               so.scheme == SplineScheme::kBSpline || so.scheme == SplineScheme::kKochanekBartels);
-  if (batched_) {
+  if (pyramid_of_slerps) {
     const bool clamp = options_.outside == OutsideRange::kClamp;
     const T inf = std::numeric_limits<T>::infinity();
     const T x_lo = clamp ? domain_begin() : -inf, x_hi = clamp ? domain_end() : inf;
@@ -433,7 +432,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   if (xs.size() != out.size())
     throw Error("QuatCurve::sample_batched: " + std::to_string(xs.size()) + " parameters but room for " +
                 std::to_string(out.size()) + " samples");
-  const bool sphere_fused = batched_, exp_fused = !exp_fused_.empty();
+  const bool sphere_fused = !fused_.empty(), exp_fused = !exp_fused_.empty();
   if (!sphere_fused && !exp_fused) {
     for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
     return;

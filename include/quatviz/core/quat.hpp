@@ -50,6 +50,12 @@ struct Quat {
 using Quatf = Quat<float>;
 using Quatd = Quat<double>;
 
+/// q in another precision, component by component (widening is exact; narrowing rounds each).
+template <class U, class T>
+constexpr Quat<U> quat_cast(const Quat<T>& q) noexcept {
+  return Quat<U>{U(q.w), U(q.x), U(q.y), U(q.z)};
+}
+
 /// The Hamilton product. As rotations, (a * b) v = a (b v): b is applied first.
 template <class T>
 constexpr Quat<T> operator*(const Quat<T>& a, const Quat<T>& b) noexcept {

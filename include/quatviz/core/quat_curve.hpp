@@ -165,8 +165,8 @@ class QuatCurve {
   // The six batched slerps for the samples at `indices` (those outside long runs).
   void sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices, std::span<Quat<T>> out,
                               SlerpMode mode) const;
-  bool batched_ = false;  // the curve is a cubic pyramid of slerps (the sphere space)
-  // The fused kernel's constants for every segment (batched_ only), built with the curve (about
+  // The fused kernel's constants for every segment where the curve is a cubic pyramid of slerps
+  // (the sphere space; empty otherwise), built with the curve (about
   // 0.26 µs a segment in float, measured), which sampling would otherwise pay once per run.
   std::vector<detail::CubicSegmentConstants<T>> fused_;
   // The same for the exponential-map spaces (expmap's cumulative form, expmap-base; about 0.6
