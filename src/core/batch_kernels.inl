@@ -61,11 +61,20 @@ QV_SIMD_INLINE Lanes4<S> combine_lanes(typename S::V c0, const Lanes4<S>& a, typ
   return {S::fma(c1, b.w, c0 * a.w), S::fma(c1, b.x, c0 * a.x), S::fma(c1, b.y, c0 * a.y), S::fma(c1, b.z, c0 * a.z)};
 }
 
+// Whether any lane of the U vectors c is below `limit` (one mask test, not one a vector).
+template <class S, int U>
+QV_SIMD_INLINE bool any_lane_below(const typename S::V (&c)[U], typename S::V limit) {
+  typename S::M below = S::lt(c[0], limit);
+#pragma GCC unroll 8
+  for (int k = 1; k < U; ++k) below = S::lor(below, S::lt(c[k], limit));
+  return S::bits(below) != 0;
+}
+
 // Eberly's series for both coefficients at once: c1 = sin(sθ)/sin θ, c0 = sin((1−s)θ)/sin θ,
 // from xm1 = cos θ − 1: t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (u_i t² − v_i)(cos θ − 1),
 // u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last term scaled by μ (eberly_mu), which balances the
-// truncation error over the angles the series sees. The products u_i·xm1, v_i·xm1 are shared by
-// the two series; U independent vectors are stepped together so that their Horner chains overlap
+// truncation error over the angles the series sees. The products v_i·xm1 are shared by the two
+// series; U independent vectors are stepped together so that their Horner chains overlap
 // in the pipeline.
 template <class S, int Splits, int N, int U>
 QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typename S::V (&xm1)[U],
@@ -75,18 +84,22 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
   constexpr double kMu = eberly_mu(Splits, N);
   static_assert(kMu > 0, "no last-term scale searched for this (cuts, terms): run bench/eberly_mu.cpp");
   const V one = S::set1(T(1));
-  V r[U], s2[U], r2[U], a[U], b[U];
+  V r[U], s2x[U], r2x[U], a[U], b[U];
 #pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) r[k] = one - s[k], s2[k] = s[k] * s[k], r2[k] = r[k] * r[k], a[k] = b[k] = one;
+  for (int k = 0; k < U; ++k) {
+    r[k] = one - s[k], a[k] = b[k] = one;
+    s2x[k] = (s[k] * s[k]) * xm1[k], r2x[k] = (r[k] * r[k]) * xm1[k];
+  }
 #pragma GCC unroll 16
   for (int i = N; i >= 1; --i) {
     const T scale = i == N ? T(kMu) : T(1);
     const V ui = S::set1(scale / T(i * (2 * i + 1))), vi = S::set1(scale * T(i) / T(2 * i + 1));
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
-      const V u = ui * xm1[k], v = vi * xm1[k];
-      b[k] = S::fma(S::fms(u, s2[k], v), b[k], one);
-      a[k] = S::fma(S::fms(u, r2[k], v), a[k], one);
+      // b_i = u_i·(t² xm1) − v_i·xm1: the products with xm1 are taken once, not once a term.
+      const V v = vi * xm1[k];
+      b[k] = S::fma(S::fms(ui, s2x[k], v), b[k], one);
+      a[k] = S::fma(S::fms(ui, r2x[k], v), a[k], one);
     }
   }
 #pragma GCC unroll 8
@@ -134,10 +147,7 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   for (int k = 0; k < U; ++k) cut_inv[k] = one, cut_lower[k] = S::lt(zero, zero);
   bool cut = false;
   if constexpr (Splits == 1) {
-    unsigned far = 0;
-#pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) far |= S::bits(S::lt(c[k], reach));
-    cut = far != 0;
+    cut = any_lane_below<S, U>(c, reach);
     if (cut) {
 #pragma GCC unroll 8
       for (int k = 0; k < U; ++k) {
@@ -152,10 +162,7 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   }
 #pragma GCC unroll 8
   for (int split = 0; split < (Splits == 1 ? 0 : Splits); ++split) {
-    unsigned far = 0;
-#pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) far |= S::bits(S::lt(c[k], reach));
-    if (far == 0) break;
+    if (!any_lane_below<S, U>(c, reach)) break;
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
       const V h2 = S::fma(c[k], half, half);

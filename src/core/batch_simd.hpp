@@ -320,7 +320,9 @@ struct Avx512Float {
   static QV_SIMD_INLINE M lor(M a, M b) { return M(a | b); }
   // The 4×4 bit-matrix transpose of the lane order.
   static QV_SIMD_INLINE unsigned bits(M m) {
-    unsigned x = m, t = (x ^ (x >> 3)) & 0x0A0Au;
+    unsigned x = m;
+    if (__builtin_expect(x == 0, 1)) return 0;
+    unsigned t = (x ^ (x >> 3)) & 0x0A0Au;
     x ^= t ^ (t << 3);
     t = (x ^ (x >> 6)) & 0x00CCu;
     return x ^ t ^ (t << 6);
