@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <glm/gtc/quaternion.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -387,6 +388,7 @@ BENCHMARK(stream_eigen)->Name("stream/float/eigen")->Unit(benchmark::kMillisecon
 struct CubicData {
   std::vector<Quatf> keys;
   std::vector<float> xs;
+  std::vector<float> shuffled;  // the same samples in a fixed random order
   std::vector<Quatf> out;
   CubicData() : xs(kN), out(kN) {
     const auto& d = data<float>();
@@ -396,6 +398,8 @@ struct CubicData {
       q = normalized(q * normalized(Quatf{1.0f, 0.2f * d.a[std::size_t(i)].x, 0.2f * d.a[std::size_t(i)].y, 0.2f * d.a[std::size_t(i)].z}));
     }
     for (std::size_t i = 0; i < kN; ++i) xs[i] = 28.0f * float(i) / float(kN);
+    shuffled = xs;
+    std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(7));
   }
 };
 CubicData& cubic_data() {
@@ -403,14 +407,15 @@ CubicData& cubic_data() {
   return d;
 }
 
-void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode) {
+void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode, bool scattered = false) {
   auto& d = cubic_data();
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
   const QuatCurve<float> curve(d.keys, o);
+  const std::vector<float>& xs = scattered ? d.shuffled : d.xs;
   run_batch(state, kN, [&] {
-    if (batched) curve.sample_batched(d.xs, d.out, mode);
-    else curve.sample(std::span<const float>(d.xs), std::span<Quatf>(d.out));
+    if (batched) curve.sample_batched(xs, d.out, mode);
+    else curve.sample(std::span<const float>(xs), std::span<Quatf>(d.out));
     benchmark::DoNotOptimize(d.out.data());
   });
 }
@@ -421,7 +426,14 @@ BENCHMARK(cubic_batched_exact)->Name("cubic/float/quatviz_exact");
 BENCHMARK(cubic_batched_fast)->Name("cubic/float/quatviz_fast");
 BENCHMARK(cubic_scalar)->Name("cubic/float/quatviz_per_sample");
 
-void cubic_eigen(benchmark::State& state) {
+// The same samples in a random order (look-ups at arbitrary times): consecutive samples rarely
+// share a segment.
+void scattered_batched(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact, true); }
+void scattered_scalar(benchmark::State& s) { cubic_quatviz(s, false, SlerpMode::kExact, true); }
+BENCHMARK(scattered_batched)->Name("scattered/float/quatviz_exact");
+BENCHMARK(scattered_scalar)->Name("scattered/float/quatviz_per_sample");
+
+void cubic_eigen_over(benchmark::State& state, const std::vector<float>& xs) {
   auto& d = cubic_data();
   using Q = Eigen::Quaternionf;
   std::vector<Q> k;
@@ -429,7 +441,7 @@ void cubic_eigen(benchmark::State& state) {
   std::vector<Q> out(kN);
   run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) {
-      const float u = d.xs[i];
+      const float u = xs[i];
       const std::size_t s = std::min<std::size_t>(std::size_t(u), 27);
       const float t = u - float(s);
       const Q& x1 = k[s];
@@ -442,7 +454,10 @@ void cubic_eigen(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
   });
 }
+void cubic_eigen(benchmark::State& s) { cubic_eigen_over(s, cubic_data().xs); }
+void scattered_eigen(benchmark::State& s) { cubic_eigen_over(s, cubic_data().shuffled); }
 BENCHMARK(cubic_eigen)->Name("cubic/float/eigen");
+BENCHMARK(scattered_eigen)->Name("scattered/float/eigen");
 
 // The same 31 keys as a timed track (times 0.25–1.25 s apart, the key search included) and in
 // the exponential-map spaces (the cumulative form of Kim, Kim and Shin, and expmap-base):

@@ -442,8 +442,66 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   auto clamped = [&](T x) { return clamp ? std::clamp(x, a, b) : x; };
   // Shorter runs would leave most of a vector's lanes idle.
   constexpr std::size_t kMinRun = 8;
-  std::vector<std::size_t> scattered;
   std::uint64_t fallback[detail::kCubicChunk / 64];
+  // The fused kernel of segment k over n parameters xk into outk; the samples it marks are
+  // evaluated directly (at xk[i], written to outk[i]).
+  auto run_fused = [&](std::size_t k, const T* xk, Quat<T>* outk, std::size_t n) {
+    for (std::size_t s = 0; s < n; s += detail::kCubicChunk) {
+      const std::size_t m = std::min(detail::kCubicChunk, n - s);
+      if (sphere_fused)
+        detail::sample_cubic_segment(fused_[k], xk + s, &outk[s].w, m, mode, fallback);
+      else
+        detail::sample_exp_segment(exp_fused_[k], xk + s, &outk[s].w, m, fallback);
+      for (std::size_t w = 0; w < (m + 63) / 64; ++w)
+        for (std::uint64_t bits = fallback[w]; bits != 0; bits &= bits - 1) {
+          const std::size_t at = s + w * 64 + std::size_t(__builtin_ctzll(bits));
+          outk[at] = (*this)(xk[at]);
+        }
+    }
+  };
+  auto fusable = [&](std::size_t k) { return sphere_fused ? fused_[k].usable : exp_fused_[k].usable; };
+  // Samples in no order (look-ups at arbitrary times) are collected, grouped by segment with a
+  // counting sort, so that each segment's share runs through its fused kernel like a sorted
+  // run, and put back; in blocks, with scratch kept by the thread from call to call (allocating
+  // it afresh each call cost more than the kernels, in page faults).
+  constexpr std::size_t kScatterBlock = std::size_t(1) << 14;
+  struct Scratch {
+    std::vector<std::size_t> index, segment, order, count, rest;
+    std::vector<T> x;
+    std::vector<Quat<T>> out;
+  };
+  thread_local Scratch scratch;
+  Scratch& sc = scratch;
+  sc.index.clear(), sc.segment.clear();
+  const std::size_t segments = sphere_fused ? fused_.size() : exp_fused_.size();
+  auto flush_scattered = [&] {
+    const std::size_t m = sc.index.size();
+    if (m == 0) return;
+    sc.count.assign(segments + 1, 0);
+    for (std::size_t k : sc.segment) ++sc.count[k + 1];
+    for (std::size_t k = 0; k < segments; ++k) sc.count[k + 1] += sc.count[k];
+    sc.order.resize(m), sc.x.resize(m), sc.out.resize(m);
+    // sc.rest holds the next free slot of each segment while the order is built.
+    sc.rest.assign(sc.count.begin(), sc.count.end() - 1);
+    for (std::size_t i = 0; i < m; ++i) sc.order[sc.rest[sc.segment[i]]++] = sc.index[i];
+    for (std::size_t i = 0; i < m; ++i) sc.x[i] = xs[sc.order[i]];
+    sc.rest.clear();
+    for (std::size_t k = 0; k < segments; ++k) {
+      const std::size_t b0 = sc.count[k], b1 = sc.count[k + 1];
+      if (b1 - b0 >= kMinRun && fusable(k)) {
+        run_fused(k, sc.x.data() + b0, sc.out.data() + b0, b1 - b0);
+        for (std::size_t i = b0; i < b1; ++i) out[sc.order[i]] = sc.out[i];
+      } else {
+        for (std::size_t i = b0; i < b1; ++i) sc.rest.push_back(sc.order[i]);
+      }
+    }
+    if (sphere_fused) {
+      if (!sc.rest.empty()) sample_pyramid_batches(xs, sc.rest, out, mode);
+    } else {
+      for (std::size_t at : sc.rest) out[at] = (*this)(xs[at]);
+    }
+    sc.index.clear(), sc.segment.clear();
+  };
   const std::size_t n = xs.size();
   for (std::size_t i = 0; i < n;) {
     const T first = clamped(xs[i]);
@@ -455,29 +513,17 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
       if (!(y >= x0 && y <= x1)) break;
       ++j;
     }
-    const bool usable = sphere_fused ? fused_[k].usable : exp_fused_[k].usable;
-    if (j - i >= kMinRun && usable) {
-      for (std::size_t s = i; s < j; s += detail::kCubicChunk) {
-        const std::size_t m = std::min(detail::kCubicChunk, j - s);
-        if (sphere_fused) detail::sample_cubic_segment(fused_[k], xs.data() + s, &out[s].w, m, mode, fallback);
-        else detail::sample_exp_segment(exp_fused_[k], xs.data() + s, &out[s].w, m, fallback);
-        for (std::size_t w = 0; w < (m + 63) / 64; ++w)
-          for (std::uint64_t bits = fallback[w]; bits != 0; bits &= bits - 1) {
-            const std::size_t at = s + w * 64 + std::size_t(__builtin_ctzll(bits));
-            out[at] = (*this)(xs[at]);
-          }
-      }
+    if (j - i >= kMinRun && fusable(k)) {
+      run_fused(k, xs.data() + i, out.data() + i, j - i);
     } else {
-      for (std::size_t s = i; s < j; ++s) scattered.push_back(s);
+      for (std::size_t s = i; s < j; ++s) {
+        sc.index.push_back(s), sc.segment.push_back(k);
+        if (sc.index.size() == kScatterBlock) flush_scattered();
+      }
     }
     i = j;
   }
-  if (scattered.empty()) return;
-  if (sphere_fused) {
-    sample_pyramid_batches(xs, scattered, out, mode);
-  } else {
-    for (std::size_t at : scattered) out[at] = (*this)(xs[at]);
-  }
+  flush_scattered();
 }
 
 template <class T>

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -288,6 +289,49 @@ TEST(QuatCurve, FloatCurvesWork) {
   EXPECT_THROW(parse_curve_space("log"), Error);
 }
 
+// Parameters far outside the domain, infinite or NaN, among sorted ones: sample_batched gives
+// what evaluate() gives (the clamped end, or NaN for NaN), in every space and outside mode.
+TEST(QuatCurve, BatchedSamplingOfNonFiniteAndFarParametersIsEvaluate) {
+  const std::vector<Quatd> keys = walk(9, 0.7, 143);
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap, CurveSpace::kExpMapBase}) {
+    for (OutsideRange outside : {OutsideRange::kClamp, OutsideRange::kExtrapolate}) {
+      QuatCurveOptions<double> o = options(SplineScheme::kCatmullRom, space);
+      o.outside = outside;
+      const QuatCurve<double> curve(keys, o);
+      SCOPED_TRACE(std::string(to_string(space)) + (outside == OutsideRange::kClamp ? " clamp" : " extrapolate"));
+      std::vector<double> xs;
+      for (int i = 0; i < 200; ++i) {
+        xs.push_back(curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * i / 199.0);
+        if (i % 37 == 5) xs.push_back(nan);
+        if (i % 53 == 7) xs.push_back(i % 2 ? 1e30 : -1e30);
+        if (i % 61 == 9) xs.push_back(i % 2 ? inf : -inf);
+      }
+      test::for_each_batch_isa([&] {
+        std::vector<Quatd> out(xs.size());
+        curve.sample_batched(xs, out);
+        for (std::size_t i = 0; i < xs.size(); ++i) {
+          const Quatd want = curve(xs[i]);
+          const bool want_finite = std::isfinite(want.w) && std::isfinite(want.x);
+          if (!want_finite) {
+            EXPECT_FALSE(std::isfinite(out[i].w) && std::isfinite(out[i].x)) << xs[i];
+          } else {
+            EXPECT_LE(rotation_angle(out[i], want), 1e-13) << xs[i];
+          }
+        }
+        if (outside == OutsideRange::kClamp) {
+          // Clamped: every finite or infinite parameter gives a unit quaternion, NaN alone not.
+          for (std::size_t i = 0; i < xs.size(); ++i) {
+            if (!std::isnan(xs[i])) {
+              EXPECT_NEAR(norm(out[i]), 1.0, 1e-12) << xs[i];
+            }
+          }
+        }
+      });
+    }
+  }
+}
+
 // Every path of sample_batched — the fused sphere kernel, the fused expmap and expmap-base
 // kernels, the six-batch path for scattered samples, extrapolated samples sent to evaluate() —
 // on every instruction set, against evaluate() in the same precision: float within 1e-6 rad in
@@ -337,41 +381,48 @@ TEST(QuatCurve, BatchedSamplingHoldsItsBoundsOnEveryPath) {
     const QuatCurve<double> dcurve(keys, od, c.timed ? std::span<const double>(times) : std::span<const double>());
     const QuatCurve<float> fcurve(fkeys, of, c.timed ? std::span<const float>(ftimes) : std::span<const float>());
     // Sorted samples (long runs: the fused kernels), a margin outside the domain, then a
-    // shuffled copy (runs of one: the scattered paths).
+    // shuffled copy (runs of one, about a hundred a segment: grouped by segment into the fused
+    // kernels); and in a call of their own a few shuffled samples (a handful a segment: the
+    // scattered paths).
     const double a = dcurve.domain_begin(), b = dcurve.domain_end(), margin = 0.05 * (b - a);
-    std::vector<double> dx;
-    for (int i = 0; i <= 1500; ++i) dx.push_back(a - margin + (b - a + 2 * margin) * i / 1500.0);
-    std::vector<double> shuffled = dx;
+    std::vector<double> many;
+    for (int i = 0; i <= 1500; ++i) many.push_back(a - margin + (b - a + 2 * margin) * i / 1500.0);
+    std::vector<double> shuffled = many;
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
-    dx.insert(dx.end(), shuffled.begin(), shuffled.end());
-    std::vector<float> fx(dx.begin(), dx.end());
-    test::for_each_batch_isa([&] {
-      std::vector<Quatd> dout(dx.size());
-      std::vector<Quatf> exact(fx.size()), fast(fx.size());
-      dcurve.sample_batched(dx, dout);
-      fcurve.sample_batched(fx, exact, SlerpMode::kExact);
-      fcurve.sample_batched(fx, fast, SlerpMode::kFast);
-      double worst_double = 0, worst_exact = 0, worst_fast = 0, worst_norm = 0;
-      auto widen = [](const Quatf& q) { return Quatd{q.w, q.x, q.y, q.z}; };
-      for (std::size_t i = 0; i < dx.size(); ++i) {
-        const Quatd want = widen(fcurve(fx[i]));
-        worst_double = std::max(worst_double, rotation_angle(dout[i], dcurve(dx[i])));
-        worst_norm = std::max(worst_norm, std::abs(norm(widen(exact[i])) - 1));
-        if (fx[i] >= fcurve.domain_begin() && fx[i] <= fcurve.domain_end()) {
-          worst_exact = std::max(worst_exact, rotation_angle(widen(exact[i]), want));
-          worst_fast = std::max(worst_fast, rotation_angle(widen(fast[i]), want));
-        } else {
-          // Extrapolating a float curve is ill-conditioned (evaluate() itself is 1e-4 rad from the
-          // double curve there): the batched result may be no further from the double curve.
-          const Quatd truth = dcurve(double(fx[i]));
-          EXPECT_LE(rotation_angle(widen(exact[i]), truth), 2 * rotation_angle(want, truth) + 1e-6) << fx[i];
+    std::vector<double> few(shuffled.begin(), shuffled.begin() + 40);
+    many.insert(many.end(), shuffled.begin(), shuffled.end());
+    for (const std::vector<double>* samples : {&many, &few}) {
+      const std::vector<double>& dx = *samples;
+      SCOPED_TRACE(std::to_string(dx.size()) + " samples");
+      const std::vector<float> fx(dx.begin(), dx.end());
+      test::for_each_batch_isa([&] {
+        std::vector<Quatd> dout(dx.size());
+        std::vector<Quatf> exact(fx.size()), fast(fx.size());
+        dcurve.sample_batched(dx, dout);
+        fcurve.sample_batched(fx, exact, SlerpMode::kExact);
+        fcurve.sample_batched(fx, fast, SlerpMode::kFast);
+        double worst_double = 0, worst_exact = 0, worst_fast = 0, worst_norm = 0;
+        auto widen = [](const Quatf& q) { return Quatd{q.w, q.x, q.y, q.z}; };
+        for (std::size_t i = 0; i < dx.size(); ++i) {
+          const Quatd want = widen(fcurve(fx[i]));
+          worst_double = std::max(worst_double, rotation_angle(dout[i], dcurve(dx[i])));
+          worst_norm = std::max(worst_norm, std::abs(norm(widen(exact[i])) - 1));
+          if (fx[i] >= fcurve.domain_begin() && fx[i] <= fcurve.domain_end()) {
+            worst_exact = std::max(worst_exact, rotation_angle(widen(exact[i]), want));
+            worst_fast = std::max(worst_fast, rotation_angle(widen(fast[i]), want));
+          } else {
+            // Extrapolating a float curve is ill-conditioned (evaluate() itself is 1e-4 rad from the
+            // double curve there): the batched result may be no further from the double curve.
+            const Quatd truth = dcurve(double(fx[i]));
+            EXPECT_LE(rotation_angle(widen(exact[i]), truth), 2 * rotation_angle(want, truth) + 1e-6) << fx[i];
+          }
         }
-      }
-      EXPECT_LE(worst_double, 1e-13);
-      EXPECT_LE(worst_exact, 1e-6);
-      EXPECT_LE(worst_fast, 2e-5);
-      EXPECT_LE(worst_norm, 1e-6);
-    });
+        EXPECT_LE(worst_double, 1e-13);
+        EXPECT_LE(worst_exact, 1e-6);
+        EXPECT_LE(worst_fast, 2e-5);
+        EXPECT_LE(worst_norm, 1e-6);
+      });
+    }
   }
 }
 

@@ -120,11 +120,14 @@ class QuatCurve {
   /// every node's parameter affine in x, then levels 2 and 3 by the batched slerp's polynomial;
   /// expmap, the cumulative basis as cubic polynomials and the product x_0 ∏ exp(ω_j B̃_j)
   /// expanded over eight constant quaternions; expmap-base, the spline of logs as a cubic
-  /// polynomial and one exp. The key search is one look-up per run. Other sphere-space samples
-  /// run the six slerps of each as six batched calls (level-1 nodes that extrapolate rewritten as
-  /// interpolations); everything else (other constructions, extrapolated samples, segments the
-  /// polynomials do not reach) is evaluate(). Accuracy (tests, against evaluate): float within
-  /// 1e-6 rad in exact mode, double within 1e-13 rad; fast mode's slerps within their bound.
+  /// polynomial and one exp. The key search is one look-up per run. Samples in no order are
+  /// grouped by segment (a counting sort, in blocks of 16384, with scratch the calling thread
+  /// keeps between calls), and each segment's 8 or more go through the same fused kernels. The
+  /// rest of the sphere-space samples run the six slerps of each as six batched calls (level-1
+  /// nodes that extrapolate rewritten as interpolations); everything else (other constructions,
+  /// extrapolated samples, segments the polynomials do not reach) is evaluate(). Accuracy
+  /// (tests, against evaluate): float within 1e-6 rad in exact mode, double within 1e-13 rad;
+  /// fast mode's slerps within their bound.
   void sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
 
  private:

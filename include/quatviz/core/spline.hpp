@@ -140,8 +140,10 @@ class Spline {
   Location locate(T x) const noexcept {
     std::size_t k;
     if (uniform_) {
+      // Compared before the cast: a NaN or a far x would overflow it.
       const T f = std::floor(x - segments_.front().x_begin);
-      k = f <= T(0) ? 0 : std::min(std::size_t(f), segments_.size() - 1);
+      const std::size_t last = segments_.size() - 1;
+      k = !(f > T(0)) ? 0 : f >= T(last) ? last : std::size_t(f);
     } else {
       auto it = std::upper_bound(starts_.begin(), starts_.end(), x);
       k = it == starts_.begin() ? 0 : std::size_t(it - starts_.begin()) - 1;
