@@ -192,6 +192,14 @@ void detail::sample_exp_segment(const ExpSegmentConstants<double>& seg, const do
   with_active_isa([&](auto entry) { entry.exp(seg, x, out, n, fallback); });
 }
 
+std::size_t detail::run_length_within(const float* x, std::size_t n, float lo, float hi) noexcept {
+  return with_active_isa([&](auto entry) { return entry.run_length(x, n, lo, hi); });
+}
+
+std::size_t detail::run_length_within(const double* x, std::size_t n, double lo, double hi) noexcept {
+  return with_active_isa([&](auto entry) { return entry.run_length(x, n, lo, hi); });
+}
+
 BatchIsa batch_isa() noexcept { return active_isa(); }
 
 BatchIsa best_batch_isa() noexcept { return detect_isa(); }

@@ -106,6 +106,49 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
   for (int k = 0; k < U; ++k) c1[k] = s[k] * b[k], c0[k] = r[k] * a[k];
 }
 
+// The end of a one-cut slerp (the float modes): with Cut, the arc is cut at its midpoint
+// m = inv·(a + b), inv = 1/(2 cos(θ/2)), and the series applied on the half holding s, whose
+// coefficients on a and b are then, for the lower half [a, m], α = c0 + c1·inv, β = c1·inv and
+// for the upper [m, b], α = c0·inv, β = c0·inv + c1; without, the series on the whole arc. Two
+// instantiations rather than one body with selects, so that the uncut one (nearby keys: the
+// curves' levels 2 and 3) keeps no cut state live across the series: the batched float slerp
+// ran 7–17% faster for it in side-by-side runs.
+template <class S, int N, int U, bool Cut>
+QV_SIMD_INLINE void slerp_one_cut(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U],
+                                  typename S::V (&c)[U], const typename S::V (&dot_ab)[U], bool shortest,
+                                  Lanes4<S> (&out)[U]) {
+  using T = typename S::T;
+  using V = typename S::V;
+  const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
+  V xm1[U], c0[U], c1[U], cut_inv[U];
+  typename S::M cut_lower[U];
+  if constexpr (Cut) {
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) {
+      const V h2 = S::fma(c[k], half, half);
+      const V inv_cos_half = S::rsqrt(h2);
+      c[k] = h2 * inv_cos_half;
+      cut_inv[k] = inv_cos_half * half;
+      cut_lower[k] = S::lt(s[k], half);
+      s[k] = (s[k] + s[k]) - S::select(cut_lower[k], zero, one);
+    }
+  }
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
+  eberly_coefficients<S, 1, N, U>(s, xm1, c0, c1);
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) {
+    V alpha = c0[k], beta = c1[k];
+    if constexpr (Cut) {
+      const V g = S::select(cut_lower[k], c1[k], c0[k]) * cut_inv[k];
+      alpha = g + S::select(cut_lower[k], c0[k], zero);
+      beta = g + S::select(cut_lower[k], zero, c1[k]);
+    }
+    if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
+    out[k] = combine_lanes<S>(alpha, a[k], beta, b[k]);
+  }
+}
+
 // U vectors of slerps by the polynomial: the arc from a to b (θ ≤ π/2 after the shortest-path
 // flip) is cut at exact midpoints `Splits` times — m = (e₀ + e₁)/(2 cos(φ/2)) bisects an arc of
 // angle φ, cos(φ/2) = sqrt((1 + cos φ)/2) — and the series of N terms is applied on the piece
@@ -121,7 +164,7 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   using T = typename S::T;
   using V = typename S::V;
   const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
-  V c[U], p00[U], p01[U], p10[U], p11[U], xm1[U], c0[U], c1[U], dot_ab[U];
+  V c[U], dot_ab[U];
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) {
     // The shortest path's flip of b is kept as the sign of b's coefficient (applied at the end).
@@ -135,66 +178,46 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
     }
     outside[k] = S::bits(out_of_range);
     c[k] = S::min(S::max(d, zero), one);  // cos of the current piece
-    p00[k] = one, p01[k] = zero, p10[k] = zero, p11[k] = one;
   }
   // Once every lane's piece is within the series' reach (θ ≤ π/2^(Splits+1)), further cuts
   // change nothing but the rounding: stop (smooth curves' nearby keys rarely need one).
   const V reach = S::set1(T(kPieceCos[Splits]));
-  // One cut (the float modes) keeps only the cut's scale and side a lane, not four coefficients.
-  V cut_inv[U];
-  typename S::M cut_lower[U];
-#pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) cut_inv[k] = one, cut_lower[k] = S::lt(zero, zero);
-  bool cut = false;
   if constexpr (Splits == 1) {
-    cut = any_lane_below<S, U>(c, reach);
-    if (cut) {
+    if (any_lane_below<S, U>(c, reach)) {
+      slerp_one_cut<S, N, U, true>(a, b, s, c, dot_ab, shortest, out);
+    } else {
+      slerp_one_cut<S, N, U, false>(a, b, s, c, dot_ab, shortest, out);
+    }
+  } else {
+    V p00[U], p01[U], p10[U], p11[U], xm1[U], c0[U], c1[U];
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) p00[k] = one, p01[k] = zero, p10[k] = zero, p11[k] = one;
+#pragma GCC unroll 8
+    for (int split = 0; split < Splits; ++split) {
+      if (!any_lane_below<S, U>(c, reach)) break;
 #pragma GCC unroll 8
       for (int k = 0; k < U; ++k) {
         const V h2 = S::fma(c[k], half, half);
         const V inv_cos_half = S::rsqrt(h2);
         c[k] = h2 * inv_cos_half;
-        cut_inv[k] = inv_cos_half * half;
-        cut_lower[k] = S::lt(s[k], half);
-        s[k] = (s[k] + s[k]) - S::select(cut_lower[k], zero, one);
+        const V inv = inv_cos_half * half;
+        const V m0 = (p00[k] + p10[k]) * inv, m1 = (p01[k] + p11[k]) * inv;
+        const typename S::M lower = S::lt(s[k], half);
+        p00[k] = S::select(lower, p00[k], m0), p01[k] = S::select(lower, p01[k], m1);
+        p10[k] = S::select(lower, m0, p10[k]), p11[k] = S::select(lower, m1, p11[k]);
+        s[k] = (s[k] + s[k]) - S::select(lower, zero, one);
       }
     }
-  }
 #pragma GCC unroll 8
-  for (int split = 0; split < (Splits == 1 ? 0 : Splits); ++split) {
-    if (!any_lane_below<S, U>(c, reach)) break;
+    for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
+    eberly_coefficients<S, Splits, N, U>(s, xm1, c0, c1);
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
-      const V h2 = S::fma(c[k], half, half);
-      const V inv_cos_half = S::rsqrt(h2);
-      c[k] = h2 * inv_cos_half;
-      const V inv = inv_cos_half * half;
-      const V m0 = (p00[k] + p10[k]) * inv, m1 = (p01[k] + p11[k]) * inv;
-      const typename S::M lower = S::lt(s[k], half);
-      p00[k] = S::select(lower, p00[k], m0), p01[k] = S::select(lower, p01[k], m1);
-      p10[k] = S::select(lower, m0, p10[k]), p11[k] = S::select(lower, m1, p11[k]);
-      s[k] = (s[k] + s[k]) - S::select(lower, zero, one);
+      const V alpha = S::fma(c1[k], p10[k], c0[k] * p00[k]);
+      V beta = S::fma(c1[k], p11[k], c0[k] * p01[k]);
+      if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
+      out[k] = combine_lanes<S>(alpha, a[k], beta, b[k]);
     }
-  }
-#pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
-  eberly_coefficients<S, Splits, N, U>(s, xm1, c0, c1);
-#pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) {
-    V alpha = c0[k], beta = c1[k];
-    if constexpr (Splits == 1) {
-      // The lower piece [a, m]: α = c0 + c1·inv, β = c1·inv; the upper [m, b]: α = c0·inv,
-      // β = c0·inv + c1 (m = inv·(a + b)).
-      if (cut) {
-        const V g = S::select(cut_lower[k], c1[k], c0[k]) * cut_inv[k];
-        alpha = g + S::select(cut_lower[k], c0[k], zero);
-        beta = g + S::select(cut_lower[k], zero, c1[k]);
-      }
-    } else if constexpr (Splits > 1) {
-      alpha = S::fma(c1[k], p10[k], c0[k] * p00[k]), beta = S::fma(c1[k], p11[k], c0[k] * p01[k]);
-    }
-    if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
-    out[k] = combine_lanes<S>(alpha, a[k], beta, b[k]);
   }
 }
 
@@ -310,10 +333,10 @@ QV_SIMD_INLINE void sincos_quarter_turn(typename S::V u, typename S::V& sn, type
   cs = pc;
 }
 
-// The fused cubic kernel (batch_cubic.hpp): vectors of samples through the whole pyramid in
-// registers — six node parameters, three level-1 arcs by sin and cos about their midpoints,
-// then the level-2 slerps together and the level-3 ones by the polynomial of slerp_lanes. B
-// vectors are stepped together so that the three levels' latency chains overlap.
+// The fused cubic kernel (batch.hpp, CubicSegmentConstants): vectors of samples through the
+// whole pyramid in registers — one range test of x, three level-1 arcs by sin and cos about
+// their midpoints, then the level-2 slerps together and the level-3 ones by the polynomial of
+// slerp_lanes. B vectors are stepped together so that the three levels' latency chains overlap.
 template <class S, int Splits, int N, int B>
 QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                   Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
@@ -484,6 +507,23 @@ QV_SIMD_INLINE void exp_span(const detail::ExpSegmentConstants<typename S::T>& g
 
 // The entry points batch.cpp dispatches to: exact float one cut and 6 terms, exact double two
 // cuts and 9 terms, fast both one cut and 3 terms.
+// The number of leading elements of x[0 … n) within [lo, hi] (NaN is not): a vector at a time,
+// the first failing lane from the mask.
+template <class S>
+QV_SIMD_INLINE std::size_t run_length_within(const typename S::T* x, std::size_t n, typename S::T lo,
+                                             typename S::T hi) {
+  constexpr std::size_t L = S::kLanes;
+  const typename S::V vlo = S::set1(lo), vhi = S::set1(hi);
+  std::size_t i = 0;
+  for (; i + L <= n; i += L) {
+    const typename S::V v = S::load(x + i);
+    const unsigned out = S::bits(S::lor(S::unordered(v, v), S::lor(S::lt(v, vlo), S::gt(v, vhi))));
+    if (out != 0) return i + std::size_t(__builtin_ctz(out));
+  }
+  while (i < n && x[i] >= lo && x[i] <= hi) ++i;
+  return i;
+}
+
 struct Entry {
   static void slerp(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
                     SlerpMode mode, bool stream, std::uint64_t* fallback) {
@@ -528,6 +568,12 @@ struct Entry {
       cubic_span<D, 2, 9>(g, x, out, n, fallback);
     else
       cubic_span<D, 1, 3>(g, x, out, n, fallback);
+  }
+  static std::size_t run_length(const float* x, std::size_t n, float lo, float hi) {
+    return run_length_within<F>(x, n, lo, hi);
+  }
+  static std::size_t run_length(const double* x, std::size_t n, double lo, double hi) {
+    return run_length_within<D>(x, n, lo, hi);
   }
   static void exp(const detail::ExpSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                   std::uint64_t* fallback) {

@@ -507,12 +507,12 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     const T first = clamped(xs[i]);
     const std::size_t k = with_spline([first](const auto& s) { return s.locate(first).segment; });
     const auto [x0, x1] = segment_span(k);
-    std::size_t j = i + 1;
-    while (j < n) {
-      const T y = clamped(xs[j]);
-      if (!(y >= x0 && y <= x1)) break;
-      ++j;
-    }
+    // The run's end, with the clamp folded into the bounds (a first or last segment takes all
+    // that clamps onto its end), on the widest vectors: one sample at a time, this scan took
+    // more time than the expmap kernels it feeds.
+    const T inf = std::numeric_limits<T>::infinity();
+    const T lo = clamp && x0 <= a ? -inf : x0, hi = clamp && x1 >= b ? inf : x1;
+    const std::size_t j = i + 1 + detail::run_length_within(xs.data() + i + 1, n - i - 1, lo, hi);
     if (j - i >= kMinRun && fusable(k)) {
       run_fused(k, xs.data() + i, out.data() + i, j - i);
     } else {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -186,6 +187,33 @@ TYPED_TEST(BatchTest, RotateAndMultiplyAreTheScalarOnes) {
   });
   std::vector<Quat<T>> short_out(999);
   EXPECT_THROW(multiply(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<Quat<T>>(short_out)), Error);
+}
+
+// The run scan of sample_batched: for every length 0 … 70 and every place of the first element
+// outside (below, above, NaN, or none), the count is the place, on every instruction set —
+// against a plain loop.
+TYPED_TEST(BatchTest, RunLengthWithinStopsAtTheFirstElementOutside) {
+  using T = TypeParam;
+  const T lo = T(1.5), hi = T(2.5);
+  const T outside[] = {T(1.4999), T(2.5001), std::numeric_limits<T>::quiet_NaN(), -std::numeric_limits<T>::infinity()};
+  for_each_batch_isa([&] {
+    for (std::size_t n = 0; n <= 70; ++n) {
+      std::vector<T> x(n);
+      for (std::size_t i = 0; i < n; ++i) x[i] = lo + (hi - lo) * T(i % 7) / T(6);  // both ends included
+      EXPECT_EQ(detail::run_length_within(x.data(), n, lo, hi), n);
+      for (std::size_t at = 0; at < n; ++at) {
+        for (const T bad : outside) {
+          std::vector<T> y = x;
+          y[at] = bad;
+          if (at + 1 < n) y[n - 1] = bad;  // a second one after it changes nothing
+          std::size_t want = 0;
+          while (want < n && y[want] >= lo && y[want] <= hi) ++want;
+          ASSERT_EQ(want, at);
+          EXPECT_EQ(detail::run_length_within(y.data(), n, lo, hi), want) << "n " << n << " at " << at << " " << bad;
+        }
+      }
+    }
+  });
 }
 
 }  // namespace

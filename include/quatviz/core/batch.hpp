@@ -129,6 +129,12 @@ void sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, f
 void sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
                         std::uint64_t* fallback);
 
+/// The number of leading elements of x[0 … n) that lie within [lo, hi] (a NaN does not), on the
+/// widest vectors: QuatCurve::sample_batched finds its runs of samples in one segment with it.
+std::size_t run_length_within(const float* x, std::size_t n, float lo, float hi) noexcept;
+/// The double overload.
+std::size_t run_length_within(const double* x, std::size_t n, double lo, double hi) noexcept;
+
 }  // namespace detail
 
 }  // namespace qv
