@@ -508,11 +508,13 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     const std::size_t k = with_spline([first](const auto& s) { return s.locate(first).segment; });
     const auto [x0, x1] = segment_span(k);
     // The run's end, with the clamp folded into the bounds (a first or last segment takes all
-    // that clamps onto its end), on the widest vectors: one sample at a time, this scan took
-    // more time than the expmap kernels it feeds.
+    // that clamps onto its end), on the widest vectors (one sample at a time, this scan took
+    // more time than the expmap kernels it feeds) once the next sample is in (samples in no
+    // order rarely are: their runs of one cost no call).
     const T inf = std::numeric_limits<T>::infinity();
     const T lo = clamp && x0 <= a ? -inf : x0, hi = clamp && x1 >= b ? inf : x1;
-    const std::size_t j = i + 1 + detail::run_length_within(xs.data() + i + 1, n - i - 1, lo, hi);
+    std::size_t j = i + 1;
+    if (j < n && xs[j] >= lo && xs[j] <= hi) j += 1 + detail::run_length_within(xs.data() + j + 1, n - j - 1, lo, hi);
     if (j - i >= kMinRun && fusable(k)) {
       run_fused(k, xs.data() + i, out.data() + i, j - i);
     } else {
