@@ -334,7 +334,7 @@ QV_SIMD_INLINE void sincos_quarter_turn(typename S::V u, typename S::V& sn, type
 }
 
 // The fused cubic kernel (batch.hpp, CubicSegmentConstants): vectors of samples through the
-// whole pyramid in registers — one range test of x, three level-1 arcs by sin and cos about
+// whole pyramid in registers — six node parameters, three level-1 arcs by sin and cos about
 // their midpoints, then the level-2 slerps together and the level-3 ones by the polynomial of
 // slerp_lanes. B vectors are stepped together so that the three levels' latency chains overlap.
 template <class S, int Splits, int N, int B>
