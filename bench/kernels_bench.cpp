@@ -390,14 +390,14 @@ struct CubicData {
   std::vector<float> xs;
   std::vector<float> shuffled;  // the same samples in a fixed random order
   std::vector<Quatf> out;
-  CubicData() : xs(kN), out(kN) {
+  explicit CubicData(int key_count = 31) : xs(kN), out(kN) {
     const auto& d = data<float>();
     Quatf q = Quatf::identity();
-    for (int i = 0; i < 31; ++i) {
+    for (int i = 0; i < key_count; ++i) {
       keys.push_back(q);
       q = normalized(q * normalized(Quatf{1.0f, 0.2f * d.a[std::size_t(i)].x, 0.2f * d.a[std::size_t(i)].y, 0.2f * d.a[std::size_t(i)].z}));
     }
-    for (std::size_t i = 0; i < kN; ++i) xs[i] = 28.0f * float(i) / float(kN);
+    for (std::size_t i = 0; i < kN; ++i) xs[i] = float(key_count - 3) * float(i) / float(kN);
     shuffled = xs;
     std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(7));
   }
@@ -406,9 +406,14 @@ CubicData& cubic_data() {
   static CubicData d;
   return d;
 }
+// 1027 keys: the 4096 shuffled samples fall about four to a segment.
+CubicData& sparse_data() {
+  static CubicData d(1027);
+  return d;
+}
 
-void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode, bool scattered = false) {
-  auto& d = cubic_data();
+void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode, bool scattered = false,
+                   CubicData& d = cubic_data()) {
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
   const QuatCurve<float> curve(d.keys, o);
@@ -432,9 +437,13 @@ void scattered_batched(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::
 void scattered_scalar(benchmark::State& s) { cubic_quatviz(s, false, SlerpMode::kExact, true); }
 BENCHMARK(scattered_batched)->Name("scattered/float/quatviz_exact");
 BENCHMARK(scattered_scalar)->Name("scattered/float/quatviz_per_sample");
+// Shuffled samples over 1024 segments, a handful to each: the six-batch path.
+void sparse_batched(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact, true, sparse_data()); }
+void sparse_scalar(benchmark::State& s) { cubic_quatviz(s, false, SlerpMode::kExact, true, sparse_data()); }
+BENCHMARK(sparse_batched)->Name("scattered-sparse/float/quatviz_exact");
+BENCHMARK(sparse_scalar)->Name("scattered-sparse/float/quatviz_per_sample");
 
-void cubic_eigen_over(benchmark::State& state, const std::vector<float>& xs) {
-  auto& d = cubic_data();
+void cubic_eigen_over(benchmark::State& state, const std::vector<float>& xs, CubicData& d = cubic_data()) {
   using Q = Eigen::Quaternionf;
   std::vector<Q> k;
   for (const Quatf& q : d.keys) k.emplace_back(q.w, q.x, q.y, q.z);
@@ -442,7 +451,7 @@ void cubic_eigen_over(benchmark::State& state, const std::vector<float>& xs) {
   run_batch(state, kN, [&] {
     for (std::size_t i = 0; i < kN; ++i) {
       const float u = xs[i];
-      const std::size_t s = std::min<std::size_t>(std::size_t(u), 27);
+      const std::size_t s = std::min<std::size_t>(std::size_t(u), k.size() - 4);
       const float t = u - float(s);
       const Q& x1 = k[s];
       const Q& x2 = k[s + 1];
@@ -456,8 +465,10 @@ void cubic_eigen_over(benchmark::State& state, const std::vector<float>& xs) {
 }
 void cubic_eigen(benchmark::State& s) { cubic_eigen_over(s, cubic_data().xs); }
 void scattered_eigen(benchmark::State& s) { cubic_eigen_over(s, cubic_data().shuffled); }
+void sparse_eigen(benchmark::State& s) { cubic_eigen_over(s, sparse_data().shuffled, sparse_data()); }
 BENCHMARK(cubic_eigen)->Name("cubic/float/eigen");
 BENCHMARK(scattered_eigen)->Name("scattered/float/eigen");
+BENCHMARK(sparse_eigen)->Name("scattered-sparse/float/eigen");
 
 // The same 31 keys as a timed track (times 0.25–1.25 s apart, the key search included) and in
 // the exponential-map spaces (the cumulative form of Kim, Kim and Shin, and expmap-base):

@@ -488,7 +488,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     sc.rest.clear();
     for (std::size_t k = 0; k < segments; ++k) {
       const std::size_t b0 = sc.count[k], b1 = sc.count[k + 1];
-      if (b1 - b0 >= kMinRun && fusable(k)) {
+      if (b1 > b0 && fusable(k)) {
         run_fused(k, sc.x.data() + b0, sc.out.data() + b0, b1 - b0);
         for (std::size_t i = b0; i < b1; ++i) out[sc.order[i]] = sc.out[i];
       } else {

@@ -122,8 +122,9 @@ class QuatCurve {
   /// expanded over eight constant quaternions; expmap-base, the spline of logs as a cubic
   /// polynomial and one exp. The key search is one look-up per run. Samples in no order are
   /// grouped by segment (a counting sort, in blocks of 16384, with scratch the calling thread
-  /// keeps between calls), and each segment's 8 or more go through the same fused kernels. The
-  /// rest of the sphere-space samples run the six slerps of each as six batched calls (level-1
+  /// keeps between calls), and each segment's share, however few, goes through the same fused
+  /// kernels (a share under a vector's width costs a whole vector). Sphere-space samples in
+  /// segments the kernel cannot do run the six slerps of each as six batched calls (level-1
   /// nodes that extrapolate rewritten as interpolations); everything else (other constructions,
   /// extrapolated samples, segments the polynomials do not reach) is evaluate(). Accuracy
   /// (tests, against evaluate): float within 1e-6 rad in exact mode, double within 1e-13 rad;
