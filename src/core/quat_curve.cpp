@@ -503,7 +503,21 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     sc.index.clear(), sc.segment.clear();
   };
   const std::size_t n = xs.size();
+  // After this many short runs in a row the samples are taken to be in no order: the rest are
+  // only located and collected (runs that turn up later are grouped all the same), which costs
+  // half the run search a sample.
+  constexpr std::size_t kShortRunsToScatter = 8;
+  std::size_t short_runs = 0;
   for (std::size_t i = 0; i < n;) {
+    if (short_runs == kShortRunsToScatter) {
+      with_spline([&](const auto& spline) {
+        for (; i < n; ++i) {
+          sc.index.push_back(i), sc.segment.push_back(spline.locate(clamped(xs[i])).segment);
+          if (sc.index.size() == kScatterBlock) flush_scattered();
+        }
+      });
+      break;
+    }
     const T first = clamped(xs[i]);
     const std::size_t k = with_spline([first](const auto& s) { return s.locate(first).segment; });
     const auto [x0, x1] = segment_span(k);
@@ -515,6 +529,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     const T lo = clamp && x0 <= a ? -inf : x0, hi = clamp && x1 >= b ? inf : x1;
     std::size_t j = i + 1;
     if (j < n && xs[j] >= lo && xs[j] <= hi) j += 1 + detail::run_length_within(xs.data() + j + 1, n - j - 1, lo, hi);
+    short_runs = j - i < kMinRun ? short_runs + 1 : 0;
     if (j - i >= kMinRun && fusable(k)) {
       run_fused(k, xs.data() + i, out.data() + i, j - i);
     } else {

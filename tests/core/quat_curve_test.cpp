@@ -382,16 +382,19 @@ TEST(QuatCurve, BatchedSamplingHoldsItsBoundsOnEveryPath) {
     const QuatCurve<float> fcurve(fkeys, of, c.timed ? std::span<const float>(ftimes) : std::span<const float>());
     // Sorted samples (long runs: the fused kernels), a margin outside the domain, then a
     // shuffled copy (runs of one, about a hundred a segment: grouped by segment into the fused
-    // kernels); and in a call of their own a few shuffled samples (a handful a segment: the
-    // scattered paths).
+    // kernels); in calls of their own a few shuffled samples (a handful a segment), and shuffled
+    // samples followed by sorted ones.
     const double a = dcurve.domain_begin(), b = dcurve.domain_end(), margin = 0.05 * (b - a);
     std::vector<double> many;
     for (int i = 0; i <= 1500; ++i) many.push_back(a - margin + (b - a + 2 * margin) * i / 1500.0);
     std::vector<double> shuffled = many;
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
     std::vector<double> few(shuffled.begin(), shuffled.begin() + 40);
+    // Shuffled first (taken for samples in no order after a few short runs), sorted after.
+    std::vector<double> late_sorted(shuffled.begin(), shuffled.begin() + 200);
+    late_sorted.insert(late_sorted.end(), many.begin(), many.end());
     many.insert(many.end(), shuffled.begin(), shuffled.end());
-    for (const std::vector<double>* samples : {&many, &few}) {
+    for (const std::vector<double>* samples : {&many, &few, &late_sorted}) {
       const std::vector<double>& dx = *samples;
       SCOPED_TRACE(std::to_string(dx.size()) + " samples");
       const std::vector<float> fx(dx.begin(), dx.end());
