@@ -91,7 +91,13 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
   c.inv_span = T(1) / (x1 - x0);
   c.x_lo = x_lo;
   c.x_hi = x_hi;
-  auto at = [&](double sigma) { return T(double(x0) + sigma * double(x1 - x0)); };
+  // The pyramid parameter at σ, computed from σ in double: through a global x rounded to T the
+  // fitted values carried that x's rounding (4e-6 of a segment at x ≈ 36 in float), which the
+  // fit passed on as 4e-6 rad errors late on a long curve.
+  auto s_of = [&](const auto& spline, double sigma) {
+    const auto& segment = spline.segment(k);
+    return T(double(segment.s_begin) + sigma * (double(x1) - double(x0)) * double(segment.s_per_x));
+  };
   // values(σ) gives the three polynomials' target values at σ.
   auto fit = [&](auto values) {
     std::array<std::array<double, 4>, 3> f{};
@@ -138,7 +144,7 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
     }
     std::array<Jet<T>, 4> weights{};
     const auto angles = [&](double sigma) {
-      pyramid_weights(segment.pyramid, spline.s_at(k, at(sigma)), std::span<Jet<T>>(weights.data(), pts.size()));
+      pyramid_weights(segment.pyramid, s_of(spline, sigma), std::span<Jet<T>>(weights.data(), pts.size()));
       std::array<double, 3> u{};
       double tail = 0;
       for (std::size_t j = pts.size(); j-- > 1;) {
@@ -158,7 +164,7 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
   } else {
     c.cumulative = false;
     const auto logs = [&](double sigma) {
-      const Vec3<T> v = base_->evaluate_segment(k, base_->s_at(k, at(sigma)));
+      const Vec3<T> v = base_->evaluate_segment(k, s_of(*base_, sigma));
       return std::array<double, 3>{double(v[0]), double(v[1]), double(v[2])};
     };
     if (!fit(logs)) return c;

@@ -332,6 +332,35 @@ TEST(QuatCurve, BatchedSamplingOfNonFiniteAndFarParametersIsEvaluate) {
   }
 }
 
+// More samples in no order than one block of the grouping (16384), on a curve long enough that
+// float parameters late on it carry 4e-6 of a segment of rounding: the blocks flushed in the
+// middle of the input and at its end give what evaluate() gives, within the 1e-6 rad bound, in
+// every space with a fused kernel. (The exp-map kernels' fitted polynomials had taken that
+// rounding in, 3.7e-6 rad.)
+TEST(QuatCurve, BatchedSamplingGroupsShuffledSamplesBlockByBlock) {
+  std::vector<Quatf> keys;
+  for (const Quatd& q : walk(40, 0.6, 151)) keys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap, CurveSpace::kExpMapBase}) {
+    QuatCurveOptions<float> o;
+    o.spline.scheme = SplineScheme::kCatmullRom;
+    o.space = space;
+    const QuatCurve<float> curve(keys, o);
+    std::vector<float> xs(40000);
+    std::mt19937_64 rng(152);
+    std::uniform_real_distribution<float> u(curve.domain_begin(), curve.domain_end());
+    for (float& x : xs) x = u(rng);
+    std::vector<Quatf> out(xs.size());
+    curve.sample_batched(xs, out);
+    double worst = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const Quatf want = curve(xs[i]);
+      worst = std::max(worst, rotation_angle(Quatd{out[i].w, out[i].x, out[i].y, out[i].z},
+                                             Quatd{want.w, want.x, want.y, want.z}));
+    }
+    EXPECT_LE(worst, 1e-6) << to_string(space);
+  }
+}
+
 // Every path of sample_batched — the fused sphere kernel, the fused expmap and expmap-base
 // kernels, the six-batch path for scattered samples, extrapolated samples sent to evaluate() —
 // on every instruction set, against evaluate() in the same precision: float within 1e-6 rad in
