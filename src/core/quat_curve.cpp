@@ -76,6 +76,25 @@ double cubic_value(const std::array<double, 4>& p, double sigma) {
   return ((p[3] * sigma + p[2]) * sigma + p[1]) * sigma + p[0];
 }
 
+// The Euclidean pyramid's weights (pyramid_weights' values) of a triangle pyramid of degree ≤ 3
+// at s, in double whatever the pyramid's scalar: the fused constants' fits take values from it,
+// and a float curve's weights at s ≈ 1000 (timed keys) carry 1e-4 of noise, which no fit passes.
+template <class T>
+std::array<double, 4> pyramid_weights_double(const Pyramid<T>& pyramid, double s) {
+  const int degree = pyramid.degree();
+  std::array<std::array<double, 4>, 4> level{};
+  for (int j = 0; j <= degree; ++j) level[std::size_t(j)][std::size_t(j)] = 1;
+  for (int r = 1; r <= degree; ++r)
+    for (int j = 0; j <= degree - r; ++j) {
+      const auto n = pyramid.node(r, j);
+      const double f = (s - double(n.a)) / (double(n.b) - double(n.a));
+      for (int i = 0; i <= degree; ++i)
+        level[std::size_t(j)][std::size_t(i)] =
+            (1 - f) * level[std::size_t(j)][std::size_t(i)] + f * level[std::size_t(j) + 1][std::size_t(i)];
+    }
+  return level[0];
+}
+
 }  // namespace
 
 template <class T>
@@ -96,7 +115,7 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
   // fit passed on as 4e-6 rad errors late on a long curve.
   auto s_of = [&](const auto& spline, double sigma) {
     const auto& segment = spline.segment(k);
-    return T(double(segment.s_begin) + sigma * (double(x1) - double(x0)) * double(segment.s_per_x));
+    return double(segment.s_begin) + sigma * (double(x1) - double(x0)) * double(segment.s_per_x);
   };
   // values(σ) gives the three polynomials' target values at σ.
   auto fit = [&](auto values) {
@@ -142,13 +161,13 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
       theta[j - 1] = t;
       if (t > 0) axis[j - 1] = Quat<double>{0, w[0] / t, w[1] / t, w[2] / t};
     }
-    std::array<Jet<T>, 4> weights{};
+    if (segment.pyramid.kind() != Pyramid<T>::Kind::kTriangle) return c;
     const auto angles = [&](double sigma) {
-      pyramid_weights(segment.pyramid, s_of(spline, sigma), std::span<Jet<T>>(weights.data(), pts.size()));
+      const std::array<double, 4> weights = pyramid_weights_double(segment.pyramid, s_of(spline, sigma));
       std::array<double, 3> u{};
       double tail = 0;
       for (std::size_t j = pts.size(); j-- > 1;) {
-        tail += double(weights[j].v);
+        tail += weights[j];
         u[j - 1] = theta[j - 1] * tail;
       }
       return u;
@@ -163,9 +182,15 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
     }
   } else {
     c.cumulative = false;
+    const auto& segment = base_->segment(k);
+    const auto pts = base_->segment_points(k);
+    if (segment.pyramid.kind() != Pyramid<T>::Kind::kTriangle || pts.size() > 4) return c;
     const auto logs = [&](double sigma) {
-      const Vec3<T> v = base_->evaluate_segment(k, s_of(*base_, sigma));
-      return std::array<double, 3>{double(v[0]), double(v[1]), double(v[2])};
+      const std::array<double, 4> weights = pyramid_weights_double(segment.pyramid, s_of(*base_, sigma));
+      std::array<double, 3> v{};
+      for (std::size_t j = 0; j < pts.size(); ++j)
+        for (std::size_t i = 0; i < 3; ++i) v[i] += weights[j] * double(pts[j][i]);
+      return v;
     };
     if (!fit(logs)) return c;
     store(0, quat_cast<double>(base_point_));

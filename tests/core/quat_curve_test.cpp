@@ -361,6 +361,37 @@ TEST(QuatCurve, BatchedSamplingGroupsShuffledSamplesBlockByBlock) {
   }
 }
 
+// A float track keyed 25 times a second at t ≈ 1000 s, where a float time has 6e-5 s of
+// rounding (0.15% of a key interval): sample_batched within 1e-6 rad of evaluate() in every
+// space with a fused kernel, on every instruction set. (The exp-map kernels' fits, taken from the
+// float pyramid's weights there, had failed their own check, and every sample went to evaluate.)
+TEST(QuatCurve, BatchedSamplingOfAFloatTrackLateInTime) {
+  std::vector<Quatf> keys;
+  for (const Quatd& q : walk(60, 0.5, 161)) keys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  std::vector<float> times;
+  for (std::size_t i = 0; i < keys.size(); ++i) times.push_back(1000.0f + 0.04f * float(i) + 0.01f * float(i % 3));
+  for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap, CurveSpace::kExpMapBase}) {
+    QuatCurveOptions<float> o;
+    o.spline.scheme = SplineScheme::kCatmullRom;
+    o.space = space;
+    const QuatCurve<float> curve(keys, o, times);
+    std::vector<float> xs(5000);
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      xs[i] = curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * float(i) / float(xs.size() - 1);
+    test::for_each_batch_isa([&] {
+      std::vector<Quatf> out(xs.size());
+      curve.sample_batched(xs, out);
+      double worst = 0;
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const Quatf want = curve(xs[i]);
+        worst = std::max(worst, rotation_angle(Quatd{out[i].w, out[i].x, out[i].y, out[i].z},
+                                               Quatd{want.w, want.x, want.y, want.z}));
+      }
+      EXPECT_LE(worst, 1e-6) << to_string(space);
+    });
+  }
+}
+
 // Every path of sample_batched — the fused sphere kernel, the fused expmap and expmap-base
 // kernels, the six-batch path for scattered samples, extrapolated samples sent to evaluate() —
 // on every instruction set, against evaluate() in the same precision: float within 1e-6 rad in
