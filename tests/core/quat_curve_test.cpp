@@ -332,6 +332,20 @@ TEST(QuatCurve, BatchedSamplingOfNonFiniteAndFarParametersIsEvaluate) {
   }
 }
 
+// The largest rotation angle between a float curve's sample_batched at xs and its evaluate()
+// there (measured in double).
+double batched_error(const QuatCurve<float>& curve, const std::vector<float>& xs) {
+  std::vector<Quatf> out(xs.size());
+  curve.sample_batched(xs, out);
+  double worst = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const Quatf want = curve(xs[i]);
+    worst = std::max(worst, rotation_angle(Quatd{out[i].w, out[i].x, out[i].y, out[i].z},
+                                           Quatd{want.w, want.x, want.y, want.z}));
+  }
+  return worst;
+}
+
 // More samples in no order than one block of the grouping (16384), on a curve long enough that
 // float parameters late on it carry 4e-6 of a segment of rounding: the blocks flushed in the
 // middle of the input and at its end give what evaluate() gives, within the 1e-6 rad bound, in
@@ -349,15 +363,7 @@ TEST(QuatCurve, BatchedSamplingGroupsShuffledSamplesBlockByBlock) {
     std::mt19937_64 rng(152);
     std::uniform_real_distribution<float> u(curve.domain_begin(), curve.domain_end());
     for (float& x : xs) x = u(rng);
-    std::vector<Quatf> out(xs.size());
-    curve.sample_batched(xs, out);
-    double worst = 0;
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      const Quatf want = curve(xs[i]);
-      worst = std::max(worst, rotation_angle(Quatd{out[i].w, out[i].x, out[i].y, out[i].z},
-                                             Quatd{want.w, want.x, want.y, want.z}));
-    }
-    EXPECT_LE(worst, 1e-6) << to_string(space);
+    EXPECT_LE(batched_error(curve, xs), 1e-6) << to_string(space);
   }
 }
 
@@ -378,17 +384,7 @@ TEST(QuatCurve, BatchedSamplingOfAFloatTrackLateInTime) {
     std::vector<float> xs(5000);
     for (std::size_t i = 0; i < xs.size(); ++i)
       xs[i] = curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * float(i) / float(xs.size() - 1);
-    test::for_each_batch_isa([&] {
-      std::vector<Quatf> out(xs.size());
-      curve.sample_batched(xs, out);
-      double worst = 0;
-      for (std::size_t i = 0; i < xs.size(); ++i) {
-        const Quatf want = curve(xs[i]);
-        worst = std::max(worst, rotation_angle(Quatd{out[i].w, out[i].x, out[i].y, out[i].z},
-                                               Quatd{want.w, want.x, want.y, want.z}));
-      }
-      EXPECT_LE(worst, 1e-6) << to_string(space);
-    });
+    test::for_each_batch_isa([&] { EXPECT_LE(batched_error(curve, xs), 1e-6) << to_string(space); });
   }
 }
 
