@@ -157,8 +157,10 @@ std::vector<V3> gauss_newton_step(const Problem& p, const std::vector<Quatd>& q)
   return step;
 }
 
+// float_params: the samples' parameters are rounded to float before the solve, so that a float
+// curve's spline through the samples uses the very parameters they were optimized at.
 MinAccelResult<double> solve(std::span<const Quatd> keys, std::span<const double> times, bool closed, double period,
-                             const MinAccelOptions<double>& options) {
+                             const MinAccelOptions<double>& options, bool float_params = false) {
   const std::size_t n = keys.size();
   check_spline_points(SplineScheme::kMinAccel, closed ? SplineEnds::kClosed : SplineEnds::kOpen, n);
   if (options.samples_per_segment < 2)
@@ -188,7 +190,8 @@ MinAccelResult<double> solve(std::span<const Quatd> keys, std::span<const double
   std::vector<Quatd> q;
   for (std::size_t k = 0; k < segments; ++k) {
     for (std::size_t i = 0; i < m; ++i) {
-      const double x = key_x(k) + (key_x(k + 1) - key_x(k)) * double(i) / double(m);
+      double x = key_x(k) + (key_x(k + 1) - key_x(k)) * double(i) / double(m);
+      if (float_params) x = double(float(x));
       p.x.push_back(x);
       p.fixed.push_back(i == 0);
       q.push_back(i == 0 ? keys[k] : initial(x));
@@ -247,12 +250,14 @@ MinAccelResult<double> min_accel_spline(std::span<const Quatd> keys, std::span<c
 
 MinAccelResult<float> min_accel_spline(std::span<const Quatf> keys, std::span<const float> times, bool closed,
                                        float period, const MinAccelOptions<float>& options) {
-  // Solved in double (the energy's second differences need the digits), returned in float.
+  // Solved in double (the energy's second differences need the digits), returned in float, at
+  // float parameters: rounded after the solve, a track's 2.5 ms sample spacing at t ≈ 1000 s
+  // took 6e-5 s (2.4%) of rounding, and the curve through the samples moved 2.3e-3 rad.
   std::vector<Quatd> k;
   for (const Quatf& q : keys) k.push_back(Quatd{q.w, q.x, q.y, q.z});
   std::vector<double> t(times.begin(), times.end());
   MinAccelOptions<double> o{options.samples_per_segment, options.max_iterations, double(options.relative_tolerance)};
-  const MinAccelResult<double> d = solve(k, t, closed, double(period), o);
+  const MinAccelResult<double> d = solve(k, t, closed, double(period), o, true);
   MinAccelResult<float> r;
   for (const Quatd& q : d.samples) r.samples.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
   for (double x : d.params) r.params.push_back(float(x));

@@ -199,6 +199,30 @@ TEST(QuatCurve, MinAccelBeatsCatmullRomOnItsOwnEnergy) {
   }
 }
 
+// A float optimizing spline keyed 25 times a second at t ≈ 1000 s follows the double one built
+// from the same float keys and times within 1e-4 rad (its samples are optimized at the float
+// parameters its spline then uses; rounded after the solve, they had put it 2.3e-3 rad off).
+TEST(QuatCurve, FloatMinAccelTrackLateInTimeFollowsTheDoubleOne) {
+  std::vector<Quatf> fkeys;
+  for (const Quatd& q : walk(30, 0.5, 171)) fkeys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  std::vector<float> ftimes;
+  for (std::size_t i = 0; i < fkeys.size(); ++i) ftimes.push_back(1000.0f + 0.04f * float(i) + 0.01f * float(i % 3));
+  std::vector<Quatd> dkeys;
+  for (const Quatf& q : fkeys) dkeys.push_back(Quatd{q.w, q.x, q.y, q.z});
+  const std::vector<double> dtimes(ftimes.begin(), ftimes.end());
+  QuatCurveOptions<float> fo;
+  fo.spline.scheme = SplineScheme::kMinAccel;
+  const QuatCurve<float> fcurve(fkeys, fo, ftimes);
+  const QuatCurve<double> dcurve(dkeys, options(SplineScheme::kMinAccel, CurveSpace::kSphere), dtimes);
+  double worst = 0;
+  for (int i = 0; i <= 2000; ++i) {
+    const float x = fcurve.domain_begin() + (fcurve.domain_end() - fcurve.domain_begin()) * float(i) / 2000.0f;
+    const Quatf f = fcurve(x);
+    worst = std::max(worst, rotation_angle(Quatd{f.w, f.x, f.y, f.z}, dcurve(double(x))));
+  }
+  EXPECT_LE(worst, 1e-4);
+}
+
 // Timed tracks: keys reached at their times, velocity per unit time, explicit outside policy.
 TEST(QuatCurve, TimedTracks) {
   const auto keys = walk(6, 0.5, 105);

@@ -46,7 +46,9 @@ struct MinAccelResult {
 /// `times`: empty (keys at u = 0, 1, …) or one strictly increasing time per key. Closed curves
 /// wrap back to the first key at times[0] + period (or u = n without times). Errors (qv::Error):
 /// too few keys, M < 2, times as for Spline, a closed timed curve without a long enough period.
-/// Solved in double; the float overload converts in and out.
+/// Solved in double; the float overload converts in and out, and optimizes the samples at their
+/// parameters rounded to float (so the float spline through them uses the very parameters they
+/// were optimized at: late in a track, rounding them after the solve moved the curve 1e-3 rad).
 MinAccelResult<double> min_accel_spline(std::span<const Quat<double>> keys, std::span<const double> times, bool closed,
                                         double period, const MinAccelOptions<double>& options = {});
 /// The float overload of min_accel_spline.
