@@ -233,19 +233,24 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
   constexpr std::size_t L = S::kLanes;
   constexpr int U = Stream ? 1 : 4;  // streaming: short steps keep the next loads in the window
   clear_marks(fallback, n);
+  // One vector from pa, pb, pt into po, its first `count` lanes marked from element `first` on.
+  auto one_vector = [&](const T* pa, const T* pb, const T* pt, T* po, std::size_t first, std::size_t count) {
+    const Lanes4<S> qa[1] = {load_lanes4<S>(pa)}, qb[1] = {load_lanes4<S>(pb)};
+    Lanes4<S> q[1];
+    typename S::V s[1] = {S::load(pt)};
+    unsigned bits[1];
+    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
+    store_lanes4<S>(po, q[0]);
+    mark_lanes(fallback, first, bits[0], count);
+  };
   auto padded = [&](std::size_t i, std::size_t count) {
     T pa[4 * L], pb[4 * L], pt[L], po[4 * L];
     for (std::size_t j = 0; j < 4 * L; ++j) pa[j] = pb[j] = (j % 4 == 0) ? T(1) : T(0);
     for (std::size_t j = 0; j < L; ++j) pt[j] = T(0);
     for (std::size_t j = 0; j < 4 * count; ++j) pa[j] = a[4 * i + j], pb[j] = b[4 * i + j];
     for (std::size_t j = 0; j < count; ++j) pt[j] = t[i + j];
-    Lanes4<S> qa[1] = {load_lanes4<S>(pa)}, qb[1] = {load_lanes4<S>(pb)}, q[1];
-    typename S::V s[1] = {S::load(pt)};
-    unsigned bits[1];
-    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
-    store_lanes4<S>(po, q[0]);
+    one_vector(pa, pb, pt, po, i, count);
     for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
-    mark_lanes(fallback, i, bits[0], count);
   };
   std::size_t i = 0;
   bool stream = false;
@@ -296,15 +301,7 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
     }
   }
   if (stream) S::stream_fence();
-  for (; i + L <= n; i += L) {
-    const Lanes4<S> qa[1] = {load_lanes4<S>(a + 4 * i)}, qb[1] = {load_lanes4<S>(b + 4 * i)};
-    Lanes4<S> q[1];
-    typename S::V s[1] = {S::load(t + i)};
-    unsigned bits[1];
-    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
-    store_lanes4<S>(out + 4 * i, q[0]);
-    mark_lanes(fallback, i, bits[0], L);
-  }
+  for (; i + L <= n; i += L) one_vector(a + 4 * i, b + 4 * i, t + i, out + 4 * i, i, L);
   if (i < n) padded(i, n - i);
 }
 

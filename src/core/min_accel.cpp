@@ -254,12 +254,12 @@ MinAccelResult<float> min_accel_spline(std::span<const Quatf> keys, std::span<co
   // float parameters: rounded after the solve, a track's 2.5 ms sample spacing at t ≈ 1000 s
   // took 6e-5 s (2.4%) of rounding, and the curve through the samples moved 2.3e-3 rad.
   std::vector<Quatd> k;
-  for (const Quatf& q : keys) k.push_back(Quatd{q.w, q.x, q.y, q.z});
+  for (const Quatf& q : keys) k.push_back(quat_cast<double>(q));
   std::vector<double> t(times.begin(), times.end());
   MinAccelOptions<double> o{options.samples_per_segment, options.max_iterations, double(options.relative_tolerance)};
   const MinAccelResult<double> d = solve(k, t, closed, double(period), o, true);
   MinAccelResult<float> r;
-  for (const Quatd& q : d.samples) r.samples.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  for (const Quatd& q : d.samples) r.samples.push_back(quat_cast<float>(q));
   for (double x : d.params) r.params.push_back(float(x));
   r.iterations = d.iterations;
   r.initial_energy = float(d.initial_energy);

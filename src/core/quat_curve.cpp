@@ -76,25 +76,6 @@ double cubic_value(const std::array<double, 4>& p, double sigma) {
   return ((p[3] * sigma + p[2]) * sigma + p[1]) * sigma + p[0];
 }
 
-// The Euclidean pyramid's weights (pyramid_weights' values) of a triangle pyramid of degree ≤ 3
-// at s, in double whatever the pyramid's scalar: the fused constants' fits take values from it,
-// and a float curve's weights at s ≈ 1000 (timed keys) carry 1e-4 of noise, which no fit passes.
-template <class T>
-std::array<double, 4> pyramid_weights_double(const Pyramid<T>& pyramid, double s) {
-  const int degree = pyramid.degree();
-  std::array<std::array<double, 4>, 4> level{};
-  for (int j = 0; j <= degree; ++j) level[std::size_t(j)][std::size_t(j)] = 1;
-  for (int r = 1; r <= degree; ++r)
-    for (int j = 0; j <= degree - r; ++j) {
-      const auto n = pyramid.node(r, j);
-      const double f = (s - double(n.a)) / (double(n.b) - double(n.a));
-      for (int i = 0; i <= degree; ++i)
-        level[std::size_t(j)][std::size_t(i)] =
-            (1 - f) * level[std::size_t(j)][std::size_t(i)] + f * level[std::size_t(j) + 1][std::size_t(i)];
-    }
-  return level[0];
-}
-
 }  // namespace
 
 template <class T>
@@ -110,9 +91,10 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
   c.inv_span = T(1) / (x1 - x0);
   c.x_lo = x_lo;
   c.x_hi = x_hi;
-  // The pyramid parameter at σ, computed from σ in double: through a global x rounded to T the
-  // fitted values carried that x's rounding (4e-6 of a segment at x ≈ 36 in float), which the
-  // fit passed on as 4e-6 rad errors late on a long curve.
+  // The fitted values are the construction evaluated in double, at the pyramid parameter computed
+  // from σ in double: through a global x rounded to T they carried that x's rounding (4e-6 of a
+  // segment at x ≈ 36 in float), and through the float pyramid its weights' (1e-4 at t ≈ 1000
+  // on a timed track, which no fit passed), both of which the fits took in.
   auto s_of = [&](const auto& spline, double sigma) {
     const auto& segment = spline.segment(k);
     return double(segment.s_begin) + sigma * (double(x1) - double(x0)) * double(segment.s_per_x);
@@ -161,13 +143,14 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
       theta[j - 1] = t;
       if (t > 0) axis[j - 1] = Quat<double>{0, w[0] / t, w[1] / t, w[2] / t};
     }
-    if (segment.pyramid.kind() != Pyramid<T>::Kind::kTriangle) return c;
+    const Pyramid<double> pyramid = segment.pyramid.template cast<double>();
+    std::array<Jet<double>, 4> weights{};
     const auto angles = [&](double sigma) {
-      const std::array<double, 4> weights = pyramid_weights_double(segment.pyramid, s_of(spline, sigma));
+      pyramid_weights(pyramid, s_of(spline, sigma), std::span<Jet<double>>(weights.data(), pts.size()));
       std::array<double, 3> u{};
       double tail = 0;
       for (std::size_t j = pts.size(); j-- > 1;) {
-        tail += weights[j];
+        tail += weights[j].v;
         u[j - 1] = theta[j - 1] * tail;
       }
       return u;
@@ -182,15 +165,13 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
     }
   } else {
     c.cumulative = false;
-    const auto& segment = base_->segment(k);
-    const auto pts = base_->segment_points(k);
-    if (segment.pyramid.kind() != Pyramid<T>::Kind::kTriangle || pts.size() > 4) return c;
+    const Pyramid<double> pyramid = base_->segment(k).pyramid.template cast<double>();
+    std::vector<Vec3<double>> pts;
+    for (const Vec3<T>& p : base_->segment_points(k)) pts.push_back(Vec3<double>{{double(p[0]), double(p[1]), double(p[2])}});
     const auto logs = [&](double sigma) {
-      const std::array<double, 4> weights = pyramid_weights_double(segment.pyramid, s_of(*base_, sigma));
-      std::array<double, 3> v{};
-      for (std::size_t j = 0; j < pts.size(); ++j)
-        for (std::size_t i = 0; i < 3; ++i) v[i] += weights[j] * double(pts[j][i]);
-      return v;
+      const Vec3<double> v =
+          evaluate_pyramid(pyramid, std::span<const Vec3<double>>(pts), s_of(*base_, sigma), Lerp<Vec3<double>>{});
+      return std::array<double, 3>{v[0], v[1], v[2]};
     };
     if (!fit(logs)) return c;
     store(0, quat_cast<double>(base_point_));
@@ -533,6 +514,11 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     }
     sc.index.clear(), sc.segment.clear();
   };
+  // Sample i, in segment k, waits for the grouping.
+  auto collect = [&](std::size_t i, std::size_t k) {
+    sc.index.push_back(i), sc.segment.push_back(k);
+    if (sc.index.size() == kScatterBlock) flush_scattered();
+  };
   const std::size_t n = xs.size();
   // After this many short runs in a row the samples are taken to be in no order: the rest are
   // only located and collected (runs that turn up later are grouped all the same), without the
@@ -542,10 +528,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   for (std::size_t i = 0; i < n;) {
     if (short_runs == kShortRunsToScatter) {
       with_spline([&](const auto& spline) {
-        for (; i < n; ++i) {
-          sc.index.push_back(i), sc.segment.push_back(spline.locate(clamped(xs[i])).segment);
-          if (sc.index.size() == kScatterBlock) flush_scattered();
-        }
+        for (; i < n; ++i) collect(i, spline.locate(clamped(xs[i])).segment);
       });
       break;
     }
@@ -564,10 +547,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     if (j - i >= kMinRun && fusable(k)) {
       run_fused(k, xs.data() + i, out.data() + i, j - i);
     } else {
-      for (std::size_t s = i; s < j; ++s) {
-        sc.index.push_back(s), sc.segment.push_back(k);
-        if (sc.index.size() == kScatterBlock) flush_scattered();
-      }
+      for (std::size_t s = i; s < j; ++s) collect(s, k);
     }
     i = j;
   }

@@ -30,6 +30,13 @@ std::vector<Quatd> walk(std::size_t n, double step, std::uint64_t seed = 101) {
   return q;
 }
 
+// The same walk rounded to float (float curves' keys).
+std::vector<Quatf> walk_float(std::size_t n, double step, std::uint64_t seed = 101) {
+  std::vector<Quatf> q;
+  for (const Quatd& k : walk(n, step, seed)) q.push_back(quat_cast<float>(k));
+  return q;
+}
+
 QuatCurveOptions<double> options(SplineScheme scheme, CurveSpace space, SplineEnds ends = SplineEnds::kOpen) {
   QuatCurveOptions<double> o;
   o.spline.scheme = scheme;
@@ -203,12 +210,11 @@ TEST(QuatCurve, MinAccelBeatsCatmullRomOnItsOwnEnergy) {
 // from the same float keys and times within 1e-4 rad (its samples are optimized at the float
 // parameters its spline then uses; rounded after the solve, they had put it 2.3e-3 rad off).
 TEST(QuatCurve, FloatMinAccelTrackLateInTimeFollowsTheDoubleOne) {
-  std::vector<Quatf> fkeys;
-  for (const Quatd& q : walk(30, 0.5, 171)) fkeys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  const std::vector<Quatf> fkeys = walk_float(30, 0.5, 171);
   std::vector<float> ftimes;
   for (std::size_t i = 0; i < fkeys.size(); ++i) ftimes.push_back(1000.0f + 0.04f * float(i) + 0.01f * float(i % 3));
   std::vector<Quatd> dkeys;
-  for (const Quatf& q : fkeys) dkeys.push_back(Quatd{q.w, q.x, q.y, q.z});
+  for (const Quatf& q : fkeys) dkeys.push_back(quat_cast<double>(q));
   const std::vector<double> dtimes(ftimes.begin(), ftimes.end());
   QuatCurveOptions<float> fo;
   fo.spline.scheme = SplineScheme::kMinAccel;
@@ -217,8 +223,7 @@ TEST(QuatCurve, FloatMinAccelTrackLateInTimeFollowsTheDoubleOne) {
   double worst = 0;
   for (int i = 0; i <= 2000; ++i) {
     const float x = fcurve.domain_begin() + (fcurve.domain_end() - fcurve.domain_begin()) * float(i) / 2000.0f;
-    const Quatf f = fcurve(x);
-    worst = std::max(worst, rotation_angle(Quatd{f.w, f.x, f.y, f.z}, dcurve(double(x))));
+    worst = std::max(worst, rotation_angle(quat_cast<double>(fcurve(x)), dcurve(double(x))));
   }
   EXPECT_LE(worst, 1e-4);
 }
@@ -300,8 +305,7 @@ TEST(QuatCurve, ClosedLoopsThroughTheAntipode) {
 }
 
 TEST(QuatCurve, FloatCurvesWork) {
-  std::vector<Quatf> keys;
-  for (const Quatd& q : walk(8, 0.6, 107)) keys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  const std::vector<Quatf> keys = walk_float(8, 0.6, 107);
   QuatCurveOptions<float> o;
   o.space = CurveSpace::kExpMap;
   const QuatCurve<float> c(keys, o);
@@ -363,9 +367,7 @@ double batched_error(const QuatCurve<float>& curve, const std::vector<float>& xs
   curve.sample_batched(xs, out);
   double worst = 0;
   for (std::size_t i = 0; i < xs.size(); ++i) {
-    const Quatf want = curve(xs[i]);
-    worst = std::max(worst, rotation_angle(Quatd{out[i].w, out[i].x, out[i].y, out[i].z},
-                                           Quatd{want.w, want.x, want.y, want.z}));
+    worst = std::max(worst, rotation_angle(quat_cast<double>(out[i]), quat_cast<double>(curve(xs[i]))));
   }
   return worst;
 }
@@ -376,8 +378,7 @@ double batched_error(const QuatCurve<float>& curve, const std::vector<float>& xs
 // every space with a fused kernel. (The exp-map kernels' fitted polynomials had taken that
 // rounding in, 3.7e-6 rad.)
 TEST(QuatCurve, BatchedSamplingGroupsShuffledSamplesBlockByBlock) {
-  std::vector<Quatf> keys;
-  for (const Quatd& q : walk(40, 0.6, 151)) keys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  const std::vector<Quatf> keys = walk_float(40, 0.6, 151);
   for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap, CurveSpace::kExpMapBase}) {
     QuatCurveOptions<float> o;
     o.spline.scheme = SplineScheme::kCatmullRom;
@@ -396,8 +397,7 @@ TEST(QuatCurve, BatchedSamplingGroupsShuffledSamplesBlockByBlock) {
 // space with a fused kernel, on every instruction set. (The exp-map kernels' fits, taken from the
 // float pyramid's weights there, had failed their own check, and every sample went to evaluate.)
 TEST(QuatCurve, BatchedSamplingOfAFloatTrackLateInTime) {
-  std::vector<Quatf> keys;
-  for (const Quatd& q : walk(60, 0.5, 161)) keys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  const std::vector<Quatf> keys = walk_float(60, 0.5, 161);
   std::vector<float> times;
   for (std::size_t i = 0; i < keys.size(); ++i) times.push_back(1000.0f + 0.04f * float(i) + 0.01f * float(i % 3));
   for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap, CurveSpace::kExpMapBase}) {
@@ -420,12 +420,11 @@ TEST(QuatCurve, BatchedSamplingOfAFloatTrackLateInTime) {
 // small numbers.
 TEST(QuatCurve, BatchedSamplingHoldsItsBoundsOnEveryPath) {
   // Float keys and times, and the same values in double for the reference.
-  std::vector<Quatf> fkeys;
+  const std::vector<Quatf> fkeys = walk_float(13, 0.9, 141);
   std::vector<float> ftimes;
-  for (const Quatd& q : walk(13, 0.9, 141)) fkeys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
   for (std::size_t i = 0; i < fkeys.size(); ++i) ftimes.push_back(2.0f + 0.5f * float(i) + 0.2f * float(i % 3));
   std::vector<Quatd> keys;
-  for (const Quatf& q : fkeys) keys.push_back(Quatd{q.w, q.x, q.y, q.z});
+  for (const Quatf& q : fkeys) keys.push_back(quat_cast<double>(q));
   const std::vector<double> times(ftimes.begin(), ftimes.end());
   struct BatchCase {
     SplineScheme scheme;
@@ -485,19 +484,18 @@ TEST(QuatCurve, BatchedSamplingHoldsItsBoundsOnEveryPath) {
         fcurve.sample_batched(fx, exact, SlerpMode::kExact);
         fcurve.sample_batched(fx, fast, SlerpMode::kFast);
         double worst_double = 0, worst_exact = 0, worst_fast = 0, worst_norm = 0;
-        auto widen = [](const Quatf& q) { return Quatd{q.w, q.x, q.y, q.z}; };
         for (std::size_t i = 0; i < dx.size(); ++i) {
-          const Quatd want = widen(fcurve(fx[i]));
+          const Quatd want = quat_cast<double>(fcurve(fx[i]));
           worst_double = std::max(worst_double, rotation_angle(dout[i], dcurve(dx[i])));
-          worst_norm = std::max(worst_norm, std::abs(norm(widen(exact[i])) - 1));
+          worst_norm = std::max(worst_norm, std::abs(norm(quat_cast<double>(exact[i])) - 1));
           if (fx[i] >= fcurve.domain_begin() && fx[i] <= fcurve.domain_end()) {
-            worst_exact = std::max(worst_exact, rotation_angle(widen(exact[i]), want));
-            worst_fast = std::max(worst_fast, rotation_angle(widen(fast[i]), want));
+            worst_exact = std::max(worst_exact, rotation_angle(quat_cast<double>(exact[i]), want));
+            worst_fast = std::max(worst_fast, rotation_angle(quat_cast<double>(fast[i]), want));
           } else {
             // Extrapolating a float curve is ill-conditioned (evaluate() itself is 1e-4 rad from the
             // double curve there): the batched result may be no further from the double curve.
             const Quatd truth = dcurve(double(fx[i]));
-            EXPECT_LE(rotation_angle(widen(exact[i]), truth), 2 * rotation_angle(want, truth) + 1e-6) << fx[i];
+            EXPECT_LE(rotation_angle(quat_cast<double>(exact[i]), truth), 2 * rotation_angle(want, truth) + 1e-6) << fx[i];
           }
         }
         EXPECT_LE(worst_double, 1e-13);
@@ -558,7 +556,7 @@ TEST(QuatCurve, BatchedSamplingMatchesEvaluate) {
   }
   // Float, and a construction that is not a cubic slerp pyramid (squad) falling back.
   std::vector<Quatf> fkeys;
-  for (const Quatd& q : keys) fkeys.push_back(Quatf{float(q.w), float(q.x), float(q.y), float(q.z)});
+  for (const Quatd& q : keys) fkeys.push_back(quat_cast<float>(q));
   QuatCurveOptions<float> fo;
   fo.spline.ends = SplineEnds::kExtrapolate;
   const QuatCurve<float> fcurve(fkeys, fo);

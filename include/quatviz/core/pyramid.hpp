@@ -100,6 +100,16 @@ class Pyramid {
     return p;
   }
 
+  /// The same pyramid over another scalar, knot by knot (widening is exact): to evaluate a float
+  /// curve's construction in double.
+  template <class U>
+  Pyramid<U> cast() const {
+    Pyramid<U> p(typename Pyramid<U>::Kind(int(kind_)), degree_, U(lo_), U(hi_));
+    p.bernstein_ = bernstein_;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) p.nodes_[i] = {U(nodes_[i].a), U(nodes_[i].b)};
+    return p;
+  }
+
   Kind kind() const noexcept { return kind_; }
   int degree() const noexcept { return degree_; }
   std::size_t point_count() const noexcept { return std::size_t(degree_) + 1; }
@@ -120,6 +130,9 @@ class Pyramid {
     for (int r = 1; r < level; ++r) index += degree_ + 1 - r;
     return index + j;
   }
+
+  template <class U>
+  friend class Pyramid;
 
   Kind kind_;
   int degree_;

@@ -173,8 +173,8 @@ class QuatCurve {
   // (the sphere space; empty otherwise), built with the curve (about
   // 0.26 µs a segment in float, measured), which sampling would otherwise pay once per run.
   std::vector<detail::CubicSegmentConstants<T>> fused_;
-  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base; about 0.6
-  // and 0.3 µs a segment).
+  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base; about 0.7
+  // and 0.4 µs a segment, their fits evaluating the construction in double).
   std::vector<detail::ExpSegmentConstants<T>> exp_fused_;
   detail::ExpSegmentConstants<T> exp_segment_constants(std::size_t k, T x_lo, T x_hi) const;
 };
