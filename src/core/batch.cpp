@@ -202,6 +202,11 @@ bool detail::sample_poly_segment(const PolySegmentConstants<float>& seg, const f
   return with_active_isa([&](auto entry) { return entry.poly(seg, x, out, n, fallback); });
 }
 
+std::size_t detail::sample_poly_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,
+                                      const float* x, float* out, std::size_t n, std::size_t min_run) {
+  return with_active_isa([&](auto entry) { return entry.poly_sweep(segments, k, x, out, n, min_run); });
+}
+
 std::size_t detail::run_length_within(const float* x, std::size_t n, float lo, float hi) noexcept {
   return with_active_isa([&](auto entry) { return entry.run_length(x, n, lo, hi); });
 }

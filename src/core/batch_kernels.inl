@@ -441,50 +441,95 @@ QV_SIMD_INLINE bool cubic_span(const detail::CubicSegmentConstants<typename S::T
                             });
 }
 
+// Estrin's scheme on N terms a[0 … N) of a polynomial, the first level's variable being
+// powers[0] and each next level's the square of the one before (powers[l] = t^(2^l)): pairs
+// a[2j] + a[2j + 1]·t are taken, then pairs of those with t², and so on. The same N − 1 fused
+// multiply-adds as Horner's rule, in chains ⌈log₂ N⌉ deep instead of N − 1: with the four
+// components of two vectors in flight, Horner's 8 chains of 7 dependent FMAs (degree 7) had
+// kept the pipes 10–12% short of Estrin's in a stand-alone loop (146-sample runs).
+template <class S, int N, int P, int Level = 0>
+QV_SIMD_INLINE typename S::V estrin_terms(const typename S::V (&a)[N], const typename S::V (&powers)[P]) {
+  if constexpr (N == 1) {
+    return a[0];
+  } else {
+    constexpr int M = (N + 1) / 2;
+    typename S::V b[M];
+#pragma GCC unroll 8
+    for (int j = 0; j < N / 2; ++j) b[j] = S::fma(a[2 * j + 1], powers[Level], a[2 * j]);
+    if constexpr (N % 2 == 1) b[M - 1] = a[N - 1];
+    return estrin_terms<S, M, P, Level + 1>(b, powers);
+  }
+}
+
+// The levels Estrin's scheme takes for N terms: ⌈log₂ N⌉.
+constexpr int estrin_levels(int n) { return n <= 1 ? 0 : 1 + estrin_levels((n + 1) / 2); }
+
 // The fitted segment polynomials (batch.hpp, PolySegmentConstants): t from x, then the four
-// components by Horner, B vectors at a time so that their 4·B chains of fused multiply-adds
-// fill the pipes. t may leave [−1, 1] by rounding (x at a segment's end): the polynomial is
-// good there; beyond 2^−20 the sample is outside the segment and is marked.
-template <class S, int D, int B>
+// components by Estrin's scheme (estrin_terms), B vectors at a time. t may leave [−1, 1] by
+// rounding (x at a segment's end): the polynomial is good there; beyond 2^−20 the sample is
+// outside the segment and, with Marked, is marked. Without Marked (a sweep's runs, whose
+// samples the run scan has found within the segment) no lane is marked; without Clamped, x is
+// taken as it is (a run away from a clamped end of the curve).
+template <class S, int D, int B, bool Marked = true, bool Clamped = true>
 QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                  Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
   using T = typename S::T;
   using V = typename S::V;
+  constexpr int kLevels = estrin_levels(D + 1);
   const V one = S::set1(T(1)), reach = S::set1(T(1) + T(1) / T(1 << 20)), low = S::set1(-(T(1) + T(1) / T(1 << 20)));
-  V t[B], p[4][B];
+  V powers[B][kLevels];
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) {
-    const typename S::M nan = S::unordered(xin[v], xin[v]);
-    const V x = S::min(S::max(xin[v], S::set1(g.x_lo)), S::set1(g.x_hi));
-    t[v] = S::fms(x - S::set1(g.x_begin), S::set1(g.scale), one);
-    fallback[v] = S::bits(S::lor(nan, S::lor(S::gt(t[v], reach), S::lt(t[v], low))));
+    V x = xin[v];
+    if constexpr (Clamped) x = S::min(S::max(x, S::set1(g.x_lo)), S::set1(g.x_hi));
+    const V t = S::fms(x - S::set1(g.x_begin), S::set1(g.scale), one);
+    if constexpr (Marked)
+      fallback[v] = S::bits(S::lor(S::unordered(xin[v], xin[v]), S::lor(S::gt(t, reach), S::lt(t, low))));
+    else
+      fallback[v] = 0;
+    powers[v][0] = t;
+#pragma GCC unroll 8
+    for (int l = 1; l < kLevels; ++l) powers[v][l] = powers[v][l - 1] * powers[v][l - 1];
   }
+  V p[4][B];
 #pragma GCC unroll 4
   for (int i = 0; i < 4; ++i) {
-#pragma GCC unroll 8
-    for (int v = 0; v < B; ++v) p[i][v] = S::set1(g.coef[i][D]);
-  }
+    V a[D + 1];
 #pragma GCC unroll 16
-  for (int k = D - 1; k >= 0; --k) {
-#pragma GCC unroll 4
-    for (int i = 0; i < 4; ++i) {
-      const V c = S::set1(g.coef[i][k]);
+    for (int k = 0; k <= D; ++k) a[k] = S::set1(g.coef[i][k]);
 #pragma GCC unroll 8
-      for (int v = 0; v < B; ++v) p[i][v] = S::fma(p[i][v], t[v], c);
-    }
+    for (int v = 0; v < B; ++v) p[i][v] = estrin_terms<S, D + 1, kLevels>(a, powers[v]);
   }
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) result[v] = {p[0][v], p[1][v], p[2][v], p[3][v]};
 }
 
-template <class S, int D>
+template <class S, int D, bool Marked = true, bool Clamped = true>
 QV_SIMD_INLINE bool poly_span(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
                               typename S::T* out, std::size_t n, std::uint64_t* fallback) {
   return segment_span<S, 2>(xs, out, n, fallback,
                             [&]<int W>(const typename S::V (&x)[W], Lanes4<S> (&q)[W], unsigned (&bits)[W])
                                 __attribute__((always_inline)) {
-                              poly_vectors<S, D, W>(g, x, q, bits);
+                              poly_vectors<S, D, W, Marked, Clamped>(g, x, q, bits);
                             });
+}
+
+// poly_span at the segment's own degree (one instantiation each: the fits choose theirs).
+template <class S, bool Marked, bool Clamped>
+QV_SIMD_INLINE bool poly_span_any(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
+                                  typename S::T* out, std::size_t n, std::uint64_t* fallback) {
+  static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
+  switch (g.degree) {
+    case 3: return poly_span<S, 3, Marked, Clamped>(g, xs, out, n, fallback);
+    case 4: return poly_span<S, 4, Marked, Clamped>(g, xs, out, n, fallback);
+    case 5: return poly_span<S, 5, Marked, Clamped>(g, xs, out, n, fallback);
+    case 6: return poly_span<S, 6, Marked, Clamped>(g, xs, out, n, fallback);
+    case 7: return poly_span<S, 7, Marked, Clamped>(g, xs, out, n, fallback);
+    case 8: return poly_span<S, 8, Marked, Clamped>(g, xs, out, n, fallback);
+    case 9: return poly_span<S, 9, Marked, Clamped>(g, xs, out, n, fallback);
+    case 10: return poly_span<S, 10, Marked, Clamped>(g, xs, out, n, fallback);
+    default: return poly_span<S, 11, Marked, Clamped>(g, xs, out, n, fallback);
+  }
 }
 
 // cos √y and sin √y / √y for 0 ≤ y ≤ 4 from the half angle: with h = y/4, S = sinc(√y/2) and
@@ -598,6 +643,43 @@ QV_SIMD_INLINE std::size_t run_length_within(const typename S::T* x, std::size_t
   return i;
 }
 
+// The sorted sweep of sample_poly_sweep (batch.hpp): from segment k, runs of samples within a
+// segment's run bounds, each through its fitted polynomial unmarked (the scan has found them
+// within the segment, and not NaN) and clamped only beyond a clamped end of the curve; after
+// a run the next sample is looked for in the neighbouring segments. Stops at a segment with no
+// fit, a run shorter than min_run, or a sample in neither neighbour; returns the samples done.
+template <class S>
+QV_SIMD_INLINE std::size_t poly_sweep_runs(std::span<const detail::PolySegmentConstants<typename S::T>> segments,
+                                           std::size_t& k, const typename S::T* xs, typename S::T* out, std::size_t n,
+                                           std::size_t min_run) {
+  using T = typename S::T;
+  auto holds = [&](std::size_t s, T x) { return x >= segments[s].run_lo && x <= segments[s].run_hi; };
+  std::size_t i = 0;
+  while (i < n && k < segments.size() && segments[k].degree != 0) {
+    if (!holds(k, xs[i])) {
+      if (k + 1 < segments.size() && holds(k + 1, xs[i])) {
+        ++k;
+      } else if (k > 0 && holds(k - 1, xs[i])) {
+        --k;
+      } else {
+        break;
+      }
+      continue;
+    }
+    const detail::PolySegmentConstants<T>& g = segments[k];
+    const std::size_t m = 1 + run_length_within<S>(xs + i + 1, n - i - 1, g.run_lo, g.run_hi);
+    if (m < min_run) break;
+    const bool clamped = !(std::abs(g.run_lo) < std::numeric_limits<T>::infinity() &&
+                           std::abs(g.run_hi) < std::numeric_limits<T>::infinity());
+    if (clamped)
+      poly_span_any<S, false, true>(g, xs + i, out + 4 * i, m, nullptr);
+    else
+      poly_span_any<S, false, false>(g, xs + i, out + 4 * i, m, nullptr);
+    i += m;
+  }
+  return i;
+}
+
 struct Entry {
   static void slerp(const float* a, const float* b, const float* t, float* out, std::size_t n, bool shortest,
                     SlerpMode mode, bool stream, std::uint64_t* fallback) {
@@ -637,21 +719,13 @@ struct Entry {
                     SlerpMode mode, std::uint64_t* fallback) {
     return mode == SlerpMode::kExact ? cubic_span<D, 2, 9>(g, x, out, n, fallback) : cubic_span<D, 1, 3>(g, x, out, n, fallback);
   }
-  // One instantiation a degree: the fits choose theirs per segment (3 … kPolyMaxDegree).
-  static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
   static bool poly(const detail::PolySegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                    std::uint64_t* fallback) {
-    switch (g.degree) {
-      case 3: return poly_span<F, 3>(g, x, out, n, fallback);
-      case 4: return poly_span<F, 4>(g, x, out, n, fallback);
-      case 5: return poly_span<F, 5>(g, x, out, n, fallback);
-      case 6: return poly_span<F, 6>(g, x, out, n, fallback);
-      case 7: return poly_span<F, 7>(g, x, out, n, fallback);
-      case 8: return poly_span<F, 8>(g, x, out, n, fallback);
-      case 9: return poly_span<F, 9>(g, x, out, n, fallback);
-      case 10: return poly_span<F, 10>(g, x, out, n, fallback);
-      default: return poly_span<F, 11>(g, x, out, n, fallback);
-    }
+    return poly_span_any<F, true, true>(g, x, out, n, fallback);
+  }
+  static std::size_t poly_sweep(std::span<const detail::PolySegmentConstants<float>> segments, std::size_t& k,
+                                const float* x, float* out, std::size_t n, std::size_t min_run) {
+    return poly_sweep_runs<F>(segments, k, x, out, n, min_run);
   }
   static std::size_t run_length(const float* x, std::size_t n, float lo, float hi) {
     return run_length_within<F>(x, n, lo, hi);

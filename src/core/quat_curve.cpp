@@ -316,6 +316,10 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
     }
     if (!good) continue;
     c.x_lo = x_lo, c.x_hi = x_hi;
+    // A sweep's run bounds: the span, open past a clamped end (all that clamps onto it).
+    const T inf = std::numeric_limits<T>::infinity();
+    c.run_lo = std::isfinite(x_lo) && x0 <= x_lo ? -inf : x0;
+    c.run_hi = std::isfinite(x_hi) && x1 >= x_hi ? inf : x1;
     return c;
   }
   return detail::PolySegmentConstants<T>{};
@@ -691,6 +695,19 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     }
     const T first = clamped(xs[i]);
     const std::size_t k = with_spline([first](const auto& s) { return s.locate(first).segment; });
+    if constexpr (std::is_same_v<T, float>) {
+      // Fitted segments take sorted runs in one sweep, segment after segment, without coming
+      // back here for each (the look-up, the scan's call and the kernel's dispatch had been a
+      // fifth of a sorted batch's time).
+      if (batched_polynomial_degree(k) != 0) {
+        std::size_t at = k;
+        const std::size_t done = detail::sample_poly_sweep(poly_, at, xs.data() + i, &out[i].w, n - i, kMinRun);
+        if (done > 0) {
+          i += done, short_runs = 0;
+          continue;
+        }
+      }
+    }
     const auto [x0, x1] = segment_span(k);
     // The run's end, with the clamp folded into the bounds (a first or last segment takes all
     // that clamps onto its end), on the widest vectors (one sample at a time, this scan took

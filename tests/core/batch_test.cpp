@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -218,11 +219,12 @@ TYPED_TEST(BatchTest, RunLengthWithinStopsAtTheFirstElementOutside) {
 }
 
 // The fitted-polynomial kernel: for every degree and every length 0 … 70 (whole pairs of
-// vectors, single vectors, the overlapped last one, calls shorter than a vector) it is Horner's
-// rule at t = (x − x_begin)·scale − 1, within float rounding, on every instruction set; it
+// vectors, single vectors, the overlapped last one, calls shorter than a vector) it is the
+// polynomial at t = (x − x_begin)·scale − 1 (Horner's rule in double for reference), within
+// float rounding, on every instruction set; it
 // marks exactly the NaNs and the samples beyond the segment (unless clamped onto it), says
 // whether it marked any, and writes nothing past n quaternions and n bits.
-TEST(BatchPoly, FittedSegmentKernelIsHornersRuleAndMarksWhatLiesOutside) {
+TEST(BatchPoly, FittedSegmentKernelIsThePolynomialAndMarksWhatLiesOutside) {
   std::mt19937_64 rng(211);
   std::uniform_real_distribution<double> u(-1, 1);
   const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
@@ -293,6 +295,77 @@ TEST(BatchPoly, FittedSegmentKernelIsHornersRuleAndMarksWhatLiesOutside) {
   std::vector<float> many(detail::kCubicChunk + 1), many_out(4 * many.size());
   std::vector<std::uint64_t> many_marks(many.size() / 64 + 1);
   EXPECT_THROW(detail::sample_poly_segment(g, many.data(), many_out.data(), many.size(), many_marks.data()), Error);
+}
+
+// The sorted sweep over fitted segments: four segments [0, 2], [2, 4], [4, 6], [6, 8], the
+// first and last open past the curve's clamped ends, the third without a fit. Ascending and
+// descending runs give what the per-segment kernel gives (the same arithmetic: bit for bit);
+// the sweep stops at the segment with no fit, at a run shorter than min_run, at a NaN and at a
+// sample in no neighbouring segment, says how many it did and in which segment it stopped,
+// and writes nothing past them. Past a clamped end the value is the end's.
+TEST(BatchPoly, SweepTakesSortedRunsSegmentAfterSegment) {
+  std::mt19937_64 rng(223);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<detail::PolySegmentConstants<float>> segs(4);
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    detail::PolySegmentConstants<float>& g = segs[k];
+    g.degree = k == 2 ? 0 : int(3 + 2 * k);
+    g.x_begin = 2.0f * float(k), g.scale = 1.0f;
+    g.x_lo = 0.0f, g.x_hi = 8.0f;  // the curve's clamp
+    g.run_lo = k == 0 ? -inf : g.x_begin, g.run_hi = k == 3 ? inf : g.x_begin + 2.0f;
+    for (int i = 0; i < 4; ++i)
+      for (int m = 0; m <= g.degree; ++m) g.coef[i][m] = float(u(rng) / (m + 1));
+  }
+  // What the per-segment kernel gives at x in segment k.
+  auto single = [&](std::size_t k, float x) {
+    std::array<float, 4> q{};
+    std::uint64_t marks = 0;
+    EXPECT_FALSE(detail::sample_poly_segment(segs[k], &x, q.data(), 1, &marks)) << "x " << x;
+    return q;
+  };
+  struct Case {
+    const char* name;
+    std::vector<float> x;
+    std::size_t k_first, done, k_last;
+  };
+  auto ramp = [](float from, float to, int count) {
+    std::vector<float> x;
+    for (int i = 0; i < count; ++i) x.push_back(from + (to - from) * float(i) / float(count - 1));
+    return x;
+  };
+  auto join = [](std::vector<float> a, const std::vector<float>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+  };
+  const std::vector<float> below = ramp(-3.0f, 3.9f, 70);  // past the clamped start, segments 0 and 1
+  std::vector<Case> cases = {
+      {"up into the unfitted segment", join(below, ramp(4.5f, 5.5f, 20)), 0, 70, 2},
+      {"down from past the clamped end", join(ramp(11.0f, 6.1f, 40), ramp(5.9f, 4.1f, 9)), 3, 40, 2},
+      {"a run shorter than min_run", join(ramp(0.1f, 1.9f, 30), ramp(2.1f, 2.3f, 5)), 0, 30, 1},
+      {"a NaN", join(ramp(0.1f, 3.0f, 33), {nan, 3.5f}), 0, 33, 1},
+      {"a jump past the neighbours", join(ramp(6.1f, 7.9f, 21), ramp(0.5f, 1.5f, 21)), 3, 21, 3},
+      {"starting outside its guess", ramp(2.5f, 3.5f, 20), 3, 0, 3},
+      {"empty", {}, 0, 0, 0},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    for_each_batch_isa([&] {
+      std::vector<float> out(4 * c.x.size() + 8, 7.0f);
+      std::size_t k = c.k_first;
+      const std::size_t done = detail::sample_poly_sweep(segs, k, c.x.data(), out.data(), c.x.size(), 8);
+      EXPECT_EQ(done, c.done);
+      EXPECT_EQ(k, c.k_last);
+      for (std::size_t i = 0; i < std::min(done, c.x.size()); ++i) {
+        const float x = c.x[i];
+        std::size_t seg = 0;
+        while (seg < 3 && x > segs[seg].run_hi) ++seg;
+        const std::array<float, 4> want = single(seg, std::clamp(x, 0.0f, 8.0f));
+        for (int j = 0; j < 4; ++j) EXPECT_EQ(out[4 * i + std::size_t(j)], want[std::size_t(j)]) << "x " << x << " component " << j;
+      }
+      for (std::size_t j = 4 * done; j < out.size(); ++j) ASSERT_EQ(out[j], 7.0f) << "written past the sweep, at " << j / 4;
+    });
+  }
 }
 
 }  // namespace

@@ -490,6 +490,51 @@ TEST(QuatCurve, FloatCurvesFitTheirSegmentsWithPolynomials) {
   for (int d : degrees(QuatCurve<double>(dkeys, options(SplineScheme::kCatmullRom, CurveSpace::kSphere)))) EXPECT_EQ(d, 0);
 }
 
+// Sorted samples run through the fitted segments in one sweep (detail::sample_poly_sweep):
+// ascending and descending, from beyond one end of the domain to beyond the other, with a NaN
+// and an infinity among them, segments too sparse for a run, and (keys 1.5 rad apart) segments
+// with no fit, clamped and extrapolated, uniform and timed: every sample within 1e-6 rad of
+// evaluate(), and a NaN wherever evaluate() gives one.
+TEST(QuatCurve, FloatSweepsOfSortedSamplesAreEvaluate) {
+  std::vector<float> times;
+  for (int i = 0; i < 13; ++i) times.push_back(3.0f + 0.6f * float(i) + 0.1f * float(i % 3));
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (double step : {0.6, 1.5}) {
+    const std::vector<Quatf> keys = walk_float(13, step, 181);
+    for (OutsideRange outside : {OutsideRange::kClamp, OutsideRange::kExtrapolate})
+      for (bool timed : {false, true}) {
+        QuatCurveOptions<float> o = float_options(SplineScheme::kCatmullRom, CurveSpace::kSphere);
+        o.outside = outside;
+        const QuatCurve<float> curve(keys, o, timed ? std::span<const float>(times) : std::span<const float>());
+        SCOPED_TRACE(std::string(outside == OutsideRange::kClamp ? "clamp" : "extrapolate") + (timed ? " timed" : "") +
+                     " step " + std::to_string(step));
+        const float a = curve.domain_begin(), b = curve.domain_end(), width = b - a;
+        std::vector<float> up;
+        for (int i = 0; i <= 3000; ++i) up.push_back(a - 0.2f * width + 1.4f * width * float(i) / 3000.0f);
+        up.insert(up.begin() + 1200, nan);
+        up.insert(up.begin() + 2100, inf);
+        // A stretch three samples a segment (runs too short to sweep), then dense again.
+        for (int i = 0; i < 30; ++i) up.push_back(b + 0.3f * width * float(i) / 30.0f);
+        std::vector<float> down(up.rbegin(), up.rend());
+        for (const std::vector<float>* xs : {&up, &down}) {
+          test::for_each_batch_isa([&] {
+            std::vector<Quatf> out(xs->size());
+            curve.sample_batched(*xs, out);
+            for (std::size_t i = 0; i < xs->size(); ++i) {
+              const Quatf want = curve((*xs)[i]);
+              if (!std::isfinite(want.w)) {
+                EXPECT_FALSE(std::isfinite(out[i].w)) << "x " << (*xs)[i];
+                continue;
+              }
+              ASSERT_LE(rotation_angle(quat_cast<double>(out[i]), quat_cast<double>(want)), 1e-6)
+                  << "x " << (*xs)[i] << (xs == &up ? " ascending" : " descending");
+            }
+          });
+        }
+      }
+  }
+}
+
 // Timed Catmull-Rom keys 2 rad apart with knot intervals 0.75 and 0.15 side by side: a level-1
 // node of the long segment after the short one spans 6 times its key arc (6 rad) — its ends
 // 1.28 rad apart the other way round, which the fused kernel and the six batched slerps had

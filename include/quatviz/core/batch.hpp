@@ -145,6 +145,7 @@ struct PolySegmentConstants {
   int degree = 0;                   // 0: no fit of degree ≤ kPolyMaxDegree met the tolerance
   T x_begin{}, scale{};
   T x_lo{}, x_hi{};  // ±infinity: no clamp
+  T run_lo{}, run_hi{};  // the samples a sweep takes in this segment: its span, ±infinity past a clamped end
 };
 
 /// out (n quaternions as 4 scalars each) = the fitted segment at x[0 … n); n ≤ kCubicChunk
@@ -153,6 +154,17 @@ struct PolySegmentConstants {
 /// extrapolation) — and only then writes the marks, as sample_cubic_segment does.
 bool sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
                          std::uint64_t* fallback);
+
+/// Samples x[0 … n) into out (n quaternions as 4 scalars each) through the fitted polynomials
+/// of a float curve's segments while they come in runs: from segment k (the caller's guess for
+/// x[0]), the leading samples within its [run_lo, run_hi] are one run; after it the next sample
+/// is looked for in segment k + 1, then k − 1 (ascending or descending sweeps). Stops at a
+/// segment with no fit (degree 0), at a run shorter than min_run, or at a sample in neither
+/// neighbour (or NaN), and leaves k at the segment it stopped in; returns the samples done.
+/// A run's samples lie within its segment, so none is marked (no fallback); segments with an
+/// infinite run bound clamp x onto [x_lo, x_hi], the others skip the clamp.
+std::size_t sample_poly_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k, const float* x,
+                              float* out, std::size_t n, std::size_t min_run);
 
 /// The number of leading elements of x[0 … n) that lie within [lo, hi] (a NaN does not), on the
 /// widest vectors: QuatCurve::sample_batched finds its runs of samples in one segment with it.
