@@ -412,21 +412,29 @@ CubicData& sparse_data() {
   return d;
 }
 
-// The operations a sample of a fitted segment costs by a hand count of batch_kernels.inl's
-// poly_vectors (an FMA counts 2, a min or max 1, compares 0): clamp 2, x − x_begin 1, t 2,
-// Horner 2 a term and component.
-int fitted_flops(int degree) { return 5 + 8 * degree; }
+// The operations a sample of a fitted segment costs in a sorted sweep, by a hand count of
+// batch_kernels.inl's poly_vectors (an FMA counts 2, a multiply, min or max 1, compares 0):
+// x − x_begin 1, t 2, the powers t², t⁴, … Estrin's scheme takes (one a level past the first),
+// its FMAs 2 a term and component; the clamp 2 more in a clamped end segment.
+int fitted_flops(int degree, bool clamped) {
+  int levels = 0;
+  for (int terms = degree + 1; terms > 1; terms = (terms + 1) / 2) ++levels;
+  return 3 + (levels - 1) + 8 * degree + (clamped ? 2 : 0);
+}
 
-// The "flops" counter scripts/bench reads: the mean of fitted_flops over the samples xs (sorted
-// or not) of a float curve, left out where a segment they fall in has no fit.
+// The "flops" counter scripts/bench reads: the mean of fitted_flops over the sorted samples xs
+// of a float curve (clamped ends: the default OutsideRange::kClamp), left out where a segment
+// they fall in has no fit. (Samples in no order go through the per-segment kernel, which
+// clamps everywhere: scripts/bench gives their rows no share of the peak.)
 void count_fitted_flops(benchmark::State& state, const QuatCurve<float>& curve, const std::vector<float>& xs) {
   double total = 0;
+  const std::size_t last = curve.segment_count() - 1;
   for (float x : xs) {
     std::size_t k = 0;
-    while (k + 1 < curve.segment_count() && x > curve.segment_span(k).second) ++k;
+    while (k < last && x > curve.segment_span(k).second) ++k;
     const int degree = curve.batched_polynomial_degree(k);
     if (degree == 0) return;
-    total += fitted_flops(degree);
+    total += fitted_flops(degree, k == 0 || k == last);
   }
   state.counters["flops"] = total / double(xs.size());
 }
