@@ -412,20 +412,19 @@ CubicData& sparse_data() {
   return d;
 }
 
-// The operations a sample of a fitted segment costs in a sorted sweep, by a hand count of
-// batch_kernels.inl's poly_vectors (an FMA counts 2, a multiply, min or max 1, compares 0):
-// x − x_begin 1, t 2, the powers t², t⁴, … Estrin's scheme takes (one a level past the first),
-// its FMAs 2 a term and component; the clamp 2 more in a clamped end segment.
-int fitted_flops(int degree, bool clamped) {
+// The operations a sample of a fitted segment costs, by a hand count of batch_kernels.inl's
+// poly_vectors (an FMA counts 2, a multiply, min or max 1, compares 0): the clamp 2, x − x_begin
+// 1, t 2, the powers t², t⁴, … Estrin's scheme takes (one a level past the first), its FMAs 2 a
+// term and component.
+int fitted_flops(int degree) {
   int levels = 0;
   for (int terms = degree + 1; terms > 1; terms = (terms + 1) / 2) ++levels;
-  return 3 + (levels - 1) + 8 * degree + (clamped ? 2 : 0);
+  return 5 + (levels - 1) + 8 * degree;
 }
 
-// The "flops" counter scripts/bench reads: the mean of fitted_flops over the sorted samples xs
-// of a float curve (clamped ends: the default OutsideRange::kClamp), left out where a segment
-// they fall in has no fit. (Samples in no order go through the per-segment kernel, which
-// clamps everywhere: scripts/bench gives their rows no share of the peak.)
+// The "flops" counter scripts/bench reads: the mean of fitted_flops over the samples xs of a
+// float curve, left out where a segment they fall in has no fit. (scripts/bench gives the rows
+// of samples in no order no share of the peak: their time goes to the grouping.)
 void count_fitted_flops(benchmark::State& state, const QuatCurve<float>& curve, const std::vector<float>& xs) {
   double total = 0;
   const std::size_t last = curve.segment_count() - 1;
@@ -434,7 +433,7 @@ void count_fitted_flops(benchmark::State& state, const QuatCurve<float>& curve, 
     while (k < last && x > curve.segment_span(k).second) ++k;
     const int degree = curve.batched_polynomial_degree(k);
     if (degree == 0) return;
-    total += fitted_flops(degree, k == 0 || k == last);
+    total += fitted_flops(degree);
   }
   state.counters["flops"] = total / double(xs.size());
 }

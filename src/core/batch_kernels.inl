@@ -444,9 +444,9 @@ QV_SIMD_INLINE bool cubic_span(const detail::CubicSegmentConstants<typename S::T
 // Estrin's scheme on N terms a[0 … N) of a polynomial, the first level's variable being
 // powers[0] and each next level's the square of the one before (powers[l] = t^(2^l)): pairs
 // a[2j] + a[2j + 1]·t are taken, then pairs of those with t², and so on. The same N − 1 fused
-// multiply-adds as Horner's rule, in chains ⌈log₂ N⌉ deep instead of N − 1: with the four
-// components of two vectors in flight, Horner's 8 chains of 7 dependent FMAs (degree 7) had
-// kept the pipes 10–12% short of Estrin's in a stand-alone loop (146-sample runs).
+// multiply-adds as Horner's rule, in chains ⌈log₂ N⌉ deep instead of N − 1, for one multiply a
+// level (the powers, shared by the four components): in the sorted sweep, side by side,
+// Horner's rule was 2–3% slower and an even/odd split of it 1–2%.
 template <class S, int N, int P, int Level = 0>
 QV_SIMD_INLINE typename S::V estrin_terms(const typename S::V (&a)[N], const typename S::V (&powers)[P]) {
   if constexpr (N == 1) {
@@ -464,30 +464,26 @@ QV_SIMD_INLINE typename S::V estrin_terms(const typename S::V (&a)[N], const typ
 // The levels Estrin's scheme takes for N terms: ⌈log₂ N⌉.
 constexpr int estrin_levels(int n) { return n <= 1 ? 0 : 1 + estrin_levels((n + 1) / 2); }
 
-// The fitted segment polynomials (batch.hpp, PolySegmentConstants): t from x, then the four
-// components by Estrin's scheme (estrin_terms), B vectors at a time. t may leave [−1, 1] by
-// rounding (x at a segment's end): the polynomial is good there; beyond 2^−20 the sample is
-// outside the segment and, with Marked, is marked. Without Marked (a sweep's runs, whose
-// samples the run scan has found within the segment) no lane is marked; without Clamped, x is
-// taken as it is (a run away from a clamped end of the curve).
-template <class S, int D, int B, bool Marked = true, bool Clamped = true>
+// The fitted segment polynomials (batch.hpp, PolySegmentConstants): x clamped onto [x_lo, x_hi]
+// (±∞ away from a clamped curve's ends: no change), t from x, then the four components by
+// Estrin's scheme (estrin_terms), B vectors at a time. No lane is marked here: poly_marks finds
+// the samples outside the segment, where the caller needs them. One instantiation a degree,
+// shared by the sweep and the per-segment kernel: separate marked and unclamped ones had made
+// batch.cpp take five times as long to compile under the sanitizers (clang, 15 minutes); the
+// clamp done apart, through copies, only where needed, was 4–5% slower side by side.
+template <class S, int D, int B>
 QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                  Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
   using T = typename S::T;
   using V = typename S::V;
   constexpr int kLevels = estrin_levels(D + 1);
-  const V one = S::set1(T(1)), reach = S::set1(T(1) + T(1) / T(1 << 20)), low = S::set1(-(T(1) + T(1) / T(1 << 20)));
+  const V one = S::set1(T(1));
   V powers[B][kLevels];
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) {
-    V x = xin[v];
-    if constexpr (Clamped) x = S::min(S::max(x, S::set1(g.x_lo)), S::set1(g.x_hi));
-    const V t = S::fms(x - S::set1(g.x_begin), S::set1(g.scale), one);
-    if constexpr (Marked)
-      fallback[v] = S::bits(S::lor(S::unordered(xin[v], xin[v]), S::lor(S::gt(t, reach), S::lt(t, low))));
-    else
-      fallback[v] = 0;
-    powers[v][0] = t;
+    const V x = S::min(S::max(xin[v], S::set1(g.x_lo)), S::set1(g.x_hi));
+    powers[v][0] = S::fms(x - S::set1(g.x_begin), S::set1(g.scale), one);
+    fallback[v] = 0;
 #pragma GCC unroll 8
     for (int l = 1; l < kLevels; ++l) powers[v][l] = powers[v][l - 1] * powers[v][l - 1];
   }
@@ -504,32 +500,64 @@ QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::
   for (int v = 0; v < B; ++v) result[v] = {p[0][v], p[1][v], p[2][v], p[3][v]};
 }
 
-template <class S, int D, bool Marked = true, bool Clamped = true>
-QV_SIMD_INLINE bool poly_span(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
-                              typename S::T* out, std::size_t n, std::uint64_t* fallback) {
-  return segment_span<S, 2>(xs, out, n, fallback,
-                            [&]<int W>(const typename S::V (&x)[W], Lanes4<S> (&q)[W], unsigned (&bits)[W])
-                                __attribute__((always_inline)) {
-                              poly_vectors<S, D, W, Marked, Clamped>(g, x, q, bits);
-                            });
+template <class S, int D>
+QV_SIMD_INLINE void poly_span(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
+                              typename S::T* out, std::size_t n) {
+  segment_span<S, 2>(xs, out, n, nullptr,
+                     [&]<int W>(const typename S::V (&x)[W], Lanes4<S> (&q)[W], unsigned (&bits)[W])
+                         __attribute__((always_inline)) { poly_vectors<S, D, W>(g, x, q, bits); });
 }
 
-// poly_span at the segment's own degree (one instantiation each: the fits choose theirs).
-template <class S, bool Marked, bool Clamped>
-QV_SIMD_INLINE bool poly_span_any(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
-                                  typename S::T* out, std::size_t n, std::uint64_t* fallback) {
+// poly_span at the segment's own degree (the fits choose theirs, 3 … kPolyMaxDegree). Not
+// inlined: the sweep and the per-segment kernel share its one copy of the nine (inlined into
+// both, they had doubled batch.cpp's compile time; a call a run costs nothing measurable).
+template <class S>
+__attribute__((noinline)) void poly_span_any(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
+                                  typename S::T* out, std::size_t n) {
   static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
   switch (g.degree) {
-    case 3: return poly_span<S, 3, Marked, Clamped>(g, xs, out, n, fallback);
-    case 4: return poly_span<S, 4, Marked, Clamped>(g, xs, out, n, fallback);
-    case 5: return poly_span<S, 5, Marked, Clamped>(g, xs, out, n, fallback);
-    case 6: return poly_span<S, 6, Marked, Clamped>(g, xs, out, n, fallback);
-    case 7: return poly_span<S, 7, Marked, Clamped>(g, xs, out, n, fallback);
-    case 8: return poly_span<S, 8, Marked, Clamped>(g, xs, out, n, fallback);
-    case 9: return poly_span<S, 9, Marked, Clamped>(g, xs, out, n, fallback);
-    case 10: return poly_span<S, 10, Marked, Clamped>(g, xs, out, n, fallback);
-    default: return poly_span<S, 11, Marked, Clamped>(g, xs, out, n, fallback);
+    case 3: return poly_span<S, 3>(g, xs, out, n);
+    case 4: return poly_span<S, 4>(g, xs, out, n);
+    case 5: return poly_span<S, 5>(g, xs, out, n);
+    case 6: return poly_span<S, 6>(g, xs, out, n);
+    case 7: return poly_span<S, 7>(g, xs, out, n);
+    case 8: return poly_span<S, 8>(g, xs, out, n);
+    case 9: return poly_span<S, 9>(g, xs, out, n);
+    case 10: return poly_span<S, 10>(g, xs, out, n);
+    default: return poly_span<S, 11>(g, xs, out, n);
   }
+}
+
+// The samples of xs[0 … n) the fitted segment cannot take: a NaN, or t (as poly_vectors takes
+// it, x clamped first) beyond [−1, 1] by more than 2^−20 (outside the segment: extrapolation;
+// within that, rounding at a segment's end, where the polynomial is good). Returns whether
+// there are any, and clears and writes the marks only then.
+template <class S>
+QV_SIMD_INLINE bool poly_marks(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
+                               std::size_t n, std::uint64_t* fallback) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr std::size_t L = S::kLanes;
+  const V one = S::set1(T(1)), reach = S::set1(T(1) + T(1) / T(1 << 20)), low = S::set1(-(T(1) + T(1) / T(1 << 20)));
+  auto outside = [&](V x) {
+    const V t = S::fms(S::min(S::max(x, S::set1(g.x_lo)), S::set1(g.x_hi)) - S::set1(g.x_begin), S::set1(g.scale), one);
+    return S::bits(S::lor(S::unordered(x, x), S::lor(S::gt(t, reach), S::lt(t, low))));
+  };
+  bool marked = false;
+  auto mark = [&](std::size_t first, unsigned bits, std::size_t count) {
+    if (__builtin_expect(bits == 0, 1)) return;
+    if (!marked) clear_marks(fallback, n);
+    marked = true;
+    mark_lanes(fallback, first, bits, count);
+  };
+  std::size_t i = 0;
+  for (; i + L <= n; i += L) mark(i, outside(S::load(xs + i)), L);
+  if (i < n) {
+    T padded[L];
+    for (std::size_t j = 0; j < L; ++j) padded[j] = xs[i + (i + j < n ? j : 0)];
+    mark(i, outside(S::load(padded)), n - i);
+  }
+  return marked;
 }
 
 // cos √y and sin √y / √y for 0 ≤ y ≤ 4 from the half angle: with h = y/4, S = sinc(√y/2) and
@@ -644,8 +672,8 @@ QV_SIMD_INLINE std::size_t run_length_within(const typename S::T* x, std::size_t
 }
 
 // The sorted sweep of sample_poly_sweep (batch.hpp): from segment k, runs of samples within a
-// segment's run bounds, each through its fitted polynomial unmarked (the scan has found them
-// within the segment, and not NaN) and clamped only beyond a clamped end of the curve; after
+// segment's run bounds, each through its fitted polynomial with no marks (the scan has found
+// them within the segment, or past a clamped end, and not NaN); after
 // a run the next sample is looked for in the neighbouring segments. Stops at a segment with no
 // fit, a run shorter than min_run, or a sample in neither neighbour; returns the samples done.
 template <class S>
@@ -669,12 +697,7 @@ QV_SIMD_INLINE std::size_t poly_sweep_runs(std::span<const detail::PolySegmentCo
     const detail::PolySegmentConstants<T>& g = segments[k];
     const std::size_t m = 1 + run_length_within<S>(xs + i + 1, n - i - 1, g.run_lo, g.run_hi);
     if (m < min_run) break;
-    const bool clamped = !(std::abs(g.run_lo) < std::numeric_limits<T>::infinity() &&
-                           std::abs(g.run_hi) < std::numeric_limits<T>::infinity());
-    if (clamped)
-      poly_span_any<S, false, true>(g, xs + i, out + 4 * i, m, nullptr);
-    else
-      poly_span_any<S, false, false>(g, xs + i, out + 4 * i, m, nullptr);
+    poly_span_any<S>(g, xs + i, out + 4 * i, m);
     i += m;
   }
   return i;
@@ -721,7 +744,8 @@ struct Entry {
   }
   static bool poly(const detail::PolySegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                    std::uint64_t* fallback) {
-    return poly_span_any<F, true, true>(g, x, out, n, fallback);
+    poly_span_any<F>(g, x, out, n);
+    return poly_marks<F>(g, x, n, fallback);
   }
   static std::size_t poly_sweep(std::span<const detail::PolySegmentConstants<float>> segments, std::size_t& k,
                                 const float* x, float* out, std::size_t n, std::size_t min_run) {

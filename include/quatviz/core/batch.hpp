@@ -161,8 +161,8 @@ bool sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x,
 /// is looked for in segment k + 1, then k − 1 (ascending or descending sweeps). Stops at a
 /// segment with no fit (degree 0), at a run shorter than min_run, or at a sample in neither
 /// neighbour (or NaN), and leaves k at the segment it stopped in; returns the samples done.
-/// A run's samples lie within its segment, so none is marked (no fallback); segments with an
-/// infinite run bound clamp x onto [x_lo, x_hi], the others skip the clamp.
+/// A run's samples lie within its segment (or past a clamped end, where x is clamped onto
+/// [x_lo, x_hi] as in sample_poly_segment), so none is marked (no fallback).
 std::size_t sample_poly_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k, const float* x,
                               float* out, std::size_t n, std::size_t min_run);
 
