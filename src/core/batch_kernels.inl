@@ -512,8 +512,8 @@ QV_SIMD_INLINE void poly_span(const detail::PolySegmentConstants<typename S::T>&
 // inlined: the sweep and the per-segment kernel share its one copy of the nine (inlined into
 // both, they had doubled batch.cpp's compile time; a call a run costs nothing measurable).
 template <class S>
-__attribute__((noinline)) void poly_span_any(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
-                                  typename S::T* out, std::size_t n) {
+__attribute__((noinline)) void poly_span_any(const detail::PolySegmentConstants<typename S::T>& g,
+                                             const typename S::T* xs, typename S::T* out, std::size_t n) {
   static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
   switch (g.degree) {
     case 3: return poly_span<S, 3>(g, xs, out, n);
