@@ -33,6 +33,21 @@ QV_SIMD_INLINE void mark_lanes(std::uint64_t* marks, std::size_t first, unsigned
   if (first % 64 + count > 64) marks[first / 64 + 1] |= b >> (64 - first % 64);
 }
 
+// Fallback marks over n elements written only once one is marked (for a run with none, the
+// common case, clearing them and the caller's scan had cost more than a tenth of a sorted
+// run's time); any says whether one was.
+struct LazyMarks {
+  std::uint64_t* marks;
+  std::size_t n;
+  bool any = false;
+  QV_SIMD_INLINE void add(std::size_t first, unsigned bits, std::size_t count) {
+    if (__builtin_expect(bits == 0, 1)) return;
+    if (!any) clear_marks(marks, n);
+    any = true;
+    mark_lanes(marks, first, bits, count);
+  }
+};
+
 template <class S>
 struct Lanes4 {
   typename S::V w, x, y, z;
@@ -380,23 +395,15 @@ QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S
 // arrays of W; this runs it over xs[0 … n) into out, B vectors a step, then single vectors, the
 // last one ending at n and overlapping samples already done (the same values again: a padded
 // copy had cost a third of a 146-sample run); a call shorter than one vector runs on a padded
-// copy. Returns whether any sample was marked, and clears and writes the marks only then (for a
-// run with none, the common case, clearing them and the caller's scan had cost more than a
-// tenth of a sorted run's time). `vectors` is to be forced inline: GCC left the single-vector
-// one a call.
+// copy. Returns whether any sample was marked, the marks written only then (LazyMarks).
+// `vectors` is to be forced inline: GCC left the single-vector one a call.
 template <class S, int B, class Vectors>
 QV_SIMD_INLINE bool segment_span(const typename S::T* xs, typename S::T* out, std::size_t n, std::uint64_t* fallback,
                                  Vectors&& vectors) {
   using T = typename S::T;
   using V = typename S::V;
   constexpr std::size_t L = S::kLanes;
-  bool marked = false;
-  auto mark = [&](std::size_t first, unsigned bits, std::size_t count) {
-    if (__builtin_expect(bits == 0, 1)) return;
-    if (!marked) clear_marks(fallback, n);
-    marked = true;
-    mark_lanes(fallback, first, bits, count);
-  };
+  LazyMarks marks{fallback, n};
   // W vectors from xs + at into out + 4·at (GCC had left this a call where not forced inline).
   auto step = [&]<int W>(std::integral_constant<int, W>, std::size_t at) __attribute__((always_inline)) {
     V x[W];
@@ -408,7 +415,7 @@ QV_SIMD_INLINE bool segment_span(const typename S::T* xs, typename S::T* out, st
 #pragma GCC unroll 8
     for (int v = 0; v < W; ++v) {
       store_lanes4<S>(out + 4 * (at + v * L), q[v]);
-      mark(at + v * L, bits[v], L);
+      marks.add(at + v * L, bits[v], L);
     }
   };
   std::size_t i = 0;
@@ -416,7 +423,7 @@ QV_SIMD_INLINE bool segment_span(const typename S::T* xs, typename S::T* out, st
   if (n >= L) {
     for (; i + L <= n; i += L) step(std::integral_constant<int, 1>{}, i);
     if (i < n) step(std::integral_constant<int, 1>{}, n - L);
-    return marked;
+    return marks.any;
   }
   if (n == 0) return false;
   T padded[L], po[4 * L];
@@ -427,8 +434,8 @@ QV_SIMD_INLINE bool segment_span(const typename S::T* xs, typename S::T* out, st
   vectors(x, q, bits);
   store_lanes4<S>(po, q[0]);
   for (std::size_t j = 0; j < 4 * n; ++j) out[j] = po[j];
-  mark(0, bits[0], n);
-  return marked;
+  marks.add(0, bits[0], n);
+  return marks.any;
 }
 
 template <class S, int Splits, int N>
@@ -471,18 +478,23 @@ constexpr int estrin_levels(int n) { return n <= 1 ? 0 : 1 + estrin_levels((n + 
 // shared by the sweep and the per-segment kernel: separate marked and unclamped ones had made
 // batch.cpp take five times as long to compile under the sanitizers (clang, 15 minutes); the
 // clamp done apart, through copies, only where needed, was 4–5% slower side by side.
+// A fitted segment's t ∈ [−1, 1] at x, x clamped onto [x_lo, x_hi] first.
+template <class S>
+QV_SIMD_INLINE typename S::V poly_t(const detail::PolySegmentConstants<typename S::T>& g, typename S::V x) {
+  using T = typename S::T;
+  return S::fms(S::min(S::max(x, S::set1(g.x_lo)), S::set1(g.x_hi)) - S::set1(g.x_begin), S::set1(g.scale),
+                S::set1(T(1)));
+}
+
 template <class S, int D, int B>
 QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                  Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
-  using T = typename S::T;
   using V = typename S::V;
   constexpr int kLevels = estrin_levels(D + 1);
-  const V one = S::set1(T(1));
   V powers[B][kLevels];
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) {
-    const V x = S::min(S::max(xin[v], S::set1(g.x_lo)), S::set1(g.x_hi));
-    powers[v][0] = S::fms(x - S::set1(g.x_begin), S::set1(g.scale), one);
+    powers[v][0] = poly_t<S>(g, xin[v]);
     fallback[v] = 0;
 #pragma GCC unroll 8
     for (int l = 1; l < kLevels; ++l) powers[v][l] = powers[v][l - 1] * powers[v][l - 1];
@@ -538,26 +550,20 @@ QV_SIMD_INLINE bool poly_marks(const detail::PolySegmentConstants<typename S::T>
   using T = typename S::T;
   using V = typename S::V;
   constexpr std::size_t L = S::kLanes;
-  const V one = S::set1(T(1)), reach = S::set1(T(1) + T(1) / T(1 << 20)), low = S::set1(-(T(1) + T(1) / T(1 << 20)));
+  const V reach = S::set1(T(1) + T(1) / T(1 << 20)), low = S::set1(-(T(1) + T(1) / T(1 << 20)));
   auto outside = [&](V x) {
-    const V t = S::fms(S::min(S::max(x, S::set1(g.x_lo)), S::set1(g.x_hi)) - S::set1(g.x_begin), S::set1(g.scale), one);
+    const V t = poly_t<S>(g, x);
     return S::bits(S::lor(S::unordered(x, x), S::lor(S::gt(t, reach), S::lt(t, low))));
   };
-  bool marked = false;
-  auto mark = [&](std::size_t first, unsigned bits, std::size_t count) {
-    if (__builtin_expect(bits == 0, 1)) return;
-    if (!marked) clear_marks(fallback, n);
-    marked = true;
-    mark_lanes(fallback, first, bits, count);
-  };
+  LazyMarks marks{fallback, n};
   std::size_t i = 0;
-  for (; i + L <= n; i += L) mark(i, outside(S::load(xs + i)), L);
+  for (; i + L <= n; i += L) marks.add(i, outside(S::load(xs + i)), L);
   if (i < n) {
     T padded[L];
     for (std::size_t j = 0; j < L; ++j) padded[j] = xs[i + (i + j < n ? j : 0)];
-    mark(i, outside(S::load(padded)), n - i);
+    marks.add(i, outside(S::load(padded)), n - i);
   }
-  return marked;
+  return marks.any;
 }
 
 // cos √y and sin √y / √y for 0 ≤ y ≤ 4 from the half angle: with h = y/4, S = sinc(√y/2) and

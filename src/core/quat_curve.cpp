@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <type_traits>
 
 #include "quatviz/core/double_cover.hpp"
@@ -316,10 +317,7 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
     }
     if (!good) continue;
     c.x_lo = x_lo, c.x_hi = x_hi;
-    // A sweep's run bounds: the span, open past a clamped end (all that clamps onto it).
-    const T inf = std::numeric_limits<T>::infinity();
-    c.run_lo = std::isfinite(x_lo) && x0 <= x_lo ? -inf : x0;
-    c.run_hi = std::isfinite(x_hi) && x1 >= x_hi ? inf : x1;
+    std::tie(c.run_lo, c.run_hi) = run_bounds(k);
     return c;
   }
   return detail::PolySegmentConstants<T>{};
@@ -430,6 +428,14 @@ T QuatCurve<T>::domain_end() const noexcept {
 template <class T>
 std::pair<T, T> QuatCurve<T>::segment_span(std::size_t k) const noexcept {
   return with_spline([k](const auto& s) { return std::pair<T, T>{s.segment(k).x_begin, s.segment(k).x_end}; });
+}
+
+template <class T>
+std::pair<T, T> QuatCurve<T>::run_bounds(std::size_t k) const noexcept {
+  const auto [x0, x1] = segment_span(k);
+  const bool clamp = options_.outside == OutsideRange::kClamp;
+  const T inf = std::numeric_limits<T>::infinity();
+  return {clamp && x0 <= domain_begin() ? -inf : x0, clamp && x1 >= domain_end() ? inf : x1};
 }
 
 template <class T>
@@ -708,13 +714,10 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
         }
       }
     }
-    const auto [x0, x1] = segment_span(k);
-    // The run's end, with the clamp folded into the bounds (a first or last segment takes all
-    // that clamps onto its end), on the widest vectors (one sample at a time, this scan took
-    // more time than the expmap kernels it feeds) once the next sample is in (samples in no
-    // order rarely are: their runs of one cost no call).
-    const T inf = std::numeric_limits<T>::infinity();
-    const T lo = clamp && x0 <= a ? -inf : x0, hi = clamp && x1 >= b ? inf : x1;
+    // The run's end, with the clamp folded into the bounds (run_bounds), on the widest vectors
+    // (one sample at a time, this scan took more time than the expmap kernels it feeds) once the
+    // next sample is in (samples in no order rarely are: their runs of one cost no call).
+    const auto [lo, hi] = run_bounds(k);
     std::size_t j = i + 1;
     if (j < n && xs[j] >= lo && xs[j] <= hi) j += 1 + detail::run_length_within(xs.data() + j + 1, n - j - 1, lo, hi);
     short_runs = j - i < kMinRun ? short_runs + 1 : 0;

@@ -196,6 +196,9 @@ class QuatCurve {
   // fused kernel; empty otherwise), built with the curve from that kernel's constants.
   std::vector<detail::PolySegmentConstants<T>> poly_;
   detail::PolySegmentConstants<T> poly_segment_constants(std::size_t k, T x_lo, T x_hi) const;
+  // The parameters a run of batched samples takes in segment k: its span, open past an end of
+  // the domain the curve clamps to (all that clamps onto it).
+  std::pair<T, T> run_bounds(std::size_t k) const noexcept;
 };
 
 /// A keyframe: a time and an orientation.
