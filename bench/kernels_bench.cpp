@@ -416,11 +416,7 @@ CubicData& sparse_data() {
 // poly_vectors (an FMA counts 2, a multiply, min or max 1, compares 0): the clamp 2, x − x_begin
 // 1, t 2, the powers t², t⁴, … Estrin's scheme takes (one a level past the first), its FMAs 2 a
 // term and component.
-int fitted_flops(int degree) {
-  int levels = 0;
-  for (int terms = degree + 1; terms > 1; terms = (terms + 1) / 2) ++levels;
-  return 5 + (levels - 1) + 8 * degree;
-}
+int fitted_flops(int degree) { return 5 + (detail::estrin_levels(degree + 1) - 1) + 8 * degree; }
 
 // The "flops" counter scripts/bench reads: the mean of fitted_flops over the samples xs of a
 // float curve, left out where a segment they fall in has no fit. (scripts/bench gives the rows

@@ -468,9 +468,6 @@ QV_SIMD_INLINE typename S::V estrin_terms(const typename S::V (&a)[N], const typ
   }
 }
 
-// The levels Estrin's scheme takes for N terms: ⌈log₂ N⌉.
-constexpr int estrin_levels(int n) { return n <= 1 ? 0 : 1 + estrin_levels((n + 1) / 2); }
-
 // The fitted segment polynomials (batch.hpp, PolySegmentConstants): x clamped onto [x_lo, x_hi]
 // (±∞ away from a clamped curve's ends: no change), t from x, then the four components by
 // Estrin's scheme (estrin_terms), B vectors at a time. No lane is marked here: poly_marks finds
@@ -490,7 +487,7 @@ template <class S, int D, int B>
 QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                  Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
   using V = typename S::V;
-  constexpr int kLevels = estrin_levels(D + 1);
+  constexpr int kLevels = detail::estrin_levels(D + 1);
   V powers[B][kLevels];
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) {

@@ -133,6 +133,10 @@ bool sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x,
 /// The largest degree of a fitted segment polynomial (PolySegmentConstants).
 inline constexpr int kPolyMaxDegree = 11;
 
+/// The levels Estrin's scheme takes to evaluate n terms, ⌈log₂ n⌉ (the fitted kernel's:
+/// t, t², t⁴, … one power a level).
+constexpr int estrin_levels(int n) { return n <= 1 ? 0 : 1 + estrin_levels((n + 1) / 2); }
+
 /// One segment of a float curve as four polynomials in t ∈ [−1, 1], its quaternion's components:
 /// q(x) ≈ Σ_k coef[i][k] t^k (i = w, x, y, z), t = (x − x_begin)·scale − 1 (x first clamped to
 /// [x_lo, x_hi]). Fitted when the curve is built (QuatCurve: Chebyshev interpolation of the
