@@ -421,7 +421,12 @@ int fitted_flops(int degree) { return 5 + (detail::estrin_levels(degree + 1) - 1
 // The "flops" counter scripts/bench reads: the mean of fitted_flops over the samples xs of a
 // float curve, left out where a segment they fall in has no fit. (scripts/bench gives the rows
 // of samples in no order no share of the peak: their time goes to the grouping.)
-void count_fitted_flops(benchmark::State& state, const QuatCurve<float>& curve, const std::vector<float>& xs) {
+// The same for an evenly spaced sample (QuatCurve::sample_batched_uniform, poly_uniform_span):
+// t is its lane's index plus the vector's 1 and one FMA 2 — no clamp and no x − x_begin.
+int fitted_uniform_flops(int degree) { return 3 + (detail::estrin_levels(degree + 1) - 1) + 8 * degree; }
+
+void count_fitted_flops(benchmark::State& state, const QuatCurve<float>& curve, const std::vector<float>& xs,
+                        int (*flops)(int) = fitted_flops) {
   double total = 0;
   const std::size_t last = curve.segment_count() - 1;
   for (float x : xs) {
@@ -429,7 +434,7 @@ void count_fitted_flops(benchmark::State& state, const QuatCurve<float>& curve, 
     while (k < last && x > curve.segment_span(k).second) ++k;
     const int degree = curve.batched_polynomial_degree(k);
     if (degree == 0) return;
-    total += fitted_flops(degree);
+    total += flops(degree);
   }
   state.counters["flops"] = total / double(xs.size());
 }
@@ -448,6 +453,19 @@ void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode, bool s
   });
   if (batched && fit) count_fitted_flops(state, curve, xs);
 }
+// The same samples as evenly spaced ones, x_i = 28·i/4096: sample_batched_uniform(0, 28·4095/4096).
+void cubic_uniform(benchmark::State& state) {
+  CubicData& d = cubic_data();
+  QuatCurveOptions<float> o;
+  o.spline.scheme = SplineScheme::kCatmullRom;
+  const QuatCurve<float> curve(d.keys, o);
+  const float end = d.xs.back();
+  run_batch(state, kN, [&] {
+    curve.sample_batched_uniform(0.0f, end, d.out);
+    benchmark::DoNotOptimize(d.out.data());
+  });
+  count_fitted_flops(state, curve, d.xs, fitted_uniform_flops);
+}
 void cubic_batched_exact(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact); }
 void cubic_pyramid_exact(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact, false, cubic_data(), false); }
 void cubic_pyramid_fast(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kFast, false, cubic_data(), false); }
@@ -455,6 +473,7 @@ void cubic_scalar(benchmark::State& s) { cubic_quatviz(s, false, SlerpMode::kExa
 // quatviz_exact: the curve's fitted segment polynomials (the default); quatviz_pyramid and
 // quatviz_pyramid_fast: the same curve built without them, through the fused pyramid kernel.
 BENCHMARK(cubic_batched_exact)->Name("cubic/float/quatviz_exact");
+BENCHMARK(cubic_uniform)->Name("cubic/float/quatviz_uniform");
 BENCHMARK(cubic_pyramid_exact)->Name("cubic/float/quatviz_pyramid");
 BENCHMARK(cubic_pyramid_fast)->Name("cubic/float/quatviz_pyramid_fast");
 BENCHMARK(cubic_scalar)->Name("cubic/float/quatviz_per_sample");

@@ -202,6 +202,15 @@ bool detail::sample_poly_segment(const PolySegmentConstants<float>& seg, const f
   return with_active_isa([&](auto entry) { return entry.poly(seg, x, out, n, fallback); });
 }
 
+void detail::sample_poly_uniform(const PolySegmentConstants<float>& seg, float t0, float dt, float* out, std::size_t n) {
+  if (seg.degree < 3 || seg.degree > kPolyMaxDegree)
+    throw Error("sample_poly_uniform: no fit (degree " + std::to_string(seg.degree) + ", not 3 to " +
+                std::to_string(kPolyMaxDegree) + ")");
+  if (n >= (std::size_t(1) << 24))
+    throw Error("sample_poly_uniform: " + std::to_string(n) + " samples in one call, more than 2^24 - 1");
+  with_active_isa([&](auto entry) { entry.poly_uniform(seg, t0, dt, out, n); });
+}
+
 std::size_t detail::sample_poly_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,
                                       const float* x, float* out, std::size_t n, std::size_t min_run) {
   return with_active_isa([&](auto entry) { return entry.poly_sweep(segments, k, x, out, n, min_run); });

@@ -483,16 +483,16 @@ QV_SIMD_INLINE typename S::V poly_t(const detail::PolySegmentConstants<typename 
                 S::set1(T(1)));
 }
 
+// The four components at t (B vectors of t ∈ [−1, 1]), by Estrin's scheme.
 template <class S, int D, int B>
-QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
-                                 Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
+QV_SIMD_INLINE void poly_vectors_at(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&t)[B],
+                                    Lanes4<S> (&result)[B]) {
   using V = typename S::V;
   constexpr int kLevels = detail::estrin_levels(D + 1);
   V powers[B][kLevels];
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) {
-    powers[v][0] = poly_t<S>(g, xin[v]);
-    fallback[v] = 0;
+    powers[v][0] = t[v];
 #pragma GCC unroll 8
     for (int l = 1; l < kLevels; ++l) powers[v][l] = powers[v][l - 1] * powers[v][l - 1];
   }
@@ -507,6 +507,15 @@ QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::
   }
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) result[v] = {p[0][v], p[1][v], p[2][v], p[3][v]};
+}
+
+template <class S, int D, int B>
+QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
+                                 Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
+  typename S::V t[B];
+#pragma GCC unroll 8
+  for (int v = 0; v < B; ++v) t[v] = poly_t<S>(g, xin[v]), fallback[v] = 0;
+  poly_vectors_at<S, D, B>(g, t, result);
 }
 
 template <class S, int D>
@@ -534,6 +543,64 @@ __attribute__((noinline)) void poly_span_any(const detail::PolySegmentConstants<
     case 9: return poly_span<S, 9>(g, xs, out, n);
     case 10: return poly_span<S, 10>(g, xs, out, n);
     default: return poly_span<S, 11>(g, xs, out, n);
+  }
+}
+
+// The fitted segment at evenly spaced parameters t_j = t0 + j·dt, j = 0 … n, into out (no
+// parameters to load, no clamp, no marks: sample_poly_uniform's caller keeps every t_j within
+// the segment). Each vector's t is one fused multiply-add of its lanes' j (exact in T below
+// 2^24: the caller's runs are shorter) with dt and t0 — lane j in the order of S::load, so the
+// stores' transposes put it at element j. B vectors a step, then single vectors, the last one
+// ending at n and overlapping samples already done, as segment_span does.
+template <class S, int D>
+QV_SIMD_INLINE void poly_uniform_span(const detail::PolySegmentConstants<typename S::T>& g, typename S::T t0,
+                                      typename S::T dt, typename S::T* out, std::size_t n) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr std::size_t L = S::kLanes;
+  constexpr int B = 2;
+  // From memory the stores have not just written (a vector load of scalar stores stalls).
+  alignas(64) static constexpr T kIota[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  static_assert(L <= 16);
+  const V lane = S::load(kIota), vdt = S::set1(dt), vt0 = S::set1(t0);
+  auto step = [&]<int W>(std::integral_constant<int, W>, std::size_t at, T* to) __attribute__((always_inline)) {
+    V t[W];
+    Lanes4<S> q[W];
+#pragma GCC unroll 8
+    for (int v = 0; v < W; ++v) t[v] = S::fma(lane + S::set1(T(at + v * L)), vdt, vt0);
+    poly_vectors_at<S, D, W>(g, t, q);
+#pragma GCC unroll 8
+    for (int v = 0; v < W; ++v) store_lanes4<S>(to + 4 * (v * L), q[v]);
+  };
+  std::size_t i = 0;
+  for (; i + B * L <= n; i += B * L) step(std::integral_constant<int, B>{}, i, out + 4 * i);
+  if (n >= L) {
+    for (; i + L <= n; i += L) step(std::integral_constant<int, 1>{}, i, out + 4 * i);
+    if (i < n) step(std::integral_constant<int, 1>{}, n - L, out + 4 * (n - L));
+    return;
+  }
+  if (n == 0) return;
+  alignas(64) T padded[4 * L];
+  step(std::integral_constant<int, 1>{}, 0, padded);
+  for (std::size_t j = 0; j < 4 * n; ++j) out[j] = padded[j];
+}
+
+// poly_uniform_span at the segment's own degree (one copy of the nine, as poly_span_any).
+template <class S>
+__attribute__((noinline)) void poly_uniform_any(const detail::PolySegmentConstants<typename S::T>& g,
+                                                typename S::T t0, typename S::T dt, typename S::T* out,
+                                                std::size_t n) {
+  static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
+  switch (g.degree) {
+    case 3: return poly_uniform_span<S, 3>(g, t0, dt, out, n);
+    case 4: return poly_uniform_span<S, 4>(g, t0, dt, out, n);
+    case 5: return poly_uniform_span<S, 5>(g, t0, dt, out, n);
+    case 6: return poly_uniform_span<S, 6>(g, t0, dt, out, n);
+    case 7: return poly_uniform_span<S, 7>(g, t0, dt, out, n);
+    case 8: return poly_uniform_span<S, 8>(g, t0, dt, out, n);
+    case 9: return poly_uniform_span<S, 9>(g, t0, dt, out, n);
+    case 10: return poly_uniform_span<S, 10>(g, t0, dt, out, n);
+    default: return poly_uniform_span<S, 11>(g, t0, dt, out, n);
   }
 }
 
@@ -753,6 +820,10 @@ struct Entry {
   static std::size_t poly_sweep(std::span<const detail::PolySegmentConstants<float>> segments, std::size_t& k,
                                 const float* x, float* out, std::size_t n, std::size_t min_run) {
     return poly_sweep_runs<F>(segments, k, x, out, n, min_run);
+  }
+  static void poly_uniform(const detail::PolySegmentConstants<float>& g, float t0, float dt, float* out,
+                           std::size_t n) {
+    poly_uniform_any<F>(g, t0, dt, out, n);
   }
   static std::size_t run_length(const float* x, std::size_t n, float lo, float hi) {
     return run_length_within<F>(x, n, lo, hi);

@@ -797,6 +797,110 @@ void QuatCurve<T>::sample_uniform(std::span<Quat<T>> out) const {
 
 
 template <class T>
+void QuatCurve<T>::sample_batched_uniform(T begin, T end, std::span<Quat<T>> out, SlerpMode mode) const {
+  if (!std::isfinite(begin) || !std::isfinite(end))
+    throw Error("QuatCurve::sample_batched_uniform: the range [" + std::to_string(begin) + ", " + std::to_string(end) +
+                "] is not finite");
+  const std::size_t n = out.size();
+  if (n == 0) return;
+  // x_i in double, as documented (a float curve's fitted runs take t from it without rounding
+  // x to float); h, the step, only for the fitted runs' t and for estimates.
+  const double a = double(begin), width = double(end) - a, h = n > 1 ? width / double(n - 1) : 0.0;
+  auto x_at = [&](std::size_t i) { return n == 1 ? a : i + 1 == n ? double(end) : a + width * double(i) / double(n - 1); };
+  // Samples i0 … i1 through sample_batched, their parameters rounded to T.
+  auto through_parameters = [&](std::size_t i0, std::size_t i1) {
+    constexpr std::size_t kBlock = 512;
+    T xs[kBlock];
+    for (std::size_t s = i0; s < i1; s += kBlock) {
+      const std::size_t m = std::min(kBlock, i1 - s);
+      for (std::size_t j = 0; j < m; ++j) xs[j] = T(x_at(s + j));
+      sample_batched(std::span<const T>(xs, m), out.subspan(s, m), mode);
+    }
+  };
+  if constexpr (!std::is_same_v<T, float>) {
+    through_parameters(0, n);
+  } else {
+    if (poly_.empty()) return through_parameters(0, n);
+    // The runs are found with a + h·i, without x_at's division: at most an ulp from x_i, which
+    // can only move a sample at a joint into the neighbouring segment (either one's value there)
+    // or one at a domain end onto the path by parameters (the same value).
+    auto x_near = [&](std::size_t i) { return a + h * double(i); };
+    const double lo = domain_begin(), hi = domain_end();
+    auto inside_domain = [&](std::size_t i) {
+      const double x = x_near(i);
+      return x >= lo && x <= hi;
+    };
+    // Below 2^24 samples a call (the kernel's j is exact in float); shorter calls also keep
+    // t0 + j·dt near the double value it stands for.
+    constexpr std::size_t kRunChunk = std::size_t(1) << 16;
+    const double inv_h = h != 0.0 ? 1.0 / h : 0.0;
+    auto within = [&](std::size_t s, double v) {
+      const auto [x0, x1] = segment_span(s);
+      return v >= double(x0) && v <= double(x1);
+    };
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < n;) {
+      if (!inside_domain(i)) {
+        // x_i is monotonic: the samples outside the domain are a prefix or a suffix.
+        std::size_t j = i + 1;
+        while (j < n && !inside_domain(j)) ++j;
+        through_parameters(i, j);
+        i = j;
+        continue;
+      }
+      const double x = x_near(i);
+      // The run's segment: the last one's neighbour in a sweep, else by look-up (where the float
+      // look-up lands in the neighbour of a sample next to a joint, the neighbour).
+      if (!within(k, x)) {
+        if (k + 1 < poly_.size() && within(k + 1, x)) {
+          ++k;
+        } else if (k > 0 && within(k - 1, x)) {
+          --k;
+        } else {
+          k = with_spline([&](const auto& s) { return s.locate(T(x)).segment; });
+          if (!within(k, x) && k + 1 < poly_.size() && within(k + 1, x)) ++k;
+          if (!within(k, x) && k > 0 && within(k - 1, x)) --k;
+        }
+      }
+      if (!within(k, x)) {
+        through_parameters(i, i + 1);
+        ++i;
+        continue;
+      }
+      // The run's last sample: estimated from the span's far end, then moved onto it.
+      const auto [x0, x1] = segment_span(k);
+      const double span_lo = x0, span_hi = x1;
+      auto in_span = [&](std::size_t at) {
+        const double v = x_near(at);
+        return v >= span_lo && v <= span_hi;
+      };
+      std::size_t j = n - 1;
+      if (h != 0.0) {
+        const double steps = ((h > 0 ? span_hi : span_lo) - x) * inv_h;
+        j = steps < double(n - 1 - i) ? i + std::size_t(std::max(steps, 0.0)) : n - 1;
+        // The estimate is the last sample or the one before it, either about as often: one
+        // step by select (a branch there would be mispredicted at every other run), then loops
+        // for the rest (for rounding far from the usual).
+        j += std::size_t((j + 1 < n) & in_span(j + 1));
+        while (j + 1 < n && in_span(j + 1)) ++j;
+        while (j > i && !in_span(j)) --j;
+      }
+      if (batched_polynomial_degree(k) == 0) {
+        through_parameters(i, j + 1);
+      } else {
+        const detail::PolySegmentConstants<float>& g = poly_[k];
+        for (std::size_t s = i; s <= j; s += kRunChunk) {
+          const std::size_t m = std::min(kRunChunk, j + 1 - s);
+          const double t0 = (x_near(s) - double(g.x_begin)) * double(g.scale) - 1.0;
+          detail::sample_poly_uniform(g, float(t0), float(h * double(g.scale)), &out[s].w, m);
+        }
+      }
+      i = j + 1;
+    }
+  }
+}
+
+template <class T>
 QuatCurve<T> make_track(std::span<const Key<T>> keys, QuatCurveOptions<T> options, OutsideRange outside) {
   std::vector<T> times;
   std::vector<Quat<T>> qs;

@@ -297,6 +297,51 @@ TEST(BatchPoly, FittedSegmentKernelIsThePolynomialAndMarksWhatLiesOutside) {
   EXPECT_THROW(detail::sample_poly_segment(g, many.data(), many_out.data(), many.size(), many_marks.data()), Error);
 }
 
+// The evenly spaced kernel: at t_j = t0 + j·dt, the polynomial (against Horner's rule in
+// double at the same t_j, within the rounding of t_j — one fused multiply-add — and of the
+// evaluation), for every degree and call length on every instruction set, ascending and
+// descending, nothing written past n; a segment with no fit, or 2^24 samples, is an error.
+TEST(BatchPoly, UniformKernelIsThePolynomialAtEvenlySpacedParameters) {
+  std::mt19937_64 rng(215);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int degree = 3; degree <= detail::kPolyMaxDegree; ++degree) {
+    detail::PolySegmentConstants<float> g;
+    g.degree = degree;
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k <= degree; ++k) g.coef[i][k] = float(u(rng) / ((k + 1) * (k + 1)));
+    SCOPED_TRACE("degree " + std::to_string(degree));
+    for_each_batch_isa([&] {
+      for (std::size_t n : {0, 1, 2, 7, 15, 16, 17, 31, 32, 33, 47, 64, 146, 1000}) {
+        for (bool down : {false, true}) {
+          const float t0 = down ? 1.0f : -1.0f, dt = n > 1 ? (down ? -2.0f : 2.0f) / float(n - 1) : 0.0f;
+          std::vector<float> out(4 * n + 8, 7.0f);
+          detail::sample_poly_uniform(g, t0, dt, out.data(), n);
+          for (std::size_t j = 0; j < n; ++j) {
+            const double t = double(t0) + double(j) * double(dt);
+            for (int c = 0; c < 4; ++c) {
+              double want = g.coef[c][degree], slope = 0, size = 0;
+              for (int k = degree; k-- > 0;) slope = slope * t + want, want = want * t + g.coef[c][k];
+              for (int k = 0; k <= degree; ++k) size += std::abs(g.coef[c][k]);
+              // t_j rounds once (half an ulp of 1), then the evaluation as in the segment kernel.
+              const double bound = 6e-8 * std::abs(slope) + 2.4e-7 * (degree + 1) * size;
+              EXPECT_NEAR(out[4 * j + std::size_t(c)], want, bound)
+                  << "n " << n << " j " << j << " component " << c << (down ? " descending" : "");
+            }
+          }
+          for (std::size_t j = 4 * n; j < out.size(); ++j) EXPECT_EQ(out[j], 7.0f) << "n " << n;
+        }
+      }
+    });
+  }
+  detail::PolySegmentConstants<float> unusable;
+  float out[4];
+  EXPECT_THROW(detail::sample_poly_uniform(unusable, -1.0f, 0.5f, out, 1), Error);
+  detail::PolySegmentConstants<float> g;
+  g.degree = 3;
+  // Refused before anything is written (out is one quaternion).
+  EXPECT_THROW(detail::sample_poly_uniform(g, -1.0f, 0.0f, out, std::size_t(1) << 24), Error);
+}
+
 // The sorted sweep over fitted segments: four segments [0, 2], [2, 4], [4, 6], [6, 8], the
 // first and last open past the curve's clamped ends, the third without a fit. Ascending and
 // descending runs give what the per-segment kernel gives (the same arithmetic: bit for bit);

@@ -561,6 +561,59 @@ TEST(QuatCurve, BatchedSamplingOfLongArcsOverUnevenKnots) {
   }
 }
 
+// The batched-sampling tests' curves: a family, its ends, space, timing and outside policy.
+struct BatchCurveCase {
+  SplineScheme scheme;
+  SplineEnds ends;
+  CurveSpace space;
+  bool timed;
+  OutsideRange outside;
+};
+const BatchCurveCase kBatchCurveCases[] = {
+    {SplineScheme::kCatmullRom, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kClamp},
+    {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, CurveSpace::kSphere, true, OutsideRange::kExtrapolate},
+    {SplineScheme::kBSpline, SplineEnds::kClosed, CurveSpace::kSphere, false, OutsideRange::kClamp},
+    {SplineScheme::kBezier, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kExtrapolate},
+    {SplineScheme::kKochanekBartels, SplineEnds::kOpen, CurveSpace::kSphere, true, OutsideRange::kClamp},
+    {SplineScheme::kCatmullRom, SplineEnds::kOpen, CurveSpace::kExpMap, false, OutsideRange::kClamp},
+    {SplineScheme::kBSpline, SplineEnds::kOpen, CurveSpace::kExpMap, true, OutsideRange::kExtrapolate},
+    {SplineScheme::kBezier, SplineEnds::kOpen, CurveSpace::kExpMap, false, OutsideRange::kClamp},
+    {SplineScheme::kSlerp, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kClamp},
+    {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, CurveSpace::kExpMapBase, false, OutsideRange::kExtrapolate},
+    {SplineScheme::kBSpline, SplineEnds::kClosed, CurveSpace::kExpMapBase, true, OutsideRange::kClamp}};
+
+// A case's curve on float keys and times (fitted and not), and in double on the same values
+// (the reference).
+struct BatchCurves {
+  QuatCurve<double> dcurve;
+  QuatCurve<float> fitted, unfitted;
+};
+BatchCurves batch_curves(const BatchCurveCase& c, const std::vector<Quatf>& fkeys, const std::vector<float>& ftimes) {
+  const std::vector<Quatd> keys = widened(fkeys);
+  const std::vector<double> times(ftimes.begin(), ftimes.end());
+  QuatCurveOptions<double> od = options(c.scheme, c.space, c.ends);
+  od.outside = c.outside;
+  od.spline.period = 7.5;
+  QuatCurveOptions<float> of;
+  of.spline.scheme = c.scheme;
+  of.spline.ends = c.ends;
+  of.spline.period = 7.5f;
+  of.space = c.space;
+  of.outside = c.outside;
+  QuatCurveOptions<float> unfit = of;
+  unfit.fit_batched_polynomials = false;
+  auto float_times = c.timed ? std::span<const float>(ftimes) : std::span<const float>();
+  return {QuatCurve<double>(keys, od, c.timed ? std::span<const double>(times) : std::span<const double>()),
+          QuatCurve<float>(fkeys, of, float_times), QuatCurve<float>(fkeys, unfit, float_times)};
+}
+
+// Float keys 0.9 rad apart, and times from t = 2 so that the segments' parameters are not small.
+std::vector<float> batch_times(std::size_t n) {
+  std::vector<float> t;
+  for (std::size_t i = 0; i < n; ++i) t.push_back(2.0f + 0.5f * float(i) + 0.2f * float(i % 3));
+  return t;
+}
+
 // Every path of sample_batched — the fitted polynomials of float curves (and, with the fits
 // off, the fused sphere kernel, the fused expmap and expmap-base kernels), the six-batch path
 // for scattered samples, extrapolated samples sent to evaluate() — on every instruction set, against evaluate() in the same precision: float within 1e-6 rad in
@@ -568,47 +621,12 @@ TEST(QuatCurve, BatchedSamplingOfLongArcsOverUnevenKnots) {
 // unit norm within 1e-6. Timed keys start at t = 2 so that the segments' parameters are not
 // small numbers.
 TEST(QuatCurve, BatchedSamplingHoldsItsBoundsOnEveryPath) {
-  // Float keys and times, and the same values in double for the reference.
   const std::vector<Quatf> fkeys = walk_float(13, 0.9, 141);
-  std::vector<float> ftimes;
-  for (std::size_t i = 0; i < fkeys.size(); ++i) ftimes.push_back(2.0f + 0.5f * float(i) + 0.2f * float(i % 3));
-  const std::vector<Quatd> keys = widened(fkeys);
-  const std::vector<double> times(ftimes.begin(), ftimes.end());
-  struct BatchCase {
-    SplineScheme scheme;
-    SplineEnds ends;
-    CurveSpace space;
-    bool timed;
-    OutsideRange outside;
-  };
-  const BatchCase cases[] = {
-      {SplineScheme::kCatmullRom, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kClamp},
-      {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, CurveSpace::kSphere, true, OutsideRange::kExtrapolate},
-      {SplineScheme::kBSpline, SplineEnds::kClosed, CurveSpace::kSphere, false, OutsideRange::kClamp},
-      {SplineScheme::kBezier, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kExtrapolate},
-      {SplineScheme::kKochanekBartels, SplineEnds::kOpen, CurveSpace::kSphere, true, OutsideRange::kClamp},
-      {SplineScheme::kCatmullRom, SplineEnds::kOpen, CurveSpace::kExpMap, false, OutsideRange::kClamp},
-      {SplineScheme::kBSpline, SplineEnds::kOpen, CurveSpace::kExpMap, true, OutsideRange::kExtrapolate},
-      {SplineScheme::kBezier, SplineEnds::kOpen, CurveSpace::kExpMap, false, OutsideRange::kClamp},
-      {SplineScheme::kSlerp, SplineEnds::kOpen, CurveSpace::kSphere, false, OutsideRange::kClamp},
-      {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, CurveSpace::kExpMapBase, false, OutsideRange::kExtrapolate},
-      {SplineScheme::kBSpline, SplineEnds::kClosed, CurveSpace::kExpMapBase, true, OutsideRange::kClamp}};
+  const std::vector<float> ftimes = batch_times(fkeys.size());
   std::mt19937_64 rng(142);
-  for (const BatchCase& c : cases) {
+  for (const BatchCurveCase& c : kBatchCurveCases) {
     SCOPED_TRACE(std::string(to_string(c.scheme)) + " " + std::string(to_string(c.space)) + (c.timed ? " timed" : ""));
-    QuatCurveOptions<double> od = options(c.scheme, c.space, c.ends);
-    od.outside = c.outside;
-    od.spline.period = 7.5;
-    QuatCurveOptions<float> of;
-    of.spline.scheme = c.scheme;
-    of.spline.ends = c.ends;
-    of.spline.period = 7.5f;
-    of.space = c.space;
-    of.outside = c.outside;
-    const QuatCurve<double> dcurve(keys, od, c.timed ? std::span<const double>(times) : std::span<const double>());
-    const QuatCurve<float> fitted(fkeys, of, c.timed ? std::span<const float>(ftimes) : std::span<const float>());
-    of.fit_batched_polynomials = false;
-    const QuatCurve<float> unfitted(fkeys, of, c.timed ? std::span<const float>(ftimes) : std::span<const float>());
+    const auto [dcurve, fitted, unfitted] = batch_curves(c, fkeys, ftimes);
     // Sorted samples (long runs: the fused kernels), a margin outside the domain, then a
     // shuffled copy (runs of one, about a hundred a segment: grouped by segment into the fused
     // kernels); in calls of their own a few shuffled samples (a handful a segment), and shuffled
@@ -657,6 +675,75 @@ TEST(QuatCurve, BatchedSamplingHoldsItsBoundsOnEveryPath) {
       });
     }
   }
+}
+
+// Evenly spaced batched sampling: sample i is the curve at x_i = begin + (end − begin)·i/(N − 1)
+// (within 1e-6 rad of the double curve on the same keys there, float; 1e-13, double — plus,
+// where a sample's parameter is rounded to float first, what that rounding moves the curve),
+// and outside the domain what evaluate() gives at the rounded parameter (the outside policy):
+// for every family and space, fitted or not, timed or not, over the whole domain, past both
+// ends, backwards, within one segment, sparser than the segments, at one point, on every
+// instruction set. Ranges that are not finite are errors.
+TEST(QuatCurve, BatchedUniformSamplingIsTheCurveAtEvenlySpacedParameters) {
+  const std::vector<Quatf> fkeys = walk_float(13, 0.9, 147);
+  const std::vector<float> ftimes = batch_times(fkeys.size());
+  for (const BatchCurveCase& c : kBatchCurveCases) {
+    SCOPED_TRACE(std::string(to_string(c.scheme)) + " " + std::string(to_string(c.space)) + (c.timed ? " timed" : ""));
+    const auto [dcurve, fitted, unfitted] = batch_curves(c, fkeys, ftimes);
+    const double a = dcurve.domain_begin(), b = dcurve.domain_end(), w = b - a;
+    struct Range {
+      double begin, end;
+      std::size_t n;
+    };
+    const Range ranges[] = {{a, b, 4097},
+                            {a - 0.1 * w, b + 0.1 * w, 3001},
+                            {b, a, 2000},
+                            {a + 0.31 * w, a + 0.36 * w, 500},
+                            {a, b, 7},
+                            {a + 0.5 * w, a + 0.5 * w, 40},
+                            {a + 0.2 * w, b, 1},
+                            {a, b, 2},
+                            {a, b, 0}};
+    for (const Range& r : ranges) {
+      SCOPED_TRACE("[" + std::to_string(r.begin) + ", " + std::to_string(r.end) + "] N " + std::to_string(r.n));
+      const float fb = float(r.begin), fe = float(r.end);
+      auto x_at = [&](std::size_t i) {
+        return r.n == 1 ? double(fb) : i + 1 == r.n ? double(fe) : double(fb) + (double(fe) - double(fb)) * double(i) / double(r.n - 1);
+      };
+      std::vector<Quatd> dout(r.n);
+      dcurve.sample_batched_uniform(double(fb), double(fe), dout);
+      for (std::size_t i = 0; i < r.n; ++i) ASSERT_LE(rotation_angle(dout[i], dcurve(x_at(i))), 1e-13) << "double, i " << i;
+      for (const QuatCurve<float>* fc : {&fitted, &unfitted}) {
+        SCOPED_TRACE(fc == &fitted ? "fitted" : "not fitted");
+        test::for_each_batch_isa([&] {
+          for (SlerpMode mode : {SlerpMode::kExact, SlerpMode::kFast}) {
+            std::vector<Quatf> out(r.n);
+            fc->sample_batched_uniform(fb, fe, out, mode);
+            const double bound = mode == SlerpMode::kExact || fc == &fitted ? 1e-6 : 2e-5;
+            for (std::size_t i = 0; i < r.n; ++i) {
+              const double x = x_at(i);
+              const float xf = float(x);
+              const Quatd got = quat_cast<double>(out[i]);
+              ASSERT_NEAR(norm(got), 1.0, bound) << "i " << i;
+              if (x >= a && x <= b) {
+                const Quatd truth = dcurve(x);
+                const double rounding = rotation_angle(truth, dcurve(double(xf)));
+                ASSERT_LE(rotation_angle(got, truth), bound + rounding) << "i " << i << " x " << x;
+              } else {
+                ASSERT_LE(rotation_angle(got, quat_cast<double>((*fc)(xf))), bound) << "outside, i " << i << " x " << x;
+              }
+            }
+          }
+        });
+      }
+    }
+  }
+  const QuatCurve<float> curve(fkeys, float_options(SplineScheme::kCatmullRom, CurveSpace::kSphere));
+  std::vector<Quatf> out(10, Quatf{7.0f, 7.0f, 7.0f, 7.0f});
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(curve.sample_batched_uniform(nan, 1.0f, out), Error);
+  EXPECT_THROW(curve.sample_batched_uniform(0.0f, inf, out), Error);
+  for (const Quatf& q : out) EXPECT_EQ(q.w, 7.0f);  // nothing written
 }
 
 }  // namespace

@@ -159,6 +159,13 @@ struct PolySegmentConstants {
 bool sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
                          std::uint64_t* fallback);
 
+/// out (n quaternions as 4 scalars each) = the fitted segment at t_j = t0 + j·dt, j = 0 … n
+/// (evenly spaced samples: QuatCurve::sample_batched_uniform). Preconditions: every t_j lies in
+/// [−1, 1] up to rounding (no clamp, no marks: the caller has found the samples inside the
+/// segment), n < 2^24 (j is exact in float), and the segment has a fit (qv::Error otherwise).
+/// t_j is one fused multiply-add of j, dt and t0, within an ulp of t0 + j·dt.
+void sample_poly_uniform(const PolySegmentConstants<float>& seg, float t0, float dt, float* out, std::size_t n);
+
 /// Samples x[0 … n) into out (n quaternions as 4 scalars each) through the fitted polynomials
 /// of a float curve's segments while they come in runs: from segment k (the caller's guess for
 /// x[0]), the leading samples within its [run_lo, run_hi] are one run; after it the next sample

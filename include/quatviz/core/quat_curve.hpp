@@ -141,6 +141,18 @@ class QuatCurve {
   /// kernel's own float arithmetic); a sample of a fitted segment is then 4·degree fused
   /// multiply-adds, in either mode. Segments no fit reaches keep their construction's kernel.
   void sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
+  /// out.size() evenly spaced samples through the batched kernels: sample i at the parameter
+  /// x_i = begin + (end − begin)·i/(N − 1) (N = 1: begin; begin > end sweeps backwards), with
+  /// the values and accuracy of sample_batched there. Requires finite begin and end (qv::Error
+  /// otherwise); samples outside the domain follow the curve's outside-range policy. On a float
+  /// curve's fitted segments no parameter is read, searched for or checked: each segment's run
+  /// of samples is found from its span by arithmetic (checked at its two ends against x_i in
+  /// double), and each sample's t is one fused multiply-add of its index within the run, so a
+  /// sample costs the polynomials' 4·degree fused multiply-adds and little else (the fixed-rate
+  /// case: rendering a curve every frame, exporting a track at a frame rate). Elsewhere (double
+  /// curves, no fit, outside the domain) the samples' parameters, rounded to T, go through
+  /// sample_batched in blocks.
+  void sample_batched_uniform(T begin, T end, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
   /// The degree of segment k's fitted polynomials for sample_batched, 0 where it has none.
   int batched_polynomial_degree(std::size_t k) const noexcept {
     return k < poly_.size() ? poly_[k].degree : 0;
