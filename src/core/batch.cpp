@@ -202,13 +202,14 @@ bool detail::sample_poly_segment(const PolySegmentConstants<float>& seg, const f
   return with_active_isa([&](auto entry) { return entry.poly(seg, x, out, n, fallback); });
 }
 
-void detail::sample_poly_uniform(const PolySegmentConstants<float>& seg, float t0, float dt, float* out, std::size_t n) {
-  if (seg.degree < 3 || seg.degree > kPolyMaxDegree)
-    throw Error("sample_poly_uniform: no fit (degree " + std::to_string(seg.degree) + ", not 3 to " +
-                std::to_string(kPolyMaxDegree) + ")");
-  if (n >= (std::size_t(1) << 24))
-    throw Error("sample_poly_uniform: " + std::to_string(n) + " samples in one call, more than 2^24 - 1");
-  with_active_isa([&](auto entry) { entry.poly_uniform(seg, t0, dt, out, n); });
+std::size_t detail::sample_poly_uniform_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,
+                                              double a, double h, std::size_t first, std::size_t last, float* out) {
+  if (!(h != 0.0) || !std::isfinite(a) || !std::isfinite(h))
+    throw Error("sample_poly_uniform_sweep: the samples' start " + std::to_string(a) + " and step " + std::to_string(h) +
+                " must be finite, the step nonzero");
+  if (k >= segments.size())
+    throw Error("sample_poly_uniform_sweep: segment " + std::to_string(k) + " of " + std::to_string(segments.size()));
+  return with_active_isa([&](auto entry) { return entry.poly_uniform_sweep(segments, k, a, h, first, last, out); });
 }
 
 std::size_t detail::sample_poly_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,

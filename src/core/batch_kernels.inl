@@ -585,23 +585,56 @@ QV_SIMD_INLINE void poly_uniform_span(const detail::PolySegmentConstants<typenam
   for (std::size_t j = 0; j < 4 * n; ++j) out[j] = padded[j];
 }
 
-// poly_uniform_span at the segment's own degree (one copy of the nine, as poly_span_any).
+// The evenly spaced sweep of sample_poly_uniform_sweep (batch.hpp): each segment's run through
+// poly_uniform_span at its own degree. The next run's bounds and t are worked out before this
+// run's vectors (scalar work the vector loop hides), so that they are ready when its loop
+// exits. Runs longer than 2^16 go in pieces (the kernel's index is exact in T below 2^24, and
+// t0 + j·dt stays near the double value).
 template <class S>
-__attribute__((noinline)) void poly_uniform_any(const detail::PolySegmentConstants<typename S::T>& g,
-                                                typename S::T t0, typename S::T dt, typename S::T* out,
-                                                std::size_t n) {
+__attribute__((noinline)) std::size_t poly_uniform_sweep_runs(
+    std::span<const detail::PolySegmentConstants<typename S::T>> segments, std::size_t& k, double a, double h,
+    std::size_t first, std::size_t last, typename S::T* out) {
+  using T = typename S::T;
   static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
-  switch (g.degree) {
-    case 3: return poly_uniform_span<S, 3>(g, t0, dt, out, n);
-    case 4: return poly_uniform_span<S, 4>(g, t0, dt, out, n);
-    case 5: return poly_uniform_span<S, 5>(g, t0, dt, out, n);
-    case 6: return poly_uniform_span<S, 6>(g, t0, dt, out, n);
-    case 7: return poly_uniform_span<S, 7>(g, t0, dt, out, n);
-    case 8: return poly_uniform_span<S, 8>(g, t0, dt, out, n);
-    case 9: return poly_uniform_span<S, 9>(g, t0, dt, out, n);
-    case 10: return poly_uniform_span<S, 10>(g, t0, dt, out, n);
-    default: return poly_uniform_span<S, 11>(g, t0, dt, out, n);
+  constexpr std::size_t kRunChunk = std::size_t(1) << 16;
+  struct Run {
+    std::size_t segment, begin, end;  // samples begin … end − 1
+    T t0, dt;
+    int degree;
+  };
+  auto run_at = [&](std::size_t s, std::size_t i) {
+    const detail::PolySegmentConstants<T>& g = segments[s];
+    const std::size_t j = detail::uniform_run_end(segments, s, a, h, i, last);
+    return Run{s, i, std::min(j, i + kRunChunk), T((a + h * double(i) - double(g.x_begin)) * double(g.scale) - 1.0),
+               T(h * double(g.scale)), g.degree};
+  };
+  Run run = run_at(k, first);
+  while (run.begin < last) {
+    if (run.degree == 0 && run.end > run.begin) break;
+    // The next run: the rest of this segment's, or the next segment's.
+    const bool segment_done = run.end == detail::uniform_run_end(segments, run.segment, a, h, run.begin, last);
+    const std::size_t next_segment = !segment_done ? run.segment : h > 0 ? run.segment + 1 : run.segment - 1;
+    const Run next = run.end < last ? run_at(next_segment, run.end) : Run{run.segment, last, last, T(0), T(0), 0};
+    T* to = out + 4 * run.begin;
+    const std::size_t m = run.end - run.begin;
+    switch (run.degree) {
+      case 0: break;  // no samples here (a segment with no fit the samples pass by)
+      case 3: poly_uniform_span<S, 3>(segments[run.segment], run.t0, run.dt, to, m); break;
+      case 4: poly_uniform_span<S, 4>(segments[run.segment], run.t0, run.dt, to, m); break;
+      case 5: poly_uniform_span<S, 5>(segments[run.segment], run.t0, run.dt, to, m); break;
+      case 6: poly_uniform_span<S, 6>(segments[run.segment], run.t0, run.dt, to, m); break;
+      case 7: poly_uniform_span<S, 7>(segments[run.segment], run.t0, run.dt, to, m); break;
+      case 8: poly_uniform_span<S, 8>(segments[run.segment], run.t0, run.dt, to, m); break;
+      case 9: poly_uniform_span<S, 9>(segments[run.segment], run.t0, run.dt, to, m); break;
+      case 10: poly_uniform_span<S, 10>(segments[run.segment], run.t0, run.dt, to, m); break;
+      default: poly_uniform_span<S, 11>(segments[run.segment], run.t0, run.dt, to, m); break;
+    }
+    k = run.segment;
+    if (run.end >= last) return last;
+    run = next;
   }
+  k = run.segment;
+  return run.begin;
 }
 
 // The samples of xs[0 … n) the fitted segment cannot take: a NaN, or t (as poly_vectors takes
@@ -821,9 +854,9 @@ struct Entry {
                                 const float* x, float* out, std::size_t n, std::size_t min_run) {
     return poly_sweep_runs<F>(segments, k, x, out, n, min_run);
   }
-  static void poly_uniform(const detail::PolySegmentConstants<float>& g, float t0, float dt, float* out,
-                           std::size_t n) {
-    poly_uniform_any<F>(g, t0, dt, out, n);
+  static std::size_t poly_uniform_sweep(std::span<const detail::PolySegmentConstants<float>> segments, std::size_t& k,
+                                        double a, double h, std::size_t first, std::size_t last, float* out) {
+    return poly_uniform_sweep_runs<F>(segments, k, a, h, first, last, out);
   }
   static std::size_t run_length(const float* x, std::size_t n, float lo, float hi) {
     return run_length_within<F>(x, n, lo, hi);

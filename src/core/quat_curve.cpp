@@ -215,7 +215,11 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
 
 template <class T>
 detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t k, T x_lo, T x_hi) const {
-  detail::PolySegmentConstants<T> c;
+  // Every segment's run bounds, fitted or not: the evenly spaced sweep finds each segment's
+  // samples from them, a segment with no fit included.
+  detail::PolySegmentConstants<T> unfitted;
+  std::tie(unfitted.run_lo, unfitted.run_hi) = run_bounds(k);
+  detail::PolySegmentConstants<T> c = unfitted;
   const bool sphere_fused = !fused_.empty();
   if (sphere_fused ? !fused_[k].usable : !exp_fused_[k].usable) return c;
   const auto [x0, x1] = segment_span(k);
@@ -301,9 +305,9 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
     std::uint64_t outside[1] = {0};
     if constexpr (std::is_same_v<T, float>) {
       // (No check point lies outside the segment; a mark would be a NaN from the fit itself.)
-      if (detail::sample_poly_segment(c, xc.data(), fitted.data(), kChecks, outside)) return detail::PolySegmentConstants<T>{};
+      if (detail::sample_poly_segment(c, xc.data(), fitted.data(), kChecks, outside)) return unfitted;
     } else {
-      return detail::PolySegmentConstants<T>{};  // float curves only (the constructor's choice)
+      return unfitted;  // float curves only (the constructor's choice)
     }
     bool good = true;
     for (int n = 0; n < kChecks && good; ++n) {
@@ -317,10 +321,9 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
     }
     if (!good) continue;
     c.x_lo = x_lo, c.x_hi = x_hi;
-    std::tie(c.run_lo, c.run_hi) = run_bounds(k);
     return c;
   }
-  return detail::PolySegmentConstants<T>{};
+  return unfitted;
 }
 
 template <class T>
@@ -821,81 +824,44 @@ void QuatCurve<T>::sample_batched_uniform(T begin, T end, std::span<Quat<T>> out
     through_parameters(0, n);
   } else {
     if (poly_.empty()) return through_parameters(0, n);
-    // The runs are found with a + h·i, without x_at's division: at most an ulp from x_i, which
-    // can only move a sample at a joint into the neighbouring segment (either one's value there)
-    // or one at a domain end onto the path by parameters (the same value).
-    auto x_near = [&](std::size_t i) { return a + h * double(i); };
+    // The samples in the domain, first … last − 1, by arithmetic (x_i is monotonic): where the
+    // rounding of an index could go either way, the sample is within about 1e-12 of the
+    // domain's end, where either side gives the same value.
     const double lo = domain_begin(), hi = domain_end();
-    auto inside_domain = [&](std::size_t i) {
-      const double x = x_near(i);
-      return x >= lo && x <= hi;
-    };
-    // Below 2^24 samples a call (the kernel's j is exact in float); shorter calls also keep
-    // t0 + j·dt near the double value it stands for.
-    constexpr std::size_t kRunChunk = std::size_t(1) << 16;
-    const double inv_h = h != 0.0 ? 1.0 / h : 0.0;
-    auto within = [&](std::size_t s, double v) {
-      const auto [x0, x1] = segment_span(s);
-      return v >= double(x0) && v <= double(x1);
-    };
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < n;) {
-      if (!inside_domain(i)) {
-        // x_i is monotonic: the samples outside the domain are a prefix or a suffix.
-        std::size_t j = i + 1;
-        while (j < n && !inside_domain(j)) ++j;
-        through_parameters(i, j);
-        i = j;
-        continue;
-      }
-      const double x = x_near(i);
-      // The run's segment: the last one's neighbour in a sweep, else by look-up (where the float
-      // look-up lands in the neighbour of a sample next to a joint, the neighbour).
-      if (!within(k, x)) {
-        if (k + 1 < poly_.size() && within(k + 1, x)) {
-          ++k;
-        } else if (k > 0 && within(k - 1, x)) {
-          --k;
-        } else {
-          k = with_spline([&](const auto& s) { return s.locate(T(x)).segment; });
-          if (!within(k, x) && k + 1 < poly_.size() && within(k + 1, x)) ++k;
-          if (!within(k, x) && k > 0 && within(k - 1, x)) --k;
-        }
-      }
-      if (!within(k, x)) {
-        through_parameters(i, i + 1);
-        ++i;
-        continue;
-      }
-      // The run's last sample: estimated from the span's far end, then moved onto it.
-      const auto [x0, x1] = segment_span(k);
-      const double span_lo = x0, span_hi = x1;
-      auto in_span = [&](std::size_t at) {
-        const double v = x_near(at);
-        return v >= span_lo && v <= span_hi;
+    std::size_t first = 0, last = n;
+    if (h == 0.0) {
+      if (!(a >= lo && a <= hi)) last = 0;
+    } else {
+      // The samples before x passes `bound`, and those up to it inclusive.
+      auto before = [&](double bound) {
+        const double steps = (bound - a) / h;
+        return steps <= 0.0 ? std::size_t(0) : steps >= double(n) ? n : std::size_t(std::ceil(steps));
       };
-      std::size_t j = n - 1;
-      if (h != 0.0) {
-        const double steps = ((h > 0 ? span_hi : span_lo) - x) * inv_h;
-        j = steps < double(n - 1 - i) ? i + std::size_t(std::max(steps, 0.0)) : n - 1;
-        // The estimate is the last sample or the one before it, either about as often: one
-        // step by select (a branch there would be mispredicted at every other run), then loops
-        // for the rest (for rounding far from the usual).
-        j += std::size_t((j + 1 < n) & in_span(j + 1));
-        while (j + 1 < n && in_span(j + 1)) ++j;
-        while (j > i && !in_span(j)) --j;
-      }
-      if (batched_polynomial_degree(k) == 0) {
-        through_parameters(i, j + 1);
-      } else {
-        const detail::PolySegmentConstants<float>& g = poly_[k];
-        for (std::size_t s = i; s <= j; s += kRunChunk) {
-          const std::size_t m = std::min(kRunChunk, j + 1 - s);
-          const double t0 = (x_near(s) - double(g.x_begin)) * double(g.scale) - 1.0;
-          detail::sample_poly_uniform(g, float(t0), float(h * double(g.scale)), &out[s].w, m);
-        }
-      }
-      i = j + 1;
+      auto through = [&](double bound) {
+        const double steps = (bound - a) / h;
+        return steps < 0.0 ? std::size_t(0) : steps >= double(n - 1) ? n : std::size_t(steps) + 1;
+      };
+      first = before(h > 0 ? lo : hi), last = std::max(first, through(h > 0 ? hi : lo));
+    }
+    through_parameters(0, first);
+    through_parameters(last, n);
+    // All at one point (begin = end): sample_batched takes them as one run.
+    if (h == 0.0) return through_parameters(first, last);
+    if (first == last) return;
+    const double x_first = a + h * double(first);
+    std::size_t k = with_spline([&](const auto& s) { return s.locate(T(x_first)).segment; });
+    // The float look-up can land in the neighbour of a sample next to a joint.
+    const auto [x0, x1] = segment_span(k);
+    if (x_first > double(x1) && k + 1 < poly_.size()) ++k;
+    if (x_first < double(x0) && k > 0) --k;
+    for (std::size_t i = first; i < last;) {
+      i = detail::sample_poly_uniform_sweep(poly_, k, a, h, i, last, &out[0].w);
+      if (i == last) break;
+      // Segment k has no fit: its samples by their parameters.
+      const std::size_t j = detail::uniform_run_end(poly_, k, a, h, i, last);
+      through_parameters(i, j);
+      i = j;
+      if (i < last) k = h > 0 ? k + 1 : k - 1;
     }
   }
 }

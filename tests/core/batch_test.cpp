@@ -297,49 +297,92 @@ TEST(BatchPoly, FittedSegmentKernelIsThePolynomialAndMarksWhatLiesOutside) {
   EXPECT_THROW(detail::sample_poly_segment(g, many.data(), many_out.data(), many.size(), many_marks.data()), Error);
 }
 
-// The evenly spaced kernel: at t_j = t0 + j·dt, the polynomial (against Horner's rule in
-// double at the same t_j, within the rounding of t_j — one fused multiply-add — and of the
-// evaluation), for every degree and call length on every instruction set, ascending and
-// descending, nothing written past n; a segment with no fit, or 2^24 samples, is an error.
-TEST(BatchPoly, UniformKernelIsThePolynomialAtEvenlySpacedParameters) {
+// The evenly spaced sweep over fitted segments [0, 2], [2, 4], …, [8, 10] (t = x − 2s − 1 in
+// segment s, the first and last open past clamped ends, the fourth without a fit): each
+// sample x_i = a + h·i is its segment's polynomial at its t (against Horner's rule in double,
+// within the rounding of t — one fused multiply-add from the run's start, which is rounded to
+// float once — and of the evaluation), ascending and descending, for every degree and number
+// of samples (runs longer than the sweep's pieces of 2^16 too) on every instruction set; the sweep stops at the segment with no fit where it
+// holds samples (passes it where it holds none), says where, and writes nothing of its
+// samples; it goes on from the segment after. A zero or
+// non-finite step, or a segment past the span, is an error.
+TEST(BatchPoly, UniformSweepIsEachSegmentsPolynomialAtEvenlySpacedSamples) {
   std::mt19937_64 rng(215);
   std::uniform_real_distribution<double> u(-1, 1);
+  const float inf = std::numeric_limits<float>::infinity();
   for (int degree = 3; degree <= detail::kPolyMaxDegree; ++degree) {
-    detail::PolySegmentConstants<float> g;
-    g.degree = degree;
-    for (int i = 0; i < 4; ++i)
-      for (int k = 0; k <= degree; ++k) g.coef[i][k] = float(u(rng) / ((k + 1) * (k + 1)));
-    SCOPED_TRACE("degree " + std::to_string(degree));
+    std::vector<detail::PolySegmentConstants<float>> segments(5);
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+      detail::PolySegmentConstants<float>& g = segments[s];
+      g.degree = s == 3 ? 0 : 3 + (degree - 3 + int(s)) % (detail::kPolyMaxDegree - 2);
+      g.x_begin = 2.0f * float(s), g.scale = 1.0f;
+      g.x_lo = -inf, g.x_hi = inf;
+      g.run_lo = s == 0 ? -inf : g.x_begin, g.run_hi = s == 4 ? inf : g.x_begin + 2.0f;
+      for (int i = 0; i < 4; ++i)
+        for (int k = 0; k <= g.degree; ++k) g.coef[i][k] = float(u(rng) / ((k + 1) * (k + 1)));
+    }
+    SCOPED_TRACE("first degree " + std::to_string(degree));
     for_each_batch_isa([&] {
-      for (std::size_t n : {0, 1, 2, 7, 15, 16, 17, 31, 32, 33, 47, 64, 146, 1000}) {
+      // 400001: runs of 80000, over the 2^16 the sweep takes in one piece.
+      for (std::size_t n : {std::size_t(2), std::size_t(3), std::size_t(7), std::size_t(50), std::size_t(401),
+                            std::size_t(2000), std::size_t(degree == 7 ? 400001 : 0)}) {
+        if (n == 0) continue;
         for (bool down : {false, true}) {
-          const float t0 = down ? 1.0f : -1.0f, dt = n > 1 ? (down ? -2.0f : 2.0f) / float(n - 1) : 0.0f;
+          const double a = down ? 10.0 : 0.0, h = (down ? -10.0 : 10.0) / double(n - 1);
+          auto segment_of = [&](double x) {
+            // Up to a run bound inclusive, as uniform_run_end takes it.
+            std::size_t s = 0;
+            if (!down) {
+              while (s < 4 && x > double(segments[s].run_hi)) ++s;
+            } else {
+              s = 4;
+              while (s > 0 && x < double(segments[s].run_lo)) --s;
+            }
+            return s;
+          };
           std::vector<float> out(4 * n + 8, 7.0f);
-          detail::sample_poly_uniform(g, t0, dt, out.data(), n);
-          for (std::size_t j = 0; j < n; ++j) {
-            const double t = double(t0) + double(j) * double(dt);
+          std::size_t k = down ? 4 : 0;
+          const std::size_t stop = detail::sample_poly_uniform_sweep(segments, k, a, h, 0, n, out.data());
+          std::size_t want_stop = 0;
+          while (want_stop < n && segment_of(a + h * double(want_stop)) != 3) ++want_stop;
+          EXPECT_EQ(stop, want_stop) << "n " << n;
+          EXPECT_EQ(k, stop < n ? 3u : down ? 0u : 4u) << "n " << n;
+          std::size_t resume = stop;
+          while (resume < n && segment_of(a + h * double(resume)) == 3) ++resume;
+          std::size_t next = down ? 2 : 4;
+          if (resume < n) {
+            EXPECT_EQ(detail::sample_poly_uniform_sweep(segments, next, a, h, resume, n, out.data()), n);
+          }
+          for (std::size_t i = 0; i < n; ++i) {
+            const double x = a + h * double(i);
+            const std::size_t s = segment_of(x);
+            if (s == 3) {
+              for (int c = 0; c < 4; ++c) ASSERT_EQ(out[4 * i + std::size_t(c)], 7.0f) << "no fit, i " << i;
+              continue;
+            }
+            const detail::PolySegmentConstants<float>& g = segments[s];
+            const double t = x - double(g.x_begin) - 1.0;
             for (int c = 0; c < 4; ++c) {
-              double want = g.coef[c][degree], slope = 0, size = 0;
-              for (int k = degree; k-- > 0;) slope = slope * t + want, want = want * t + g.coef[c][k];
-              for (int k = 0; k <= degree; ++k) size += std::abs(g.coef[c][k]);
-              // t_j rounds once (half an ulp of 1), then the evaluation as in the segment kernel.
-              const double bound = 6e-8 * std::abs(slope) + 2.4e-7 * (degree + 1) * size;
-              EXPECT_NEAR(out[4 * j + std::size_t(c)], want, bound)
-                  << "n " << n << " j " << j << " component " << c << (down ? " descending" : "");
+              double want = g.coef[c][g.degree], slope = 0, size = 0;
+              for (int j = g.degree; j-- > 0;) slope = slope * t + want, want = want * t + g.coef[c][j];
+              for (int j = 0; j <= g.degree; ++j) size += std::abs(g.coef[c][j]);
+              // t's start rounded to float and its FMA, each within half an ulp of 2.
+              const double bound = 3e-7 * std::abs(slope) + 2.4e-7 * (g.degree + 1) * size;
+              ASSERT_NEAR(out[4 * i + std::size_t(c)], want, bound)
+                  << "n " << n << " i " << i << " x " << x << " component " << c << (down ? " descending" : "");
             }
           }
-          for (std::size_t j = 4 * n; j < out.size(); ++j) EXPECT_EQ(out[j], 7.0f) << "n " << n;
+          for (std::size_t j = 4 * n; j < out.size(); ++j) ASSERT_EQ(out[j], 7.0f) << "past the samples";
         }
       }
     });
+    std::size_t k = 0;
+    float out[4];
+    EXPECT_THROW(detail::sample_poly_uniform_sweep(segments, k, 0.0, 0.0, 0, 1, out), Error);
+    EXPECT_THROW(detail::sample_poly_uniform_sweep(segments, k, std::nan(""), 1.0, 0, 1, out), Error);
+    k = 5;
+    EXPECT_THROW(detail::sample_poly_uniform_sweep(segments, k, 0.0, 1.0, 0, 1, out), Error);
   }
-  detail::PolySegmentConstants<float> unusable;
-  float out[4];
-  EXPECT_THROW(detail::sample_poly_uniform(unusable, -1.0f, 0.5f, out, 1), Error);
-  detail::PolySegmentConstants<float> g;
-  g.degree = 3;
-  // Refused before anything is written (out is one quaternion).
-  EXPECT_THROW(detail::sample_poly_uniform(g, -1.0f, 0.0f, out, std::size_t(1) << 24), Error);
 }
 
 // The sorted sweep over fitted segments: four segments [0, 2], [2, 4], [4, 6], [6, 8], the

@@ -149,7 +149,7 @@ struct PolySegmentConstants {
   int degree = 0;                   // 0: no fit of degree ≤ kPolyMaxDegree met the tolerance
   T x_begin{}, scale{};
   T x_lo{}, x_hi{};  // ±infinity: no clamp
-  T run_lo{}, run_hi{};  // the samples a sweep takes in this segment: its span, ±infinity past a clamped end
+  T run_lo{}, run_hi{};  // the samples a sweep takes in this segment: its span, ±infinity past a clamped end (set with or without a fit)
 };
 
 /// out (n quaternions as 4 scalars each) = the fitted segment at x[0 … n); n ≤ kCubicChunk
@@ -159,12 +159,33 @@ struct PolySegmentConstants {
 bool sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
                          std::uint64_t* fallback);
 
-/// out (n quaternions as 4 scalars each) = the fitted segment at t_j = t0 + j·dt, j = 0 … n
-/// (evenly spaced samples: QuatCurve::sample_batched_uniform). Preconditions: every t_j lies in
-/// [−1, 1] up to rounding (no clamp, no marks: the caller has found the samples inside the
-/// segment), n < 2^24 (j is exact in float), and the segment has a fit (qv::Error otherwise).
-/// t_j is one fused multiply-add of j, dt and t0, within an ulp of t0 + j·dt.
-void sample_poly_uniform(const PolySegmentConstants<float>& seg, float t0, float dt, float* out, std::size_t n);
+/// One past the last of the evenly spaced samples x_i = a + h·i (h ≠ 0), from sample i on,
+/// that lie in segment k of the n segments, by arithmetic: those up to the segment's run bound
+/// (run_hi ascending, run_lo descending), or all up to `last` in the last segment the sweep
+/// reaches (k = n − 1 ascending, 0 descending), clamped to [i, last]. With no search and no
+/// check: where the rounding of the bound's index could go either way, the sample is within
+/// about 1e-12 of the bound (a joint, where either segment's polynomial is good, or a domain end).
+inline std::size_t uniform_run_end(std::span<const PolySegmentConstants<float>> segments, std::size_t k, double a,
+                                   double h, std::size_t i, std::size_t last) {
+  if (h > 0 ? k + 1 == segments.size() : k == 0) return last;
+  const double steps = (double(h > 0 ? segments[k].run_hi : segments[k].run_lo) - a) * (1.0 / h);
+  if (!(steps >= double(i))) return i;
+  return steps >= double(last - 1) ? last : std::size_t(steps) + 1;
+}
+
+/// Evenly spaced samples x_i = a + h·i (h ≠ 0), i = first … last − 1, all within the curve's
+/// domain and sample `first` in segment k, through the fitted polynomials segment after
+/// segment (k + 1 for h > 0, k − 1 for h < 0), each segment's samples as uniform_run_end gives
+/// them: t_i = t_first + (i − first)·dt, t_first and dt from x_i in double, then one fused
+/// multiply-add of the index a sample — no parameter read, searched for or checked
+/// (QuatCurve::sample_batched_uniform). Each run's bounds and t are worked out during the run
+/// before it, so they are ready when its loop ends (worked out between runs, after each run's
+/// mispredicted loop exit, they had cost 10%). Writes sample i at out + 4i. Stops at a segment
+/// with no fit that holds samples, k left there; returns where it stopped (last when done).
+/// qv::Error for a step that is zero or not finite, a start that is not finite or a segment
+/// past the span.
+std::size_t sample_poly_uniform_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k, double a,
+                                      double h, std::size_t first, std::size_t last, float* out);
 
 /// Samples x[0 … n) into out (n quaternions as 4 scalars each) through the fitted polynomials
 /// of a float curve's segments while they come in runs: from segment k (the caller's guess for
