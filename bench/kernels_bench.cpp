@@ -521,7 +521,8 @@ BENCHMARK(sparse_eigen)->Name("scattered-sparse/float/eigen");
 // The same 31 keys as a timed track (times 0.25–1.25 s apart, the key search included) and in
 // the exponential-map spaces (the cumulative form of Kim, Kim and Shin, and expmap-base):
 // batched sampling against per-sample evaluation, 4096 sorted samples over the track.
-void curve_quatviz(benchmark::State& state, CurveSpace space, bool timed, bool batched, bool fit = true) {
+void curve_quatviz(benchmark::State& state, CurveSpace space, bool timed, bool batched, bool fit = true,
+                   bool uniform = false) {
   auto& d = cubic_data();
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
@@ -534,14 +535,17 @@ void curve_quatviz(benchmark::State& state, CurveSpace space, bool timed, bool b
   const float a = curve.domain_begin(), b = curve.domain_end();
   for (std::size_t i = 0; i < kN; ++i) xs[i] = a + (b - a) * float(i) / float(kN - 1);
   run_batch(state, kN, [&] {
-    if (batched) curve.sample_batched(xs, d.out);
+    if (uniform) curve.sample_batched_uniform(a, b, d.out);
+    else if (batched) curve.sample_batched(xs, d.out);
     else curve.sample(std::span<const float>(xs), std::span<Quatf>(d.out));
     benchmark::DoNotOptimize(d.out.data());
   });
-  if (batched && fit) count_fitted_flops(state, curve, xs);
+  if (batched && fit) count_fitted_flops(state, curve, xs, uniform ? fitted_uniform_flops : fitted_flops);
 }
 void track_batched(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, true); }
 void track_unfitted(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, true, false); }
+// The same samples of the track as a fixed rate: sample_batched_uniform over its domain.
+void track_uniform(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, true, true, true); }
 void expmap_unfitted(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMap, false, true, false); }
 void expmap_base_unfitted(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMapBase, false, true, false); }
 void track_per_sample(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, false); }
@@ -553,6 +557,7 @@ void expmap_base_per_sample(benchmark::State& s) { curve_quatviz(s, CurveSpace::
 // construction).
 BENCHMARK(track_batched)->Name("track/float/quatviz_exact");
 BENCHMARK(track_unfitted)->Name("track/float/quatviz_unfitted");
+BENCHMARK(track_uniform)->Name("track/float/quatviz_uniform");
 BENCHMARK(track_per_sample)->Name("track/float/quatviz_per_sample");
 BENCHMARK(expmap_batched)->Name("expmap/float/quatviz_exact");
 BENCHMARK(expmap_unfitted)->Name("expmap/float/quatviz_unfitted");

@@ -26,8 +26,10 @@ if(NOT step_output MATCHES "x -> \\(0\\.000000, 1\\.000000, 0\\.000000\\)")
 endif()
 run_step("run keyframe_track" ${SCRATCH_DIR}/build/keyframe_track)
 # The track passes its keys: 90 degrees about z at t = 1 and 180 at t = 2.5.
+# Its float copy, exported at 24 frames a second, passes them too (frame 24 and the last, 60).
 if(NOT step_output MATCHES "t = 1\\.0  angle about z =  90\\.000 deg" OR
-   NOT step_output MATCHES "t = 2\\.5  angle about z = 180\\.000 deg")
+   NOT step_output MATCHES "t = 2\\.5  angle about z = 180\\.000 deg" OR
+   NOT step_output MATCHES "exported 61 frames at 24 fps: frame 24 \\(t = 1 s\\) 90\\.00 deg, last frame 180\\.00 deg")
   message(FATAL_ERROR "keyframe_track printed an unexpected result:\n${step_output}")
 endif()
 message(STATUS "examples built and ran against the installed package:\n${step_output}")

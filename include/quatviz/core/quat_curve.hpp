@@ -143,15 +143,17 @@ class QuatCurve {
   void sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
   /// out.size() evenly spaced samples through the batched kernels: sample i at the parameter
   /// x_i = begin + (end − begin)·i/(N − 1) (N = 1: begin; begin > end sweeps backwards), with
-  /// the values and accuracy of sample_batched there. Requires finite begin and end (qv::Error
+  /// the values and accuracy of sample_batched there (tests: float within 1e-6 rad of the
+  /// double curve on the same keys at x_i, plus what rounding x_i to float moves it where a
+  /// sample takes that path; double within 1e-13 rad). Requires finite begin and end (qv::Error
   /// otherwise); samples outside the domain follow the curve's outside-range policy. On a float
-  /// curve's fitted segments no parameter is read, searched for or checked: each segment's run
-  /// of samples is found from its span by arithmetic (checked at its two ends against x_i in
-  /// double), and each sample's t is one fused multiply-add of its index within the run, so a
-  /// sample costs the polynomials' 4·degree fused multiply-adds and little else (the fixed-rate
-  /// case: rendering a curve every frame, exporting a track at a frame rate). Elsewhere (double
-  /// curves, no fit, outside the domain) the samples' parameters, rounded to T, go through
-  /// sample_batched in blocks.
+  /// curve's fitted segments no parameter is read, searched for or checked: each segment's
+  /// samples are found from its span by arithmetic on x_i in double (detail::uniform_run_end),
+  /// and each sample's t is one fused multiply-add of its index within the run, so a sample
+  /// costs the polynomials' 4·degree fused multiply-adds and little else (the fixed-rate case:
+  /// rendering a curve every frame, exporting a track at a frame rate; docs/performance.md).
+  /// Elsewhere (double curves, segments with no fit, samples outside the domain, begin = end)
+  /// the samples' parameters, rounded to T, go through sample_batched in blocks of 512.
   void sample_batched_uniform(T begin, T end, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
   /// The degree of segment k's fitted polynomials for sample_batched, 0 where it has none.
   int batched_polynomial_degree(std::size_t k) const noexcept {
