@@ -19,5 +19,9 @@ quatviz_add_library(core
 # a deliberately undefined register (_mm512_undefined_ps), which -Wuninitialized and
 # -Wmaybe-uninitialized report once inlined at -O2 (under the sanitizers): false positives in the
 # compiler's own header, reported at its lines, so a diagnostic pragma here cannot reach them.
+# With debug information at -O2 (the sanitizer builds), GCC's variable tracking exceeds its size
+# limit on the kernels' largest functions and starts them over without it: asking for none
+# from the start compiles batch.cpp, the longest step of a sanitizer build, in 4 min 22 s
+# instead of 5 min 50 s (asan preset, alone); line information stays.
 set_source_files_properties(batch.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized>")
+  "-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized;-fno-var-tracking-assignments>")
