@@ -598,23 +598,28 @@ __attribute__((noinline)) std::size_t poly_uniform_sweep_runs(
   static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
   constexpr std::size_t kRunChunk = std::size_t(1) << 16;
   struct Run {
-    std::size_t segment, begin, end;  // samples begin … end − 1
+    std::size_t segment, begin, end;  // samples begin … end − 1 (at most kRunChunk)
+    std::size_t segment_end;          // one past the segment's last sample
     T t0, dt;
     int degree;
   };
-  auto run_at = [&](std::size_t s, std::size_t i) {
+  // The run from sample i in segment s, its end given (the rest of a segment cut in pieces).
+  auto run_at = [&](std::size_t s, std::size_t i, std::size_t segment_end) {
     const detail::PolySegmentConstants<T>& g = segments[s];
-    const std::size_t j = detail::uniform_run_end(segments, s, a, h, i, last);
-    return Run{s, i, std::min(j, i + kRunChunk), T((a + h * double(i) - double(g.x_begin)) * double(g.scale) - 1.0),
-               T(h * double(g.scale)), g.degree};
+    return Run{s, i, std::min(segment_end, i + kRunChunk), segment_end,
+               T((a + h * double(i) - double(g.x_begin)) * double(g.scale) - 1.0), T(h * double(g.scale)), g.degree};
   };
-  Run run = run_at(k, first);
+  auto segment_run = [&](std::size_t s, std::size_t i) {
+    return run_at(s, i, detail::uniform_run_end(segments, s, a, h, i, last));
+  };
+  Run run = segment_run(k, first);
   while (run.begin < last) {
     if (run.degree == 0 && run.end > run.begin) break;
     // The next run: the rest of this segment's, or the next segment's.
-    const bool segment_done = run.end == detail::uniform_run_end(segments, run.segment, a, h, run.begin, last);
-    const std::size_t next_segment = !segment_done ? run.segment : h > 0 ? run.segment + 1 : run.segment - 1;
-    const Run next = run.end < last ? run_at(next_segment, run.end) : Run{run.segment, last, last, T(0), T(0), 0};
+    const std::size_t next_segment = h > 0 ? run.segment + 1 : run.segment - 1;
+    const Run next = run.end == last               ? Run{run.segment, last, last, last, T(0), T(0), 0}
+                     : run.end < run.segment_end ? run_at(run.segment, run.end, run.segment_end)
+                                                 : segment_run(next_segment, run.end);
     T* to = out + 4 * run.begin;
     const std::size_t m = run.end - run.begin;
     switch (run.degree) {

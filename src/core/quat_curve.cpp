@@ -820,33 +820,21 @@ void QuatCurve<T>::sample_batched_uniform(T begin, T end, std::span<Quat<T>> out
       sample_batched(std::span<const T>(xs, m), out.subspan(s, m), mode);
     }
   };
+  // Double curves, curves with no fits, and all samples at one point (begin = end, or N = 1:
+  // sample_batched takes them as one run).
   if constexpr (!std::is_same_v<T, float>) {
     through_parameters(0, n);
   } else {
-    if (poly_.empty()) return through_parameters(0, n);
+    if (poly_.empty() || h == 0.0) return through_parameters(0, n);
     // The samples in the domain, first … last − 1, by arithmetic (x_i is monotonic): where the
     // rounding of an index could go either way, the sample is within about 1e-12 of the
     // domain's end, where either side gives the same value.
     const double lo = domain_begin(), hi = domain_end();
-    std::size_t first = 0, last = n;
-    if (h == 0.0) {
-      if (!(a >= lo && a <= hi)) last = 0;
-    } else {
-      // The samples before x passes `bound`, and those up to it inclusive.
-      auto before = [&](double bound) {
-        const double steps = (bound - a) / h;
-        return steps <= 0.0 ? std::size_t(0) : steps >= double(n) ? n : std::size_t(std::ceil(steps));
-      };
-      auto through = [&](double bound) {
-        const double steps = (bound - a) / h;
-        return steps < 0.0 ? std::size_t(0) : steps >= double(n - 1) ? n : std::size_t(steps) + 1;
-      };
-      first = before(h > 0 ? lo : hi), last = std::max(first, through(h > 0 ? hi : lo));
-    }
+    const double before = ((h > 0 ? lo : hi) - a) / h;  // samples before x enters the domain
+    const std::size_t first = before <= 0.0 ? 0 : before >= double(n) ? n : std::size_t(std::ceil(before));
+    const std::size_t last = std::max(first, detail::uniform_samples_through(a, h, h > 0 ? hi : lo, 0, n));
     through_parameters(0, first);
     through_parameters(last, n);
-    // All at one point (begin = end): sample_batched takes them as one run.
-    if (h == 0.0) return through_parameters(first, last);
     if (first == last) return;
     const double x_first = a + h * double(first);
     std::size_t k = with_spline([&](const auto& s) { return s.locate(T(x_first)).segment; });

@@ -159,6 +159,16 @@ struct PolySegmentConstants {
 bool sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
                          std::uint64_t* fallback);
 
+/// One past the last of the evenly spaced samples x_j = a + h·j (h ≠ 0) that have not passed
+/// `bound` (x_j ≤ bound ascending, ≥ descending), clamped to [i, last]. By the reciprocal of h,
+/// which a loop over runs keeps out of it (a division a run had made the evenly spaced sweep 4%
+/// slower).
+inline std::size_t uniform_samples_through(double a, double h, double bound, std::size_t i, std::size_t last) {
+  const double steps = (bound - a) * (1.0 / h);
+  if (!(steps >= double(i))) return i;
+  return steps >= double(last - 1) ? last : std::size_t(steps) + 1;
+}
+
 /// One past the last of the evenly spaced samples x_i = a + h·i (h ≠ 0), from sample i on,
 /// that lie in segment k of the n segments, by arithmetic: those up to the segment's run bound
 /// (run_hi ascending, run_lo descending), or all up to `last` in the last segment the sweep
@@ -168,9 +178,7 @@ bool sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x,
 inline std::size_t uniform_run_end(std::span<const PolySegmentConstants<float>> segments, std::size_t k, double a,
                                    double h, std::size_t i, std::size_t last) {
   if (h > 0 ? k + 1 == segments.size() : k == 0) return last;
-  const double steps = (double(h > 0 ? segments[k].run_hi : segments[k].run_lo) - a) * (1.0 / h);
-  if (!(steps >= double(i))) return i;
-  return steps >= double(last - 1) ? last : std::size_t(steps) + 1;
+  return uniform_samples_through(a, h, h > 0 ? segments[k].run_hi : segments[k].run_lo, i, last);
 }
 
 /// Evenly spaced samples x_i = a + h·i (h ≠ 0), i = first … last − 1, all within the curve's
