@@ -2,12 +2,33 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string>
 
 #include "quatviz/core/error.hpp"
 
 namespace qv {
+
+namespace {
+
+// q⃗/|q⃗| · angle where |q⃗| is subnormal or angle/|q⃗| overflows: q⃗ is first scaled by the
+// power of two that brings its largest component into [1, 2) (exact), so its direction keeps
+// every digit.
+template <class T>
+Vec3<T> unit_axis_times(const Quat<T>& q, T angle) noexcept {
+  const Quat<T> s = detail::scaled_to_unit_range(Quat<T>{T(0), q.x, q.y, q.z});
+  const T k = angle / std::sqrt(s.x * s.x + s.y * s.y + s.z * s.z);
+  return Vec3<T>{{s.x * k, s.y * k, s.z * k}};
+}
+
+// Whether angle/n is safe to use: n normal and the quotient finite.
+template <class T>
+bool plain_axis(T n, T k) noexcept {
+  return n >= std::numeric_limits<T>::min() && std::isfinite(k);
+}
+
+}  // namespace
 
 template <class T>
 Quat<T> exp(const Quat<T>& q) noexcept {
@@ -30,6 +51,10 @@ Quat<T> log(const Quat<T>& q) {
   const T angle = std::atan2(n, q.w);
   if (n == T(0)) return Quat<T>{std::log(r), q.w < T(0) ? angle : T(0), T(0), T(0)};
   const T k = angle / n;
+  if (!plain_axis(n, k)) [[unlikely]] {
+    const Vec3<T> v = unit_axis_times(q, angle);
+    return Quat<T>{std::log(r), v[0], v[1], v[2]};
+  }
   return Quat<T>{std::log(r), q.x * k, q.y * k, q.z * k};
 }
 
@@ -44,7 +69,10 @@ template <class T>
 Vec3<T> log_map(const Quat<T>& q) noexcept {
   const T n = stable_norm(q.vec());
   if (n == T(0)) return Vec3<T>{{q.w < T(0) ? std::numbers::pi_v<T> : T(0), T(0), T(0)}};
-  const T k = std::atan2(n, q.w) / n;
+  const T angle = std::atan2(n, q.w);
+  const T k = angle / n;
+  if (!plain_axis(n, k)) [[unlikely]]
+    return unit_axis_times(q, angle);
   return Vec3<T>{{q.x * k, q.y * k, q.z * k}};
 }
 

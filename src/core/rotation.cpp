@@ -20,10 +20,25 @@ bool all_finite(const Mat3<T>& m) noexcept {
   return std::all_of(m.e.begin(), m.e.end(), [](T v) { return std::isfinite(v); });
 }
 
+// m scaled by the power of two that brings its largest entry into [1, 2): exact, and neither
+// the determinant nor the cofactors of the result overflow or underflow for any finite m whose
+// smallest singular value is not far below its largest.
+template <class T>
+Mat3<T> scaled_to_unit_range(const Mat3<T>& m) noexcept {
+  T largest = T(0);
+  for (T v : m.e) largest = std::max(largest, std::abs(v));
+  if (!(largest > T(0)) || !std::isfinite(largest)) return m;
+  const int e = std::ilogb(largest);
+  Mat3<T> r = m;
+  for (T& v : r.e) v = std::scalbn(v, -e);
+  return r;
+}
+
 template <class T>
 void require_proper(const Mat3<T>& m, const char* function) {
   if (!all_finite(m)) throw Error(std::string(function) + ": the matrix has a NaN or infinite entry");
-  const T det = determinant(m);
+  // The sign of the determinant is that of the scaled matrix's (a positive scale).
+  const T det = determinant(scaled_to_unit_range(m));
   if (!(det > T(0)))
     throw Error(std::string(function) + ": the matrix has determinant " + detail::format_number(double(det)) +
                 (det < T(0) ? " < 0 (a reflection, not a rotation)" : " (singular, not a rotation)"));
@@ -47,11 +62,17 @@ Mat3<T> inverse_transpose(const Mat3<T>& m, T det) noexcept {
   return c;
 }
 
+// The Frobenius norm without overflow or underflow: summed at unit scale (the polar
+// iteration's inverse of a nearly singular matrix has entries near the largest finite value).
 template <class T>
 T frobenius(const Mat3<T>& m) noexcept {
+  T largest = T(0);
+  for (T v : m.e) largest = std::max(largest, std::abs(v));
+  if (!(largest > T(0)) || !std::isfinite(largest)) return largest;
+  const int e = std::ilogb(largest);
   T s = T(0);
-  for (T v : m.e) s += v * v;
-  return std::sqrt(s);
+  for (T v : m.e) s += std::scalbn(v, -e) * std::scalbn(v, -e);
+  return std::scalbn(std::sqrt(s), e);
 }
 
 // Shepperd's method on a matrix already known to be (close to) a rotation.
@@ -100,7 +121,14 @@ T wrap_pi(T a) noexcept {
 }  // namespace
 
 template <class T>
-Mat3<T> to_matrix(const Quat<T>& q) noexcept {
+Mat3<T> to_matrix(const Quat<T>& in) noexcept {
+  // Outside the safe range of |q|² the quaternion is brought to unit length first (scaled by a
+  // power of two, then divided by its norm), so that 2/|q|² neither overflows nor underflows.
+  Quat<T> q = in;
+  if (!detail::squared_norm_is_safe(squared_norm(q))) [[unlikely]] {
+    q = detail::scaled_to_unit_range(q);
+    q = q * (T(1) / norm(q));
+  }
   const T s = T(2) / squared_norm(q);
   const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
@@ -113,19 +141,27 @@ Mat3<T> to_matrix(const Quat<T>& q) noexcept {
 template <class T>
 Mat3<T> nearest_rotation(const Mat3<T>& m) {
   require_proper(m, "nearest_rotation");
-  Mat3<T> x = m;
+  // The polar factor of c·m is that of m for c > 0: work at unit scale.
+  Mat3<T> x = scaled_to_unit_range(m);
   constexpr T kEps = std::numeric_limits<T>::epsilon();
   bool scale = true;
   for (int iteration = 0; iteration < 100; ++iteration) {
-    const Mat3<T> y = inverse_transpose(x, determinant(x));
+    // The scaled Newton step is invariant under scaling x, so it is taken from x at unit scale
+    // (the iterates of a nearly singular m grow by up to 1/sqrt(σ_min) a step, and their
+    // determinant would overflow); the change is measured against x itself.
+    const Mat3<T> xs = scale ? scaled_to_unit_range(x) : x;
+    const T det = determinant(xs);
+    if (!(det > T(0)) || !std::isfinite(det))
+      throw Error("nearest_rotation: the matrix is too close to singular for its nearest rotation to be determined");
+    const Mat3<T> y = inverse_transpose(xs, det);
     // Higham's Frobenius-norm scaling speeds up the first steps of a far-off matrix; near
     // convergence it only adds round-off, so it is switched off.
     T g = T(1);
-    if (scale) g = std::sqrt(frobenius(y) / frobenius(x));
+    if (scale) g = std::sqrt(frobenius(y) / frobenius(xs));
     Mat3<T> next;
     T change = T(0);
     for (std::size_t i = 0; i < 9; ++i) {
-      next.e[i] = T(0.5) * (g * x.e[i] + y.e[i] / g);
+      next.e[i] = T(0.5) * (g * xs.e[i] + y.e[i] / g);
       change = std::max(change, std::abs(next.e[i] - x.e[i]));
     }
     x = next;
@@ -157,7 +193,8 @@ Quat<T> from_axis_angle(const Vec3<T>& axis, T angle) {
     throw Error("from_axis_angle: the axis is the zero vector but the angle is " + detail::format_number(double(angle)));
   }
   const T h = angle / T(2);
-  return Quat<T>::from_scalar_vector(std::cos(h), axis * (std::sin(h) / n));
+  // The axis is made unit first: sin(h)/n would overflow for a subnormal axis.
+  return Quat<T>::from_scalar_vector(std::cos(h), (axis / n) * std::sin(h));
 }
 
 template <class T>

@@ -91,6 +91,17 @@ void throw_bad_times(std::size_t key, double time, double previous) {
               ", not after key " + std::to_string(key - 1) + " at " + format_number(previous));
 }
 
+void throw_times_too_close(std::size_t key, double time, double previous) {
+  throw Error("key " + std::to_string(key) + " at time " + format_number(time) + " is too close to key " +
+              std::to_string(key - 1) + " at " + format_number(previous) +
+              ": the reciprocal of their interval overflows (spread the times, or scale them up)");
+}
+
+void throw_time_overflow(const char* what, double a, double b) {
+  throw Error(std::string(what) + " (" + format_number(a) + " to " + format_number(b) +
+              ") overflows the floating-point type: shift or scale the times");
+}
+
 void throw_spline_needs_tangents(SplineScheme scheme) {
   throw Error(std::string(to_string(scheme)) +
               " places inner points along tangents, which S^n has no transport for: use Lerp (R^n) or quaternions");

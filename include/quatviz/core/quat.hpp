@@ -5,6 +5,7 @@
 /// The contract every function keeps is docs/conventions.md: Hamilton product, `a * b`
 /// applies b first, active right-handed rotations, radians.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -105,10 +106,42 @@ constexpr T squared_norm(const Quat<T>& q) noexcept {
   return dot(q, q);
 }
 
-/// |q|, the Euclidean length in R^4.
+namespace detail {
+[[noreturn]] void throw_not_invertible(const char* what, double w, double x, double y, double z);
+
+/// Whether |q|² lies where squaring loses nothing: at or above min/eps (a component whose square
+/// would be subnormal contributes below eps of it) and finite (no square overflowed).
+template <class T>
+constexpr bool squared_norm_is_safe(T n2) noexcept {
+  return n2 >= std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon() &&
+         n2 <= std::numeric_limits<T>::max();
+}
+
+/// q scaled by the power of two that brings its largest component into [1, 2) (exact); q itself
+/// when it is zero or not finite.
+template <class T>
+Quat<T> scaled_to_unit_range(const Quat<T>& q) noexcept {
+  const T m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  if (!(m > T(0)) || !std::isfinite(m)) return q;
+  const int e = std::ilogb(m);
+  return Quat<T>{std::scalbn(q.w, -e), std::scalbn(q.x, -e), std::scalbn(q.y, -e), std::scalbn(q.z, -e)};
+}
+}  // namespace detail
+
+/// |q|, the Euclidean length in R^4, without overflow or underflow: |q|² directly where it is
+/// safe (detail::squared_norm_is_safe), otherwise scaled by a power of two first, so every
+/// finite q has a finite norm within 2 eps (an infinite one only when |q| exceeds the largest
+/// finite value).
 template <class T>
 T norm(const Quat<T>& q) noexcept {
-  return std::sqrt(squared_norm(q));
+  const T n2 = squared_norm(q);
+  if (detail::squared_norm_is_safe(n2)) [[likely]]
+    return std::sqrt(n2);
+  if (std::isnan(n2)) return n2;
+  const T m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  if (m == T(0) || std::isinf(m)) return m;
+  const int e = std::ilogb(m);
+  return std::scalbn(std::sqrt(squared_norm(detail::scaled_to_unit_range(q))), e);
 }
 
 /// The conjugate q* = (q0, −q⃗); for unit q it is the inverse rotation.
@@ -117,26 +150,40 @@ constexpr Quat<T> conjugate(const Quat<T>& q) noexcept {
   return Quat<T>{q.w, -q.x, -q.y, -q.z};
 }
 
-namespace detail {
-[[noreturn]] void throw_not_invertible(const char* what, double w, double x, double y, double z);
-}  // namespace detail
-
-/// q / |q|. Throws qv::Error when |q| is zero or not finite (nothing to normalize).
+/// q / |q| for every finite non-zero q, from the smallest subnormal to the largest finite
+/// components: where |q|² is unsafe (detail::squared_norm_is_safe) q is first scaled by a power
+/// of two (exact), so the result is unit within 2 eps. Throws qv::Error when q is zero or has a
+/// NaN or infinite component (nothing to normalize).
 template <class T>
 Quat<T> normalized(const Quat<T>& q) {
-  const T n = norm(q);
-  if (!(n > T(0)) || !std::isfinite(n)) [[unlikely]]
+  const T n2 = squared_norm(q);
+  if (detail::squared_norm_is_safe(n2)) [[likely]]
+    return q * (T(1) / std::sqrt(n2));
+  const Quat<T> s = detail::scaled_to_unit_range(q);
+  const T sn2 = squared_norm(s);
+  if (!(sn2 > T(0)) || !std::isfinite(sn2)) [[unlikely]]
     detail::throw_not_invertible("normalize", double(q.w), double(q.x), double(q.y), double(q.z));
-  return q * (T(1) / n);
+  return s * (T(1) / std::sqrt(sn2));
 }
 
-/// q⁻¹ = q* / |q|², so q * q⁻¹ = 1. Throws qv::Error when |q|² is zero or not finite.
+/// q⁻¹ = q* / |q|², so q * q⁻¹ = 1, computed as (q*/|q|)/|q| so that neither |q|² nor its
+/// reciprocal leaves the range. Throws qv::Error when q is zero or not finite, or when q⁻¹ is
+/// not representable (|q| below about 1/max).
 template <class T>
 Quat<T> inverse(const Quat<T>& q) {
   const T n2 = squared_norm(q);
-  if (!(n2 > T(0)) || !std::isfinite(n2)) [[unlikely]]
+  // Also short of 1/(min/eps), so that 1/|q|² is not subnormal.
+  if (detail::squared_norm_is_safe(n2) && n2 <= std::numeric_limits<T>::epsilon() / std::numeric_limits<T>::min())
+      [[likely]]
+    return conjugate(q) * (T(1) / n2);
+  const T n = norm(q);
+  const T r = T(1) / n;
+  if (!(n > T(0)) || !std::isfinite(n) || !std::isfinite(r)) [[unlikely]]
     detail::throw_not_invertible("invert", double(q.w), double(q.x), double(q.y), double(q.z));
-  return conjugate(q) * (T(1) / n2);
+  const Quat<T> i = conjugate(normalized(q)) * r;
+  if (!std::isfinite(i.w) || !std::isfinite(i.x) || !std::isfinite(i.y) || !std::isfinite(i.z)) [[unlikely]]
+    detail::throw_not_invertible("invert", double(q.w), double(q.x), double(q.y), double(q.z));
+  return i;
 }
 
 /// Whether ||q| − 1| ≤ tolerance.

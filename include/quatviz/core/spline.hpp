@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <span>
 #include <string>
@@ -84,8 +85,45 @@ struct SplineOptions {
 
 namespace detail {
 [[noreturn]] void throw_bad_times(std::size_t key, double time, double previous);
+[[noreturn]] void throw_times_too_close(std::size_t key, double time, double previous);
+[[noreturn]] void throw_time_overflow(const char* what, double a, double b);
 [[noreturn]] void throw_spline_needs_tangents(SplineScheme scheme);
 }  // namespace detail
+
+/// Checks key `key`'s time against the one before it (pass key = 0 for the first, `previous`
+/// unused): finite, strictly after it, their difference finite (no overflow in T) with a finite
+/// reciprocal (so every segment's parameter map is finite). Throws qv::Error naming the keys.
+template <class T>
+void check_key_time(std::size_t key, T time, T previous) {
+  if (!std::isfinite(time)) detail::throw_bad_times(key, double(time), double(previous));
+  if (key == 0) return;
+  if (!(time > previous)) detail::throw_bad_times(key, double(time), double(previous));
+  const T d = time - previous;
+  if (!std::isfinite(d)) detail::throw_time_overflow("the interval between neighbouring keys", double(previous), double(time));
+  if (!std::isfinite(T(1) / d)) detail::throw_times_too_close(key, double(time), double(previous));
+}
+
+/// Checks what a timed spline derives from its first two and last two key times (t0, t1,
+/// t_{n−2}, t_{n−1}) under these ends: the whole span t_{n−1} − t0, the phantom key times one
+/// interval beyond each end, and a closed curve's period (longer than the span, and the times
+/// it shifts keys to finite). Every one must be finite in T; throws qv::Error naming them.
+template <class T>
+void check_time_span(SplineEnds ends, T t0, T t1, T t_before_last, T t_last, T period) {
+  if (!std::isfinite(t_last - t0)) detail::throw_time_overflow("the span of the key times", double(t0), double(t_last));
+  if (ends == SplineEnds::kClosed) {
+    if (!(period > t_last - t0))
+      throw Error("a closed curve with times needs a period (the loop's duration) longer than the keys' span " +
+                  detail::format_number(double(t_last - t0)) + ", got " + detail::format_number(double(period)));
+    if (!std::isfinite(period) || !std::isfinite(t0 - T(2) * period) || !std::isfinite(t_last + T(2) * period))
+      detail::throw_time_overflow("the period shifted onto the key times", double(t0), double(period));
+    if (!std::isfinite(T(1) / (t0 + period - t_last)))
+      detail::throw_time_overflow("the closing interval (the period less the keys' span)", double(t_last),
+                                  double(t0 + period));
+    return;
+  }
+  if (!std::isfinite(t0 - (t1 - t0)) || !std::isfinite(t_last + (t_last - t_before_last)))
+    detail::throw_time_overflow("the phantom key times one interval beyond the ends", double(t0), double(t_last));
+}
 
 /// A piecewise curve over control points, with interpolator L (Lerp, Slerp, Nlerp).
 template <class P, class L>
@@ -118,6 +156,34 @@ class Spline {
   Spline(std::span<const P> points, const SplineOptions<T>& options, L interp = {}, std::span<const T> times = {})
       : interp_(interp), options_(options), timed_(!times.empty()) {
     build(points, times);
+  }
+
+  /// The keys of a spline read by index, for building part of a long one (a window, as
+  /// QuatCurveStream does): `count` keys in all; point(i) and time(i) are asked only for the
+  /// indices the built segments use, i in [0, count), or any i for a closed curve (the keys
+  /// wrapped, negated past a negated wrap, times shifted by the period, as the whole spline
+  /// extends them). time empty: untimed.
+  struct KeyAccess {
+    std::size_t count = 0;
+    std::function<P(std::ptrdiff_t)> point;
+    std::function<T(std::ptrdiff_t)> time;
+  };
+
+  /// Builds segments [first, first + count) of the spline over `keys`, with the values, spans
+  /// and parameters those segments have in the whole spline, bit for bit (the same segment
+  /// rules run on the same keys). segment(j) is then global segment first + j. The caller has
+  /// checked the keys (check_spline_points, check_key_time, check_time_span); a range outside
+  /// [0, S) is an error.
+  Spline(const KeyAccess& keys, std::size_t first, std::size_t count, const SplineOptions<T>& options, L interp = {})
+      : interp_(interp), options_(options), timed_(static_cast<bool>(keys.time)) {
+    const std::size_t total = spline_segment_count(options.scheme, options.ends, keys.count);
+    if (count == 0 || first > total || count > total - first)
+      throw Error("Spline: segments [" + std::to_string(first) + ", " + std::to_string(first + count) +
+                  ") are not among the " + std::to_string(total) + " of the spline");
+    if ((options.scheme == SplineScheme::kSquad || options.scheme == SplineScheme::kKochanekBartels) && !L::kHasTangents)
+      detail::throw_spline_needs_tangents(options.scheme);
+    auto time = [&keys](std::ptrdiff_t i) { return keys.time(i); };
+    build_segments(keys.point, time, keys.count, first, first + count);
   }
 
   std::size_t segment_count() const noexcept { return segments_.size(); }
@@ -188,6 +254,9 @@ class Spline {
 
  private:
   void build(std::span<const P> points, std::span<const T> times);
+  // Segments [k0, k1) from point(i) and time(i) on the extended sequence (see KeyAccess).
+  template <class PointAt, class TimeAt>
+  void build_segments(const PointAt& point, const TimeAt& time, std::size_t n, std::size_t k0, std::size_t k1);
   void add_segment(std::initializer_list<P> pts, const Pyramid<T>& pyramid, T x_begin, T x_end);
   template <class Range>
   void add_segment_range(const Range& pts, const Pyramid<T>& pyramid, T x_begin, T x_end);
@@ -234,67 +303,79 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
   if (timed_) {
     if (times.size() != n)
       throw Error(std::to_string(times.size()) + " times for " + std::to_string(n) + " control points: give one time per point");
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(times[i])) detail::throw_bad_times(i, double(times[i]), i ? double(times[i - 1]) : 0.0);
-      if (i > 0 && !(times[i] > times[i - 1])) detail::throw_bad_times(i, double(times[i]), double(times[i - 1]));
-    }
-    if (ends == SplineEnds::kClosed && !(options_.period > times[n - 1] - times[0]))
-      throw Error("a closed curve with times needs a period (the loop's duration) longer than the keys' span " +
-                  detail::format_number(double(times[n - 1] - times[0])) + ", got " +
-                  detail::format_number(double(options_.period)));
+    for (std::size_t i = 0; i < n; ++i) check_key_time(i, times[i], i ? times[i - 1] : T(0));
+    if (n >= 2) check_time_span(ends, times[0], times[1], times[n - 2], times[n - 1], options_.period);
   }
   if ((scheme == SplineScheme::kSquad || scheme == SplineScheme::kKochanekBartels) && !L::kHasTangents)
     detail::throw_spline_needs_tangents(scheme);
-
+  // The keys on the extended sequence: closed curves wrap (negated past a negated wrap, times
+  // shifted by the period); open ones are asked only for i in [0, n).
+  const bool closed = ends == SplineEnds::kClosed;
   auto mod = [sn](std::ptrdiff_t i) { return std::size_t(((i % sn) + sn) % sn); };
-  // Extended points p(i) for i in [−1, n]: the phantom ends of each end condition.
+  auto point = [&](std::ptrdiff_t i) -> P {
+    if (!closed) return points[std::size_t(i)];
+    const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
+    return options_.negate_on_wrap && wraps % 2 != 0 ? -points[mod(i)] : points[mod(i)];
+  };
+  auto time = [&](std::ptrdiff_t i) -> T {
+    if (!closed) return times[std::size_t(i)];
+    const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
+    return times[mod(i)] + T(wraps) * options_.period;
+  };
+  build_segments(point, time, n, 0, spline_segment_count(scheme, ends, n));
+}
+
+template <class P, class L>
+template <class PointAt, class TimeAt>
+void Spline<P, L>::build_segments(const PointAt& point, const TimeAt& time, std::size_t n, std::size_t k0,
+                                  std::size_t k1) {
+  const SplineScheme scheme = options_.scheme;
+  const SplineEnds ends = options_.ends;
+  const auto sn = std::ptrdiff_t(n);
+  // Extended points p(i): the keys, wrapped on closed curves, and the phantom ends of the
+  // other end conditions for i in [−1, n].
   auto ext = [&](std::ptrdiff_t i) -> P {
-    if (i >= 0 && i < sn) return points[std::size_t(i)];
-    if (ends == SplineEnds::kClosed) {
-      const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
-      return options_.negate_on_wrap && wraps % 2 != 0 ? -points[mod(i)] : points[mod(i)];
-    }
-    if (ends == SplineEnds::kClamp) return i < 0 ? points[0] : points[n - 1];
-    return i < 0 ? interp_(points[0], points[1], T(-1)) : interp_(points[n - 2], points[n - 1], T(2));
+    if ((i >= 0 && i < sn) || ends == SplineEnds::kClosed) return point(i);
+    if (ends == SplineEnds::kClamp) return i < 0 ? point(0) : point(sn - 1);
+    return i < 0 ? interp_(point(0), point(1), T(-1)) : interp_(point(sn - 2), point(sn - 1), T(2));
   };
   // Extended key times: the period wraps closed curves; the end interval continues open ones.
   auto ext_time = [&](std::ptrdiff_t i) -> T {
-    if (i >= 0 && i < sn) return times[std::size_t(i)];
-    if (ends == SplineEnds::kClosed) {
-      const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
-      return times[mod(i)] + T(wraps) * options_.period;
-    }
-    return i < 0 ? times[0] + T(i) * (times[1] - times[0]) : times[n - 1] + T(i - sn + 1) * (times[n - 1] - times[n - 2]);
+    if ((i >= 0 && i < sn) || ends == SplineEnds::kClosed) return time(i);
+    return i < 0 ? time(0) + T(i) * (time(1) - time(0)) : time(sn - 1) + T(i - sn + 1) * (time(sn - 1) - time(sn - 2));
   };
   // The global span of a segment: [k, k + 1], or the given times.
   auto span_of = [&](std::size_t k, std::ptrdiff_t i0, std::ptrdiff_t i1) {
     return timed_ ? std::pair<T, T>{ext_time(i0), ext_time(i1)} : std::pair<T, T>{T(k), T(k + 1)};
   };
-  const std::size_t segments = spline_segment_count(scheme, ends, n);
-  segments_.reserve(segments);
+  segments_.reserve(k1 - k0);
   uniform_ = !timed_;
 
   switch (scheme) {
     case SplineScheme::kSlerp:
-      for (std::size_t k = 0; k < segments; ++k) {
+      for (std::size_t k = k0; k < k1; ++k) {
         const auto [x0, x1] = span_of(k, std::ptrdiff_t(k), std::ptrdiff_t(k) + 1);
-        add_segment({points[k], ext(std::ptrdiff_t(k) + 1)}, Pyramid<T>::bernstein(1, x0, x1), x0, x1);
+        add_segment({point(std::ptrdiff_t(k)), ext(std::ptrdiff_t(k) + 1)}, Pyramid<T>::bernstein(1, x0, x1), x0, x1);
       }
       break;
     case SplineScheme::kBezier:
-      for (std::size_t k = 0; k < segments; ++k) {
-        const auto [x0, x1] = span_of(k, std::ptrdiff_t(3 * k), std::ptrdiff_t(3 * k + 3));
-        add_segment({points[3 * k], points[3 * k + 1], points[3 * k + 2], points[3 * k + 3]},
+      for (std::size_t k = k0; k < k1; ++k) {
+        const auto i = std::ptrdiff_t(3 * k);
+        const auto [x0, x1] = span_of(k, i, i + 3);
+        add_segment({point(i), point(i + 1), point(i + 2), point(i + 3)},
                     Pyramid<T>::bernstein(3, x0, x1), x0, x1);
       }
       break;
     case SplineScheme::kDeCasteljau: {
       const auto [x0, x1] = span_of(0, 0, sn - 1);
-      add_segment_range(points, Pyramid<T>::bernstein(int(n) - 1, x0, x1), x0, x1);
+      std::vector<P> all;
+      all.reserve(n);
+      for (std::ptrdiff_t i = 0; i < sn; ++i) all.push_back(point(i));
+      add_segment_range(all, Pyramid<T>::bernstein(int(n) - 1, x0, x1), x0, x1);
       break;
     }
     case SplineScheme::kCatmullRom:
-      for (std::size_t k = 0; k < segments; ++k) {
+      for (std::size_t k = k0; k < k1; ++k) {
         // Open curves start at p_1 with segment 0 on p_0 … p_3; the others start at p_0.
         const std::ptrdiff_t i = ends == SplineEnds::kOpen ? std::ptrdiff_t(k) : std::ptrdiff_t(k) - 1;
         const P p0 = ext(i), p1 = ext(i + 1), p2 = ext(i + 2), p3 = ext(i + 3);
@@ -319,7 +400,7 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
       }
       break;
     case SplineScheme::kBSpline:
-      for (std::size_t k = 0; k < segments; ++k) {
+      for (std::size_t k = k0; k < k1; ++k) {
         const std::ptrdiff_t i = ends == SplineEnds::kOpen ? std::ptrdiff_t(k) : std::ptrdiff_t(k) - 1;
         std::array<T, 6> knots{T(-2), T(-1), T(0), T(1), T(2), T(3)};
         if (timed_)
@@ -349,7 +430,7 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
           return k;
         };
         auto h = [&](std::ptrdiff_t i) { return timed_ ? ext_time(i + 1) - ext_time(i) : T(1); };
-        for (std::size_t k = 0; k < segments; ++k) {
+        for (std::size_t k = k0; k < k1; ++k) {
           const auto sk = std::ptrdiff_t(k);
           const auto [x0, x1] = span_of(k, sk, sk + 1);
           // Every point as the extended sequence has it (negated past a negated wrap).

@@ -117,7 +117,8 @@ template <class T>
 T stable_norm(const T* p, std::size_t n) noexcept {
   T s2 = T(0);
   for (std::size_t i = 0; i < n; ++i) s2 += p[i] * p[i];
-  if (s2 >= std::numeric_limits<T>::min() && s2 <= std::numeric_limits<T>::max()) return std::sqrt(s2);
+  if (s2 >= std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon() && s2 <= std::numeric_limits<T>::max())
+    return std::sqrt(s2);
   if (std::isnan(s2)) return s2;
   T m = T(0);
   for (std::size_t i = 0; i < n; ++i) m = std::max(m, std::abs(p[i]));
