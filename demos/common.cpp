@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "quatviz/core/projection.hpp"
@@ -100,6 +101,36 @@ Panel ball_panel(const std::string& title, const S3View& view, float azimuth) {
   }
   add_axes(p, view.polar ? 1.6f : 1.05f, {"q1", "q2", "q3"}, 1.2f);
   return p;
+}
+
+double polar_radius(const Quatd& q) {
+  const double d = 1.0 + q.w, n = std::hypot(q.x, q.y, q.z);
+  return d > 0 ? n / d : std::numeric_limits<double>::infinity();
+}
+
+void fit_polar_view(Panel& ball, const S3View& view, double radius) {
+  if (!view.polar) return;
+  constexpr float kPolarHalf = 2.1f;  // ball_panel's polar view
+  const float wanted = 1.15f * float(std::min(radius, double(view.clip)));
+  if (!(wanted > kPolarHalf)) return;
+  Camera& c = ball.camera;
+  c.eye = c.target + (c.eye - c.target) * (wanted / kPolarHalf);
+  c.far_plane *= wanted / kPolarHalf;
+}
+
+void mark_beyond_clip(Panel& ball, const Quatd& q, const S3View& view) {
+  if (!view.polar) return;
+  const double r = polar_radius(q);
+  if (r <= double(view.clip)) return;
+  const Vec3<float> edge = project(q, view);
+  const Vec3<float> dir = edge * (1.0f / std::max(norm(edge), 1e-6f));
+  ball.meshes.push_back({arrow_mesh(edge, dir * 0.35f, 0.02f, palette::kHighlight), {}, 1.0f, true, "beyond-clip"});
+  char text[64];
+  if (std::isinf(r))
+    std::snprintf(text, sizeof text, "at infinity (the south pole)");
+  else
+    std::snprintf(text, sizeof text, "|p| = %.3g", r);
+  ball.labels.push_back(label(text, edge + dir * 0.45f, Anchor::kAbove, palette::kHighlight, 15, "beyond-clip"));
 }
 
 Panel plane_panel(const std::string& title, Vec2<float> center, float half) {

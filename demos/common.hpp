@@ -49,6 +49,17 @@ void add_quat_points(Panel& panel, std::span<const Quatd> qs, const S3View& view
 // is the image of the equator q0 = 0), with its reference ball and axes labelled q1, q2, q3.
 Panel ball_panel(const std::string& title, const S3View& view, float azimuth = 0.6f);
 
+// The distance of q's polar image from the origin, |q⃗|/(1 + q0): 1 on the equator, beyond it
+// in the south, ∞ at the south pole.
+double polar_radius(const Quatd& q);
+// Polar views only: widens a ball_panel's view to show what lies out to `radius` from the
+// origin (up to the clip radius, beyond which project() draws points at the clip radius).
+void fit_polar_view(Panel& ball, const S3View& view, double radius);
+// Polar views only: a point whose image lies beyond the clip radius is drawn at the clip radius
+// in its direction (project()); this adds the arrow on outward from there and its true
+// distance, so the reader sees where it is.
+void mark_beyond_clip(Panel& ball, const Quatd& q, const S3View& view);
+
 // A 3D panel at an orbit camera on the origin, `half` the half-height of the view.
 Panel orbit_panel(const std::string& title, float half = 1.35f, float azimuth = 0.6f, float elevation = 0.32f);
 // A 2D panel on the xy plane centred at `center`.

@@ -36,8 +36,13 @@ Figure growing_quaternion(const Params& p, double time) {
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.06f, "quaternion");
   add_quat_points(ball, std::vector<Quatd>{Quatd::identity()}, view, palette::kInk, 0.035f, "identity");
   ball.labels.push_back(label("identity", {}, Anchor::kBelow, palette::kInk, 15));
-  ball.labels.push_back(screen_label("|q\u20D7| = |sin \u03B8/2| = " + fixed(std::abs(std::sin(theta / 2))), 12, 12,
-                                     palette::kInk, 17, "length"));
+  // The trail grows out to q's image: the polar view widens to it (the parallel one is the ball).
+  fit_polar_view(ball, view, polar_radius(q));
+  mark_beyond_clip(ball, q, view);
+  const std::string length =
+      view.polar ? "|q\u20D7|/(1 + q0) = |tan \u03B8/4| = " + fixed(polar_radius(q))
+                 : "|q\u20D7| = |sin \u03B8/2| = " + fixed(std::abs(std::sin(theta / 2)));
+  ball.labels.push_back(screen_label(length, 12, 12, palette::kInk, 17, "length"));
 
   Panel frame = orbit_panel("The frame it represents", 1.3f);
   for (int k = 0; k < 3; ++k) {

@@ -19,10 +19,8 @@ std::string trim(std::string_view s) {
   return std::string(s);
 }
 
-bool parse_double(std::string_view s, double& out) {
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size();
-}
+// A finite number as qv::parse_number reads it (NaN and infinities are no parameter's value).
+bool parse_double(std::string_view s, double& out) { return qv::parse_number(s, out) == NumberText::kFinite; }
 
 // A number, or a multiple or fraction of pi: "pi", "-pi/2", "2pi", "0.5pi", "3*pi/4".
 bool parse_number(std::string_view s, double& out) {

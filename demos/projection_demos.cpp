@@ -103,6 +103,10 @@ Figure s3_projection(const Params& p, double time) {
   add_quat_curve(ball, orbit, view, palette::kGuide, 1.5f, "orbit");
   ball.lines.push_back(segment({}, project(q, view), palette::kGuide, 1.5f, true, "radius"));
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.06f, "point");
+  // A southern point's polar image lies outside the unit sphere: the view widens to it, and
+  // past the clip radius it is drawn at the edge with an arrow and its distance.
+  fit_polar_view(ball, view, polar_radius(q));
+  mark_beyond_clip(ball, q, view);
   ball.labels.push_back(
       screen_label("q = (" + fixed(q.w) + ", " + fixed(q.x) + ", " + fixed(q.y) + ", " + fixed(q.z) + ")", 12, 12,
                    point_color(q, view, palette::kInk), 17, "components"));

@@ -325,6 +325,7 @@ struct Track {
   bool timed = false;
   std::optional<QuatCurve<double>> curve;
   double t0 = 0, t1 = 1;  // the keys' time span, which the animation runs over
+  std::string note;       // what the scheme does not do with the keys as given (shown in the figure)
 
   Quatd at(double t) const { return (*curve)(parameter(t)); }
   double parameter(double t) const {
@@ -343,29 +344,51 @@ struct Track {
   }
 };
 
+// One scheme's track. The ends asked for ("extrapolate": through every key, from the first time
+// to the last) apply where the scheme has them; otherwise the scheme's own are used and the
+// track's note says so, as it says when keys are left out or only approximated.
 Track make_animation_track(const KeyList& keys, const std::string& scheme, const Params& p) {
   Track track;
   QuatCurveOptions<double> options;
   options.spline.scheme = parse_spline_scheme(scheme);
   options.space = parse_curve_space(p.choice("space"));
   options.spline.tension = p.number("tension");
+  const SplineScheme sc = options.spline.scheme;
   std::size_t n = keys.size();
-  if (options.spline.scheme == SplineScheme::kBezier) n = (n - 1) / 3 * 3 + 1;
+  std::vector<std::string> notes;
+  if (sc == SplineScheme::kBezier && (n - 1) % 3 != 0) {
+    const std::size_t used = (n - 1) / 3 * 3 + 1;
+    notes.push_back("bezier takes 3m + 1 keys: it uses the first " + std::to_string(used) + " of " + std::to_string(n));
+    n = used;
+  }
+  if (sc == SplineScheme::kBezier || sc == SplineScheme::kBSpline)
+    notes.push_back(scheme + " passes near its inner keys, not through them");
+  const SplineEnds wanted = parse_spline_ends(p.choice("ends"));
+  options.spline.ends = wanted;
+  try {
+    check_spline_points(sc, wanted, n);
+  } catch (const Error&) {
+    options.spline.ends = SplineEnds::kOpen;
+    if (wanted != SplineEnds::kOpen)
+      notes.push_back(scheme + " has no '" + std::string(to_string(wanted)) + "' ends: open ends");
+  }
+  if (sc == SplineScheme::kCatmullRom && options.spline.ends == SplineEnds::kOpen)
+    notes.push_back("open ends: the animation runs from the second key to the last but one");
   for (std::size_t i = 0; i < n; ++i) {
     track.keys.push_back(keys[i].q);
     track.times.push_back(keys[i].time);
   }
   track.t0 = track.times.front();
   track.t1 = track.times.back();
-  track.timed = options.spline.scheme != SplineScheme::kBezier && options.spline.scheme != SplineScheme::kBSpline &&
-                options.spline.scheme != SplineScheme::kMinAccel;
+  track.timed = sc != SplineScheme::kBezier && sc != SplineScheme::kBSpline && sc != SplineScheme::kMinAccel;
   track.curve.emplace(track.keys, options,
                       track.timed ? std::span<const double>(track.times) : std::span<const double>());
-  // Open Catmull-Rom-like schemes cover the keys between the first and last; animate over that.
+  // Open Catmull-Rom covers only the keys between the first and last: animate over that.
   if (track.timed) {
     track.t0 = track.curve->domain_begin();
     track.t1 = track.curve->domain_end();
   }
+  for (const std::string& note : notes) track.note += (track.note.empty() ? "" : "; ") + note;
   return track;
 }
 
@@ -396,7 +419,10 @@ Figure keyframe_animation(const Params& p, double time) {
     flight.meshes.push_back(
         {transformed(aircraft_mesh(0.6f), q, place(now, lift)), {}, 1.0f, true, k == 0 ? "object" : "compare-object"});
     for (auto& m : frame_arrows(q, place(now, lift), 0.42f, 0.01f)) flight.meshes.push_back(std::move(m));
-    flight.labels.push_back(screen_label(tracks[k].first, 12, 12.0f + 22.0f * float(k), palette::kSeries[1 + k], 16));
+    const std::string& note = tracks[k].second.note;
+    flight.labels.push_back(screen_label(tracks[k].first + (note.empty() ? "" : " (" + note + ")"), 12,
+                                         12.0f + 22.0f * float(k), palette::kSeries[1 + k], 16,
+                                         k == 0 ? "scheme" : "compare-scheme"));
   }
   if (p.toggle("ghosts"))
     for (std::size_t i = 0; i < keys.size(); ++i)
@@ -502,6 +528,9 @@ void register_spline_demos(std::vector<Demo>& out) {
        with_s3_view({ParamSpec::keys("keys", 4, 64, default_animation_keys(),
                                      "the keyframes: time (s) and orientation; edit them in the viewer"),
                      ParamSpec::choice("scheme", kAnimationSchemes, "catmull-rom", "the interpolation scheme"),
+                     ParamSpec::choice("ends", {"extrapolate", "clamp", "open"}, "extrapolate",
+                                       "the ends: extrapolate and clamp pass through every key from the first time "
+                                       "to the last; open Catmull-Rom starts at the second key"),
                      ParamSpec::choice("compare", compare_choices(), "none", "a second scheme flown beside the first"),
                      ParamSpec::choice("space", {"sphere", "euclid", "expmap"}, "sphere",
                                        "spherical (Schlag/SLERP), Euclidean (normalized), or exponential map"),

@@ -39,22 +39,34 @@ class Args {
     return it == values_.end() ? fallback : it->second;
   }
 
+  // A finite number (an optional sign, an underflow read as a number); NaN, infinities and
+  // text are errors naming the option.
   double number(std::string_view name, double fallback) const {
     auto it = values_.find(name);
     if (it == values_.end()) return fallback;
-    double v = 0;
-    const auto [end, ec] = std::from_chars(it->second.data(), it->second.data() + it->second.size(), v);
-    if (ec != std::errc() || end != it->second.data() + it->second.size())
-      throw Error(std::string(name) + ": '" + std::string(it->second) + "' is not a number");
+    return parse_finite_number(it->second, name);
+  }
+
+  // A finite number in [min, max]; errors name the option, the value and the range.
+  double number(std::string_view name, double fallback, double min, double max) const {
+    const double v = number(name, fallback);
+    if (v < min || v > max)
+      throw Error(std::string(name) + ": " + detail::format_number(v) + " is outside [" + detail::format_number(min) +
+                  ", " + detail::format_number(max) + "]");
     return v;
   }
 
   long integer(std::string_view name, long fallback, long min, long max) const {
     auto it = values_.find(name);
     if (it == values_.end()) return fallback;
+    std::string_view t = it->second;
+    if (t.size() > 1 && t.front() == '+' && t[1] != '-' && t[1] != '+') t.remove_prefix(1);
     long v = 0;
-    const auto [end, ec] = std::from_chars(it->second.data(), it->second.data() + it->second.size(), v);
-    if (ec != std::errc() || end != it->second.data() + it->second.size())
+    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec == std::errc::result_out_of_range)
+      throw Error(std::string(name) + ": " + std::string(it->second) + " is outside [" + std::to_string(min) + ", " +
+                  std::to_string(max) + "]");
+    if (ec != std::errc() || end != t.data() + t.size())
       throw Error(std::string(name) + ": '" + std::string(it->second) + "' is not an integer");
     if (v < min || v > max)
       throw Error(std::string(name) + ": " + std::to_string(v) + " is outside [" + std::to_string(min) + ", " +

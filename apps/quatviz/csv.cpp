@@ -43,6 +43,13 @@ CsvReader::CsvReader(const std::string& path) : path_(path == "-" ? "<stdin>" : 
 
 CsvReader::CsvReader(std::FILE* file, const std::string& name) : path_(name), file_(file) { read_header(); }
 
+CsvReader::CsvReader(const std::string& path, const std::string& name) : path_(name) {
+  file_ = std::fopen(path.c_str(), "rb");
+  if (!file_) throw Error("cannot read " + name + ": " + std::strerror(errno));
+  owns_ = true;
+  read_header();
+}
+
 void CsvReader::read_header() {
   do {
     if (!read_line()) throw Error(path_ + ": empty input (a header row naming the columns is needed)");
@@ -63,18 +70,24 @@ CsvReader::~CsvReader() {
 
 bool CsvReader::read_line() {
   text_.clear();
-  char chunk[4096];
   bool any = false;
-  while (std::fgets(chunk, sizeof chunk, file_)) {
+  // Byte by byte through the stream's buffer (not fgets, whose strlen would stop at a NUL byte
+  // and lose the rest of the line); one reader per stream, so without its lock.
+  int c;
+  while ((c = getc_unlocked(file_)) != EOF) {
     any = true;
-    const std::size_t len = std::strlen(chunk);
-    text_.append(chunk, len);
-    if (len > 0 && chunk[len - 1] == '\n') break;
+    if (c == '\n') break;
+    text_.push_back(char(c));
   }
   if (std::ferror(file_)) throw Error("cannot read " + path_ + ": " + std::strerror(errno));
   if (!any) return false;
-  if (!text_.empty() && text_.back() == '\n') text_.pop_back();
   ++line_;
+  // A UTF-8 byte order mark before the header is no part of the first column's name.
+  if (line_ == 1 && text_.compare(0, 3, "\xEF\xBB\xBF") == 0) text_.erase(0, 3);
+  const std::size_t nul = text_.find('\0');
+  if (nul != std::string::npos)
+    throw Error(path_ + ":" + std::to_string(line_) + ":" + std::to_string(nul + 1) +
+                ": a NUL byte (the file is binary, or not text in UTF-8 or ASCII)");
   return true;
 }
 
@@ -113,12 +126,16 @@ bool CsvReader::next(std::span<double> values) {
     if (index_[k] < 0) continue;
     const std::string_view f = fields_[std::size_t(index_[k])];
     double v = 0;
-    const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-    if (f.empty() || ec != std::errc() || end != f.data() + f.size()) {
-      // from_chars reads "nan" and "inf" too, but a partial parse or a range error lands here.
-      throw Error(where(k) + ": '" + std::string(f) + "' is not a number");
+    switch (parse_number(f, v)) {
+      case NumberText::kFinite:
+        break;
+      case NumberText::kNotFinite:
+        throw Error(where(k) + ": '" + std::string(f) + "' is not finite");
+      case NumberText::kOutOfRange:
+        throw Error(where(k) + ": '" + std::string(f) + "' is out of range (beyond ±1.8e308)");
+      case NumberText::kNotANumber:
+        throw Error(where(k) + ": '" + std::string(f) + "' is not a number");
     }
-    if (!std::isfinite(v)) throw Error(where(k) + ": '" + std::string(f) + "' is not finite");
     values[k] = v;
   }
   return true;
@@ -131,15 +148,7 @@ std::string CsvReader::where(std::size_t selected) const {
 }
 
 CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> header, int precision)
-    : path_(path), to_stdout_(path == "-"), precision_(precision), buffer_(1 << 16) {
-  if (to_stdout_) {
-    file_ = stdout;
-  } else {
-    temp_ = path + ".partial";
-    file_ = std::fopen(temp_.c_str(), "wb");
-    if (!file_) throw Error("cannot write " + path + ": " + std::strerror(errno));
-    std::setvbuf(file_, buffer_.data(), _IOFBF, buffer_.size());
-  }
+    : out_(path), file_(out_.get()), precision_(precision) {
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (i) std::fputc(',', file_);
     std::fputs(header[i].c_str(), file_);
@@ -147,15 +156,7 @@ CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> heade
   std::fputc('\n', file_);
 }
 
-CsvWriter::~CsvWriter() {
-  if (file_ && !to_stdout_) {
-    std::fclose(file_);
-    std::error_code ignored;
-    std::filesystem::remove(temp_, ignored);
-  } else if (file_) {
-    std::fflush(file_);
-  }
-}
+CsvWriter::~CsvWriter() = default;
 
 void CsvWriter::row(std::span<const double> values) {
   char buf[40];
@@ -168,25 +169,6 @@ void CsvWriter::row(std::span<const double> values) {
   std::fputc('\n', file_);
 }
 
-void CsvWriter::finish() {
-  const bool failed = std::fflush(file_) != 0 || std::ferror(file_);
-  if (to_stdout_) {
-    file_ = nullptr;
-    if (failed) throw Error("cannot write standard output");
-    return;
-  }
-  const bool close_failed = std::fclose(file_) != 0;
-  file_ = nullptr;
-  std::error_code ec;
-  if (failed || close_failed) {
-    std::filesystem::remove(temp_, ec);
-    throw Error("cannot write " + path_ + ": the write failed (disk full?)");
-  }
-  std::filesystem::rename(temp_, path_, ec);
-  if (ec) {
-    std::filesystem::remove(temp_, ec);
-    throw Error("cannot write " + path_ + ": " + ec.message());
-  }
-}
+void CsvWriter::finish() { out_.commit(); }
 
 }  // namespace qv::app

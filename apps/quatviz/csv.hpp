@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "quatviz/scene/output_file.hpp"
+
 namespace qv::app {
 
 class CsvReader {
@@ -22,6 +24,8 @@ class CsvReader {
   explicit CsvReader(const std::string& path);
   // Reads an already open stream (not closed here); `name` stands for it in messages.
   CsvReader(std::FILE* file, const std::string& name);
+  // Reads `path`, naming it `name` in messages (a spool of standard input is "<stdin>").
+  CsvReader(const std::string& path, const std::string& name);
   ~CsvReader();
   CsvReader(const CsvReader&) = delete;
   CsvReader& operator=(const CsvReader&) = delete;
@@ -65,9 +69,10 @@ class CsvReader {
 
 class CsvWriter {
  public:
-  // Writes to `path` ('-': standard output) through `path`.partial, renamed by finish().
+  // Writes to `path` ('-': standard output) through an OutputFile (quatviz/scene/output_file.hpp):
+  // whole or not at all, devices written in place, the temporary removed on failure or a signal.
   CsvWriter(const std::string& path, std::span<const std::string> header, int precision);
-  ~CsvWriter();  // without finish(): removes the partial file
+  ~CsvWriter();  // without finish(): the output is discarded
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
@@ -76,12 +81,9 @@ class CsvWriter {
   void finish();
 
  private:
-  std::string path_;
-  std::filesystem::path temp_;
+  OutputFile out_;
   std::FILE* file_ = nullptr;
-  bool to_stdout_ = false;
   int precision_;
-  std::vector<char> buffer_;
 };
 
 }  // namespace qv::app

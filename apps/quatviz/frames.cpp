@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <deque>
 #include <optional>
 #include <memory>
@@ -38,14 +39,16 @@ example: quatviz frames --curve trefoil --frame frenet --samples 400 --out trefo
 
 // A bounding box, for the scale-free curvature threshold.
 struct Box {
-  Vec3<double> lo{{1e300, 1e300, 1e300}}, hi{{-1e300, -1e300, -1e300}};
+  Vec3<double> lo{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
+  Vec3<double> hi{{-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()}};
   void add(const Vec3<double>& p) {
     for (std::size_t k = 0; k < 3; ++k) {
       lo[k] = std::min(lo[k], p[k]);
       hi[k] = std::max(hi[k], p[k]);
     }
   }
-  double diagonal() const { return norm(hi - lo); }
+  // The extent in halves, so that a box spanning ±max stays finite.
+  double diagonal() const { return 2 * stable_norm(hi * 0.5 - lo * 0.5); }
 };
 
 // A polyline read from CSV in passes, holding a few points at a time: the first pass counts the
@@ -167,9 +170,17 @@ int run_frames(std::span<const std::string_view> argv, bool parse_only) {
   std::size_t count = 0;
   if (args.has("--curve")) {
     if (!args.has("--samples")) throw Error("--samples is required with --curve");
+    // Sizes whose positions and derivatives (up to the third, size × p³ for a knot) stay finite.
+    constexpr double kLargestSize = 1e100, kSmallestSize = 1e-100;
+    auto size = [&](const char* name, double fallback) {
+      const double v = args.number(name, fallback);
+      if (v != 0 && !(std::abs(v) >= kSmallestSize && std::abs(v) <= kLargestSize))
+        throw Error(std::string(name) + ": " + detail::format_number(v) + " is outside the sizes the curves are sampled at (1e-100 to 1e100 in magnitude)");
+      return v;
+    };
     curve = make_curve<double>(std::string(args.text("--curve", "")), int(args.integer("--p", 2, 1, 1000)),
-                               int(args.integer("--q", 3, 1, 1000)), args.number("--radius", 1.0),
-                               args.number("--minor-radius", 0.4), args.number("--pitch", 1.0), args.number("--turns", 2.0));
+                               int(args.integer("--q", 3, 1, 1000)), size("--radius", 1.0), size("--minor-radius", 0.4),
+                               size("--pitch", 1.0), args.number("--turns", 2.0, -1e6, 1e6));
     count = std::size_t(args.integer("--samples", 0, 2, 1000000000));
   }
   if (parse_only) return 0;  // the arguments are valid; no file is touched

@@ -1,11 +1,10 @@
 #include "keyframes.hpp"
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include "quat_input.hpp"
 #include "quatviz/core/error.hpp"
+#include "quatviz/scene/output_file.hpp"
 
 namespace qv::app {
 
@@ -29,22 +28,11 @@ void load_keyframes(demos::Params& params, std::string_view path) {
 }
 
 void save_keyframes(const demos::KeyList& keys, std::string_view path) {
-  const std::filesystem::path target{std::string(path)}, partial{std::string(path) + ".partial"};
-  {
-    std::ofstream out(partial);
-    if (!out) throw Error(std::string(path) + ": cannot write");
-    out << "t,w,x,y,z\n";
-    char line[160];
-    for (const auto& k : keys) {
-      std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", k.time, k.q.w, k.q.x, k.q.y, k.q.z);
-      out << line;
-    }
-    if (!out.flush()) {
-      std::filesystem::remove(partial);
-      throw Error(std::string(path) + ": write failed");
-    }
-  }
-  std::filesystem::rename(partial, target);
+  OutputFile out{std::string(path)};
+  std::fputs("t,w,x,y,z\n", out.get());
+  for (const auto& k : keys)
+    std::fprintf(out.get(), "%.17g,%.17g,%.17g,%.17g,%.17g\n", k.time, k.q.w, k.q.x, k.q.y, k.q.z);
+  out.commit();
 }
 
 }  // namespace qv::app

@@ -31,7 +31,11 @@ class QuatInput {
   // Columns w,x,y,z (x,y,z,w order with scalar_last, which only changes the expected order of
   // the names in messages), plus t when `times`.
   QuatInput(const std::string& path, bool times, bool strict, bool scalar_last, bool unflip)
-      : reader_(path), times_(times), strict_(strict), unflip_(unflip) {
+      : QuatInput(path, path == "-" ? "<stdin>" : path, times, strict, scalar_last, unflip) {}
+  // Reads `path` naming it `name` in messages (a spool of standard input is "<stdin>").
+  QuatInput(const std::string& path, const std::string& name, bool times, bool strict, bool scalar_last,
+            bool unflip = false)
+      : reader_(path == "-" ? CsvReader(path) : CsvReader(path, name)), times_(times), strict_(strict), unflip_(unflip) {
     std::vector<std::string_view> cols = scalar_last ? std::vector<std::string_view>{"x", "y", "z", "w"}
                                                      : std::vector<std::string_view>{"w", "x", "y", "z"};
     if (times) cols.insert(cols.begin(), "t");
@@ -75,6 +79,8 @@ class QuatInput {
 
   std::size_t count() const noexcept { return count_; }
   const std::string& path() const noexcept { return reader_.path(); }
+  // "FILE:LINE" of the row last read.
+  std::string where() const { return reader_.where(); }
 
   // One line on standard error if any quaternion was normalized.
   void report_normalized() const {

@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "demo_args.hpp"
 #include "quatviz/core/error.hpp"
+#include "quatviz/scene/output_file.hpp"
 #include "quatviz/demos/demo.hpp"
 #include "quatviz/gl/renderer.hpp"
 #include "quatviz/platform/headless_context.hpp"
@@ -116,7 +117,10 @@ void check_output_folder(const fs::path& out) {
 
 void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, gl::Renderer& renderer, Size size,
                          int samples, int frames, double fps, double span, const fs::path& out) {
-  const fs::path partial = out.string() + ".partial.mp4";
+  // ffmpeg writes a temporary of ours (O_EXCL, removed on failure or a signal), renamed on success.
+  const fs::path folder = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  const TemporaryFile temporary(folder, out.filename().string());
+  const fs::path& partial = temporary.path();
   // ffmpeg reads raw RGBA frames on its standard input; run without a shell, so no file name
   // can be taken for shell syntax.
   const std::string video_size = std::to_string(size.width) + "x" + std::to_string(size.height);
@@ -165,15 +169,13 @@ void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, g
     }
   } catch (...) {
     finish();
-    fs::remove(partial);
     throw;
   }
   const int status = finish();
-  if (!ok || status != 0) {
-    fs::remove(partial);
-    throw Error(out.string() + ": ffmpeg failed (status " + std::to_string(status) + ")");
-  }
-  fs::rename(partial, out);
+  if (!ok || status != 0) throw Error(out.string() + ": ffmpeg failed (status " + std::to_string(status) + ")");
+  std::error_code ec;
+  fs::rename(partial, out, ec);
+  if (ec) throw Error("cannot write " + out.string() + ": " + ec.message());
 }
 
 int render_command(std::span<const std::string_view> argv) {
@@ -355,13 +357,10 @@ int gallery_command(std::span<const std::string_view> argv) {
       "). <code>quatviz view DEMO</code> drives them "
       "live; <code>quatviz render DEMO --set NAME=VALUE</code> renders one with other parameters.</p>\n" +
       cards + "</body>\n</html>\n";
-  const fs::path index = dir / "index.html", partial = dir / "index.html.partial";
-  {
-    std::ofstream f(partial, std::ios::binary);
-    f << html;
-    if (!f.flush()) throw Error(index.string() + ": cannot write");
-  }
-  fs::rename(partial, index);
+  const fs::path index = dir / "index.html";
+  OutputFile page(index.string());
+  std::fwrite(html.data(), 1, html.size(), page.get());
+  page.commit();
   const double total = std::chrono::duration<double>(Clock::now() - start).count();
   std::printf("gallery: %zu images in %.1f s; open %s\n", chosen.size(), total, fs::absolute(index).c_str());
   return 0;

@@ -36,13 +36,7 @@ bool is_flat(const Camera& c) {
   return c.lens == Lens::kOrthographic && std::abs(d[0]) < 1e-4f && std::abs(d[1]) < 1e-4f;
 }
 
-double parse_number(std::string_view s, const std::string& where) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
-    throw Error(where + ": '" + std::string(s) + "' is not a number");
-  return v;
-}
+double parse_number(std::string_view s, const std::string& where) { return parse_finite_number(s, where); }
 
 std::size_t parse_index(std::string_view s, std::size_t count, const std::string& where) {
   const double v = parse_number(s, where);

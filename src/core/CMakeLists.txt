@@ -5,6 +5,7 @@ quatviz_add_library(core
     error.cpp
     min_accel.cpp
     quat_curve.cpp
+    quat_curve_stream.cpp
     pyramid.cpp
     spline.cpp
     exp_log.cpp

@@ -1,7 +1,11 @@
 // Out-of-line throw helpers, so that the inline hot paths carry only a call on their cold
 // branch, and the message formatting lives in one place.
 
+#include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "quatviz/core/error.hpp"
@@ -51,4 +55,50 @@ void throw_not_finite(const char* function) {
 }
 
 }  // namespace detail
+
+NumberText parse_number(std::string_view text, double& out) noexcept {
+  std::string_view t = text;
+  // from_chars takes no '+': one is allowed before the digits, as strtod and float() allow.
+  if (!t.empty() && t.front() == '+') {
+    t.remove_prefix(1);
+    if (!t.empty() && (t.front() == '+' || t.front() == '-')) return NumberText::kNotANumber;
+  }
+  if (t.empty()) return NumberText::kNotANumber;
+  double v = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (end != t.data() + t.size()) return NumberText::kNotANumber;
+  if (ec == std::errc::invalid_argument) return NumberText::kNotANumber;
+  if (ec == std::errc::result_out_of_range) {
+    // from_chars leaves v alone out of range; strtod tells an underflow (a tiny result) from an
+    // overflow (±HUGE_VAL).
+    char buf[512];
+    if (t.size() >= sizeof buf) return NumberText::kOutOfRange;
+    t.copy(buf, t.size());
+    buf[t.size()] = '\0';
+    errno = 0;
+    const double r = std::strtod(buf, nullptr);
+    if (std::isinf(r)) return NumberText::kOutOfRange;
+    out = r;
+    return NumberText::kFinite;
+  }
+  if (!std::isfinite(v)) return NumberText::kNotFinite;
+  out = v;
+  return NumberText::kFinite;
+}
+
+double parse_finite_number(std::string_view text, std::string_view what) {
+  double v = 0;
+  switch (parse_number(text, v)) {
+    case NumberText::kFinite:
+      return v;
+    case NumberText::kNotFinite:
+      throw Error(std::string(what) + ": '" + std::string(text) + "' is not finite (give a finite number)");
+    case NumberText::kOutOfRange:
+      throw Error(std::string(what) + ": '" + std::string(text) + "' is out of range (beyond ±1.8e308)");
+    case NumberText::kNotANumber:
+      break;
+  }
+  throw Error(std::string(what) + ": '" + std::string(text) + "' is not a number");
+}
+
 }  // namespace qv

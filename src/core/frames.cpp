@@ -138,7 +138,10 @@ Quat<T> transport(const Samples<T>& c, std::ptrdiff_t i, const Quat<T>& q, bool 
 template <class T>
 Vec3<T> double_reflection(const Samples<T>& c, std::ptrdiff_t i, const Vec3<T>& r) {
   const CurvePoint<T> a = c.at(i), b = c.at(i + 1);
-  const Vec3<T> v1 = b.position - a.position;
+  // The reflections are invariant under scaling the chord: scaled to unit range where its square
+  // would underflow or overflow.
+  Vec3<T> v1 = b.position - a.position;
+  if (const int e = detail::unit_range_exponent(v1, v1); e != 0) v1 = detail::scaled_by_power_of_two(v1, -e);
   const T c1 = dot(v1, v1);
   const Vec3<T> r_l = r - v1 * (T(2) / c1 * dot(v1, r));
   const Vec3<T> t_l = a.tangent - v1 * (T(2) / c1 * dot(v1, a.tangent));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -13,6 +14,7 @@
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"
 #include "quatviz/core/min_accel.hpp"
+#include "curve_window.hpp"
 
 namespace qv {
 
@@ -326,19 +328,41 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
   return unfitted;
 }
 
+namespace detail {
+
+template <class T>
+Quat<T> prepare_control_point(const Quat<T>& q, std::size_t index) {
+  const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+  if (!finite || (q.w == T(0) && q.x == T(0) && q.y == T(0) && q.z == T(0)))
+    throw Error("control point " + std::to_string(index) + " " + to_string(quat_cast<double>(q)) + " is zero or not finite");
+  return normalized(q);
+}
+
+template <class T>
+Vec3<T> negated_log_branch(const Vec3<T>& v, const Vec3<T>& reference) {
+  constexpr T kPi = std::numbers::pi_v<T>;
+  const T length = stable_norm(v);
+  if (length == T(0)) {
+    const T r = stable_norm(reference);
+    return r > T(0) ? reference * (kPi / r) : Vec3<T>{{kPi, T(0), T(0)}};
+  }
+  const Vec3<T> axis = v * (T(1) / length);
+  const Vec3<T> below = axis * (length - kPi), above = axis * (length + kPi);
+  return norm(below - reference) <= norm(above - reference) ? below : above;
+}
+
+template <class T>
+QuatCurve<T> build_curve_window(const CurveWindow<T>& window) {
+  return QuatCurve<T>(window);
+}
+
+}  // namespace detail
+
 template <class T>
 QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<T>& options, std::span<const T> times)
     : options_(options), timed_(!times.empty()) {
   points_.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Quat<T>& q = points[i];
-    const T n = norm(q);
-    if (!(n > T(0)) || !std::isfinite(n))
-      throw Error("control point " + std::to_string(i) + " " +
-                  to_string(quat_cast<double>(q)) +
-                  " is zero or not finite");
-    points_.push_back(q * (T(1) / n));
-  }
+  for (std::size_t i = 0; i < points.size(); ++i) points_.push_back(detail::prepare_control_point(points[i], i));
   if (!options_.keep_signs) unflip(std::span<Quat<T>>(points_));
   // A loop of rotations whose unflipped quaternions end on the far side of −q_0 closes on S^3
   // only through −q_0: wrap around negated, so the closing segment also takes the short way.
@@ -346,7 +370,6 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
       dot(points_.back(), points_.front()) < T(0))
     options_.spline.negate_on_wrap = true;
   const SplineOptions<T>& so = options_.spline;
-  CurveSpace space = options_.space;
 
   if (so.scheme == SplineScheme::kMinAccel) {
     check_spline_points(so.scheme, so.ends, points_.size());
@@ -362,21 +385,100 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     inner.spacing = KnotSpacing::kUniform;
     inner.period = period;
     sphere_.emplace(std::span<const Quat<T>>(r.samples), inner, Slerp<Quat<T>>{}, std::span<const T>(r.params));
-    space = CurveSpace::kExpMap;
     timed_ = !times.empty();
-  } else if (space == CurveSpace::kSphere || space == CurveSpace::kExpMap) {
-    sphere_.emplace(std::span<const Quat<T>>(points_), so, Slerp<Quat<T>>{}, times);
-  } else if (space == CurveSpace::kEuclid) {
-    euclid_.emplace(std::span<const Quat<T>>(points_), so, Lerp<Quat<T>>{}, times);
+    analytic_ = true;
+    build_model_omegas();
   } else {
-    base_point_ = options_.base_point ? normalized(*options_.base_point) : points_.front();
-    std::vector<Vec3<T>> logs;
-    logs.reserve(points_.size());
-    for (const Quat<T>& q : points_) logs.push_back(log_map(conjugate(base_point_) * q));
-    base_.emplace(std::span<const Vec3<T>>(logs), so, Lerp<Vec3<T>>{}, times);
+    const std::size_t n = points_.size();
+    check_spline_points(so.scheme, so.ends, n);
+    if (timed_) {
+      if (times.size() != n)
+        throw Error(std::to_string(times.size()) + " times for " + std::to_string(n) +
+                    " control points: give one time per point");
+      for (std::size_t i = 0; i < n; ++i) check_key_time(i, times[i], i ? times[i - 1] : T(0));
+      if (n >= 2) check_time_span(so.ends, times[0], times[1], times[n - 2], times[n - 1], so.period);
+    }
+    const bool closed = so.ends == SplineEnds::kClosed;
+    const auto sn = std::ptrdiff_t(n);
+    auto wraps_of = [sn](std::ptrdiff_t i) { return (i - ((i % sn) + sn) % sn) / sn; };
+    detail::CurveWindow<T> w;
+    w.options = options_;
+    w.count = n;
+    w.point = [&](std::ptrdiff_t i) -> Quat<T> {
+      if (!closed) return points_[std::size_t(i)];
+      const std::ptrdiff_t wraps = wraps_of(i);
+      const Quat<T>& p = points_[std::size_t(i - wraps * sn)];
+      return so.negate_on_wrap && wraps % 2 != 0 ? -p : p;
+    };
+    if (timed_)
+      w.time = [&](std::ptrdiff_t i) -> T {
+        if (!closed) return times[std::size_t(i)];
+        const std::ptrdiff_t wraps = wraps_of(i);
+        return times[std::size_t(i - wraps * sn)] + T(wraps) * so.period;
+      };
+    w.first = 0;
+    w.segments = spline_segment_count(so.scheme, so.ends, n);
+    w.base_point = options_.base_point ? normalized(*options_.base_point) : points_.front();
+    build_model(w);
+  }
+  build_batched_constants();
+}
+
+template <class T>
+QuatCurve<T>::QuatCurve(const detail::CurveWindow<T>& window) : options_(window.options), timed_(static_cast<bool>(window.time)) {
+  build_model(window);
+  if (window.batched) build_batched_constants();
+}
+
+template <class T>
+void QuatCurve<T>::build_model(const detail::CurveWindow<T>& w) {
+  const SplineOptions<T>& so = options_.spline;
+  const CurveSpace space = options_.space;
+  if (space == CurveSpace::kSphere || space == CurveSpace::kExpMap) {
+    typename Spline<Quat<T>, Slerp<Quat<T>>>::KeyAccess a{w.count, w.point, w.time};
+    sphere_.emplace(a, w.first, w.segments, so, Slerp<Quat<T>>{});
+  } else if (space == CurveSpace::kEuclid) {
+    typename Spline<Quat<T>, Lerp<Quat<T>>>::KeyAccess a{w.count, w.point, w.time};
+    euclid_.emplace(a, w.first, w.segments, so, Lerp<Quat<T>>{});
+  } else {
+    base_point_ = w.base_point;
+    const Quat<T> to_base = conjugate(base_point_);
+    const auto sn = std::ptrdiff_t(w.count);
+    const bool negated_wraps = so.ends == SplineEnds::kClosed && so.negate_on_wrap;
+    typename Spline<Vec3<T>, Lerp<Vec3<T>>>::KeyAccess a;
+    a.count = w.count;
+    a.time = w.time;
+    a.point = [&](std::ptrdiff_t i) -> Vec3<T> {
+      if (!negated_wraps || (i >= 0 && i < sn)) return log_map(to_base * w.point(i));
+      // A key reached through a negated wrap: the branch continuing the loop across the seam
+      // (the last key's log going forward, the first's going back).
+      const std::ptrdiff_t j = ((i % sn) + sn) % sn, wraps = (i - j) / sn;
+      const Vec3<T> v = log_map(to_base * w.point(j));
+      if (wraps % 2 == 0) return v;
+      const Vec3<T> reference = log_map(to_base * w.point(i >= sn ? sn - 1 : 0));
+      return detail::negated_log_branch(v, reference);
+    };
+    base_.emplace(a, w.first, w.segments, so, Lerp<Vec3<T>>{});
   }
   analytic_ = space == CurveSpace::kExpMap || (space == CurveSpace::kSphere && so.scheme == SplineScheme::kSlerp);
-  const bool pyramid_of_slerps = space == CurveSpace::kSphere &&
+  if (analytic_) build_model_omegas();
+}
+
+template <class T>
+void QuatCurve<T>::build_model_omegas() {
+  const auto& s = *sphere_;
+  const auto& last = s.segment(s.segment_count() - 1);
+  omegas_.resize(last.first + last.count);
+  for (std::size_t k = 0; k < s.segment_count(); ++k) {
+    const auto pts = s.segment_points(k);
+    for (std::size_t j = 1; j < pts.size(); ++j) omegas_[s.segment(k).first + j] = log_map(conjugate(pts[j - 1]) * pts[j]);
+  }
+}
+
+template <class T>
+void QuatCurve<T>::build_batched_constants() {
+  const SplineOptions<T>& so = sphere_ ? sphere_->options() : euclid_ ? euclid_->options() : base_->options();
+  const bool pyramid_of_slerps = sphere_ && !analytic_ &&
              (so.scheme == SplineScheme::kBezier || so.scheme == SplineScheme::kCatmullRom ||
               so.scheme == SplineScheme::kBSpline || so.scheme == SplineScheme::kKochanekBartels);
   // The fused kernels clamp x to the domain first, or (extrapolating) not at all.
@@ -389,16 +491,6 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     for (std::size_t k = 0; k < sphere_->segment_count(); ++k) {
       const BatchedSegment g = batched_segment(k);
       fused_.push_back(fused_constants(g.start, g.end, g.x_begin, g.scale, g.shift, g.usable, path, x_lo, x_hi));
-    }
-  }
-  if (analytic_) {
-    const auto& s = *sphere_;
-    const auto& last = s.segment(s.segment_count() - 1);
-    omegas_.resize(last.first + last.count);
-    for (std::size_t k = 0; k < s.segment_count(); ++k) {
-      const auto pts = s.segment_points(k);
-      for (std::size_t j = 1; j < pts.size(); ++j)
-        omegas_[s.segment(k).first + j] = log_map(conjugate(pts[j - 1]) * pts[j]);
     }
   }
   if (analytic_ || base_) {
@@ -929,5 +1021,13 @@ template ContinuityReport<float> continuity_report(const QuatCurve<float>&, int)
 template ContinuityReport<double> continuity_report(const QuatCurve<double>&, int);
 template float integrated_squared_acceleration(const QuatCurve<float>&, int);
 template double integrated_squared_acceleration(const QuatCurve<double>&, int);
+namespace detail {
+template Quat<float> prepare_control_point(const Quat<float>&, std::size_t);
+template Quat<double> prepare_control_point(const Quat<double>&, std::size_t);
+template Vec3<float> negated_log_branch(const Vec3<float>&, const Vec3<float>&);
+template Vec3<double> negated_log_branch(const Vec3<double>&, const Vec3<double>&);
+template QuatCurve<float> build_curve_window(const CurveWindow<float>&);
+template QuatCurve<double> build_curve_window(const CurveWindow<double>&);
+}  // namespace detail
 
 }  // namespace qv

@@ -116,7 +116,8 @@ T bounding_diagonal(const std::vector<Vec3<T>>& p) {
       lo[i] = std::min(lo[i], v[i]);
       hi[i] = std::max(hi[i], v[i]);
     }
-  return norm(hi - lo);
+  // In halves, so that a box spanning ±max stays finite; stable_norm for tiny and huge curves.
+  return T(2) * stable_norm(hi * T(0.5) - lo * T(0.5));
 }
 
 // Principal normals where κ · size clears the threshold; zero (undefined) elsewhere.
@@ -197,11 +198,15 @@ template <class T>
 CurvePoint<T> polyline_point(const Vec3<T>* prev, const Vec3<T>& cur, const Vec3<T>* next) {
   CurvePoint<T> p;
   p.position = cur;
+  // The frame is invariant under scaling the polyline: chords whose squares would underflow or
+  // overflow are scaled by a power of two first (exact), and the curvature scaled back.
+  Vec3<T> a = prev ? cur - *prev : Vec3<T>{}, b = next ? *next - cur : Vec3<T>{};
+  const int e = detail::unit_range_exponent(a, b);
+  if (e != 0) a = detail::scaled_by_power_of_two(a, -e), b = detail::scaled_by_power_of_two(b, -e);
   if (!prev || !next) {
-    p.tangent = normalized(next ? *next - cur : cur - *prev);
+    p.tangent = normalized(next ? b : a);
     return p;
   }
-  const Vec3<T> a = cur - *prev, b = *next - cur;
   const T la = norm(a), lb = norm(b);
   // The tangent of the circle through the three points: exact for unevenly sampled circles.
   const Vec3<T> sum = a * (lb / la) + b * (la / lb);
@@ -213,7 +218,7 @@ CurvePoint<T> polyline_point(const Vec3<T>* prev, const Vec3<T>& cur, const Vec3
   p.tangent = normalized(sum);
   const Vec3<T> ua = a / la, ub = b / lb;
   const T turn = std::atan2(norm(cross(ua, ub)), dot(ua, ub));
-  p.curvature = T(2) * std::sin(turn) / norm(a + b);
+  p.curvature = std::scalbn(T(2) * std::sin(turn) / norm(a + b), -e);
   Vec3<T> nv = ub - ua;
   nv = nv - p.tangent * dot(nv, p.tangent);
   const T nn = norm(nv);
@@ -266,7 +271,7 @@ CurveSamples<T> sample_polyline(std::span<const Vec3<T>> points, bool closed, T 
       if (!std::isfinite(points[i][k])) throw Error("polyline: point " + std::to_string(i) + " is not finite");
   const std::size_t chords = closed ? n : n - 1;
   for (std::size_t i = 0; i < chords; ++i)
-    if (!(norm(points[(i + 1) % n] - points[i]) > T(0)))
+    if (!(stable_norm(points[(i + 1) % n] - points[i]) > T(0)))
       throw Error("polyline: points " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
                   " are equal, so there is no tangent between them");
   CurveSamples<T> c;
@@ -277,7 +282,7 @@ CurveSamples<T> sample_polyline(std::span<const Vec3<T>> points, bool closed, T 
     const Vec3<T>* next = closed || i + 1 < n ? &points[(i + 1) % n] : nullptr;
     const CurvePoint<T> p = polyline_point(prev, points[i], next);
     c.s.push_back(s);
-    if (i < chords) s += norm(points[(i + 1) % n] - points[i]);
+    if (i < chords) s += stable_norm(points[(i + 1) % n] - points[i]);
     c.position.push_back(p.position);
     c.tangent.push_back(p.tangent);
     c.normal.push_back(p.normal);

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "quatviz/core/error.hpp"
+#include "quatviz/scene/output_file.hpp"
 
 namespace qv::gl {
 
@@ -81,35 +82,17 @@ void write_png(const std::filesystem::path& path, const Image& image) {
   if (image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4)
     throw Error(path.string() + ": the pixel buffer does not match " + std::to_string(image.width) + "x" +
                 std::to_string(image.height));
-  const std::filesystem::path partial = path.string() + ".partial";
-  {
-    File f(std::fopen(partial.c_str(), "wb"));
-    if (!f) throw Error(path.string() + ": cannot write (" + std::generic_category().message(errno) + ")");
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_fail, png_warn);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-      png_destroy_write_struct(&png, nullptr);
-      throw Error(path.string() + ": out of memory");
-    }
-    const bool ok = png_write_rows(png, info, f.get(), image);
-    png_destroy_write_struct(&png, &info);
-    if (!ok) {
-      f.reset();
-      std::filesystem::remove(partial);
-      throw Error(path.string() + ": " + png_message);
-    }
-    if (std::fflush(f.get()) != 0) {
-      f.reset();
-      std::filesystem::remove(partial);
-      throw Error(path.string() + ": write failed");
-    }
+  OutputFile file(path.string());
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_fail, png_warn);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    throw Error(path.string() + ": out of memory");
   }
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) {
-    std::filesystem::remove(partial);
-    throw Error(path.string() + ": cannot rename into place (" + ec.message() + ")");
-  }
+  const bool ok = png_write_rows(png, info, file.get(), image);
+  png_destroy_write_struct(&png, &info);
+  if (!ok) throw Error(path.string() + ": " + png_message);
+  file.commit();
 }
 
 Image read_png(const std::filesystem::path& path) {

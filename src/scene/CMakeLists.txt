@@ -6,6 +6,7 @@ quatviz_add_library(scene
     colormap.cpp
     mesh.cpp
     mesh_io.cpp
+    output_file.cpp
     scene.cpp
     shapes.cpp
     sweep.cpp

@@ -1,4 +1,5 @@
 #include "quatviz/scene/mesh_io.hpp"
+#include "quatviz/scene/output_file.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -15,46 +16,6 @@ namespace qv {
 
 namespace {
 
-// A file written beside its target and renamed into place only by commit().
-class AtomicFile {
- public:
-  explicit AtomicFile(const std::filesystem::path& path, bool binary) : path_(path) {
-    temp_ = path;
-    temp_ += ".partial";
-    file_ = std::fopen(temp_.c_str(), binary ? "wb" : "w");
-    if (!file_) throw Error("cannot write " + path.string() + ": " + std::strerror(errno));
-  }
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  ~AtomicFile() {
-    if (file_) {
-      std::fclose(file_);
-      std::error_code ignored;
-      std::filesystem::remove(temp_, ignored);
-    }
-  }
-  std::FILE* get() const noexcept { return file_; }
-  void commit() {
-    const bool write_failed = std::ferror(file_) != 0;
-    const int close_failed = std::fclose(file_);
-    file_ = nullptr;
-    std::error_code ec;
-    if (write_failed || close_failed != 0) {
-      std::filesystem::remove(temp_, ec);
-      throw Error("cannot write " + path_.string() + ": the write failed (disk full?)");
-    }
-    std::filesystem::rename(temp_, path_, ec);
-    if (ec) {
-      std::filesystem::remove(temp_, ec);
-      throw Error("cannot write " + path_.string() + ": " + ec.message());
-    }
-  }
-
- private:
-  std::filesystem::path path_, temp_;
-  std::FILE* file_ = nullptr;
-};
-
 unsigned char to_byte(float c) { return static_cast<unsigned char>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f)); }
 
 template <class V>
@@ -70,7 +31,7 @@ void put_le(std::FILE* f, V value) {
 
 void write_obj(const Mesh& mesh, const std::filesystem::path& path) {
   validate(mesh);
-  AtomicFile file(path, false);
+  OutputFile file(path.string());
   std::FILE* f = file.get();
   const bool colors = !mesh.colors.empty();
   std::fprintf(f, "# QuatViz mesh: %zu vertices, %zu triangles\n", mesh.positions.size(), mesh.triangles.size());
@@ -91,7 +52,7 @@ void write_obj(const Mesh& mesh, const std::filesystem::path& path) {
 void write_ply(const Mesh& mesh, const std::filesystem::path& path, PlyEncoding encoding) {
   validate(mesh);
   const bool binary = encoding == PlyEncoding::kBinaryLittleEndian;
-  AtomicFile file(path, binary);
+  OutputFile file(path.string());
   std::FILE* f = file.get();
   const bool colors = !mesh.colors.empty();
   std::fprintf(f, "ply\nformat %s 1.0\ncomment QuatViz mesh\nelement vertex %zu\n", binary ? "binary_little_endian" : "ascii",

@@ -115,10 +115,19 @@ TEST(KeyframeAnimation, TheObjectPassesThroughEveryTimedKey) {
   Params p = d.default_params();
   p.assign("keys=0:1,0,0,0; 1:0.9238795,0,0,0.3826834; 2.5:0.7071068,0,0,0.7071068; 4:0.3826834,0,0,0.9238795");
   p.assign("scheme=catmull-rom");
-  // Catmull-Rom over open ends runs from the second key to the last but one: start = 0 is
-  // key 2 (t = 1), start → 1 is key 3 (t = 2.5; 1 itself wraps to 0); the nose turns 45° and 90°.
-  for (const auto& [start, angle] : {std::pair{0.0, kPi / 4}, std::pair{0.9999, kPi / 2}}) {
-    p.set("start", start);
+  // By default (extrapolated ends) the animation runs from the first key's time to the last's:
+  // start = 0 is key 1 (t = 0, no turn), start → 1 is key 4 (t = 4, 135°). Over open ends
+  // Catmull-Rom runs from the second key to the last but one: key 2 (t = 1, 45°) to key 3
+  // (t = 2.5, 90°), and the figure says so.
+  struct Expect {
+    const char* ends;
+    double start, angle;
+  };
+  for (const Expect& x : {Expect{"extrapolate", 0.0, 0.0}, Expect{"extrapolate", 0.9999, 3 * kPi / 4},
+                          Expect{"clamp", 0.0, 0.0}, Expect{"clamp", 0.9999, 3 * kPi / 4},
+                          Expect{"open", 0.0, kPi / 4}, Expect{"open", 0.9999, kPi / 2}}) {
+    p.assign(std::string("ends=") + x.ends);
+    p.set("start", x.start);
     const Figure f = build_scene(d, p, 0);
     const MeshItem* object = find_mesh(f.panels[0], "object");
     ASSERT_NE(object, nullptr);
@@ -133,9 +142,13 @@ TEST(KeyframeAnimation, TheObjectPassesThroughEveryTimedKey) {
     const Vec3<float> before = plain.positions[tip] - plain.positions[tail];
     const Vec3<float> after = object->mesh.positions[tip] - object->mesh.positions[tail];
     const double turned = std::atan2(after[1], after[0]) - std::atan2(before[1], before[0]);
-    EXPECT_NEAR(after[2], before[2], 1e-4) << start;
-    EXPECT_NEAR(turned, angle, 0.02) << start;
+    EXPECT_NEAR(after[2], before[2], 1e-4) << x.ends << " " << x.start;
+    EXPECT_NEAR(turned, x.angle, 0.02) << x.ends << " " << x.start;
+    bool says_open = false;
+    for (const Label& l : f.panels[0].labels) says_open = says_open || l.text.find("second key") != std::string::npos;
+    EXPECT_EQ(says_open, std::string(x.ends) == "open") << x.ends;
   }
+  p.assign("ends=extrapolate");
   const std::string e = [&] {
     try {
       p.assign("keys=0:1,0,0,0; 0:1,0,0,0; 1:1,0,0,0; 2:1,0,0,0");
@@ -291,6 +304,63 @@ TEST(JointSurface, TheSurfaceIsTheJointsQuaternions) {
     const double q0 = std::sqrt(std::max(0.0, 1.0 - double(dot(v, v))));
     EXPECT_NEAR(double(v[0]) * v[1], double(v[2]) * q0, 2e-6);
   }
+}
+
+}  // namespace
+}  // namespace qv::demos
+
+namespace qv::demos {
+namespace {
+
+// Whether p lies inside the panel camera's view (square viewport: the conservative case, since
+// the field of view measures the shorter side).
+bool in_view(const Panel& panel, const Vec3<float>& p) {
+  const Vec4<float> c = (panel.camera.projection_matrix(1.0f) * panel.camera.view_matrix()).transform(p);
+  return c[3] > 0 && std::abs(c[0] / c[3]) <= 1 && std::abs(c[1] / c[3]) <= 1;
+}
+
+// A southern point under the polar projection lies outside the unit ball: the view widens to show
+// it, and the captions give the polar values.
+TEST(PolarProjection, SouthernPointsStayInView) {
+  for (const char* name : {"s3-projection", "growing-quaternion"}) {
+    const Demo& d = find_demo(name);
+    for (double theta : {1.0, 4.0, 5.0, 5.6, 6.2}) {
+      Params p = d.default_params();
+      p.assign("projection=polar");
+      p.set("theta", theta);
+      const Figure f = build_scene(d, p, 0);
+      const Spheres* s = find_spheres(f.panels[0], std::string(name) == "s3-projection" ? "point" : "quaternion");
+      ASSERT_NE(s, nullptr) << name << " theta=" << theta;
+      ASSERT_EQ(s->centers.size(), 1u);
+      EXPECT_TRUE(in_view(f.panels[0], s->centers[0])) << name << " theta=" << theta;
+      // Beyond the clip radius the point is marked with its true distance.
+      const double r = std::tan(theta / 4);
+      bool marked = false;
+      for (const Label& l : f.panels[0].labels) marked = marked || l.tag == "beyond-clip";
+      EXPECT_EQ(marked, r > 3.5) << name << " theta=" << theta;
+      if (std::string(name) == "growing-quaternion") {
+        bool caption = false;
+        for (const Label& l : f.panels[0].labels) caption = caption || (l.tag == "length" && l.text.find("tan") != std::string::npos);
+        EXPECT_TRUE(caption) << "theta=" << theta;
+      }
+    }
+  }
+}
+
+// A scheme that leaves keys out or passes near them says so.
+TEST(KeyframeAnimation, SaysWhenASchemeLeavesKeysOut) {
+  const Demo& d = find_demo("keyframe-animation");
+  Params p = d.default_params();  // six keys
+  p.assign("scheme=bezier");
+  const Figure f = build_scene(d, p, 0);
+  bool said = false;
+  for (const Label& l : f.panels[0].labels) said = said || l.text.find("first 4 of 6") != std::string::npos;
+  EXPECT_TRUE(said);
+  p.assign("scheme=bspline");
+  const Figure g = build_scene(d, p, 0);
+  said = false;
+  for (const Label& l : g.panels[0].labels) said = said || l.text.find("no 'extrapolate' ends") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "quatviz/core/projection.hpp"
 #include "quatviz/core/pyramid.hpp"
 #include "quatviz/core/quat_curve.hpp"
+#include "quatviz/core/quat_curve_stream.hpp"
 #include "quatviz/core/quat_surface.hpp"
 #include "quatviz/core/quat.hpp"
 #include "quatviz/core/rotation.hpp"

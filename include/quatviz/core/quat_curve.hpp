@@ -79,6 +79,17 @@ struct CurveSample {
   Vec3<T> acceleration{};  ///< dω/dx
 };
 
+template <class T>
+class QuatCurve;
+
+namespace detail {
+template <class T>
+struct CurveWindow;
+/// Builds segments of a curve from a window of its keys (src/core/curve_window.hpp).
+template <class T>
+QuatCurve<T> build_curve_window(const CurveWindow<T>& window);
+}  // namespace detail
+
 /// A quaternion curve: any scheme, any space, uniform parameter or timed keys.
 template <class T>
 class QuatCurve {
@@ -161,6 +172,14 @@ class QuatCurve {
   }
 
  private:
+  friend QuatCurve<T> detail::build_curve_window<T>(const detail::CurveWindow<T>& window);
+  // The model (splines, the expmap's ω_j) of the window's segments: the one construction of
+  // whole curves and of windows of them.
+  explicit QuatCurve(const detail::CurveWindow<T>& window);
+  void build_model(const detail::CurveWindow<T>& window);
+  void build_model_omegas();
+  void build_batched_constants();
+
   // Calls f with whichever spline this curve evaluates through (they share segment structure).
   template <class F>
   decltype(auto) with_spline(F&& f) const {

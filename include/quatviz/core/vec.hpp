@@ -141,6 +141,31 @@ T stable_norm(const Vec<T, N>& a) noexcept {
   return detail::stable_norm(a.data(), N);
 }
 
+namespace detail {
+/// The exponent e for which vectors a and b scaled by 2^−e have their largest component in
+/// [1, 2), or 0 when their squares need no scaling (all between sqrt(min/eps) and sqrt(max)/4)
+/// or they are zero or not finite: geometry that is invariant under scaling (directions,
+/// reflections) is computed on the scaled vectors without underflow or overflow.
+template <class T, std::size_t N>
+int unit_range_exponent(const Vec<T, N>& a, const Vec<T, N>& b) noexcept {
+  T m = T(0);
+  for (std::size_t i = 0; i < N; ++i) m = std::max({m, std::abs(a[i]), std::abs(b[i])});
+  if (!(m > T(0)) || !std::isfinite(m)) return 0;
+  const T lo = std::sqrt(std::numeric_limits<T>::min() / std::numeric_limits<T>::epsilon());
+  const T hi = std::sqrt(std::numeric_limits<T>::max()) / T(4);
+  if (m >= lo && m <= hi) return 0;
+  return std::ilogb(m);
+}
+
+/// a·2^e, exact (scalbn on each component).
+template <class T, std::size_t N>
+Vec<T, N> scaled_by_power_of_two(const Vec<T, N>& a, int e) noexcept {
+  Vec<T, N> r;
+  for (std::size_t i = 0; i < N; ++i) r[i] = std::scalbn(a[i], e);
+  return r;
+}
+}  // namespace detail
+
 /// a / |a|; precondition |a| > 0 (a zero vector gives non-finite components).
 template <class T, std::size_t N>
 Vec<T, N> normalized(const Vec<T, N>& a) noexcept {
