@@ -11,3 +11,7 @@ target_link_libraries(quatviz_kernels_bench PRIVATE quatviz::core benchmark::ben
 # The table of Eberly's last-term scales used by the batched slerp kernels (eberly_mu).
 add_executable(quatviz_eberly_mu eberly_mu.cpp)
 target_link_libraries(quatviz_eberly_mu PRIVATE quatviz_build_flags)
+
+# Heap bytes a curve takes per key (its own operator new counts them).
+add_executable(quatviz_curve_memory_bench curve_memory_bench.cpp)
+target_link_libraries(quatviz_curve_memory_bench PRIVATE quatviz::core benchmark::benchmark quatviz_build_flags)

@@ -59,7 +59,7 @@ if(TARGET quatviz)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/quatviz_cli.cmake)
   set_tests_properties(quatviz_cli PROPERTIES LABELS apps)
 
-  add_executable(quatviz_cli_tests apps/cli_test.cpp)
+  add_executable(quatviz_cli_tests apps/cli_test.cpp apps/hardening_test.cpp)
   target_link_libraries(quatviz_cli_tests PRIVATE quatviz::core GTest::gtest_main quatviz_build_flags)
   target_compile_definitions(quatviz_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
   add_dependencies(quatviz_cli_tests quatviz)

@@ -159,6 +159,13 @@ CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> heade
 CsvWriter::~CsvWriter() = default;
 
 void CsvWriter::row(std::span<const double> values) {
+  // The contract of every tool: a finite, correct result or an error. A computed value that is
+  // not finite is a fault of the tool; the output is discarded rather than written with it.
+  ++rows_;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i]))
+      throw Error("internal error: output row " + std::to_string(rows_) + ", column " + std::to_string(i + 1) +
+                  " is not finite (" + detail::format_number(values[i]) + "): stopped before writing it to " + out_.path());
   char buf[40];
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i) std::fputc(',', file_);

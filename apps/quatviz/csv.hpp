@@ -84,6 +84,7 @@ class CsvWriter {
   OutputFile out_;
   std::FILE* file_ = nullptr;
   int precision_;
+  std::size_t rows_ = 0;
 };
 
 }  // namespace qv::app
