@@ -11,6 +11,8 @@ option(QUATVIZ_BUILD_FUZZERS "Build the libFuzzer targets of the quatviz data to
 option(QUATVIZ_BUILD_BENCH "Build the Google Benchmark suites in bench/" OFF)
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(QUATVIZ_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for every target (e.g. address,undefined)")
+set(QUATVIZ_KERNEL_SANITIZERS "${QUATVIZ_SANITIZERS}" CACHE STRING
+  "The -fsanitize= list for the batched kernels (src/core/batch.cpp), the costliest file to instrument; empty: none")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(QuatvizTargets)
@@ -27,6 +29,8 @@ if(QUATVIZ_BUILD_APPS)
   if(NOT QUATVIZ_BUILD_GL)
     message(FATAL_ERROR "the quatviz executable renders demos: QUATVIZ_BUILD_APPS needs QUATVIZ_BUILD_GL")
   endif()
+endif()
+if(QUATVIZ_BUILD_APPS OR QUATVIZ_BUILD_FUZZERS)
   add_subdirectory(apps/quatviz)
 endif()
 

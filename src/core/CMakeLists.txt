@@ -21,8 +21,19 @@ quatviz_add_library(core
 # -Wmaybe-uninitialized report once inlined at -O2 (under the sanitizers): false positives in the
 # compiler's own header, reported at its lines, so a diagnostic pragma here cannot reach them.
 # With debug information at -O2 (the sanitizer builds), GCC's variable tracking exceeds its size
-# limit on the kernels' largest functions and starts them over without it: asking for none
-# from the start compiles batch.cpp, the longest step of a sanitizer build, in 4 min 22 s
-# instead of 5 min 50 s (asan preset, alone); line information stays.
-set_source_files_properties(batch.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-fno-trapping-math;$<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized;-Wno-maybe-uninitialized;-fno-var-tracking-assignments>")
+# limit on the kernels' largest functions and starts them over without it, so none is asked for;
+# line information stays.
+# The kernels are the costliest file to instrument (GCC 12, one core: 297 s with ASan + UBSan,
+# 165 s with ASan alone; clang 14: 450 s with both), so they take their own sanitizer list,
+# QUATVIZ_KERNEL_SANITIZERS: the asan preset keeps AddressSanitizer on them (their tails' loads
+# and stores), the fuzz preset none (its targets never reach the kernels).
+set(kernel_options -fno-math-errno -fno-trapping-math
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized> $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>
+  $<$<CXX_COMPILER_ID:GNU>:-fno-var-tracking-assignments>)
+if(QUATVIZ_SANITIZERS AND NOT QUATVIZ_KERNEL_SANITIZERS STREQUAL QUATVIZ_SANITIZERS)
+  list(APPEND kernel_options -fno-sanitize=all)
+  if(QUATVIZ_KERNEL_SANITIZERS)
+    list(APPEND kernel_options -fsanitize=${QUATVIZ_KERNEL_SANITIZERS})
+  endif()
+endif()
+set_source_files_properties(batch.cpp PROPERTIES COMPILE_OPTIONS "${kernel_options}")
