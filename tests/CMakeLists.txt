@@ -104,4 +104,10 @@ if(TARGET quatviz::demos)
   target_link_libraries(quatviz_gl_tests PRIVATE quatviz::platform quatviz::demos GTest::gtest_main quatviz_build_flags)
   target_compile_definitions(quatviz_gl_tests PRIVATE QUATVIZ_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
   gtest_discover_tests(quatviz_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+
+  # The platform layer: the headless context, and windows where a display is (labelled gl: EGL).
+  file(GLOB platform_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/platform/*_test.cpp)
+  add_executable(quatviz_platform_tests ${platform_test_sources})
+  target_link_libraries(quatviz_platform_tests PRIVATE quatviz::platform GTest::gtest_main quatviz_build_flags)
+  gtest_discover_tests(quatviz_platform_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 endif()

@@ -7,6 +7,7 @@ quatviz_add_library(scene
     mesh.cpp
     mesh_io.cpp
     output_file.cpp
+    s3_view.cpp
     scene.cpp
     shapes.cpp
     sweep.cpp

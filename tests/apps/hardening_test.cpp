@@ -270,10 +270,13 @@ TEST(Hardening, OutputTouchesNothingElse) {
 TEST(Hardening, SignalsLeaveNoTemporaries) {
   const fs::path in = scratch() / "sig_keys.csv", out = scratch() / "sig_out.csv";
   write_text(in, "w,x,y,z\n1,0,0,0\n0,1,0,0\n0,0,1,0\n");
-  const fs::path tmp = fs::temp_directory_path();
+  // The child spools standard input into a folder of its own (TMPDIR), so other tests' spools
+  // running beside it do not count.
+  const fs::path tmp = scratch() / "sig_tmp";
+  fs::create_directories(tmp);
   auto spools = [&] {
     std::size_t n = 0;
-    for (const auto& e : fs::directory_iterator(tmp)) n += e.path().filename().string().rfind(".quatviz-stdin", 0) == 0;
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(tmp)) ++n;
     return n;
   };
   const std::size_t spools_before = spools();
@@ -284,6 +287,7 @@ TEST(Hardening, SignalsLeaveNoTemporaries) {
       const pid_t pid = ::fork();
       if (pid == 0) {
         if (from_stdin) std::freopen(in.c_str(), "r", stdin);
+        ::setenv("TMPDIR", tmp.c_str(), 1);
         std::freopen("/dev/null", "w", stderr);
         std::string exe = QUATVIZ_EXE, input = from_stdin ? "-" : in.string(), output = out.string();
         std::vector<std::string> args{exe, "interp", "--scheme", "slerp", "--samples", "50000000", "--in", input, "--out", output};

@@ -163,6 +163,48 @@ TEST(StreamCurve, EqualsTheWholeCurveForEverySchemeSpaceEndsAndWindow) {
   EXPECT_GT(valid, 500u);  // the valid combinations were compared, not only refused
 }
 
+// Float curves stream as they evaluate too (their batched fits play no part in evaluate).
+TEST(StreamCurve, FloatCurvesEqualTheWholeCurve) {
+  std::size_t compared = 0;
+  for (SplineScheme scheme : {SplineScheme::kCatmullRom, SplineScheme::kBSpline, SplineScheme::kSquad, SplineScheme::kSlerp})
+    for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMap, CurveSpace::kExpMapBase})
+      for (SplineEnds ends : {SplineEnds::kOpen, SplineEnds::kClosed})
+        for (bool timed : {false, true}) {
+          const Keys k = random_walk(23, 1.1, 77);
+          std::vector<Quatf> q;
+          std::vector<float> t;
+          for (std::size_t i = 0; i < k.q.size(); ++i) q.push_back(quat_cast<float>(k.q[i])), t.push_back(float(k.t[i]));
+          QuatCurveOptions<float> o;
+          o.spline.scheme = scheme;
+          o.spline.ends = ends;
+          o.space = space;
+          if (timed && ends == SplineEnds::kClosed) o.spline.period = t.back() - t.front() + 0.5f;
+          const QuatCurve<float> whole(std::span<const Quatf>(q), o, timed ? std::span<const float>(t) : std::span<const float>());
+          std::size_t next = 0;
+          KeySource<float> source;
+          source.rewind = [&] { next = 0; };
+          source.next = [&]() -> std::optional<Key<float>> {
+            if (next == q.size()) return std::nullopt;
+            const std::size_t i = next++;
+            return Key<float>{t[i], q[i]};
+          };
+          CurveStreamOptions<float> so;
+          so.curve = o;
+          so.timed = timed;
+          so.samples = 101;
+          so.order = 2;
+          so.window_segments = 4;
+          stream_curve<float>(source, so, [&](std::size_t i, float x, const CurveSample<float>& got) {
+            const CurveSample<float> want = whole.evaluate(x, 2);
+            EXPECT_EQ(got.q, want.q) << to_string(scheme) << "/" << to_string(space) << " i=" << i;
+            EXPECT_EQ(got.velocity, want.velocity);
+            EXPECT_EQ(got.acceleration, want.acceleration);
+            ++compared;
+          });
+        }
+  EXPECT_EQ(compared, 4u * 3 * 2 * 2 * 101);
+}
+
 // A closed expmap-base loop whose keys come back at −q0 keeps the rotation: at the middle of the
 // closing segment it lies between the last key and the first, as the sphere and expmap spaces
 // have it (keys about z by 0°, 80°, 160°, 240°; at u = 3.5 the rotation by 300°).

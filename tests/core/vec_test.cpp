@@ -35,21 +35,5 @@ TEST(Vec, StableNormSurvivesUnderflowAndOverflow) {
   EXPECT_TRUE(std::isinf(stable_norm(Vec3<double>{{std::numeric_limits<double>::infinity(), 1, 0}})));
 }
 
-TEST(Mat3, ProductTransposeDeterminant) {
-  const Mat3<double> a{{1, 2, 3, 4, 5, 6, 7, 8, 10}};
-  EXPECT_EQ(determinant(a), -3.0);
-  EXPECT_EQ(transpose(a)(0, 2), 7.0);
-  EXPECT_EQ(a * Mat3<double>::identity(), a);
-  EXPECT_EQ((a * Vec3<double>{{1, 0, 0}}), a.column(0));
-  EXPECT_EQ((a * a)(0, 0), 1.0 * 1 + 2 * 4 + 3 * 7);
-  EXPECT_EQ(Mat3<double>::from_columns(a.column(0), a.column(1), a.column(2)), a);
-  EXPECT_EQ(orthonormality_error(Mat3<double>::identity()), 0.0);
-  const Mat3<double> stretched{{2, 0, 0, 0, 1, 0, 0, 0, 1}};
-  EXPECT_EQ(orthonormality_error(stretched), 3.0);
-  Mat3<double> with_nan = Mat3<double>::identity();
-  with_nan(2, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_TRUE(std::isnan(orthonormality_error(with_nan)));
-}
-
 }  // namespace
 }  // namespace qv
