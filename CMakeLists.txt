@@ -25,11 +25,7 @@ if(QUATVIZ_BUILD_GL)
   add_subdirectory(demos)
 endif()
 
-if(QUATVIZ_BUILD_APPS)
-  if(NOT QUATVIZ_BUILD_GL)
-    message(FATAL_ERROR "the quatviz executable renders demos: QUATVIZ_BUILD_APPS needs QUATVIZ_BUILD_GL")
-  endif()
-endif()
+# Without QUATVIZ_BUILD_GL the executable has the data tools alone.
 if(QUATVIZ_BUILD_APPS OR QUATVIZ_BUILD_FUZZERS)
   add_subdirectory(apps/quatviz)
 endif()

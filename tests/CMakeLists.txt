@@ -65,6 +65,9 @@ if(TARGET quatviz)
   add_dependencies(quatviz_cli_tests quatviz)
   gtest_discover_tests(quatviz_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
 
+endif()
+
+if(TARGET quatviz AND TARGET quatviz_app)
   # The rendering commands, headless: labelled gl with the renderer's own tests.
   add_executable(quatviz_render_cli_tests apps/render_cli_test.cpp)
   target_link_libraries(quatviz_render_cli_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_build_flags)

@@ -17,6 +17,19 @@ struct Command {
   int (*run)(std::span<const std::string_view>);
 };
 
+#ifndef QUATVIZ_HAS_RENDERER
+// A build without the renderer (QUATVIZ_BUILD_GL=OFF) has the data tools alone.
+int without_renderer(std::span<const std::string_view>) {
+  throw qv::Error("this quatviz was built without the renderer (QUATVIZ_BUILD_GL=OFF): rebuild with it for the demos");
+}
+#endif
+
+#ifdef QUATVIZ_HAS_RENDERER
+#define QV_RENDERER_COMMAND(f) f
+#else
+#define QV_RENDERER_COMMAND(f) without_renderer
+#endif
+
 constexpr Command kCommands[] = {
     {"tour", "print a short tour: a rotation as a quaternion, its frame, its projections", qv::app::run_tour},
     {"continuity", "measure the continuity of every spline scheme in every space", qv::app::run_continuity},
@@ -26,10 +39,11 @@ constexpr Command kCommands[] = {
      qv::app::run_convert},
     {"project", "project quaternions to R^3 by the parallel or the polar projection", qv::app::run_project},
     {"view", "open a demo in the interactive viewer (widgets, camera, timeline, keyframe editor)",
-     qv::app::run_view},
-    {"demos", "list the demos of the notes and their parameters", qv::app::run_demos},
-    {"render", "render a demo headless to PNG, or an animation to MP4 or PNG frames", qv::app::run_render},
-    {"gallery", "render every demo into a folder with an index.html", qv::app::run_gallery},
+     QV_RENDERER_COMMAND(qv::app::run_view)},
+    {"demos", "list the demos of the notes and their parameters", QV_RENDERER_COMMAND(qv::app::run_demos)},
+    {"render", "render a demo headless to PNG, or an animation to MP4 or PNG frames",
+     QV_RENDERER_COMMAND(qv::app::run_render)},
+    {"gallery", "render every demo into a folder with an index.html", QV_RENDERER_COMMAND(qv::app::run_gallery)},
     {"mesh", "write a curve's framed tube or ribbon, or the joint surface, as OBJ or PLY", qv::app::run_mesh},
 };
 
