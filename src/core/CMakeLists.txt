@@ -5,6 +5,8 @@ quatviz_add_library(core
     error.cpp
     min_accel.cpp
     quat_curve.cpp
+    quat_curve_batched.cpp
+    curve_analysis.cpp
     quat_curve_stream.cpp
     pyramid.cpp
     spline.cpp
@@ -23,8 +25,7 @@ quatviz_add_library(core
 # With debug information at -O2 (the sanitizer builds), GCC's variable tracking exceeds its size
 # limit on the kernels' largest functions and starts them over without it, so none is asked for;
 # line information stays.
-# The kernels are the costliest file to instrument (GCC 12, one core: 297 s with ASan + UBSan,
-# 165 s with ASan alone; clang 14: 450 s with both), so they take their own sanitizer list,
+# The kernels are by far the costliest file to instrument, so they take their own sanitizer list,
 # QUATVIZ_KERNEL_SANITIZERS: the asan preset keeps AddressSanitizer on them (their tails' loads
 # and stores), the fuzz preset none (its targets never reach the kernels).
 set(kernel_options -fno-math-errno -fno-trapping-math

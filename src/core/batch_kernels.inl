@@ -2,6 +2,8 @@
 // this file once per instruction set, inside that set's namespace and a region compiled for it,
 // after `using F = <its float struct>; using D = <its double struct>;` — so there is no include
 // guard, and nothing here may be used from outside the region but the Entry struct at the end.
+// One file over 600 lines because every kernel must be compiled once per instruction set from
+// this one include.
 
 // The scale μ of the series' last term that minimizes its largest error over the pieces it is
 // applied to (θ ≤ π/2 with no cut, ≤ π/4 after one, ≤ π/8 after two), found by a search over μ
@@ -33,9 +35,8 @@ QV_SIMD_INLINE void mark_lanes(std::uint64_t* marks, std::size_t first, unsigned
   if (first % 64 + count > 64) marks[first / 64 + 1] |= b >> (64 - first % 64);
 }
 
-// Fallback marks over n elements written only once one is marked (for a run with none, the
-// common case, clearing them and the caller's scan had cost more than a tenth of a sorted
-// run's time); any says whether one was.
+// Fallback marks over n elements written only once one is marked, so that a run with none (the
+// common case) costs no clearing and no scan; any says whether one was.
 struct LazyMarks {
   std::uint64_t* marks;
   std::size_t n;
@@ -126,8 +127,7 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
 // coefficients on a and b are then, for the lower half [a, m], α = c0 + c1·inv, β = c1·inv and
 // for the upper [m, b], α = c0·inv, β = c0·inv + c1; without, the series on the whole arc. Two
 // instantiations rather than one body with selects, so that the uncut one (nearby keys: the
-// curves' levels 2 and 3) keeps no cut state live across the series: the batched float slerp
-// ran 7–17% faster for it in side-by-side runs.
+// curves' levels 2 and 3) keeps no cut state live across the series.
 template <class S, int N, int U, bool Cut>
 QV_SIMD_INLINE void slerp_one_cut(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U],
                                   typename S::V (&c)[U], const typename S::V (&dot_ab)[U], bool shortest,
@@ -393,8 +393,8 @@ QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S
 // The driver of the segment kernels (the fused cubic, the exp-map ones, the fitted polynomials):
 // `vectors` evaluates W vectors of parameters (W = B, or 1), called as vectors(x, q, bits) with
 // arrays of W; this runs it over xs[0 … n) into out, B vectors a step, then single vectors, the
-// last one ending at n and overlapping samples already done (the same values again: a padded
-// copy had cost a third of a 146-sample run); a call shorter than one vector runs on a padded
+// last one ending at n and overlapping samples already done (the same values again, cheaper
+// than copying the tail to a padded buffer); a call shorter than one vector runs on a padded
 // copy. Returns whether any sample was marked, the marks written only then (LazyMarks).
 // `vectors` is to be forced inline: GCC left the single-vector one a call.
 template <class S, int B, class Vectors>
@@ -452,8 +452,7 @@ QV_SIMD_INLINE bool cubic_span(const detail::CubicSegmentConstants<typename S::T
 // powers[0] and each next level's the square of the one before (powers[l] = t^(2^l)): pairs
 // a[2j] + a[2j + 1]·t are taken, then pairs of those with t², and so on. The same N − 1 fused
 // multiply-adds as Horner's rule, in chains ⌈log₂ N⌉ deep instead of N − 1, for one multiply a
-// level (the powers, shared by the four components): in the sorted sweep, side by side,
-// Horner's rule was 2–3% slower and an even/odd split of it 1–2%.
+// level (the powers, shared by the four components).
 template <class S, int N, int P, int Level = 0>
 QV_SIMD_INLINE typename S::V estrin_terms(const typename S::V (&a)[N], const typename S::V (&powers)[P]) {
   if constexpr (N == 1) {
@@ -472,9 +471,8 @@ QV_SIMD_INLINE typename S::V estrin_terms(const typename S::V (&a)[N], const typ
 // (±∞ away from a clamped curve's ends: no change), t from x, then the four components by
 // Estrin's scheme (estrin_terms), B vectors at a time. No lane is marked here: poly_marks finds
 // the samples outside the segment, where the caller needs them. One instantiation a degree,
-// shared by the sweep and the per-segment kernel: separate marked and unclamped ones had made
-// batch.cpp take five times as long to compile under the sanitizers (clang, 15 minutes); the
-// clamp done apart, through copies, only where needed, was 4–5% slower side by side.
+// shared by the sweep and the per-segment kernel, clamping every sample (separate marked and
+// unclamped instantiations multiply the kernels' compile time).
 // A fitted segment's t ∈ [−1, 1] at x, x clamped onto [x_lo, x_hi] first.
 template <class S>
 QV_SIMD_INLINE typename S::V poly_t(const detail::PolySegmentConstants<typename S::T>& g, typename S::V x) {

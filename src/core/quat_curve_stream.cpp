@@ -92,13 +92,13 @@ class KeyWindow {
 
   // Key i on the extended sequence (wrapped and negated on closed curves), as CurveWindow asks.
   Quat<T> point(std::ptrdiff_t i) const {
-    const auto [j, wraps] = wrap(i);
-    const Quat<T>& q = key(j).q;
+    const auto [j, wraps] = detail::wrap_index(i, n_);
+    const Quat<T>& q = key(std::ptrdiff_t(j)).q;
     return spline_.negate_on_wrap && wraps % 2 != 0 ? -q : q;
   }
   T time(std::ptrdiff_t i) const {
-    const auto [j, wraps] = wrap(i);
-    return key(j).t + T(wraps) * spline_.period;
+    const auto [j, wraps] = detail::wrap_index(i, n_);
+    return key(std::ptrdiff_t(j)).t + T(wraps) * spline_.period;
   }
 
  private:
@@ -112,12 +112,6 @@ class KeyWindow {
     if (seen && (!(seen->q == k->q) || !(seen->t == k->t)))
       throw Error("key " + std::to_string(at) + " differs between the key source's two passes: the input changed");
     return *k;
-  }
-
-  std::pair<std::ptrdiff_t, std::ptrdiff_t> wrap(std::ptrdiff_t i) const {
-    const auto sn = std::ptrdiff_t(n_);
-    const std::ptrdiff_t j = ((i % sn) + sn) % sn;
-    return {j, (i - j) / sn};
   }
 
   const PreparedKey<T>& key(std::ptrdiff_t j) const {

@@ -1,3 +1,6 @@
+// The OpenGL 3.3 core renderer: programs, buffers and the draw calls of every drawable kind.
+// One file over 600 lines: the drawables share the GL state and programs set up here.
+
 #include "quatviz/gl/renderer.hpp"
 
 #include <algorithm>
@@ -33,17 +36,14 @@ GLuint compile(GLenum kind, const char* source, const char* name) {
   return s;
 }
 
-GLuint link(const char* name, const char* vertex, const char* fragment, const char* geometry = nullptr) {
+GLuint link(const char* name, const char* vertex, const char* fragment) {
   const GLuint p = glCreateProgram();
   const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name), fs = compile(GL_FRAGMENT_SHADER, fragment, name);
-  const GLuint gs = geometry ? compile(GL_GEOMETRY_SHADER, geometry, name) : 0;
   glAttachShader(p, vs);
   glAttachShader(p, fs);
-  if (gs) glAttachShader(p, gs);
   glLinkProgram(p);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  if (gs) glDeleteShader(gs);
   GLint ok = 0;
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok) {

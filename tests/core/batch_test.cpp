@@ -93,9 +93,9 @@ long double check_mode(const Inputs<T>& in, SlerpMode mode, long double bound, l
 }
 
 // The error bounds, against long double on random pairs, small angles (1e-6 to 0.5 rad) and
-// identical pairs: exact within 4e-7 rad in float (one midpoint split, 8 terms; measured about
-// 2e-7) and 2e-15 rad in double (two splits, 10 terms), unit to the same bound plus 4 eps; fast
-// within 2e-5 rad (no split: the polynomial's 1.9e-5 over a quarter circle), its two
+// identical pairs: exact within 4e-7 rad in float (one cut, 6 terms) and 2e-15 rad in double
+// (two cuts, 9 terms), as batch.hpp states, unit to the same bound plus 4 eps; fast within 2e-5
+// rad (one cut and 3 terms: the series' 6e-6 plus rounding), its two
 // coefficients' errors adding up in the norm, which stays within 4e-5 of 1.
 TYPED_TEST(BatchTest, SlerpModesHoldTheirBounds) {
   using T = TypeParam;

@@ -161,8 +161,7 @@ bool sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x,
 
 /// One past the last of the evenly spaced samples x_j = a + h·j (h ≠ 0) that have not passed
 /// `bound` (x_j ≤ bound ascending, ≥ descending), clamped to [i, last]. By the reciprocal of h,
-/// which a loop over runs keeps out of it (a division a run had made the evenly spaced sweep 4%
-/// slower).
+/// which a loop over runs keeps out of it (no division a run).
 inline std::size_t uniform_samples_through(double a, double h, double bound, std::size_t i, std::size_t last) {
   const double steps = (bound - a) * (1.0 / h);
   if (!(steps >= double(i))) return i;
@@ -187,8 +186,8 @@ inline std::size_t uniform_run_end(std::span<const PolySegmentConstants<float>> 
 /// them: t_i = t_first + (i − first)·dt, t_first and dt from x_i in double, then one fused
 /// multiply-add of the index a sample — no parameter read, searched for or checked
 /// (QuatCurve::sample_batched_uniform). Each run's bounds and t are worked out during the run
-/// before it, so they are ready when its loop ends (worked out between runs, after each run's
-/// mispredicted loop exit, they had cost 10%). Writes sample i at out + 4i. Stops at a segment
+/// before it, so they are ready when its loop ends (not after its mispredicted loop exit).
+/// Writes sample i at out + 4i. Stops at a segment
 /// with no fit that holds samples, k left there; returns where it stopped (last when done).
 /// qv::Error for a step that is zero or not finite, a start that is not finite or a segment
 /// past the span.

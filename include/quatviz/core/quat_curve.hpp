@@ -218,11 +218,11 @@ class QuatCurve {
   void sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices, std::span<Quat<T>> out,
                               SlerpMode mode) const;
   // The fused kernel's constants for every segment where the curve is a cubic pyramid of slerps
-  // (the sphere space; empty otherwise), built with the curve (about
-  // 0.26 µs a segment in float, measured), which sampling would otherwise pay once per run.
+  // (the sphere space; empty otherwise), built with the curve, which sampling would otherwise
+  // pay once per run.
   std::vector<detail::CubicSegmentConstants<T>> fused_;
-  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base; about 0.7
-  // and 0.4 µs a segment, their fits evaluating the construction in double).
+  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base), their fits
+  // evaluating the construction in double.
   std::vector<detail::ExpSegmentConstants<T>> exp_fused_;
   detail::ExpSegmentConstants<T> exp_segment_constants(std::size_t k, T x_lo, T x_hi) const;
   // The fitted polynomials of every segment (float curves with fit_batched_polynomials and a

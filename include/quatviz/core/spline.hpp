@@ -88,6 +88,19 @@ namespace detail {
 [[noreturn]] void throw_times_too_close(std::size_t key, double time, double previous);
 [[noreturn]] void throw_time_overflow(const char* what, double a, double b);
 [[noreturn]] void throw_spline_needs_tangents(SplineScheme scheme);
+
+/// Index i of a closed curve's extended sequence as (key, wraps): i = key + wraps·n with key in
+/// [0, n); a key reached through an odd number of wraps comes back negated on a negated wrap,
+/// and its time is shifted by wraps periods.
+struct WrappedIndex {
+  std::size_t key;
+  std::ptrdiff_t wraps;
+};
+inline WrappedIndex wrap_index(std::ptrdiff_t i, std::size_t n) noexcept {
+  const auto sn = std::ptrdiff_t(n);
+  const std::ptrdiff_t key = ((i % sn) + sn) % sn;
+  return {std::size_t(key), (i - key) / sn};
+}
 }  // namespace detail
 
 /// Checks key `key`'s time against the one before it (pass key = 0 for the first, `previous`
@@ -159,7 +172,7 @@ class Spline {
   }
 
   /// The keys of a spline read by index, for building part of a long one (a window, as
-  /// QuatCurveStream does): `count` keys in all; point(i) and time(i) are asked only for the
+  /// stream_curve does): `count` keys in all; point(i) and time(i) are asked only for the
   /// indices the built segments use, i in [0, count), or any i for a closed curve (the keys
   /// wrapped, negated past a negated wrap, times shifted by the period, as the whole spline
   /// extends them). time empty: untimed.
@@ -299,7 +312,6 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
     throw Error("the min-accel scheme optimizes quaternion curves: build it with QuatCurve");
   check_spline_points(scheme, ends, points.size());
   const std::size_t n = points.size();
-  const auto sn = std::ptrdiff_t(n);
   if (timed_) {
     if (times.size() != n)
       throw Error(std::to_string(times.size()) + " times for " + std::to_string(n) + " control points: give one time per point");
@@ -311,16 +323,15 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
   // The keys on the extended sequence: closed curves wrap (negated past a negated wrap, times
   // shifted by the period); open ones are asked only for i in [0, n).
   const bool closed = ends == SplineEnds::kClosed;
-  auto mod = [sn](std::ptrdiff_t i) { return std::size_t(((i % sn) + sn) % sn); };
   auto point = [&](std::ptrdiff_t i) -> P {
     if (!closed) return points[std::size_t(i)];
-    const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
-    return options_.negate_on_wrap && wraps % 2 != 0 ? -points[mod(i)] : points[mod(i)];
+    const auto [key, wraps] = detail::wrap_index(i, n);
+    return options_.negate_on_wrap && wraps % 2 != 0 ? -points[key] : points[key];
   };
   auto time = [&](std::ptrdiff_t i) -> T {
     if (!closed) return times[std::size_t(i)];
-    const std::ptrdiff_t wraps = (i - std::ptrdiff_t(mod(i))) / sn;
-    return times[mod(i)] + T(wraps) * options_.period;
+    const auto [key, wraps] = detail::wrap_index(i, n);
+    return times[key] + T(wraps) * options_.period;
   };
   build_segments(point, time, n, 0, spline_segment_count(scheme, ends, n));
 }

@@ -3,8 +3,8 @@
 /// The OpenGL 3.3 core renderer of quatviz::scene figures. It draws into whatever context is
 /// current when it is made and used (quatviz::platform makes headless EGL contexts and GLFW
 /// windows; any other 3.3 core context works): lit, shaded meshes and instanced spheres, wide
-/// polylines expanded in a geometry shader, translucent reference spheres sorted back to front
-/// with their back halves first, text from a TrueType font, and 2D charts. Offscreen renders
+/// polylines expanded to screen-space quads on the CPU, translucent reference spheres sorted
+/// back to front with their back halves first, text from a TrueType font, and 2D charts. Offscreen renders
 /// use a multisampled framebuffer (MSAA) resolved before readback.
 
 #include <filesystem>
