@@ -7,7 +7,8 @@
 
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"
-#include "quatviz/core/quat_curve.hpp"
+#include "quatviz/core/interpolators.hpp"
+#include "quatviz/core/spline.hpp"
 
 namespace qv {
 
@@ -167,16 +168,16 @@ MinAccelResult<double> solve(std::span<const Quatd> keys, std::span<const double
     throw Error("min_accel_spline: samples_per_segment must be >= 2, got " + std::to_string(options.samples_per_segment));
   const std::size_t m = std::size_t(options.samples_per_segment);
 
-  // The Catmull-Rom start (exp-map form, through every key) also validates the times.
-  QuatCurveOptions<double> start;
-  start.spline.scheme = SplineScheme::kCatmullRom;
-  start.spline.ends = closed ? SplineEnds::kClosed : SplineEnds::kExtrapolate;
-  start.spline.period = period;
-  start.space = CurveSpace::kExpMap;
-  start.keep_signs = true;
+  // The start: the Catmull-Rom spline on S^3 through every key (Schlag's pyramid of slerps),
+  // whose construction also validates the times. A Spline, not a QuatCurve: QuatCurve builds
+  // the optimizing spline through this solver, which so depends on the splines alone.
+  SplineOptions<double> start;
+  start.scheme = SplineScheme::kCatmullRom;
+  start.ends = closed ? SplineEnds::kClosed : SplineEnds::kExtrapolate;
+  start.period = period;
   const bool negate_wrap = closed && dot(keys.back(), keys.front()) < 0;
-  start.spline.negate_on_wrap = negate_wrap;
-  const QuatCurve<double> initial(keys, start, times);
+  start.negate_on_wrap = negate_wrap;
+  const Spline<Quatd, Slerp<Quatd>> initial(keys, start, Slerp<Quatd>{}, times);
 
   Problem p;
   p.closed = closed;

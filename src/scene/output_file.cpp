@@ -5,6 +5,8 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -46,11 +48,24 @@ extern "C" void remove_temporaries_and_reraise(int sig) {
 
 std::string reason() { return std::strerror(errno); }
 
-// A name in `folder` no one can guess, created with O_CREAT | O_EXCL (mkstemp), mode 0600.
-int create_exclusive(const std::filesystem::path& folder, const std::string& stem, std::filesystem::path& created) {
+// A name in `folder` no one can guess, created with O_CREAT | O_EXCL (mkstemp), mode 0600, and
+// registered for removal on the signals: both with those signals blocked, so that one arriving
+// between the two cannot leave the file behind (it is delivered once the file is registered).
+int create_exclusive(const std::filesystem::path& folder, const std::string& stem, std::filesystem::path& created,
+                     int& slot) {
+  sigset_t block, old;
+  sigemptyset(&block);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+  ::pthread_sigmask(SIG_BLOCK, &block, &old);
   std::string name = (folder / ("." + stem + ".partial-XXXXXX")).string();
   const int fd = ::mkstemp(name.data());
-  if (fd >= 0) created = name;
+  const int saved = errno;
+  if (fd >= 0) {
+    created = name;
+    slot = register_temporary(created);
+  }
+  ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  errno = saved;
   return fd;
 }
 
@@ -84,9 +99,8 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
   }
   const fs::path folder = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   if (!fs::is_directory(folder, ec)) throw Error("cannot write " + path + ": the folder " + folder.string() + " does not exist");
-  const int fd = create_exclusive(folder, target_.filename().string(), temp_);
+  const int fd = create_exclusive(folder, target_.filename().string(), temp_, slot_);
   if (fd < 0) throw Error("cannot write " + path + ": " + reason());
-  slot_ = register_temporary(temp_);
   // The permissions a new file gets (0666 less the umask), or the replaced file's own.
   mode_t mode;
   if (fs::exists(st)) {
@@ -149,9 +163,8 @@ void OutputFile::commit() {
 }
 
 TemporaryFile::TemporaryFile(const std::filesystem::path& folder, const std::string& stem) {
-  const int fd = create_exclusive(folder, stem, path_);
+  const int fd = create_exclusive(folder, stem, path_, slot_);
   if (fd < 0) throw Error("cannot create a temporary file in " + folder.string() + ": " + reason());
-  slot_ = register_temporary(path_);
   file_ = ::fdopen(fd, "w+b");
   if (!file_) {
     const std::string why = reason();
