@@ -69,6 +69,18 @@ int create_exclusive(const std::filesystem::path& folder, const std::string& ste
   return fd;
 }
 
+// The stream on a temporary just created, or (fdopen failing) the temporary removed and the
+// reason returned in `why`.
+std::FILE* open_temporary(int fd, const char* mode, const std::filesystem::path& path, int slot, std::string& why) {
+  std::FILE* f = ::fdopen(fd, mode);
+  if (f) return f;
+  why = reason();
+  ::close(fd);
+  ::unlink(path.c_str());
+  unregister_temporary(slot);
+  return nullptr;
+}
+
 }  // namespace
 
 OutputFile::OutputFile(const std::string& path) : path_(path) {
@@ -111,14 +123,9 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
     mode = 0666 & ~mask;
   }
   ::fchmod(fd, mode);
-  file_ = ::fdopen(fd, "wb");
-  if (!file_) {
-    const std::string why = reason();
-    ::close(fd);
-    ::unlink(temp_.c_str());
-    unregister_temporary(slot_);
-    throw Error("cannot write " + path + ": " + why);
-  }
+  std::string why;
+  file_ = open_temporary(fd, "wb", temp_, slot_, why);
+  if (!file_) throw Error("cannot write " + path + ": " + why);
   std::setvbuf(file_, buffer_, _IOFBF, sizeof buffer_);
 }
 
@@ -165,14 +172,9 @@ void OutputFile::commit() {
 TemporaryFile::TemporaryFile(const std::filesystem::path& folder, const std::string& stem) {
   const int fd = create_exclusive(folder, stem, path_, slot_);
   if (fd < 0) throw Error("cannot create a temporary file in " + folder.string() + ": " + reason());
-  file_ = ::fdopen(fd, "w+b");
-  if (!file_) {
-    const std::string why = reason();
-    ::close(fd);
-    ::unlink(path_.c_str());
-    unregister_temporary(slot_);
-    throw Error("cannot create a temporary file in " + folder.string() + ": " + why);
-  }
+  std::string why;
+  file_ = open_temporary(fd, "w+b", path_, slot_, why);
+  if (!file_) throw Error("cannot create a temporary file in " + folder.string() + ": " + why);
 }
 
 TemporaryFile::~TemporaryFile() {

@@ -26,11 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 
 using test::Outcome;
+using test::quatviz;
 using test::scratch;
 
-Outcome quatviz(std::vector<std::string> args, const fs::path& input = {}) {
-  return test::run_program(QUATVIZ_EXE, std::move(args), input);
-}
 
 std::vector<std::vector<double>> read_csv(const fs::path& path, std::vector<std::string>* header = nullptr) {
   std::ifstream in(path);

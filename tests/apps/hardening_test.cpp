@@ -30,11 +30,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using test::Outcome;
+using test::quatviz;
 using test::scratch;
 
-Outcome quatviz(std::vector<std::string> args, const fs::path& input = {}) {
-  return test::run_program(QUATVIZ_EXE, std::move(args), input);
-}
 
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);

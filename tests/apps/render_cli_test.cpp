@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::scratch;
 
-test::Outcome quatviz(std::vector<std::string> args) { return test::run_program(QUATVIZ_EXE, std::move(args)); }
+using test::quatviz;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::scratch;
 
-test::Outcome quatviz(std::vector<std::string> args) { return test::run_program(QUATVIZ_EXE, std::move(args)); }
+using test::quatviz;
 
 void expect_alike(const fs::path& a, const fs::path& b, const std::string& what) {
   const gl::ImageDifference d = gl::compare_images(gl::read_png(a), gl::read_png(b), 0.25);

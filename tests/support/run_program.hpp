@@ -64,4 +64,11 @@ inline Outcome run_program(const char* exe, std::vector<std::string> args, const
   return r;
 }
 
+#ifdef QUATVIZ_EXE
+// The quatviz executable under test, with its arguments and optional standard input.
+inline Outcome quatviz(std::vector<std::string> args, const std::filesystem::path& input = {}) {
+  return run_program(QUATVIZ_EXE, std::move(args), input);
+}
+#endif
+
 }  // namespace qv::test
