@@ -15,13 +15,12 @@ namespace qv {
 
 namespace {
 Vec3<float> to_f(const Vec3<double>& v) { return {{float(v[0]), float(v[1]), float(v[2])}}; }
-Vec3<double> vector_part(const Quatd& q) { return {{q.x, q.y, q.z}}; }
 }  // namespace
 
 Vec3<float> project(const Quatd& q, const S3View& view) {
-  if (!view.polar) return to_f(vector_part(q));
+  if (!view.polar) return to_f(q.vec());
   const double d = 1.0 + q.w;
-  Vec3<double> v = vector_part(q);
+  Vec3<double> v = q.vec();
   const double n = norm(v);
   // Near the south pole the image runs to infinity: keep the direction, clip the radius.
   if (d <= n / view.clip || d <= 1e-12) return n > 0 ? to_f(v / n) * view.clip : Vec3<float>{{view.clip, 0, 0}};
