@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "quatviz/core/batch.hpp"
+#include "quatviz/core/compiled_curve.hpp"
 #include "quatviz/core/core.hpp"
 
 namespace {
@@ -416,23 +417,26 @@ CubicData& sparse_data() {
 // poly_vectors (an FMA counts 2, a multiply, min or max 1, compares 0): the clamp 2, x − x_begin
 // 1, t 2, the powers t², t⁴, … Estrin's scheme takes (one a level past the first), its FMAs 2 a
 // term and component.
-int fitted_flops(int degree) { return 5 + (detail::estrin_levels(degree + 1) - 1) + 8 * degree; }
+// The levels Estrin's scheme takes to evaluate n terms, ⌈log₂ n⌉ (one power of t a level).
+constexpr int estrin_levels(int n) { return n <= 1 ? 0 : 1 + estrin_levels((n + 1) / 2); }
+int fitted_flops(int degree) { return 5 + (estrin_levels(degree + 1) - 1) + 8 * degree; }
 
 // The "flops" counter scripts/bench reads: the mean of fitted_flops over the samples xs of a
 // float curve, left out where a segment they fall in has no fit. (scripts/bench gives the rows
 // of samples in no order no share of the peak: their time goes to the grouping.)
-// The same for an evenly spaced sample (QuatCurve::sample_batched_uniform, poly_uniform_span):
+// The same for an evenly spaced sample (CompiledCurve::sample_uniform, poly_uniform_span):
 // t is its lane's index plus the vector's 1 and one FMA 2 — no clamp and no x − x_begin.
-int fitted_uniform_flops(int degree) { return 3 + (detail::estrin_levels(degree + 1) - 1) + 8 * degree; }
+int fitted_uniform_flops(int degree) { return 3 + (estrin_levels(degree + 1) - 1) + 8 * degree; }
 
-void count_fitted_flops(benchmark::State& state, const QuatCurve<float>& curve, const std::vector<float>& xs,
+void count_fitted_flops(benchmark::State& state, const CompiledCurve<float>& track, const std::vector<float>& xs,
                         int (*flops)(int) = fitted_flops) {
+  const QuatCurve<float>& curve = track.curve();
   double total = 0;
   const std::size_t last = curve.segment_count() - 1;
   for (float x : xs) {
     std::size_t k = 0;
     while (k < last && x > curve.segment_span(k).second) ++k;
-    const int degree = curve.batched_polynomial_degree(k);
+    const int degree = track.fitted_degree(k);
     if (degree == 0) return;
     total += flops(degree);
   }
@@ -443,28 +447,29 @@ void cubic_quatviz(benchmark::State& state, bool batched, SlerpMode mode, bool s
                    CubicData& d = cubic_data(), bool fit = true) {
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
-  o.fit_batched_polynomials = fit;
   const QuatCurve<float> curve(d.keys, o);
+  const CompiledCurve<float> track(curve, CompileOptions{mode, fit});
+  CurveSampleScratch<float> scratch;
   const std::vector<float>& xs = scattered ? d.shuffled : d.xs;
   run_batch(state, kN, [&] {
-    if (batched) curve.sample_batched(xs, d.out, mode);
+    if (batched) track.sample(xs, d.out, scratch);
     else curve.sample(std::span<const float>(xs), std::span<Quatf>(d.out));
     benchmark::DoNotOptimize(d.out.data());
   });
-  if (batched && fit) count_fitted_flops(state, curve, xs);
+  if (batched && fit) count_fitted_flops(state, track, xs);
 }
-// The same samples as evenly spaced ones, x_i = 28·i/4096: sample_batched_uniform(0, 28·4095/4096).
+// The same samples as evenly spaced ones, x_i = 28·i/4096: sample_uniform(0, 28·4095/4096).
 void cubic_uniform(benchmark::State& state) {
   CubicData& d = cubic_data();
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
-  const QuatCurve<float> curve(d.keys, o);
+  const CompiledCurve<float> track{QuatCurve<float>(d.keys, o)};
   const float end = d.xs.back();
   run_batch(state, kN, [&] {
-    curve.sample_batched_uniform(0.0f, end, d.out);
+    track.sample_uniform(0.0f, end, d.out);
     benchmark::DoNotOptimize(d.out.data());
   });
-  count_fitted_flops(state, curve, d.xs, fitted_uniform_flops);
+  count_fitted_flops(state, track, d.xs, fitted_uniform_flops);
 }
 void cubic_batched_exact(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact); }
 void cubic_pyramid_exact(benchmark::State& s) { cubic_quatviz(s, true, SlerpMode::kExact, false, cubic_data(), false); }
@@ -527,24 +532,25 @@ void curve_quatviz(benchmark::State& state, CurveSpace space, bool timed, bool b
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
   o.space = space;
-  o.fit_batched_polynomials = fit;
   std::vector<float> times;
   for (std::size_t i = 0; i < d.keys.size(); ++i) times.push_back(times.empty() ? 3.0f : times.back() + 0.25f + 0.1f * float(i % 11));
   const QuatCurve<float> curve(d.keys, o, timed ? std::span<const float>(times) : std::span<const float>());
+  const CompiledCurve<float> track(curve, CompileOptions{SlerpMode::kExact, fit});
+  CurveSampleScratch<float> scratch;
   std::vector<float> xs(kN);
   const float a = curve.domain_begin(), b = curve.domain_end();
   for (std::size_t i = 0; i < kN; ++i) xs[i] = a + (b - a) * float(i) / float(kN - 1);
   run_batch(state, kN, [&] {
-    if (uniform) curve.sample_batched_uniform(a, b, d.out);
-    else if (batched) curve.sample_batched(xs, d.out);
+    if (uniform) track.sample_uniform(a, b, d.out);
+    else if (batched) track.sample(xs, d.out, scratch);
     else curve.sample(std::span<const float>(xs), std::span<Quatf>(d.out));
     benchmark::DoNotOptimize(d.out.data());
   });
-  if (batched && fit) count_fitted_flops(state, curve, xs, uniform ? fitted_uniform_flops : fitted_flops);
+  if (batched && fit) count_fitted_flops(state, track, xs, uniform ? fitted_uniform_flops : fitted_flops);
 }
 void track_batched(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, true); }
 void track_unfitted(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, true, false); }
-// The same samples of the track as a fixed rate: sample_batched_uniform over its domain.
+// The same samples of the track as a fixed rate: sample_uniform over its domain.
 void track_uniform(benchmark::State& s) { curve_quatviz(s, CurveSpace::kSphere, true, true, true, true); }
 void expmap_unfitted(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMap, false, true, false); }
 void expmap_base_unfitted(benchmark::State& s) { curve_quatviz(s, CurveSpace::kExpMapBase, false, true, false); }
@@ -565,6 +571,40 @@ BENCHMARK(expmap_per_sample)->Name("expmap/float/quatviz_per_sample");
 BENCHMARK(expmap_base_batched)->Name("expmap-base/float/quatviz_exact");
 BENCHMARK(expmap_base_unfitted)->Name("expmap-base/float/quatviz_unfitted");
 BENCHMARK(expmap_base_per_sample)->Name("expmap-base/float/quatviz_per_sample");
+
+// What compiling a track costs, per segment, on the same 31 keys (28 segments): the curve alone
+// (QuatCurve's construction, quatviz_curve), then compiled with its fits (quatviz_fitted) and
+// without (quatviz_unfitted), in the sphere and expmap spaces. Read against the rows above: a
+// compile is repaid once the track is sampled that many times faster than per-sample evaluation.
+void compile_quatviz(benchmark::State& state, CurveSpace space, int what) {
+  auto& d = cubic_data();
+  QuatCurveOptions<float> o;
+  o.spline.scheme = SplineScheme::kCatmullRom;
+  o.space = space;
+  const std::size_t segments = QuatCurve<float>(d.keys, o).segment_count();
+  for (auto _ : state) {
+    QuatCurve<float> curve(d.keys, o);
+    if (what == 0) {
+      benchmark::DoNotOptimize(curve.segment_count());
+    } else {
+      const CompiledCurve<float> track(std::move(curve), CompileOptions{SlerpMode::kExact, what == 1});
+      benchmark::DoNotOptimize(track.fitted_degree(0));
+    }
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(segments));
+}
+void compile_curve(benchmark::State& s) { compile_quatviz(s, CurveSpace::kSphere, 0); }
+void compile_fitted(benchmark::State& s) { compile_quatviz(s, CurveSpace::kSphere, 1); }
+void compile_unfitted(benchmark::State& s) { compile_quatviz(s, CurveSpace::kSphere, 2); }
+void compile_expmap_curve(benchmark::State& s) { compile_quatviz(s, CurveSpace::kExpMap, 0); }
+void compile_expmap_fitted(benchmark::State& s) { compile_quatviz(s, CurveSpace::kExpMap, 1); }
+void compile_expmap_unfitted(benchmark::State& s) { compile_quatviz(s, CurveSpace::kExpMap, 2); }
+BENCHMARK(compile_curve)->Name("compile/float/quatviz_curve");
+BENCHMARK(compile_fitted)->Name("compile/float/quatviz_fitted");
+BENCHMARK(compile_unfitted)->Name("compile/float/quatviz_unfitted");
+BENCHMARK(compile_expmap_curve)->Name("compile-expmap/float/quatviz_curve");
+BENCHMARK(compile_expmap_fitted)->Name("compile-expmap/float/quatviz_fitted");
+BENCHMARK(compile_expmap_unfitted)->Name("compile-expmap/float/quatviz_unfitted");
 
 BENCHMARK(quatviz_rotate<float>)->Name("rotate/float/quatviz");
 BENCHMARK(eigen_rotate<float>)->Name("rotate/float/eigen");

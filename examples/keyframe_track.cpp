@@ -1,6 +1,7 @@
 // A timed keyframe track through the installed package: three keys, a Catmull-Rom in the
 // exponential-map form, sampled with its angular velocity; then the same keys in float,
-// exported at 24 frames a second through the batched evenly spaced sampler.
+// compiled once and exported at 24 frames a second through the compiled track's evenly spaced
+// sampler.
 
 #include <cstdio>
 #include <numbers>
@@ -29,9 +30,10 @@ int main() {
   foptions.spline.scheme = options.spline.scheme;
   foptions.spline.ends = options.spline.ends;
   foptions.space = options.space;
-  const auto ftrack = qv::make_track(std::span<const qv::Key<float>>(fkeys), foptions, qv::OutsideRange::kClamp);
+  const qv::CompiledCurve<float> ftrack(
+      qv::make_track(std::span<const qv::Key<float>>(fkeys), foptions, qv::OutsideRange::kClamp));
   std::vector<qv::Quatf> frames(61);
-  ftrack.sample_batched_uniform(0.0f, 2.5f, frames);
+  ftrack.sample_uniform(0.0f, 2.5f, frames);
   std::printf("exported %zu frames at 24 fps: frame 24 (t = 1 s) %.2f deg, last frame %.2f deg about z\n", frames.size(),
               double(qv::to_axis_angle(frames[24]).angle) * 180 / std::numbers::pi,
               double(qv::to_axis_angle(frames.back()).angle) * 180 / std::numbers::pi);

@@ -5,7 +5,7 @@ quatviz_add_library(core
     error.cpp
     min_accel.cpp
     quat_curve.cpp
-    quat_curve_batched.cpp
+    compiled_curve.cpp
     curve_analysis.cpp
     quat_curve_stream.cpp
     pyramid.cpp

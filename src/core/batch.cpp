@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "quatviz/core/error.hpp"
+#include "batch_kernels.hpp"
 #include "batch_simd.hpp"
 
 // Each hot loop is compiled three times — baseline x86-64 (SSE2, no fused multiply-add), AVX2 with
@@ -144,9 +145,9 @@ void slerp_batch(std::span<const Quat<T>> a, std::span<const Quat<T>> b, std::sp
 }
 
 void check_chunk(const char* what, std::size_t n) {
-  if (n > detail::kCubicChunk)
+  if (n > kernels::kCubicChunk)
     throw Error(std::string(what) + ": " + std::to_string(n) + " samples in one call, more than " +
-                std::to_string(detail::kCubicChunk));
+                std::to_string(kernels::kCubicChunk));
 }
 
 template <class T>
@@ -169,31 +170,31 @@ QV_DISPATCHED(multiply_d, (const Quatd* a, const Quatd* b, Quatd* out, std::size
 
 }  // namespace
 
-bool detail::sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+bool kernels::sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
                                   SlerpMode mode, std::uint64_t* fallback) {
   check_chunk("sample_cubic_segment", n);
   return with_active_isa([&](auto entry) { return entry.cubic(seg, x, out, n, mode, fallback); });
 }
 
-bool detail::sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
+bool kernels::sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double* x, double* out,
                                   std::size_t n, SlerpMode mode, std::uint64_t* fallback) {
   check_chunk("sample_cubic_segment", n);
   return with_active_isa([&](auto entry) { return entry.cubic(seg, x, out, n, mode, fallback); });
 }
 
-bool detail::sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+bool kernels::sample_exp_segment(const ExpSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
                                 std::uint64_t* fallback) {
   check_chunk("sample_exp_segment", n);
   return with_active_isa([&](auto entry) { return entry.exp(seg, x, out, n, fallback); });
 }
 
-bool detail::sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
+bool kernels::sample_exp_segment(const ExpSegmentConstants<double>& seg, const double* x, double* out, std::size_t n,
                                 std::uint64_t* fallback) {
   check_chunk("sample_exp_segment", n);
   return with_active_isa([&](auto entry) { return entry.exp(seg, x, out, n, fallback); });
 }
 
-bool detail::sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
+bool kernels::sample_poly_segment(const PolySegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
                                  std::uint64_t* fallback) {
   check_chunk("sample_poly_segment", n);
   if (seg.degree < 3 || seg.degree > kPolyMaxDegree)
@@ -202,7 +203,7 @@ bool detail::sample_poly_segment(const PolySegmentConstants<float>& seg, const f
   return with_active_isa([&](auto entry) { return entry.poly(seg, x, out, n, fallback); });
 }
 
-std::size_t detail::sample_poly_uniform_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,
+std::size_t kernels::sample_poly_uniform_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,
                                               double a, double h, std::size_t first, std::size_t last, float* out) {
   if (!(h != 0.0) || !std::isfinite(a) || !std::isfinite(h))
     throw Error("sample_poly_uniform_sweep: the samples' start " + std::to_string(a) + " and step " + std::to_string(h) +
@@ -212,16 +213,16 @@ std::size_t detail::sample_poly_uniform_sweep(std::span<const PolySegmentConstan
   return with_active_isa([&](auto entry) { return entry.poly_uniform_sweep(segments, k, a, h, first, last, out); });
 }
 
-std::size_t detail::sample_poly_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,
+std::size_t kernels::sample_poly_sweep(std::span<const PolySegmentConstants<float>> segments, std::size_t& k,
                                       const float* x, float* out, std::size_t n, std::size_t min_run) {
   return with_active_isa([&](auto entry) { return entry.poly_sweep(segments, k, x, out, n, min_run); });
 }
 
-std::size_t detail::run_length_within(const float* x, std::size_t n, float lo, float hi) noexcept {
+std::size_t kernels::run_length_within(const float* x, std::size_t n, float lo, float hi) noexcept {
   return with_active_isa([&](auto entry) { return entry.run_length(x, n, lo, hi); });
 }
 
-std::size_t detail::run_length_within(const double* x, std::size_t n, double lo, double hi) noexcept {
+std::size_t kernels::run_length_within(const double* x, std::size_t n, double lo, double hi) noexcept {
   return with_active_isa([&](auto entry) { return entry.run_length(x, n, lo, hi); });
 }
 

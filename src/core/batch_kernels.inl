@@ -350,7 +350,7 @@ QV_SIMD_INLINE void sincos_quarter_turn(typename S::V u, typename S::V& sn, type
 // their midpoints, then the level-2 slerps together and the level-3 ones by the polynomial of
 // slerp_lanes. B vectors are stepped together so that the three levels' latency chains overlap.
 template <class S, int Splits, int N, int B>
-QV_SIMD_INLINE void cubic_vectors(const detail::CubicSegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
+QV_SIMD_INLINE void cubic_vectors(const kernels::CubicSegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                   Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
   using T = typename S::T;
   using V = typename S::V;
@@ -439,7 +439,7 @@ QV_SIMD_INLINE bool segment_span(const typename S::T* xs, typename S::T* out, st
 }
 
 template <class S, int Splits, int N>
-QV_SIMD_INLINE bool cubic_span(const detail::CubicSegmentConstants<typename S::T>& g, const typename S::T* xs,
+QV_SIMD_INLINE bool cubic_span(const kernels::CubicSegmentConstants<typename S::T>& g, const typename S::T* xs,
                                typename S::T* out, std::size_t n, std::uint64_t* fallback) {
   return segment_span<S, 2>(xs, out, n, fallback,
                             [&]<int W>(const typename S::V (&x)[W], Lanes4<S> (&q)[W], unsigned (&bits)[W])
@@ -475,7 +475,7 @@ QV_SIMD_INLINE typename S::V estrin_terms(const typename S::V (&a)[N], const typ
 // unclamped instantiations multiply the kernels' compile time).
 // A fitted segment's t ∈ [−1, 1] at x, x clamped onto [x_lo, x_hi] first.
 template <class S>
-QV_SIMD_INLINE typename S::V poly_t(const detail::PolySegmentConstants<typename S::T>& g, typename S::V x) {
+QV_SIMD_INLINE typename S::V poly_t(const kernels::PolySegmentConstants<typename S::T>& g, typename S::V x) {
   using T = typename S::T;
   return S::fms(S::min(S::max(x, S::set1(g.x_lo)), S::set1(g.x_hi)) - S::set1(g.x_begin), S::set1(g.scale),
                 S::set1(T(1)));
@@ -483,10 +483,10 @@ QV_SIMD_INLINE typename S::V poly_t(const detail::PolySegmentConstants<typename 
 
 // The four components at t (B vectors of t ∈ [−1, 1]), by Estrin's scheme.
 template <class S, int D, int B>
-QV_SIMD_INLINE void poly_vectors_at(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&t)[B],
+QV_SIMD_INLINE void poly_vectors_at(const kernels::PolySegmentConstants<typename S::T>& g, const typename S::V (&t)[B],
                                     Lanes4<S> (&result)[B]) {
   using V = typename S::V;
-  constexpr int kLevels = detail::estrin_levels(D + 1);
+  constexpr int kLevels = kernels::estrin_levels(D + 1);
   V powers[B][kLevels];
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) {
@@ -508,7 +508,7 @@ QV_SIMD_INLINE void poly_vectors_at(const detail::PolySegmentConstants<typename 
 }
 
 template <class S, int D, int B>
-QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
+QV_SIMD_INLINE void poly_vectors(const kernels::PolySegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                  Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
   typename S::V t[B];
 #pragma GCC unroll 8
@@ -517,7 +517,7 @@ QV_SIMD_INLINE void poly_vectors(const detail::PolySegmentConstants<typename S::
 }
 
 template <class S, int D>
-QV_SIMD_INLINE void poly_span(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
+QV_SIMD_INLINE void poly_span(const kernels::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
                               typename S::T* out, std::size_t n) {
   segment_span<S, 2>(xs, out, n, nullptr,
                      [&]<int W>(const typename S::V (&x)[W], Lanes4<S> (&q)[W], unsigned (&bits)[W])
@@ -528,9 +528,9 @@ QV_SIMD_INLINE void poly_span(const detail::PolySegmentConstants<typename S::T>&
 // inlined: the sweep and the per-segment kernel share its one copy of the nine (inlined into
 // both, they had doubled batch.cpp's compile time; a call a run costs nothing measurable).
 template <class S>
-__attribute__((noinline)) void poly_span_any(const detail::PolySegmentConstants<typename S::T>& g,
+__attribute__((noinline)) void poly_span_any(const kernels::PolySegmentConstants<typename S::T>& g,
                                              const typename S::T* xs, typename S::T* out, std::size_t n) {
-  static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
+  static_assert(kernels::kPolyMaxDegree == 11, "one case a degree below");
   switch (g.degree) {
     case 3: return poly_span<S, 3>(g, xs, out, n);
     case 4: return poly_span<S, 4>(g, xs, out, n);
@@ -551,7 +551,7 @@ __attribute__((noinline)) void poly_span_any(const detail::PolySegmentConstants<
 // stores' transposes put it at element j. B vectors a step, then single vectors, the last one
 // ending at n and overlapping samples already done, as segment_span does.
 template <class S, int D>
-QV_SIMD_INLINE void poly_uniform_span(const detail::PolySegmentConstants<typename S::T>& g, typename S::T t0,
+QV_SIMD_INLINE void poly_uniform_span(const kernels::PolySegmentConstants<typename S::T>& g, typename S::T t0,
                                       typename S::T dt, typename S::T* out, std::size_t n) {
   using T = typename S::T;
   using V = typename S::V;
@@ -590,10 +590,10 @@ QV_SIMD_INLINE void poly_uniform_span(const detail::PolySegmentConstants<typenam
 // t0 + j·dt stays near the double value).
 template <class S>
 __attribute__((noinline)) std::size_t poly_uniform_sweep_runs(
-    std::span<const detail::PolySegmentConstants<typename S::T>> segments, std::size_t& k, double a, double h,
+    std::span<const kernels::PolySegmentConstants<typename S::T>> segments, std::size_t& k, double a, double h,
     std::size_t first, std::size_t last, typename S::T* out) {
   using T = typename S::T;
-  static_assert(detail::kPolyMaxDegree == 11, "one case a degree below");
+  static_assert(kernels::kPolyMaxDegree == 11, "one case a degree below");
   constexpr std::size_t kRunChunk = std::size_t(1) << 16;
   struct Run {
     std::size_t segment, begin, end;  // samples begin … end − 1 (at most kRunChunk)
@@ -603,12 +603,12 @@ __attribute__((noinline)) std::size_t poly_uniform_sweep_runs(
   };
   // The run from sample i in segment s, its end given (the rest of a segment cut in pieces).
   auto run_at = [&](std::size_t s, std::size_t i, std::size_t segment_end) {
-    const detail::PolySegmentConstants<T>& g = segments[s];
+    const kernels::PolySegmentConstants<T>& g = segments[s];
     return Run{s, i, std::min(segment_end, i + kRunChunk), segment_end,
                T((a + h * double(i) - double(g.x_begin)) * double(g.scale) - 1.0), T(h * double(g.scale)), g.degree};
   };
   auto segment_run = [&](std::size_t s, std::size_t i) {
-    return run_at(s, i, detail::uniform_run_end(segments, s, a, h, i, last));
+    return run_at(s, i, kernels::uniform_run_end(segments, s, a, h, i, last));
   };
   Run run = segment_run(k, first);
   while (run.begin < last) {
@@ -645,7 +645,7 @@ __attribute__((noinline)) std::size_t poly_uniform_sweep_runs(
 // within that, rounding at a segment's end, where the polynomial is good). Returns whether
 // there are any, and clears and writes the marks only then.
 template <class S>
-QV_SIMD_INLINE bool poly_marks(const detail::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
+QV_SIMD_INLINE bool poly_marks(const kernels::PolySegmentConstants<typename S::T>& g, const typename S::T* xs,
                                std::size_t n, std::uint64_t* fallback) {
   using T = typename S::T;
   using V = typename S::V;
@@ -692,7 +692,7 @@ QV_SIMD_INLINE typename S::V cubic_in(const typename S::T (&c)[4], typename S::V
 
 // The fused exponential-map kernel (batch.hpp, ExpSegmentConstants): one vector of samples.
 template <class S, bool Cumulative>
-QV_SIMD_INLINE Lanes4<S> exp_vector(const detail::ExpSegmentConstants<typename S::T>& g, typename S::V x,
+QV_SIMD_INLINE Lanes4<S> exp_vector(const kernels::ExpSegmentConstants<typename S::T>& g, typename S::V x,
                                     unsigned& fallback) {
   using T = typename S::T;
   using V = typename S::V;
@@ -736,7 +736,7 @@ QV_SIMD_INLINE Lanes4<S> exp_vector(const detail::ExpSegmentConstants<typename S
 }
 
 template <class S, bool Cumulative>
-QV_SIMD_INLINE bool exp_span(const detail::ExpSegmentConstants<typename S::T>& g, const typename S::T* xs,
+QV_SIMD_INLINE bool exp_span(const kernels::ExpSegmentConstants<typename S::T>& g, const typename S::T* xs,
                              typename S::T* out, std::size_t n, std::uint64_t* fallback) {
   return segment_span<S, 1>(xs, out, n, fallback,
                             [&]<int W>(const typename S::V (&x)[W], Lanes4<S> (&q)[W], unsigned (&bits)[W])
@@ -783,7 +783,7 @@ QV_SIMD_INLINE std::size_t run_length_within(const typename S::T* x, std::size_t
 // a run the next sample is looked for in the neighbouring segments. Stops at a segment with no
 // fit, a run shorter than min_run, or a sample in neither neighbour; returns the samples done.
 template <class S>
-QV_SIMD_INLINE std::size_t poly_sweep_runs(std::span<const detail::PolySegmentConstants<typename S::T>> segments,
+QV_SIMD_INLINE std::size_t poly_sweep_runs(std::span<const kernels::PolySegmentConstants<typename S::T>> segments,
                                            std::size_t& k, const typename S::T* xs, typename S::T* out, std::size_t n,
                                            std::size_t min_run) {
   using T = typename S::T;
@@ -800,7 +800,7 @@ QV_SIMD_INLINE std::size_t poly_sweep_runs(std::span<const detail::PolySegmentCo
       }
       continue;
     }
-    const detail::PolySegmentConstants<T>& g = segments[k];
+    const kernels::PolySegmentConstants<T>& g = segments[k];
     const std::size_t m = 1 + run_length_within<S>(xs + i + 1, n - i - 1, g.run_lo, g.run_hi);
     if (m < min_run) break;
     poly_span_any<S>(g, xs + i, out + 4 * i, m);
@@ -840,24 +840,24 @@ struct Entry {
   }
   // The cubic's exact float slerps take 5 terms (series error 7e-8): with the rounding of its three
   // levels that stays inside the curve's 1e-6 rad (tests), and a slerp's sixth term is 10 flops.
-  static bool cubic(const detail::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
+  static bool cubic(const kernels::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
     return mode == SlerpMode::kExact ? cubic_span<F, 1, 5>(g, x, out, n, fallback) : cubic_span<F, 1, 3>(g, x, out, n, fallback);
   }
-  static bool cubic(const detail::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
+  static bool cubic(const kernels::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
     return mode == SlerpMode::kExact ? cubic_span<D, 2, 9>(g, x, out, n, fallback) : cubic_span<D, 1, 3>(g, x, out, n, fallback);
   }
-  static bool poly(const detail::PolySegmentConstants<float>& g, const float* x, float* out, std::size_t n,
+  static bool poly(const kernels::PolySegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                    std::uint64_t* fallback) {
     poly_span_any<F>(g, x, out, n);
     return poly_marks<F>(g, x, n, fallback);
   }
-  static std::size_t poly_sweep(std::span<const detail::PolySegmentConstants<float>> segments, std::size_t& k,
+  static std::size_t poly_sweep(std::span<const kernels::PolySegmentConstants<float>> segments, std::size_t& k,
                                 const float* x, float* out, std::size_t n, std::size_t min_run) {
     return poly_sweep_runs<F>(segments, k, x, out, n, min_run);
   }
-  static std::size_t poly_uniform_sweep(std::span<const detail::PolySegmentConstants<float>> segments, std::size_t& k,
+  static std::size_t poly_uniform_sweep(std::span<const kernels::PolySegmentConstants<float>> segments, std::size_t& k,
                                         double a, double h, std::size_t first, std::size_t last, float* out) {
     return poly_uniform_sweep_runs<F>(segments, k, a, h, first, last, out);
   }
@@ -867,11 +867,11 @@ struct Entry {
   static std::size_t run_length(const double* x, std::size_t n, double lo, double hi) {
     return run_length_within<D>(x, n, lo, hi);
   }
-  static bool exp(const detail::ExpSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
+  static bool exp(const kernels::ExpSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                   std::uint64_t* fallback) {
     return g.cumulative ? exp_span<F, true>(g, x, out, n, fallback) : exp_span<F, false>(g, x, out, n, fallback);
   }
-  static bool exp(const detail::ExpSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
+  static bool exp(const kernels::ExpSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
                   std::uint64_t* fallback) {
     return g.cumulative ? exp_span<D, true>(g, x, out, n, fallback) : exp_span<D, false>(g, x, out, n, fallback);
   }

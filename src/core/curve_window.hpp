@@ -26,8 +26,6 @@ struct CurveWindow {
   std::size_t first = 0, segments = 0;
   /// expmap-base: the base point p0 of v_i = log(p0⁻¹ p_i).
   Quat<T> base_point{};
-  /// Whether to build the batched-sampling constants (whole curves only).
-  bool batched = true;
 };
 
 /// Key i normalized (normalized(), so any finite non-zero key), or qv::Error naming the index

@@ -1,6 +1,6 @@
 // QuatCurve, the model: control points prepared, the splines of each space built on the keys read
 // by index (the whole list, or a window of one for stream_curve), and evaluation with angular
-// velocity and acceleration. The batched sampling engine is quat_curve_batched.cpp, the
+// velocity and acceleration. The compiled track that samples it fast is compiled_curve.cpp, the
 // measured analyses (continuity report, energy) curve_analysis.cpp.
 
 #include "quatviz/core/quat_curve.hpp"
@@ -123,13 +123,11 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     w.base_point = options_.base_point ? normalized(*options_.base_point) : points_.front();
     build_model(w);
   }
-  build_batched_constants();
 }
 
 template <class T>
 QuatCurve<T>::QuatCurve(const detail::CurveWindow<T>& window) : options_(window.options), timed_(static_cast<bool>(window.time)) {
   build_model(window);
-  if (window.batched) build_batched_constants();
 }
 
 template <class T>
@@ -310,12 +308,16 @@ void QuatCurve<T>::sample(std::span<const T> xs, std::span<CurveSample<T>> out, 
 }
 
 template <class T>
-void QuatCurve<T>::sample_uniform(std::span<Quat<T>> out) const {
-  const T a = domain_begin(), b = domain_end();
+void QuatCurve<T>::sample_uniform(T begin, T end, std::span<Quat<T>> out) const {
+  if (!std::isfinite(begin) || !std::isfinite(end))
+    throw Error("QuatCurve::sample_uniform: the range [" + detail::format_number(begin) + ", " +
+                detail::format_number(end) + "] is not finite");
   const std::size_t n = out.size();
+  // x_k in double, as CompiledCurve::sample_uniform takes it, rounded to T once.
+  const double a = begin, width = double(end) - a;
   for (std::size_t i = 0; i < n; ++i) {
-    const T x = n == 1 ? a : (i + 1 == n ? b : a + (b - a) * T(i) / T(n - 1));
-    out[i] = (*this)(x);
+    const double x = n == 1 ? a : (i + 1 == n ? double(end) : a + width * double(i) / double(n - 1));
+    out[i] = (*this)(T(x));
   }
 }
 

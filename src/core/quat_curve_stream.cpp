@@ -198,7 +198,6 @@ CurveStreamSummary<T> stream_curve(const KeySource<T>& source, const CurveStream
   w.point = [&keys](std::ptrdiff_t i) { return keys.point(i); };
   if (options.timed) w.time = [&keys](std::ptrdiff_t i) { return keys.time(i); };
   w.base_point = curve.base_point ? normalized(*curve.base_point) : head.front().q;
-  w.batched = false;
   auto window_of = [&](std::size_t first, std::size_t count) {
     w.first = first;
     w.segments = count;

@@ -3,6 +3,7 @@
 // give what the dispatched kernels give, within the modes' bounds, on the same hard inputs.
 
 #include "../../src/core/batch_simd.hpp"
+#include "../../src/core/batch_kernels.hpp"
 
 #include <gtest/gtest.h>
 

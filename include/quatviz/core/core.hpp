@@ -2,6 +2,8 @@
 /// @file
 /// Everything of quatviz::core in one include.
 
+#include "quatviz/core/batch.hpp"
+#include "quatviz/core/compiled_curve.hpp"
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"

@@ -29,7 +29,6 @@
 #include <string_view>
 #include <vector>
 
-#include "quatviz/core/batch.hpp"
 #include "quatviz/core/interpolators.hpp"
 #include "quatviz/core/quat.hpp"
 #include "quatviz/core/spline.hpp"
@@ -65,10 +64,6 @@ struct QuatCurveOptions {
   /// (A curve evaluated in windows passes the whole curve's first point.)
   std::optional<Quat<T>> base_point;
   int min_accel_max_iterations = 50;
-  /// Float curves: fit each segment with polynomials when the curve is built, for
-  /// sample_batched (see there); false keeps the batched sampling on the construction's own
-  /// fused kernels (and the construction a little cheaper).
-  bool fit_batched_polynomials = true;
 };
 
 /// A point of the curve with its space-frame angular velocity and acceleration.
@@ -88,6 +83,8 @@ struct CurveWindow;
 /// Builds segments of a curve from a window of its keys (src/core/curve_window.hpp).
 template <class T>
 QuatCurve<T> build_curve_window(const CurveWindow<T>& window);
+template <class T>
+struct CurveModelAccess;
 }  // namespace detail
 
 /// A quaternion curve: any scheme, any space, uniform parameter or timed keys.
@@ -123,53 +120,11 @@ class QuatCurve {
   void sample(std::span<const T> xs, std::span<Quat<T>> out) const;
   /// The curve with derivatives at each x of xs into out (same size).
   void sample(std::span<const T> xs, std::span<CurveSample<T>> out, int order = 2) const;
-  /// N samples at x = begin + (end − begin) k / (N − 1), k = 0 … N − 1.
-  void sample_uniform(std::span<Quat<T>> out) const;
-  /// The curve at each x of xs into out, through the batched kernels (batch.hpp), for the cubic
-  /// pyramids of slerps (the sphere space: Bezier, Catmull-Rom, B-spline, Kochanek–Bartels, any
-  /// knots, uniform or timed) and the exponential-map spaces (expmap's cumulative form with any
-  /// scheme, the optimizing spline included, and expmap-base). Runs of 8 or more consecutive
-  /// samples in one segment (sorted samples: the common case) go through fused kernels that keep
-  /// a vector of samples in registers through the whole construction, from constants built with
-  /// the curve: sphere, the three level-1 nodes as arcs about their midpoints (sin and cos) and
-  /// every node's parameter affine in x, then levels 2 and 3 by the batched slerp's polynomial;
-  /// expmap, the cumulative basis as cubic polynomials and the product x_0 ∏ exp(ω_j B̃_j)
-  /// expanded over eight constant quaternions; expmap-base, the spline of logs as a cubic
-  /// polynomial and one exp. The key search is one look-up per run. Samples in no order are
-  /// grouped by segment (a counting sort, in blocks of 16384, with scratch the calling thread
-  /// keeps between calls), and each segment's share, however few, goes through the same fused
-  /// kernels (a share under a vector's width costs a whole vector). Sphere-space samples in
-  /// segments the kernel cannot do run the six slerps of each as six batched calls (level-1
-  /// nodes that extrapolate rewritten as interpolations); everything else (other constructions,
-  /// extrapolated samples, segments the polynomials do not reach) is evaluate(). Accuracy
-  /// (tests, against evaluate): float within 1e-6 rad in exact mode, double within 1e-13 rad;
-  /// fast mode's slerps within their bound.
-  ///
-  /// Float curves with fit_batched_polynomials (the default) first fit each segment whose fused
-  /// kernel applies (any space but euclid) with four polynomials in the segment's parameter,
-  /// degree 3 to 11, the lowest that stays within 2.5e-7 of the construction (Chebyshev
-  /// interpolation of the construction evaluated in double, checked at 33 points in the
-  /// kernel's own float arithmetic); a sample of a fitted segment is then 4·degree fused
-  /// multiply-adds, in either mode. Segments no fit reaches keep their construction's kernel.
-  void sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
-  /// out.size() evenly spaced samples through the batched kernels: sample i at the parameter
-  /// x_i = begin + (end − begin)·i/(N − 1) (N = 1: begin; begin > end sweeps backwards), with
-  /// the values and accuracy of sample_batched there (tests: float within 1e-6 rad of the
-  /// double curve on the same keys at x_i, plus what rounding x_i to float moves it where a
-  /// sample takes that path; double within 1e-13 rad). Requires finite begin and end (qv::Error
-  /// otherwise); samples outside the domain follow the curve's outside-range policy. On a float
-  /// curve's fitted segments no parameter is read, searched for or checked: each segment's
-  /// samples are found from its span by arithmetic on x_i in double (detail::uniform_run_end),
-  /// and each sample's t is one fused multiply-add of its index within the run, so a sample
-  /// costs the polynomials' 4·degree fused multiply-adds and little else (the fixed-rate case:
-  /// rendering a curve every frame, exporting a track at a frame rate; docs/performance.md).
-  /// Elsewhere (double curves, segments with no fit, samples outside the domain, begin = end)
-  /// the samples' parameters, rounded to T, go through sample_batched in blocks of 512.
-  void sample_batched_uniform(T begin, T end, std::span<Quat<T>> out, SlerpMode mode = SlerpMode::kExact) const;
-  /// The degree of segment k's fitted polynomials for sample_batched, 0 where it has none.
-  int batched_polynomial_degree(std::size_t k) const noexcept {
-    return k < poly_.size() ? poly_[k].degree : 0;
-  }
+  /// N = out.size() samples at x_k = begin + (end − begin)·k/(N − 1), k = 0 … N − 1 (N = 1:
+  /// begin; begin > end sweeps backwards). Requires finite begin and end (qv::Error otherwise).
+  void sample_uniform(T begin, T end, std::span<Quat<T>> out) const;
+  /// The same over the whole domain, [domain_begin, domain_end].
+  void sample_uniform(std::span<Quat<T>> out) const { sample_uniform(domain_begin(), domain_end(), out); }
 
  private:
   friend QuatCurve<T> detail::build_curve_window<T>(const detail::CurveWindow<T>& window);
@@ -178,7 +133,8 @@ class QuatCurve {
   explicit QuatCurve(const detail::CurveWindow<T>& window);
   void build_model(const detail::CurveWindow<T>& window);
   void build_model_omegas();
-  void build_batched_constants();
+  // The compiled track (compiled_curve.hpp) reads the model it reduces to kernel constants.
+  friend struct detail::CurveModelAccess<T>;
 
   // Calls f with whichever spline this curve evaluates through (they share segment structure).
   template <class F>
@@ -201,37 +157,6 @@ class QuatCurve {
   Quat<T> base_point_{};
   std::vector<Vec3<T>> omegas_;  // expmap: log(x_{j−1}⁻¹ x_j) at each segment point j ≥ 1
   bool analytic_ = false;
-  // sample_batched: a segment of a cubic pyramid of slerps with its three level-1 nodes as
-  // slerps between fixed end points, and every node's parameter as an affine function of the
-  // global parameter x (f = (x − x_begin)·scale + shift, the level-1 ones already reduced to
-  // [0, 1]; measured from the segment's start so that late times keep their digits).
-  struct BatchedSegment {
-    std::array<Quat<T>, 3> start{}, end{};
-    T x_begin{};
-    std::array<T, 6> scale{}, shift{};  // nodes (1,0), (1,1), (1,2), (2,0), (2,1), (3,0)
-    bool usable = false;                // false: a level-1 arc over a quarter turn on S^3
-  };
-  // Built on demand by sample_batched for the segments its samples fall in, so constructing a
-  // curve costs nothing for it.
-  BatchedSegment batched_segment(std::size_t k) const;
-  // The six batched slerps for the samples at `indices` (those outside long runs).
-  void sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices, std::span<Quat<T>> out,
-                              SlerpMode mode) const;
-  // The fused kernel's constants for every segment where the curve is a cubic pyramid of slerps
-  // (the sphere space; empty otherwise), built with the curve, which sampling would otherwise
-  // pay once per run.
-  std::vector<detail::CubicSegmentConstants<T>> fused_;
-  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base), their fits
-  // evaluating the construction in double.
-  std::vector<detail::ExpSegmentConstants<T>> exp_fused_;
-  detail::ExpSegmentConstants<T> exp_segment_constants(std::size_t k, T x_lo, T x_hi) const;
-  // The fitted polynomials of every segment (float curves with fit_batched_polynomials and a
-  // fused kernel; empty otherwise), built with the curve from that kernel's constants.
-  std::vector<detail::PolySegmentConstants<T>> poly_;
-  detail::PolySegmentConstants<T> poly_segment_constants(std::size_t k, T x_lo, T x_hi) const;
-  // The parameters a run of batched samples takes in segment k: its span, open past an end of
-  // the domain the curve clamps to (all that clamps onto it).
-  std::pair<T, T> run_bounds(std::size_t k) const noexcept;
 };
 
 /// A keyframe: a time and an orientation.

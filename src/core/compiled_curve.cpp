@@ -1,21 +1,28 @@
-// QuatCurve's batched sampling engine (sample_batched, sample_batched_uniform): each segment's
-// fused-kernel constants and fitted polynomials, built with the curve, and the orchestration that
-// sends runs of samples through the batched kernels of batch.hpp. The model is quat_curve.cpp.
+// The compiled track (compiled_curve.hpp): each segment of a QuatCurve reduced to the fused
+// kernels' constants and, for float tracks, fitted polynomials; and the sampling that sends runs
+// of samples through the kernels of batch_kernels.hpp. The model it compiles is quat_curve.cpp.
 // One file over 600 lines: its parts build and read the same per-segment constants.
+
+#include "quatviz/core/compiled_curve.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <tuple>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"
 #include "quatviz/core/quat_curve.hpp"
+#include "batch_kernels.hpp"
+#include "curve_model_access.hpp"
 
 namespace qv {
 
@@ -25,11 +32,11 @@ namespace {
 // kernel's polynomials do not reach: a level-1 arc longer than π/2 (a raw path), or level-1
 // nodes that extrapolate beyond one step (usable false).
 template <class T>
-detail::CubicSegmentConstants<T> fused_constants(const std::array<Quat<T>, 3>& start, const std::array<Quat<T>, 3>& end,
+kernels::CubicSegmentConstants<T> fused_constants(const std::array<Quat<T>, 3>& start, const std::array<Quat<T>, 3>& end,
                                                  T x_begin, const std::array<T, 6>& scale,
                                                  const std::array<T, 6>& shift, bool usable, QuatPath path, T x_lo,
                                                  T x_hi) {
-  detail::CubicSegmentConstants<T> c;
+  kernels::CubicSegmentConstants<T> c;
   if (!usable) return c;
   constexpr double kQuarterTurn = 1.57079632679489661923;
   for (std::size_t j = 0; j < 3; ++j) {
@@ -75,8 +82,8 @@ double cubic_value(const std::array<double, 4>& p, double sigma) {
 // A fused kernel's constants in double (the values as they are, no clamp): the reference the
 // segment polynomials are fitted to, evaluated by the double kernels.
 template <class T>
-detail::CubicSegmentConstants<double> widened(const detail::CubicSegmentConstants<T>& c) {
-  detail::CubicSegmentConstants<double> d;
+kernels::CubicSegmentConstants<double> widened(const kernels::CubicSegmentConstants<T>& c) {
+  kernels::CubicSegmentConstants<double> d;
   for (int j = 0; j < 3; ++j) {
     for (int i = 0; i < 4; ++i) d.mid[j][i] = c.mid[j][i], d.perp[j][i] = c.perp[j][i];
     d.angle[j] = c.angle[j];
@@ -90,8 +97,8 @@ detail::CubicSegmentConstants<double> widened(const detail::CubicSegmentConstant
 }
 
 template <class T>
-detail::ExpSegmentConstants<double> widened(const detail::ExpSegmentConstants<T>& c) {
-  detail::ExpSegmentConstants<double> d;
+kernels::ExpSegmentConstants<double> widened(const kernels::ExpSegmentConstants<T>& c) {
+  kernels::ExpSegmentConstants<double> d;
   for (int j = 0; j < 3; ++j)
     for (int i = 0; i < 4; ++i) d.poly[j][i] = c.poly[j][i];
   for (int j = 0; j < 8; ++j)
@@ -104,10 +111,87 @@ detail::ExpSegmentConstants<double> widened(const detail::ExpSegmentConstants<T>
 }
 
 }  // namespace
+
+std::string_view to_string(SegmentPath path) noexcept {
+  switch (path) {
+    case SegmentPath::kFitted: return "fitted";
+    case SegmentPath::kFused: return "fused";
+    case SegmentPath::kSlerpBatches: return "slerp-batches";
+    case SegmentPath::kEvaluate: return "evaluate";
+  }
+  return "?";
+}
+
 template <class T>
-detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k, T x_lo, T x_hi) const {
-  detail::ExpSegmentConstants<T> c;
-  const std::pair<T, T> span = segment_span(k);
+struct CurveSampleScratch<T>::Buffers {
+  std::vector<std::size_t> index, segment, order, count, rest;
+  std::vector<T> x;
+  std::vector<Quat<T>> out;
+};
+
+template <class T>
+CurveSampleScratch<T>::CurveSampleScratch() noexcept = default;
+template <class T>
+CurveSampleScratch<T>::~CurveSampleScratch() = default;
+template <class T>
+CurveSampleScratch<T>::CurveSampleScratch(CurveSampleScratch&&) noexcept = default;
+template <class T>
+CurveSampleScratch<T>& CurveSampleScratch<T>::operator=(CurveSampleScratch&&) noexcept = default;
+
+template <class T>
+struct CompiledCurve<T>::Track {
+  using Access = detail::CurveModelAccess<T>;
+  using Buffers = typename CurveSampleScratch<T>::Buffers;
+
+  Track(QuatCurve<T> compiled, const CompileOptions& compile_options);
+
+  // A segment of a cubic pyramid of slerps with its three level-1 nodes as slerps between fixed
+  // end points, and every node's parameter as an affine function of the global parameter x
+  // (f = (x − x_begin)·scale + shift, the level-1 ones already reduced to [0, 1]; measured from
+  // the segment's start so that late times keep their digits).
+  struct BatchedSegment {
+    std::array<Quat<T>, 3> start{}, end{};
+    T x_begin{};
+    std::array<T, 6> scale{}, shift{};  // nodes (1,0), (1,1), (1,2), (2,0), (2,1), (3,0)
+    bool usable = false;                // false: a level-1 arc over a quarter turn on S^3
+  };
+
+  const auto& sphere() const noexcept { return Access::sphere(curve); }
+  const auto& base() const noexcept { return Access::base(curve); }
+  bool cumulative() const noexcept { return Access::cumulative(curve); }
+  int fitted_degree(std::size_t k) const noexcept { return k < fitted_segments.size() ? fitted_segments[k].degree : 0; }
+  SegmentPath segment_path(std::size_t k) const noexcept;
+
+  kernels::ExpSegmentConstants<T> exp_segment_constants(std::size_t k, T x_lo, T x_hi) const;
+  kernels::PolySegmentConstants<T> poly_segment_constants(std::size_t k, T x_lo, T x_hi) const;
+  // The parameters a run of samples takes in segment k: its span, open past an end of the
+  // domain the curve clamps to (all that clamps onto it).
+  std::pair<T, T> run_bounds(std::size_t k) const noexcept;
+  // Built on demand for the segments the slerp batches' samples fall in.
+  BatchedSegment batched_segment(std::size_t k) const;
+  // `scratch` is made when samples out of order need it.
+  void sample(std::span<const T> xs, std::span<Quat<T>> out, CurveSampleScratch<T>& scratch) const;
+  // The six batched slerps for the samples at `indices` (those outside long runs).
+  void sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices,
+                              std::span<Quat<T>> out) const;
+  void sample_uniform(T begin, T end, std::span<Quat<T>> out, CurveSampleScratch<T>& scratch) const;
+
+  QuatCurve<T> curve;
+  CompileOptions options;
+  // The fused kernel's constants for every segment where the curve is a cubic pyramid of
+  // slerps (the sphere space; empty otherwise).
+  std::vector<kernels::CubicSegmentConstants<T>> cubic_segments;
+  // The same for the exponential-map spaces (expmap's cumulative form, expmap-base).
+  std::vector<kernels::ExpSegmentConstants<T>> exp_segments;
+  // The fitted polynomials of every segment (float tracks with fit_polynomials and a fused
+  // kernel; empty otherwise).
+  std::vector<kernels::PolySegmentConstants<T>> fitted_segments;
+};
+
+template <class T>
+kernels::ExpSegmentConstants<T> CompiledCurve<T>::Track::exp_segment_constants(std::size_t k, T x_lo, T x_hi) const {
+  kernels::ExpSegmentConstants<T> c;
+  const std::pair<T, T> span = curve.segment_span(k);
   const T x0 = span.first, x1 = span.second;
   if (!(x1 > x0)) return c;
   // The fitted polynomials must reproduce the construction (tolerance) and keep every angle
@@ -155,8 +239,8 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
   auto store = [&](int index, const Quat<double>& q) {
     c.k[index][0] = T(q.w), c.k[index][1] = T(q.x), c.k[index][2] = T(q.y), c.k[index][3] = T(q.z);
   };
-  if (analytic_) {
-    const auto& spline = *sphere_;
+  if (cumulative()) {
+    const auto& spline = *sphere();
     const auto& segment = spline.segment(k);
     const auto pts = spline.segment_points(k);
     if (pts.size() < 2 || pts.size() > 4) return c;
@@ -164,7 +248,7 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
     std::array<double, 3> theta{};
     std::array<Quat<double>, 3> axis{Quat<double>{0, 0, 0, 0}, Quat<double>{0, 0, 0, 0}, Quat<double>{0, 0, 0, 0}};
     for (std::size_t j = 1; j < pts.size(); ++j) {
-      const Vec3<T>& w = omegas_[segment.first + j];
+      const Vec3<T>& w = Access::omegas(curve)[segment.first + j];
       const double t = std::sqrt(double(w[0]) * w[0] + double(w[1]) * w[1] + double(w[2]) * w[2]);
       theta[j - 1] = t;
       if (t > 0) axis[j - 1] = Quat<double>{0, w[0] / t, w[1] / t, w[2] / t};
@@ -191,37 +275,37 @@ detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t k
     }
   } else {
     c.cumulative = false;
-    const Pyramid<double> pyramid = base_->segment(k).pyramid.template cast<double>();
+    const Pyramid<double> pyramid = base()->segment(k).pyramid.template cast<double>();
     std::vector<Vec3<double>> pts;
-    for (const Vec3<T>& p : base_->segment_points(k)) pts.push_back(Vec3<double>{{double(p[0]), double(p[1]), double(p[2])}});
+    for (const Vec3<T>& p : base()->segment_points(k)) pts.push_back(Vec3<double>{{double(p[0]), double(p[1]), double(p[2])}});
     const auto logs = [&](double sigma) {
       const Vec3<double> v =
-          evaluate_pyramid(pyramid, std::span<const Vec3<double>>(pts), s_of(*base_, sigma), Lerp<Vec3<double>>{});
+          evaluate_pyramid(pyramid, std::span<const Vec3<double>>(pts), s_of(*base(), sigma), Lerp<Vec3<double>>{});
       return std::array<double, 3>{v[0], v[1], v[2]};
     };
     if (!fit(logs)) return c;
-    store(0, quat_cast<double>(base_point_));
+    store(0, quat_cast<double>(Access::base_point(curve)));
   }
   c.usable = true;
   return c;
 }
 
 template <class T>
-detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t k, T x_lo, T x_hi) const {
+kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::poly_segment_constants(std::size_t k, T x_lo, T x_hi) const {
   // Every segment's run bounds, fitted or not: the evenly spaced sweep finds each segment's
   // samples from them, a segment with no fit included.
-  detail::PolySegmentConstants<T> unfitted;
+  kernels::PolySegmentConstants<T> unfitted;
   std::tie(unfitted.run_lo, unfitted.run_hi) = run_bounds(k);
-  detail::PolySegmentConstants<T> c = unfitted;
-  const bool sphere_fused = !fused_.empty();
-  if (sphere_fused ? !fused_[k].usable : !exp_fused_[k].usable) return c;
-  const auto [x0, x1] = segment_span(k);
+  kernels::PolySegmentConstants<T> c = unfitted;
+  const bool sphere_fused = !cubic_segments.empty();
+  if (sphere_fused ? !cubic_segments[k].usable : !exp_segments[k].usable) return c;
+  const auto [x0, x1] = curve.segment_span(k);
   if (!(x1 > x0)) return c;
   const T scale = T(2) / (x1 - x0);
   if (!std::isfinite(scale)) return c;
   // The reference: the fused kernel's constants evaluated in double, at kNodes Chebyshev nodes
   // (to fit) and kChecks float parameters evenly across the segment (to check), in one call.
-  constexpr int kNodes = detail::kPolyMaxDegree + 1, kChecks = 33;
+  constexpr int kNodes = kernels::kPolyMaxDegree + 1, kChecks = 33;
   static_assert(kNodes + kChecks <= 64, "one word of fallback marks");
   constexpr double kPi = 3.14159265358979323846;
   // The largest distance |p − q| on R^4 a fit may keep: with the reference's own 1e-7 or so
@@ -253,9 +337,9 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
   std::uint64_t marks[1] = {0};
   auto reference = [&] {
     if (sphere_fused)
-      detail::sample_cubic_segment(widened(fused_[k]), xr.data(), ref.data(), xr.size(), SlerpMode::kExact, marks);
+      kernels::sample_cubic_segment(widened(cubic_segments[k]), xr.data(), ref.data(), xr.size(), SlerpMode::kExact, marks);
     else
-      detail::sample_exp_segment(widened(exp_fused_[k]), xr.data(), ref.data(), xr.size(), marks);
+      kernels::sample_exp_segment(widened(exp_segments[k]), xr.data(), ref.data(), xr.size(), marks);
   };
   reference();
   // A node parameter may round outside [0, 1] at the segment's very ends (timed knots), where
@@ -281,11 +365,11 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
     for (int i = 0; i < 4; ++i) sq += cheb[std::size_t(i)][std::size_t(j)] * cheb[std::size_t(i)][std::size_t(j)];
     tail[std::size_t(j)] = tail[std::size_t(j + 1)] + std::sqrt(sq);
   }
-  for (int degree = 3; degree <= detail::kPolyMaxDegree; ++degree) {
+  for (int degree = 3; degree <= kernels::kPolyMaxDegree; ++degree) {
     if (!(tail[std::size_t(degree + 1)] <= 0.4 * kTolerance)) continue;
     // The truncated series in powers of t, rounded to T.
     for (int i = 0; i < 4; ++i)
-      for (int m = 0; m <= detail::kPolyMaxDegree; ++m) {
+      for (int m = 0; m <= kernels::kPolyMaxDegree; ++m) {
         double sum = 0;
         for (int j = m; j <= degree; ++j) sum += cheb[std::size_t(i)][std::size_t(j)] * powers[std::size_t(j)][std::size_t(m)];
         c.coef[i][m] = T(sum);
@@ -298,7 +382,7 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
     std::uint64_t outside[1] = {0};
     if constexpr (std::is_same_v<T, float>) {
       // (No check point lies outside the segment; a mark would be a NaN from the fit itself.)
-      if (detail::sample_poly_segment(c, xc.data(), fitted.data(), kChecks, outside)) return unfitted;
+      if (kernels::sample_poly_segment(c, xc.data(), fitted.data(), kChecks, outside)) return unfitted;
     } else {
       return unfitted;  // float curves only (the constructor's choice)
     }
@@ -320,46 +404,60 @@ detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t
 }
 
 template <class T>
-void QuatCurve<T>::build_batched_constants() {
-  const SplineOptions<T>& so = sphere_ ? sphere_->options() : euclid_ ? euclid_->options() : base_->options();
-  const bool pyramid_of_slerps = sphere_ && !analytic_ &&
+CompiledCurve<T>::Track::Track(QuatCurve<T> compiled, const CompileOptions& compile_options)
+    : curve(std::move(compiled)), options(compile_options) {
+  const SplineOptions<T>& so =
+      Access::with_spline(curve, [](const auto& spline) -> const SplineOptions<T>& { return spline.options(); });
+  const bool pyramid_of_slerps = sphere() && !cumulative() &&
              (so.scheme == SplineScheme::kBezier || so.scheme == SplineScheme::kCatmullRom ||
               so.scheme == SplineScheme::kBSpline || so.scheme == SplineScheme::kKochanekBartels);
   // The fused kernels clamp x to the domain first, or (extrapolating) not at all.
-  const bool clamp = options_.outside == OutsideRange::kClamp;
+  const bool clamp = curve.options().outside == OutsideRange::kClamp;
   const T inf = std::numeric_limits<T>::infinity();
-  const T x_lo = clamp ? domain_begin() : -inf, x_hi = clamp ? domain_end() : inf;
+  const T x_lo = clamp ? curve.domain_begin() : -inf, x_hi = clamp ? curve.domain_end() : inf;
   if (pyramid_of_slerps) {
-    const QuatPath path = sphere_->interpolator().path;
-    fused_.reserve(sphere_->segment_count());
-    for (std::size_t k = 0; k < sphere_->segment_count(); ++k) {
+    const QuatPath path = sphere()->interpolator().path;
+    cubic_segments.reserve(sphere()->segment_count());
+    for (std::size_t k = 0; k < sphere()->segment_count(); ++k) {
       const BatchedSegment g = batched_segment(k);
-      fused_.push_back(fused_constants(g.start, g.end, g.x_begin, g.scale, g.shift, g.usable, path, x_lo, x_hi));
+      cubic_segments.push_back(fused_constants(g.start, g.end, g.x_begin, g.scale, g.shift, g.usable, path, x_lo, x_hi));
     }
   }
-  if (analytic_ || base_) {
-    const std::size_t segments = segment_count();
-    exp_fused_.reserve(segments);
-    for (std::size_t k = 0; k < segments; ++k) exp_fused_.push_back(exp_segment_constants(k, x_lo, x_hi));
+  if (cumulative() || base()) {
+    const std::size_t segments = curve.segment_count();
+    exp_segments.reserve(segments);
+    for (std::size_t k = 0; k < segments; ++k) exp_segments.push_back(exp_segment_constants(k, x_lo, x_hi));
   }
-  if (std::is_same_v<T, float> && options_.fit_batched_polynomials && (!fused_.empty() || !exp_fused_.empty())) {
-    const std::size_t segments = segment_count();
-    poly_.reserve(segments);
-    for (std::size_t k = 0; k < segments; ++k) poly_.push_back(poly_segment_constants(k, x_lo, x_hi));
+  if (std::is_same_v<T, float> && options.fit_polynomials && (!cubic_segments.empty() || !exp_segments.empty())) {
+    const std::size_t segments = curve.segment_count();
+    fitted_segments.reserve(segments);
+    for (std::size_t k = 0; k < segments; ++k) fitted_segments.push_back(poly_segment_constants(k, x_lo, x_hi));
   }
 }
 
 template <class T>
-std::pair<T, T> QuatCurve<T>::run_bounds(std::size_t k) const noexcept {
-  const auto [x0, x1] = segment_span(k);
-  const bool clamp = options_.outside == OutsideRange::kClamp;
+std::pair<T, T> CompiledCurve<T>::Track::run_bounds(std::size_t k) const noexcept {
+  const auto [x0, x1] = curve.segment_span(k);
+  const bool clamp = curve.options().outside == OutsideRange::kClamp;
   const T inf = std::numeric_limits<T>::infinity();
-  return {clamp && x0 <= domain_begin() ? -inf : x0, clamp && x1 >= domain_end() ? inf : x1};
+  return {clamp && x0 <= curve.domain_begin() ? -inf : x0, clamp && x1 >= curve.domain_end() ? inf : x1};
 }
 
 template <class T>
-typename QuatCurve<T>::BatchedSegment QuatCurve<T>::batched_segment(std::size_t k) const {
-  const auto& spline = *sphere_;
+SegmentPath CompiledCurve<T>::Track::segment_path(std::size_t k) const noexcept {
+  if (k >= curve.segment_count()) return SegmentPath::kEvaluate;
+  if (fitted_degree(k) != 0) return SegmentPath::kFitted;
+  if (!cubic_segments.empty()) {
+    if (cubic_segments[k].usable) return SegmentPath::kFused;
+    return batched_segment(k).usable ? SegmentPath::kSlerpBatches : SegmentPath::kEvaluate;
+  }
+  if (!exp_segments.empty() && exp_segments[k].usable) return SegmentPath::kFused;
+  return SegmentPath::kEvaluate;
+}
+
+template <class T>
+typename CompiledCurve<T>::Track::BatchedSegment CompiledCurve<T>::Track::batched_segment(std::size_t k) const {
+  const auto& spline = *sphere();
   const auto& g = spline.segment(k);
   const auto& pyr = g.pyramid;
   const auto pts = spline.segment_points(k);
@@ -408,59 +506,64 @@ typename QuatCurve<T>::BatchedSegment QuatCurve<T>::batched_segment(std::size_t 
 }
 
 template <class T>
-void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out, SlerpMode mode) const {
+void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> out,
+                                     CurveSampleScratch<T>& scratch) const {
   if (xs.size() != out.size())
-    throw Error("QuatCurve::sample_batched: " + std::to_string(xs.size()) + " parameters but room for " +
+    throw Error("CompiledCurve::sample: " + std::to_string(xs.size()) + " parameters but room for " +
                 std::to_string(out.size()) + " samples");
-  const bool sphere_fused = !fused_.empty(), exp_fused = !exp_fused_.empty();
+  const SlerpMode mode = options.mode;
+  const bool sphere_fused = !cubic_segments.empty(), exp_fused = !exp_segments.empty();
   if (!sphere_fused && !exp_fused) {
-    for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
+    for (std::size_t i = 0; i < xs.size(); ++i) out[i] = curve(xs[i]);
     return;
   }
-  const bool clamp = options_.outside == OutsideRange::kClamp;
-  const T a = domain_begin(), b = domain_end();
+  const bool clamp = curve.options().outside == OutsideRange::kClamp;
+  const T a = curve.domain_begin(), b = curve.domain_end();
   auto clamped = [&](T x) { return clamp ? std::clamp(x, a, b) : x; };
   // Shorter runs would leave most of a vector's lanes idle.
   constexpr std::size_t kMinRun = 8;
-  std::uint64_t fallback[detail::kCubicChunk / 64];
+  std::uint64_t fallback[kernels::kCubicChunk / 64];
   // Segment k's kernel over m parameters xk into outk — its fitted polynomials where it has
   // them (float curves), else its fused kernel: whether it marked samples (and wrote the marks).
   auto segment_kernel = [&](std::size_t k, const T* xk, T* outk, std::size_t m) {
     if constexpr (std::is_same_v<T, float>) {
-      if (batched_polynomial_degree(k) != 0) return detail::sample_poly_segment(poly_[k], xk, outk, m, fallback);
+      if (fitted_degree(k) != 0) return kernels::sample_poly_segment(fitted_segments[k], xk, outk, m, fallback);
     }
-    return sphere_fused ? detail::sample_cubic_segment(fused_[k], xk, outk, m, mode, fallback)
-                        : detail::sample_exp_segment(exp_fused_[k], xk, outk, m, fallback);
+    return sphere_fused ? kernels::sample_cubic_segment(cubic_segments[k], xk, outk, m, mode, fallback)
+                        : kernels::sample_exp_segment(exp_segments[k], xk, outk, m, fallback);
   };
   // Segment k's kernel over n parameters xk into outk; the samples it marks are evaluated
   // directly (at xk[i], written to outk[i]).
   auto run_fused = [&](std::size_t k, const T* xk, Quat<T>* outk, std::size_t n) {
-    for (std::size_t s = 0; s < n; s += detail::kCubicChunk) {
-      const std::size_t m = std::min(detail::kCubicChunk, n - s);
+    for (std::size_t s = 0; s < n; s += kernels::kCubicChunk) {
+      const std::size_t m = std::min(kernels::kCubicChunk, n - s);
       if (!segment_kernel(k, xk + s, &outk[s].w, m)) continue;
       for (std::size_t w = 0; w < (m + 63) / 64; ++w)
         for (std::uint64_t bits = fallback[w]; bits != 0; bits &= bits - 1) {
           const std::size_t at = s + w * 64 + std::size_t(__builtin_ctzll(bits));
-          outk[at] = (*this)(xk[at]);
+          outk[at] = curve(xk[at]);
         }
     }
   };
-  auto fusable = [&](std::size_t k) { return sphere_fused ? fused_[k].usable : exp_fused_[k].usable; };
+  auto fusable = [&](std::size_t k) { return sphere_fused ? cubic_segments[k].usable : exp_segments[k].usable; };
   // Samples in no order (look-ups at arbitrary times) are collected, grouped by segment with a
   // counting sort, so that each segment's share runs through its fused kernel like a sorted
-  // run, and put back; in blocks, with scratch kept by the thread from call to call (allocating
-  // it afresh each call cost more than the kernels, in page faults).
+  // run, and put back; in blocks, with the caller's scratch (kept from call to call: allocating it
+  // afresh each call costs more than the kernels, in page faults).
   constexpr std::size_t kScatterBlock = std::size_t(1) << 14;
-  struct Scratch {
-    std::vector<std::size_t> index, segment, order, count, rest;
-    std::vector<T> x;
-    std::vector<Quat<T>> out;
+  Buffers* buffers = scratch.buffers_.get();
+  auto scratch_buffers = [&]() -> Buffers& {
+    if (!buffers) {
+      scratch.buffers_ = std::make_unique<Buffers>();
+      buffers = scratch.buffers_.get();
+    }
+    return *buffers;
   };
-  thread_local Scratch scratch;
-  Scratch& sc = scratch;
-  sc.index.clear(), sc.segment.clear();
-  const std::size_t segments = sphere_fused ? fused_.size() : exp_fused_.size();
+  if (buffers) buffers->index.clear(), buffers->segment.clear();
+  const std::size_t segments = sphere_fused ? cubic_segments.size() : exp_segments.size();
   auto flush_scattered = [&] {
+    if (!buffers) return;
+    Buffers& sc = *buffers;
     const std::size_t m = sc.index.size();
     if (m == 0) return;
     sc.count.assign(segments + 1, 0);
@@ -482,14 +585,15 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
       }
     }
     if (sphere_fused) {
-      if (!sc.rest.empty()) sample_pyramid_batches(xs, sc.rest, out, mode);
+      if (!sc.rest.empty()) sample_pyramid_batches(xs, sc.rest, out);
     } else {
-      for (std::size_t at : sc.rest) out[at] = (*this)(xs[at]);
+      for (std::size_t at : sc.rest) out[at] = curve(xs[at]);
     }
     sc.index.clear(), sc.segment.clear();
   };
   // Sample i, in segment k, waits for the grouping.
   auto collect = [&](std::size_t i, std::size_t k) {
+    Buffers& sc = scratch_buffers();
     sc.index.push_back(i), sc.segment.push_back(k);
     if (sc.index.size() == kScatterBlock) flush_scattered();
   };
@@ -501,20 +605,20 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
   std::size_t short_runs = 0;
   for (std::size_t i = 0; i < n;) {
     if (short_runs == kShortRunsToScatter) {
-      with_spline([&](const auto& spline) {
+      Access::with_spline(curve, [&](const auto& spline) {
         for (; i < n; ++i) collect(i, spline.locate(clamped(xs[i])).segment);
       });
       break;
     }
     const T first = clamped(xs[i]);
-    const std::size_t k = with_spline([first](const auto& s) { return s.locate(first).segment; });
+    const std::size_t k = Access::with_spline(curve, [first](const auto& s) { return s.locate(first).segment; });
     if constexpr (std::is_same_v<T, float>) {
       // Fitted segments take sorted runs in one sweep, segment after segment, without coming
       // back here for each (the look-up, the scan's call and the kernel's dispatch had been a
       // fifth of a sorted batch's time).
-      if (batched_polynomial_degree(k) != 0) {
+      if (fitted_degree(k) != 0) {
         std::size_t at = k;
-        const std::size_t done = detail::sample_poly_sweep(poly_, at, xs.data() + i, &out[i].w, n - i, kMinRun);
+        const std::size_t done = kernels::sample_poly_sweep(fitted_segments, at, xs.data() + i, &out[i].w, n - i, kMinRun);
         if (done > 0) {
           i += done, short_runs = 0;
           continue;
@@ -526,7 +630,7 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
     // next sample is in (samples in no order rarely are: their runs of one cost no call).
     const auto [lo, hi] = run_bounds(k);
     std::size_t j = i + 1;
-    if (j < n && xs[j] >= lo && xs[j] <= hi) j += 1 + detail::run_length_within(xs.data() + j + 1, n - j - 1, lo, hi);
+    if (j < n && xs[j] >= lo && xs[j] <= hi) j += 1 + kernels::run_length_within(xs.data() + j + 1, n - j - 1, lo, hi);
     short_runs = j - i < kMinRun ? short_runs + 1 : 0;
     if (j - i >= kMinRun && fusable(k)) {
       run_fused(k, xs.data() + i, out.data() + i, j - i);
@@ -539,9 +643,10 @@ void QuatCurve<T>::sample_batched(std::span<const T> xs, std::span<Quat<T>> out,
 }
 
 template <class T>
-void QuatCurve<T>::sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices,
-                                          std::span<Quat<T>> out, SlerpMode mode) const {
-  const auto& spline = *sphere_;
+void CompiledCurve<T>::Track::sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices,
+                                                     std::span<Quat<T>> out) const {
+  const SlerpMode mode = options.mode;
+  const auto& spline = *sphere();
   const QuatPath path = spline.interpolator().path;
   constexpr std::size_t kBlock = 512;
   // On the heap: for double the block's arrays are about 140 KB, too much for small thread stacks.
@@ -553,7 +658,7 @@ void QuatCurve<T>::sample_pyramid_batches(std::span<const T> xs, std::span<const
   // The segments the samples fall in, built as they are met (sorted samples build each once).
   std::vector<BatchedSegment> built;
   std::vector<std::size_t> built_index;
-  const T a = domain_begin(), b = domain_end();
+  const T a = curve.domain_begin(), b = curve.domain_end();
   auto span_of = [](auto& v, std::size_t m) { return std::span(v.data(), m); };
   auto cspan_of = [](const auto& v, std::size_t m) {
     return std::span<const typename std::decay_t<decltype(v)>::value_type>(v.data(), m);
@@ -564,7 +669,7 @@ void QuatCurve<T>::sample_pyramid_batches(std::span<const T> xs, std::span<const
     built_index.clear();
     for (std::size_t i = 0; i < m; ++i) {
       T x = xs[indices[start + i]];
-      if (options_.outside == OutsideRange::kClamp) x = std::clamp(x, a, b);
+      if (curve.options().outside == OutsideRange::kClamp) x = std::clamp(x, a, b);
       const std::size_t k = spline.locate(x).segment;
       if (built_index.empty() || built_index.back() != k) {
         built.push_back(batched_segment(k));
@@ -587,59 +692,60 @@ void QuatCurve<T>::sample_pyramid_batches(std::span<const T> xs, std::span<const
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t at = indices[start + i];
       // Segments whose level-1 nodes extrapolate beyond one step (extreme knots) are done directly.
-      out[at] = built[seg[i]].usable ? result[i] : (*this)(xs[at]);
+      out[at] = built[seg[i]].usable ? result[i] : curve(xs[at]);
     }
   }
 }
 
 template <class T>
-void QuatCurve<T>::sample_batched_uniform(T begin, T end, std::span<Quat<T>> out, SlerpMode mode) const {
+void CompiledCurve<T>::Track::sample_uniform(T begin, T end, std::span<Quat<T>> out,
+                                             CurveSampleScratch<T>& scratch) const {
   if (!std::isfinite(begin) || !std::isfinite(end))
-    throw Error("QuatCurve::sample_batched_uniform: the range [" + std::to_string(begin) + ", " + std::to_string(end) +
-                "] is not finite");
+    throw Error("CompiledCurve::sample_uniform: the range [" + detail::format_number(begin) + ", " +
+                detail::format_number(end) + "] is not finite");
   const std::size_t n = out.size();
   if (n == 0) return;
   // x_i in double, as documented (a float curve's fitted runs take t from it without rounding
   // x to float); h, the step, only for the fitted runs' t and for estimates.
   const double a = double(begin), width = double(end) - a, h = n > 1 ? width / double(n - 1) : 0.0;
   auto x_at = [&](std::size_t i) { return n == 1 ? a : i + 1 == n ? double(end) : a + width * double(i) / double(n - 1); };
-  // Samples i0 … i1 through sample_batched, their parameters rounded to T.
+  // Samples i0 … i1 through sample, their parameters rounded to T.
   auto through_parameters = [&](std::size_t i0, std::size_t i1) {
     constexpr std::size_t kBlock = 512;
     T xs[kBlock];
     for (std::size_t s = i0; s < i1; s += kBlock) {
       const std::size_t m = std::min(kBlock, i1 - s);
       for (std::size_t j = 0; j < m; ++j) xs[j] = T(x_at(s + j));
-      sample_batched(std::span<const T>(xs, m), out.subspan(s, m), mode);
+      sample(std::span<const T>(xs, m), out.subspan(s, m), scratch);
     }
   };
   // Double curves, curves with no fits, and all samples at one point (begin = end, or N = 1:
-  // sample_batched takes them as one run).
+  // sample takes them as one run).
   if constexpr (!std::is_same_v<T, float>) {
     through_parameters(0, n);
   } else {
-    if (poly_.empty() || h == 0.0) return through_parameters(0, n);
+    if (fitted_segments.empty() || h == 0.0) return through_parameters(0, n);
     // The samples in the domain, first … last − 1, by arithmetic (x_i is monotonic): where the
     // rounding of an index could go either way, the sample is within about 1e-12 of the
     // domain's end, where either side gives the same value.
-    const double lo = domain_begin(), hi = domain_end();
+    const double lo = curve.domain_begin(), hi = curve.domain_end();
     const double before = ((h > 0 ? lo : hi) - a) / h;  // samples before x enters the domain
     const std::size_t first = before <= 0.0 ? 0 : before >= double(n) ? n : std::size_t(std::ceil(before));
-    const std::size_t last = std::max(first, detail::uniform_samples_through(a, h, h > 0 ? hi : lo, 0, n));
+    const std::size_t last = std::max(first, kernels::uniform_samples_through(a, h, h > 0 ? hi : lo, 0, n));
     through_parameters(0, first);
     through_parameters(last, n);
     if (first == last) return;
     const double x_first = a + h * double(first);
-    std::size_t k = with_spline([&](const auto& s) { return s.locate(T(x_first)).segment; });
+    std::size_t k = Access::with_spline(curve, [&](const auto& s) { return s.locate(T(x_first)).segment; });
     // The float look-up can land in the neighbour of a sample next to a joint.
-    const auto [x0, x1] = segment_span(k);
-    if (x_first > double(x1) && k + 1 < poly_.size()) ++k;
+    const auto [x0, x1] = curve.segment_span(k);
+    if (x_first > double(x1) && k + 1 < fitted_segments.size()) ++k;
     if (x_first < double(x0) && k > 0) --k;
     for (std::size_t i = first; i < last;) {
-      i = detail::sample_poly_uniform_sweep(poly_, k, a, h, i, last, &out[0].w);
+      i = kernels::sample_poly_uniform_sweep(fitted_segments, k, a, h, i, last, &out[0].w);
       if (i == last) break;
       // Segment k has no fit: its samples by their parameters.
-      const std::size_t j = detail::uniform_run_end(poly_, k, a, h, i, last);
+      const std::size_t j = kernels::uniform_run_end(fitted_segments, k, a, h, i, last);
       through_parameters(i, j);
       i = j;
       if (i < last) k = h > 0 ? k + 1 : k - 1;
@@ -648,18 +754,55 @@ void QuatCurve<T>::sample_batched_uniform(T begin, T end, std::span<Quat<T>> out
 }
 
 
-#define QV_INSTANTIATE_BATCHED(T)                                                                                  \
-  template detail::ExpSegmentConstants<T> QuatCurve<T>::exp_segment_constants(std::size_t, T, T) const;           \
-  template detail::PolySegmentConstants<T> QuatCurve<T>::poly_segment_constants(std::size_t, T, T) const;         \
-  template void QuatCurve<T>::build_batched_constants();                                                         \
-  template std::pair<T, T> QuatCurve<T>::run_bounds(std::size_t) const noexcept;                                  \
-  template typename QuatCurve<T>::BatchedSegment QuatCurve<T>::batched_segment(std::size_t) const;                \
-  template void QuatCurve<T>::sample_batched(std::span<const T>, std::span<Quat<T>>, SlerpMode) const;            \
-  template void QuatCurve<T>::sample_pyramid_batches(std::span<const T>, std::span<const std::size_t>,            \
-                                                     std::span<Quat<T>>, SlerpMode) const;                        \
-  template void QuatCurve<T>::sample_batched_uniform(T, T, std::span<Quat<T>>, SlerpMode) const;
-QV_INSTANTIATE_BATCHED(float)
-QV_INSTANTIATE_BATCHED(double)
-#undef QV_INSTANTIATE_BATCHED
+template <class T>
+CompiledCurve<T>::CompiledCurve(QuatCurve<T> curve, const CompileOptions& options)
+    : track_(std::make_shared<const Track>(std::move(curve), options)) {}
+
+template <class T>
+const QuatCurve<T>& CompiledCurve<T>::curve() const noexcept {
+  return track_->curve;
+}
+
+template <class T>
+const CompileOptions& CompiledCurve<T>::options() const noexcept {
+  return track_->options;
+}
+
+template <class T>
+void CompiledCurve<T>::sample(std::span<const T> xs, std::span<Quat<T>> out, CurveSampleScratch<T>& scratch) const {
+  track_->sample(xs, out, scratch);
+}
+
+template <class T>
+void CompiledCurve<T>::sample(std::span<const T> xs, std::span<Quat<T>> out) const {
+  CurveSampleScratch<T> scratch;
+  track_->sample(xs, out, scratch);
+}
+
+template <class T>
+void CompiledCurve<T>::sample_uniform(T begin, T end, std::span<Quat<T>> out) const {
+  CurveSampleScratch<T> scratch;
+  track_->sample_uniform(begin, end, out, scratch);
+}
+
+template <class T>
+void CompiledCurve<T>::sample_uniform(std::span<Quat<T>> out) const {
+  sample_uniform(track_->curve.domain_begin(), track_->curve.domain_end(), out);
+}
+
+template <class T>
+SegmentPath CompiledCurve<T>::segment_path(std::size_t k) const noexcept {
+  return track_->segment_path(k);
+}
+
+template <class T>
+int CompiledCurve<T>::fitted_degree(std::size_t k) const noexcept {
+  return track_->fitted_degree(k);
+}
+
+template class CurveSampleScratch<float>;
+template class CurveSampleScratch<double>;
+template class CompiledCurve<float>;
+template class CompiledCurve<double>;
 
 }  // namespace qv
