@@ -15,3 +15,9 @@ target_link_libraries(quatviz_eberly_mu PRIVATE quatviz_build_flags)
 # Heap bytes a curve takes per key (its own operator new counts them).
 add_executable(quatviz_curve_memory_bench curve_memory_bench.cpp)
 target_link_libraries(quatviz_curve_memory_bench PRIVATE quatviz::core benchmark::benchmark quatviz_build_flags)
+
+# The scene half of each demo's frame (build_scene), where the demos are built.
+if(TARGET quatviz::demos)
+  add_executable(quatviz_scene_bench scene_bench.cpp)
+  target_link_libraries(quatviz_scene_bench PRIVATE quatviz::demos benchmark::benchmark quatviz_build_flags)
+endif()

@@ -48,4 +48,14 @@ Vec3<double> axis_from_angles(double azimuth, double elevation);
 std::string degrees(double radians, int decimals = 0);
 std::string fixed(double v, int decimals = 2);
 
+// A figure's panels, moved in (a braced list would copy each panel, meshes and all: most of a
+// frame's time in the demos with tubes and surfaces).
+template <class... P>
+std::vector<Panel> panels_of(P&&... panel) {
+  std::vector<Panel> panels;
+  panels.reserve(sizeof...(P));
+  (panels.push_back(std::forward<P>(panel)), ...);
+  return panels;
+}
+
 }  // namespace qv::demos::detail

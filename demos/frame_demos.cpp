@@ -56,7 +56,7 @@ Figure growing_quaternion(const Params& p, double time) {
   frame.labels.push_back(label("n\u0302", to_f(n) * 1.25f, Anchor::kAbove, palette::kHighlight));
   if (p.toggle("show-object")) frame.meshes.push_back({transformed(aircraft_mesh(0.8f), q), {}, 1.0f, true, "object"});
   Figure f;
-  f.panels = {std::move(ball), std::move(frame)};
+  f.panels = panels_of(std::move(ball), std::move(frame));
   layout_row(f);
   return f;
 }
@@ -107,7 +107,7 @@ Figure simple_curves(const Params& p, double time) {
   frames.labels.push_back(label("fixed axis", {{-3.3f, 0, 0.75f}}, Anchor::kLeft, palette::kSeries[0], 15));
   frames.labels.push_back(label("moving axis", {{-3.3f, 0, -0.75f}}, Anchor::kLeft, palette::kSeries[1], 15));
   Figure f;
-  f.panels = {std::move(ball), std::move(frames)};
+  f.panels = panels_of(std::move(ball), std::move(frames));
   f.panels[0].viewport = {0, 0, 0.42f, 1};
   f.panels[1].viewport = {0.42f, 0, 0.58f, 1};
   return f;
@@ -161,7 +161,7 @@ Figure torus_knot_frames(const Params& p, double) {
   c.labels.push_back(screen_label("Frenet", 12, 12, palette::kSeries[0], 16));
   c.labels.push_back(screen_label("parallel transport", 12, 34, palette::kSeries[1], 16));
   Figure f;
-  f.panels = {std::move(a), std::move(b), std::move(c)};
+  f.panels = panels_of(std::move(a), std::move(b), std::move(c));
   f.panels[0].viewport = {0, 0, 0.5f, 0.5f};
   f.panels[1].viewport = {0.5f, 0, 0.5f, 0.5f};
   f.panels[2].viewport = {0.25f, 0.5f, 0.5f, 0.5f};
@@ -210,7 +210,7 @@ Figure joint_surface_demo(const Params& p, double time) {
   arm.lines.push_back(segment({}, {{0, 0, 1.2f}}, palette::kGuide, 1.5f, true));
   arm.labels.push_back(screen_label("the arm's range", 12, 12, palette::kSeries[1], 16));
   Figure f;
-  f.panels = {std::move(ball), std::move(arm)};
+  f.panels = panels_of(std::move(ball), std::move(arm));
   layout_row(f);
   return f;
 }
@@ -271,7 +271,7 @@ Figure gimbal_lock(const Params& p, double time) {
     ball.labels.push_back(screen_label(lines[k], 12, 12.0f + 22.0f * float(k), colors[k], 16));
   }
   Figure f;
-  f.panels = {std::move(gimbal), std::move(ball)};
+  f.panels = panels_of(std::move(gimbal), std::move(ball));
   layout_row(f);
   return f;
 }

@@ -84,7 +84,7 @@ Figure s2_projection(const Params& p, double time) {
   top.labels.push_back(label("q0 = \u00B1\u221A(1 \u2212 q1\u00B2 \u2212 q2\u00B2) = \u00B1" + fixed(std::abs(q0)),
                              {{float(q1), float(q2), 0}}, Anchor::kBelow, palette::kInk, 16));
   Figure f;
-  f.panels = {std::move(sphere), std::move(top)};
+  f.panels = panels_of(std::move(sphere), std::move(top));
   layout_row(f);
   return f;
 }
@@ -120,7 +120,7 @@ Figure s3_projection(const Params& p, double time) {
       {arrow_mesh(to_f(n) * -1.15f, to_f(n) * 2.3f, 0.012f, palette::kHighlight), {}, 1.0f, true, "axis"});
   frame.labels.push_back(label("n\u0302", to_f(n) * 1.2f, Anchor::kAbove, palette::kHighlight));
   Figure f;
-  f.panels = {std::move(ball), std::move(frame)};
+  f.panels = panels_of(std::move(ball), std::move(frame));
   layout_row(f);
   return f;
 }
@@ -168,7 +168,7 @@ Figure ambiguity(const Params& p, double time) {
                                       12, hemisphere_color(std::cos(s)), 16));
   (void)view;
   Figure f;
-  f.panels = {std::move(vectors), std::move(orbit)};
+  f.panels = panels_of(std::move(vectors), std::move(orbit));
   layout_row(f);
   return f;
 }
@@ -236,7 +236,7 @@ Figure polar_projection(const Params& p, double time) {
     s2.spheres.push_back(points({image}, palette::kHighlight, 0.035f));
   }
   Figure f;
-  f.panels = {std::move(s1), std::move(s2)};
+  f.panels = panels_of(std::move(s1), std::move(s2));
   layout_row(f);
   return f;
 }
@@ -285,7 +285,7 @@ Figure s3_display(const Params& p, double time) {
   c.spheres.push_back(points({{{0, 0, 0}}}, palette::kNorth, 0.05f, "north-pole"));
   c.labels.push_back(label("north pole", {{0, 0, 0}}, Anchor::kBelow, palette::kNorth, 15));
   Figure f;
-  f.panels = {std::move(a), std::move(b), std::move(c)};
+  f.panels = panels_of(std::move(a), std::move(b), std::move(c));
   layout_row(f);
   return f;
 }

@@ -145,8 +145,8 @@ Figure de_casteljau(const Params& p, double time) {
   std::vector<V3> sphere;
   for (const V3& c : plane) sphere.push_back(normalized(V3{{c[0], c[1], lift}}));
   Figure f;
-  f.panels = {decasteljau_panel("de Casteljau: iterated LERP", plane, t, false),
-              decasteljau_panel("On the sphere: iterated SLERP", sphere, t, true)};
+  f.panels = panels_of(decasteljau_panel("de Casteljau: iterated LERP", plane, t, false),
+                       decasteljau_panel("On the sphere: iterated SLERP", sphere, t, true));
   layout_row(f);
   return f;
 }
@@ -244,7 +244,7 @@ Figure quaternion_splines(const Params& p, double time) {
   for (auto& m : frame_arrows(q, {}, 0.95f, 0.012f)) object.meshes.push_back(std::move(m));
   ball.spheres.push_back(points({project(q, view)}, palette::kHighlight, 0.055f, "now"));
   Figure f;
-  f.panels = {std::move(ball), std::move(object)};
+  f.panels = panels_of(std::move(ball), std::move(object));
   layout_row(f);
   return f;
 }
@@ -294,7 +294,7 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   c.x_markers = {float(x)};
   chart.chart = std::move(c);
   Figure f;
-  f.panels = {std::move(ball), std::move(chart)};
+  f.panels = panels_of(std::move(ball), std::move(chart));
   f.panels[0].viewport = {0, 0, 0.5f, 1};
   f.panels[1].viewport = {0.5f, 0.15f, 0.5f, 0.7f};
   return f;
@@ -467,7 +467,7 @@ Figure keyframe_animation(const Params& p, double time) {
   c.x_markers = {float(now)};
   chart.chart = std::move(c);
   Figure f;
-  f.panels = {std::move(flight), std::move(ball), std::move(chart)};
+  f.panels = panels_of(std::move(flight), std::move(ball), std::move(chart));
   f.panels[0].viewport = {0, 0, 0.55f, 0.62f};
   f.panels[1].viewport = {0.55f, 0, 0.45f, 0.62f};
   f.panels[2].viewport = {0, 0.62f, 1, 0.38f};

@@ -22,6 +22,7 @@
 #include "quatviz/core/exp_log.hpp"
 #include "quatviz/core/quat_curve.hpp"
 #include "batch_kernels.hpp"
+#include "curve_differences.hpp"
 #include "curve_model_access.hpp"
 
 namespace qv {
@@ -175,6 +176,7 @@ struct CompiledCurve<T>::Track {
   void sample_pyramid_batches(std::span<const T> xs, std::span<const std::size_t> indices,
                               std::span<Quat<T>> out) const;
   void sample_uniform(T begin, T end, std::span<Quat<T>> out, CurveSampleScratch<T>& scratch) const;
+  void sample_uniform(T begin, T end, std::span<CurveSample<T>> out, int order) const;
 
   QuatCurve<T> curve;
   CompileOptions options;
@@ -755,6 +757,85 @@ void CompiledCurve<T>::Track::sample_uniform(T begin, T end, std::span<Quat<T>> 
 
 
 template <class T>
+void CompiledCurve<T>::Track::sample_uniform(T begin, T end, std::span<CurveSample<T>> out, int order) const {
+  if (!std::isfinite(begin) || !std::isfinite(end))
+    throw Error("CompiledCurve::sample_uniform: the range [" + detail::format_number(begin) + ", " +
+                detail::format_number(end) + "] is not finite");
+  if (order < 0 || order > 2)
+    throw Error("CompiledCurve::sample_uniform: order " + std::to_string(order) + " is not 0, 1 or 2");
+  const std::size_t n = out.size();
+  if (n == 0) return;
+  const double a = double(begin), width = double(end) - a;
+  auto x_at = [&](std::size_t i) {
+    return T(n == 1 ? a : i + 1 == n ? double(end) : a + width * double(i) / double(n - 1));
+  };
+  if (order == 0) {
+    std::vector<Quat<T>> qs(n);
+    CurveSampleScratch<T> scratch;
+    sample_uniform(begin, end, qs, scratch);
+    for (std::size_t i = 0; i < n; ++i) out[i] = CurveSample<T>{qs[i], {}, {}};
+    return;
+  }
+  // Float kernel values over the steps h₁ (5e-3 of a segment) would lose ω and α digits that
+  // evaluate keeps; the expmap spaces' derivatives are analytic, and other constructions have no
+  // fused kernel: evaluate itself.
+  if (!std::is_same_v<T, double> || cubic_segments.empty()) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = curve.evaluate(x_at(i), order);
+    return;
+  }
+  const bool clamp = curve.options().outside == OutsideRange::kClamp;
+  const T lo = curve.domain_begin(), hi = curve.domain_end();
+  const auto& spline = *sphere();
+  // Five values a sample (x, x ± h₁, x ± h₂), a kernel call's worth of samples a run.
+  constexpr std::size_t kValues = 5, kRun = kernels::kCubicChunk / kValues;
+  std::array<T, kValues * kRun> xs{};
+  std::array<T, 4 * kValues * kRun> qs{};
+  std::uint64_t fallback[kernels::kCubicChunk / 64];
+  for (std::size_t i = 0; i < n;) {
+    const T x = x_at(i);
+    if (!(x >= lo && x <= hi) && (clamp || !std::isfinite(x))) {
+      out[i++] = curve.evaluate(x, order);
+      continue;
+    }
+    const std::size_t k = spline.locate(x).segment;
+    if (!cubic_segments[k].usable) {
+      out[i++] = curve.evaluate_segment(k, x, order);
+      continue;
+    }
+    // The run: the samples that follow in segment k, as evaluate would locate them.
+    std::size_t m = 1;
+    while (i + m < n && m < kRun) {
+      const T next = x_at(i + m);
+      if (!(next >= lo && next <= hi) || spline.locate(next).segment != k) break;
+      ++m;
+    }
+    const auto [x0, x1] = curve.segment_span(k);
+    const detail::DifferenceSteps<T> h(x1 - x0);
+    for (std::size_t j = 0; j < m; ++j) {
+      const T xj = x_at(i + j);
+      T* p = xs.data() + kValues * j;
+      p[0] = xj, p[1] = xj + h.h1, p[2] = xj - h.h1, p[3] = xj + h.h2, p[4] = xj - h.h2;
+    }
+    // Unclamped: a step past the domain's end stays on the segment's construction, and one past
+    // the segment's span is marked, for the segment's own evaluation below.
+    kernels::CubicSegmentConstants<T> c = cubic_segments[k];
+    c.x_lo = -std::numeric_limits<T>::infinity(), c.x_hi = std::numeric_limits<T>::infinity();
+    const std::size_t count = kValues * m;
+    const bool marked = kernels::sample_cubic_segment(c, xs.data(), qs.data(), count, SlerpMode::kExact, fallback);
+    auto value = [&](std::size_t v) {
+      if (marked && (fallback[v / 64] >> (v % 64) & 1u)) return curve.evaluate_segment(k, xs[v], 0).q;
+      return Quat<T>{qs[4 * v], qs[4 * v + 1], qs[4 * v + 2], qs[4 * v + 3]};
+    };
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t v = kValues * j;
+      const detail::DifferenceValues<T> d{value(v), value(v + 1), value(v + 2), value(v + 3), value(v + 4)};
+      out[i + j] = detail::from_differences(d, h, order);
+    }
+    i += m;
+  }
+}
+
+template <class T>
 CompiledCurve<T>::CompiledCurve(QuatCurve<T> curve, const CompileOptions& options)
     : track_(std::make_shared<const Track>(std::move(curve), options)) {}
 
@@ -783,6 +864,11 @@ template <class T>
 void CompiledCurve<T>::sample_uniform(T begin, T end, std::span<Quat<T>> out) const {
   CurveSampleScratch<T> scratch;
   track_->sample_uniform(begin, end, out, scratch);
+}
+
+template <class T>
+void CompiledCurve<T>::sample_uniform(T begin, T end, std::span<CurveSample<T>> out, int order) const {
+  track_->sample_uniform(begin, end, out, order);
 }
 
 template <class T>

@@ -19,6 +19,7 @@
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"
 #include "quatviz/core/min_accel.hpp"
+#include "curve_differences.hpp"
 #include "curve_window.hpp"
 
 namespace qv {
@@ -206,19 +207,12 @@ Quat<T> QuatCurve<T>::segment_value(std::size_t k, T x) const {
 template <class T>
 template <class S>
 CurveSample<T> QuatCurve<T>::numeric(const S& value_at, T x, T span, int order) const {
-  CurveSample<T> r;
-  r.q = value_at(x);
-  if (order >= 1) {
-    const T h1 = std::cbrt(std::numeric_limits<T>::epsilon()) * span;
-    r.velocity = log_map(value_at(x + h1) * conjugate(value_at(x - h1))) * (T(1) / h1);
-  }
-  if (order >= 2) {
-    const T h2 = std::sqrt(std::sqrt(std::numeric_limits<T>::epsilon())) * span;
-    const Vec3<T> ahead = log_map(value_at(x + h2) * conjugate(r.q)) * (T(2) / h2);
-    const Vec3<T> behind = log_map(r.q * conjugate(value_at(x - h2))) * (T(2) / h2);
-    r.acceleration = (ahead - behind) * (T(1) / h2);
-  }
-  return r;
+  const detail::DifferenceSteps<T> h(span);
+  detail::DifferenceValues<T> v;
+  v.at = value_at(x);
+  if (order >= 1) v.ahead1 = value_at(x + h.h1), v.behind1 = value_at(x - h.h1);
+  if (order >= 2) v.ahead2 = value_at(x + h.h2), v.behind2 = value_at(x - h.h2);
+  return detail::from_differences(v, h, order);
 }
 
 template <class T>

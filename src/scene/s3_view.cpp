@@ -4,8 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <utility>
+#include <vector>
 
+#include "quatviz/core/error.hpp"
 #include "quatviz/scene/camera.hpp"
 #include "quatviz/scene/colormap.hpp"
 #include "quatviz/scene/shapes.hpp"
@@ -58,6 +61,15 @@ void add_quat_curve(Panel& panel, std::span<const Quatd> qs, const S3View& view,
     line.colors.push_back(point_color(q, view, color, style));
   }
   flush();
+}
+
+void add_quat_curve(Panel& panel, const CompiledCurve<double>& track, double begin, double end, std::size_t samples,
+                    const S3View& view, const Rgba& color, float width, const std::string& tag, HemisphereStyle style) {
+  if (samples < 2)
+    throw Error("add_quat_curve: " + std::to_string(samples) + " samples draw no curve (at least 2, tag '" + tag + "')");
+  std::vector<Quatd> qs(samples);
+  track.sample_uniform(begin, end, qs);
+  add_quat_curve(panel, qs, view, color, width, tag, style);
 }
 
 void add_quat_points(Panel& panel, std::span<const Quatd> qs, const S3View& view, const Rgba& color, float radius,

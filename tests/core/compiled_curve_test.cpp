@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <limits>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "../support/batch_isa.hpp"
@@ -650,6 +651,84 @@ TEST(CompiledCurve, ScratchIsReusedAcrossCallsAndTracks) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("20000 parameters but room for 3"), std::string::npos) << e.what();
   }
+}
+
+// Evenly spaced samples with derivatives: on double sphere-space pyramids, the central
+// differences of the fused kernel's values give evaluate()'s q within 1e-13 rad, ω within 1e-7
+// and α within 1e-4 of the curve's largest |ω| and |α| — for every cubic family, open, closed and
+// timed, clamped and extrapolated, over the domain and past both ends, at joints and at a
+// domain end where a step leaves the segment; orders 0 and 1 give the same q and ω; float tracks
+// and the expmap spaces are evaluate() bit for bit. An order past 2, or a range that is not
+// finite, is an error.
+TEST(CompiledCurve, EvenlySpacedSamplesWithDerivativesAreEvaluates) {
+  const std::vector<Quatd> keys = walk(11, 0.8, 203);
+  std::vector<double> times;
+  for (std::size_t i = 0; i < keys.size(); ++i) times.push_back(1.0 + 0.5 * double(i) + 0.2 * double(i % 3));
+  struct Case {
+    SplineScheme scheme;
+    SplineEnds ends;
+    bool timed;
+    OutsideRange outside;
+  };
+  const Case cases[] = {{SplineScheme::kCatmullRom, SplineEnds::kOpen, false, OutsideRange::kClamp},
+                        {SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, true, OutsideRange::kExtrapolate},
+                        {SplineScheme::kCatmullRom, SplineEnds::kClosed, false, OutsideRange::kExtrapolate},
+                        {SplineScheme::kBSpline, SplineEnds::kOpen, true, OutsideRange::kClamp},
+                        {SplineScheme::kBezier, SplineEnds::kOpen, false, OutsideRange::kExtrapolate},
+                        {SplineScheme::kKochanekBartels, SplineEnds::kOpen, true, OutsideRange::kClamp}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(to_string(c.scheme)) + " " + std::string(to_string(c.ends)) + (c.timed ? " timed" : ""));
+    QuatCurveOptions<double> o = options(c.scheme, CurveSpace::kSphere, c.ends);
+    o.outside = c.outside;
+    o.spline.period = 6.5;
+    const std::size_t count = c.scheme == SplineScheme::kBezier ? 10 : keys.size();
+    const std::vector<Quatd> k(keys.begin(), keys.begin() + std::ptrdiff_t(count));
+    const std::vector<double> t(times.begin(), times.begin() + std::ptrdiff_t(count));
+    const CompiledCurve<double> track{QuatCurve<double>(k, o, c.timed ? std::span<const double>(t) : std::span<const double>())};
+    const QuatCurve<double>& curve = track.curve();
+    const double a = curve.domain_begin(), b = curve.domain_end(), w = b - a;
+    for (const auto& [begin, end, n] : {std::tuple{a, b, std::size_t(1201)}, std::tuple{a - 0.1 * w, b + 0.1 * w, std::size_t(777)},
+                                       std::tuple{b, a, std::size_t(300)}, std::tuple{a, b, std::size_t(1)}}) {
+      std::vector<CurveSample<double>> got(n), first(n);
+      track.sample_uniform(begin, end, got, 2);
+      track.sample_uniform(begin, end, first, 1);
+      std::vector<CurveSample<double>> want(n);
+      double speed = 0, accel = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x = n == 1 ? begin : i + 1 == n ? end : begin + (end - begin) * double(i) / double(n - 1);
+        want[i] = curve.evaluate(x, 2);
+        speed = std::max(speed, norm(want[i].velocity));
+        accel = std::max(accel, norm(want[i].acceleration));
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_LE(rotation_angle(got[i].q, want[i].q), 1e-13) << "i " << i;
+        ASSERT_LE(norm(got[i].velocity - want[i].velocity), 1e-7 * std::max(speed, 1.0)) << "i " << i;
+        ASSERT_LE(norm(got[i].acceleration - want[i].acceleration), 1e-4 * std::max(accel, 1.0)) << "i " << i;
+        ASSERT_EQ(first[i].q, got[i].q) << "i " << i;
+        ASSERT_EQ(first[i].velocity, got[i].velocity) << "i " << i;
+      }
+    }
+  }
+  // Float tracks and the expmap spaces: evaluate() itself.
+  const CompiledCurve<float> ftrack{QuatCurve<float>(walk_float(9, 0.8, 204), QuatCurveOptions<float>{})};
+  std::vector<CurveSample<float>> fout(200);
+  ftrack.sample_uniform(ftrack.curve().domain_begin(), ftrack.curve().domain_end(), fout, 2);
+  for (std::size_t i = 0; i < fout.size(); ++i) {
+    const float x = float(double(ftrack.curve().domain_begin()) +
+                          (double(ftrack.curve().domain_end()) - double(ftrack.curve().domain_begin())) * double(i) / 199.0);
+    const CurveSample<float> e = ftrack.curve().evaluate(x, 2);
+    ASSERT_EQ(fout[i].q, e.q) << i;
+    ASSERT_EQ(fout[i].acceleration, e.acceleration) << i;
+  }
+  const CompiledCurve<double> etrack{QuatCurve<double>(keys, options(SplineScheme::kCatmullRom, CurveSpace::kExpMap))};
+  std::vector<CurveSample<double>> eout(50);
+  etrack.sample_uniform(1.0, 4.0, eout, 2);
+  for (std::size_t i = 0; i < eout.size(); ++i) {
+    const CurveSample<double> e = etrack.curve().evaluate(1.0 + 3.0 * double(i) / 49.0, 2);
+    ASSERT_EQ(eout[i].velocity, e.velocity) << i;
+  }
+  EXPECT_THROW(etrack.sample_uniform(0.0, 1.0, eout, 3), Error);
+  EXPECT_THROW(etrack.sample_uniform(0.0, std::numeric_limits<double>::infinity(), eout, 1), Error);
 }
 
 }  // namespace

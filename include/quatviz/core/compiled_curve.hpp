@@ -108,6 +108,15 @@ class CompiledCurve {
   void sample_uniform(T begin, T end, std::span<Quat<T>> out) const;
   /// The same over the curve's whole domain.
   void sample_uniform(std::span<Quat<T>> out) const;
+  /// The same evenly spaced samples with their angular velocity and acceleration up to `order`
+  /// (0, 1 or 2; qv::Error otherwise), as QuatCurve::evaluate gives them at x_i (rounded to T).
+  /// Double tracks' fused sphere-space segments take the curve's own central differences
+  /// (quat_curve.hpp) of the exact fused kernel's values — the five values a sample needs in one
+  /// batch per segment, steps past a segment's ends on that segment's own construction, as
+  /// evaluate takes them; tests: ω within 1e-7 and α within 1e-4 of evaluate's, relative to the
+  /// curve's largest |ω| and |α|. Every other segment, and float tracks (whose kernel values over
+  /// the steps would cost ω and α digits evaluate keeps), are evaluate itself.
+  void sample_uniform(T begin, T end, std::span<CurveSample<T>> out, int order) const;
 
   /// The path segment k's samples take (kEvaluate for k past the last segment).
   SegmentPath segment_path(std::size_t k) const noexcept;

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include "quatviz/core/compiled_curve.hpp"
 #include "quatviz/core/quat.hpp"
 #include "quatviz/scene/scene.hpp"
 
@@ -37,6 +38,12 @@ Rgba point_color(const Quatd& q, const S3View& view, const Rgba& color,
 /// passes near infinity.
 void add_quat_curve(Panel& panel, std::span<const Quatd> qs, const S3View& view, const Rgba& color, float width,
                     const std::string& tag, HemisphereStyle style = HemisphereStyle::kNorthSouth);
+/// A quaternion curve drawn the same way from `samples` (≥ 2) evenly spaced parameters over
+/// [begin, end], sampled through its compiled track (compiled_curve.hpp: the fused kernels, within
+/// 1e-13 rad of the curve). Errors (qv::Error): fewer than 2 samples, a range that is not finite.
+void add_quat_curve(Panel& panel, const CompiledCurve<double>& track, double begin, double end, std::size_t samples,
+                    const S3View& view, const Rgba& color, float width, const std::string& tag,
+                    HemisphereStyle style = HemisphereStyle::kNorthSouth);
 /// Points of S^3 as spheres in the panel.
 void add_quat_points(Panel& panel, std::span<const Quatd> qs, const S3View& view, const Rgba& color, float radius,
                      const std::string& tag);
