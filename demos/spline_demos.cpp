@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "common.hpp"
+#include "quatviz/core/compiled_curve.hpp"
 #include "quatviz/core/exp_log.hpp"
 #include "quatviz/core/interpolators.hpp"
 #include "quatviz/core/quat_curve.hpp"
@@ -205,10 +206,11 @@ QuatCurve<double> quaternion_curve(std::span<const Quatd> keys, SplineScheme sch
   return QuatCurve<double>(keys, options, times);
 }
 
-std::vector<Quatd> sample_curve_uniform(const QuatCurve<double>& c, int n) {
-  std::vector<Quatd> out;
-  for (int i = 0; i <= n; ++i) out.push_back(c(c.domain_begin() + (c.domain_end() - c.domain_begin()) * i / n));
-  return out;
+// A curve drawn in the ball from `samples` evenly spaced over its domain, through its compiled track.
+void add_whole_curve(Panel& ball, const CompiledCurve<double>& track, std::size_t samples, const S3View& view,
+                     const Rgba& color, float width, const std::string& tag, HemisphereStyle style) {
+  const QuatCurve<double>& c = track.curve();
+  add_quat_curve(ball, track, c.domain_begin(), c.domain_end(), samples, view, color, width, tag, style);
 }
 
 // The keyframes' orientations (their times are not used by these untimed splines).
@@ -233,8 +235,8 @@ Figure quaternion_splines(const Params& p, double time) {
   for (const SchemeStyle& s : kSchemes) {
     if (p.choice("animate") == s.toggle) animated = &s;
     if (!p.toggle(s.toggle)) continue;
-    const auto curve = quaternion_curve(keys_for(s.scheme), s.scheme, CurveSpace::kSphere);
-    add_quat_curve(ball, sample_curve_uniform(curve, 300), view, s.color, 3.5f, s.toggle, HemisphereStyle::kTint);
+    const CompiledCurve<double> track(quaternion_curve(keys_for(s.scheme), s.scheme, CurveSpace::kSphere));
+    add_whole_curve(ball, track, 301, view, s.color, 3.5f, s.toggle, HemisphereStyle::kTint);
   }
   add_legend(ball, p);
   Panel object = orbit_panel("The object the " + std::string(animated->name) + " animates", 1.35f, 0.7f, 0.35f);
@@ -269,11 +271,11 @@ std::vector<Quatd> random_walk_keys(int count, long seed, double step) {
 Figure expmap_catmull_rom(const Params& p, double time) {
   const S3View view = read_s3_view(p);
   const auto keys = random_walk_keys(int(p.integer("keys")), p.integer("seed"), p.number("step"));
-  const auto curve = quaternion_curve(keys, SplineScheme::kCatmullRom, CurveSpace::kExpMap);
+  const CompiledCurve<double> track(quaternion_curve(keys, SplineScheme::kCatmullRom, CurveSpace::kExpMap));
+  const QuatCurve<double>& curve = track.curve();
   Panel ball = ball_panel("Catmull-Rom by the exponential map", view);
   const int n = int(keys.size()) * 24;
-  add_quat_curve(ball, sample_curve_uniform(curve, n), view, p.color("curve-color"), 3.0f, "curve",
-                 HemisphereStyle::kTint);
+  add_whole_curve(ball, track, std::size_t(n) + 1, view, p.color("curve-color"), 3.0f, "curve", HemisphereStyle::kTint);
   add_quat_points(ball, keys, view, palette::kInk, 0.028f, "keys");
   const double a = curve.domain_begin(), b = curve.domain_end();
   const double x = a + (b - a) * advance(0.0, 1.0 / 20.0, time, 0, 1);
@@ -285,10 +287,11 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   c.x_label = "curve parameter (one unit per key)";
   c.y_label = "|\u03C9|, radians per unit";
   Chart::Series speed{"|\u03C9|", {}, {}, p.color("curve-color"), 2.5f};
+  std::vector<CurveSample<double>> samples(std::size_t(n) + 1);
+  track.sample_uniform(a, b, samples, 1);
   for (int i = 0; i <= n; ++i) {
-    const double xi = a + (b - a) * i / n;
-    speed.x.push_back(float(xi));
-    speed.y.push_back(float(norm(curve.evaluate(xi, 1).velocity)));
+    speed.x.push_back(float(a + (b - a) * i / n));
+    speed.y.push_back(float(norm(samples[std::size_t(i)].velocity)));
   }
   c.series.push_back(std::move(speed));
   c.x_markers = {float(x)};
@@ -323,7 +326,8 @@ struct Track {
   std::vector<Quatd> keys;
   std::vector<double> times;
   bool timed = false;
-  std::optional<QuatCurve<double>> curve;
+  std::optional<CompiledCurve<double>> compiled;
+  const QuatCurve<double>* curve = nullptr;  // the compiled track's
   double t0 = 0, t1 = 1;  // the keys' time span, which the animation runs over
   std::string note;       // what the scheme does not do with the keys as given (shown in the figure)
 
@@ -333,12 +337,14 @@ struct Track {
     const double a = curve->domain_begin(), b = curve->domain_end();
     return a + (b - a) * (t - t0) / (t1 - t0);
   }
-  CurveSample<double> sample(double t) const {
-    CurveSample<double> s = curve->evaluate(parameter(t), 2);
-    if (!timed) {  // per second, not per unit of the curve parameter
+  // n + 1 samples evenly spaced over [t0, t1], with ω and α per second (not per unit of the
+  // curve parameter), through the compiled track.
+  std::vector<CurveSample<double>> samples(int n) const {
+    std::vector<CurveSample<double>> s(std::size_t(n) + 1);
+    compiled->sample_uniform(parameter(t0), parameter(t1), s, 2);
+    if (!timed) {
       const double rate = (curve->domain_end() - curve->domain_begin()) / (t1 - t0);
-      s.velocity = s.velocity * rate;
-      s.acceleration = s.acceleration * (rate * rate);
+      for (CurveSample<double>& c : s) c.velocity = c.velocity * rate, c.acceleration = c.acceleration * (rate * rate);
     }
     return s;
   }
@@ -381,8 +387,9 @@ Track make_animation_track(const KeyList& keys, const std::string& scheme, const
   track.t0 = track.times.front();
   track.t1 = track.times.back();
   track.timed = sc != SplineScheme::kBezier && sc != SplineScheme::kBSpline && sc != SplineScheme::kMinAccel;
-  track.curve.emplace(track.keys, options,
-                      track.timed ? std::span<const double>(track.times) : std::span<const double>());
+  track.compiled.emplace(QuatCurve<double>(track.keys, options,
+                                            track.timed ? std::span<const double>(track.times) : std::span<const double>()));
+  track.curve = &track.compiled->curve();
   // Open Catmull-Rom covers only the keys between the first and last: animate over that.
   if (track.timed) {
     track.t0 = track.curve->domain_begin();
@@ -448,9 +455,10 @@ Figure keyframe_animation(const Params& p, double time) {
     std::vector<Quatd> qs;
     Chart::Series speed{"|\u03C9|" + suffix, {}, {}, palette::kSeries[1 + k], 2.5f};
     Chart::Series accel{"|\u03B1| / 4" + suffix, {}, {}, palette::kSeries[1 + k], 1.2f};
+    const std::vector<CurveSample<double>> samples = track.samples(n);
     for (int i = 0; i <= n; ++i) {
       const double t = t0 + (t1 - t0) * i / n;
-      const CurveSample<double> s = track.sample(t);
+      const CurveSample<double>& s = samples[std::size_t(i)];
       qs.push_back(s.q);
       speed.x.push_back(float(t));
       speed.y.push_back(float(norm(s.velocity)));
