@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "quatviz/core/core.hpp"
 #include "quatviz/core/quat_curve.hpp"
@@ -17,16 +17,17 @@ namespace qv::app {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: quatviz continuity [--keys N] [--step RADIANS] [--seed S]
-
-Builds every scheme in every space on one set of keys (a seeded random walk on S^3: N keys,
+constexpr const char* kDescription = R"(Builds every scheme in every space on one set of keys (a seeded random walk on S^3: N keys,
 each a rotation of STEP radians about a random axis from the last) and prints, per curve, the
 largest jump across its joints of the value (geodesic distance on S^3), of the angular velocity
 and of the angular acceleration (each relative to the curve's largest |w| and |alpha|), and the
-distance of the curve from its keys (0 where it interpolates them).
+distance of the curve from its keys (0 where it interpolates them).)";
+constexpr const char* kExample = "example: quatviz continuity --keys 13 --step 0.6 --seed 7";
 
-example: quatviz continuity --keys 13 --step 0.6 --seed 7
-)";
+struct ContinuityOptions {
+  long keys = 13, seed = 7;
+  double step = 0.6;
+};
 
 std::vector<Quatd> random_walk(std::size_t n, double step, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -40,17 +41,10 @@ std::vector<Quatd> random_walk(std::size_t n, double step, std::uint64_t seed) {
   return q;
 }
 
-}  // namespace
-
-int run_continuity(std::span<const std::string_view> argv) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const Args args("continuity", argv, {"--keys", "--step", "--seed"}, {});
-  const auto n = std::size_t(args.integer("--keys", 13, 4, 100000));
-  const double step = args.number("--step", 0.6);
-  const auto seed = std::uint64_t(args.integer("--seed", 7, 0, 1L << 62));
+int continuity(const ContinuityOptions& options) {
+  const auto n = std::size_t(options.keys);
+  const double step = options.step;
+  const auto seed = std::uint64_t(options.seed);
   const std::vector<Quatd> keys = random_walk(n, step, seed);
   std::printf("%zu keys, steps of %.3g rad, seed %llu\n\n", n, step, static_cast<unsigned long long>(seed));
   std::printf("%-17s %-12s %-12s %12s %12s %12s %12s\n", "scheme", "space", "ends", "value jump", "|dw|/max|w|",
@@ -95,6 +89,17 @@ int run_continuity(std::span<const std::string_view> argv) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+Runner declare_continuity(CLI::App& app) {
+  auto o = std::make_shared<ContinuityOptions>();
+  app.footer(std::string(kDescription) + "\n\n" + kExample);
+  integer_option(app, "--keys", o->keys, "how many keys", 4, 100000);
+  number_option(app, "--step", o->step, "the rotation from key to key, radians");
+  integer_option(app, "--seed", o->seed, "which random walk", 0, 1L << 62);
+  return [o](bool parse_only) { return parse_only ? 0 : continuity(*o); };
 }
 
 }  // namespace qv::app

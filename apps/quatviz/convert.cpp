@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "csv.hpp"
 #include "quat_input.hpp"
@@ -20,10 +20,7 @@ namespace qv::app {
 
 namespace {
 
-constexpr const char* kConvertHelp = R"(usage: quatviz convert --from REP --to REP --in FILE --out FILE [--strict]
-                       [--nearest-rotation] [--precision D]
-
-Converts rotations between representations, row by row. REP and its columns:
+constexpr const char* kConvertHelp = R"(Converts rotations between representations, row by row. REP and its columns:
   quat        w,x,y,z             quat-xyzw   x,y,z,w
   matrix      m00,m01,...,m22     (row-major; its columns are the rotated axes)
   axis-angle  ax,ay,az,angle      rotvec      rx,ry,rz   (axis times angle)
@@ -32,20 +29,28 @@ Angles are radians. Quaternions keep their sign (matrix input gives w >= 0); a q
 unit length by up to 1e-2 is normalized with a warning (--strict: an error). A matrix that is not
 orthonormal within 1e-6 is an error, or with --nearest-rotation is replaced by the nearest
 rotation. Euler output in gimbal lock sets the third angle to 0 and is counted on stderr.
+'-' reads standard input or writes standard output.)";
+constexpr const char* kConvertExample = "example: quatviz convert --from matrix --to euler:ZYX --in frames.csv --out angles.csv";
 
-example: quatviz convert --from matrix --to euler:ZYX --in frames.csv --out angles.csv
-)";
-
-constexpr const char* kProjectHelp = R"(usage: quatviz project --mode parallel|polar --in FILE --out FILE [--strict] [--precision D]
-
-Maps unit quaternions (w,x,y,z) to points of R^3 for plotting elsewhere (the notes'
+constexpr const char* kProjectHelp = R"(Maps unit quaternions (w,x,y,z) to points of R^3 for plotting elsewhere (the notes'
 "Displaying S^3"):
   parallel  x,y,z,hemisphere: the vector part; hemisphere +1 or -1 from the sign of w
   polar     x,y,z: the stereographic projection from the south pole, q/(1 + w); the north pole
             goes to the origin; the south pole itself is an error naming its line
+'-' reads standard input or writes standard output.)";
+constexpr const char* kProjectExample = "example: quatviz project --mode polar --in curve.csv --out points.csv";
 
-example: quatviz project --mode polar --in curve.csv --out points.csv
-)";
+struct ConvertOptions {
+  std::string from, to, in, out;
+  bool strict = false, nearest_rotation = false;
+  long precision = 17;
+};
+
+struct ProjectOptions {
+  std::string mode, in, out;
+  bool strict = false;
+  long precision = 17;
+};
 
 struct Rep {
   enum Kind { kQuat, kQuatXyzw, kMatrix, kAxisAngle, kRotvec, kEuler } kind;
@@ -75,20 +80,11 @@ std::vector<std::string_view> columns_of(const Rep& r) {
   return {"a1", "a2", "a3"};
 }
 
-}  // namespace
-
-int run_convert(std::span<const std::string_view> argv, bool parse_only) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kConvertHelp, stdout);
-    return 0;
-  }
-  const Args args("convert", argv, {"--from", "--to", "--in", "--out", "--precision"}, {"--strict", "--nearest-rotation"});
-  for (const char* required : {"--from", "--to", "--in", "--out"})
-    if (!args.has(required)) throw Error(std::string(required) + " is required (see 'quatviz convert --help')");
-  const Rep from = parse_rep(args.text("--from", ""), "--from"), to = parse_rep(args.text("--to", ""), "--to");
-  const bool strict = args.has("--strict");
-  const MatrixRepair repair = args.has("--nearest-rotation") ? MatrixRepair::kNearestRotation : MatrixRepair::kReject;
-  const int precision = int(args.integer("--precision", 17, 1, 17));
+int convert(const ConvertOptions& o, bool parse_only) {
+  const Rep from = parse_rep(o.from, "--from"), to = parse_rep(o.to, "--to");
+  const bool strict = o.strict;
+  const MatrixRepair repair = o.nearest_rotation ? MatrixRepair::kNearestRotation : MatrixRepair::kReject;
+  const int precision = int(o.precision);
 
   if (parse_only) return 0;  // the arguments are valid; no file is touched
   const bool quat_in = from.kind == Rep::kQuat || from.kind == Rep::kQuatXyzw;
@@ -96,14 +92,14 @@ int run_convert(std::span<const std::string_view> argv, bool parse_only) {
   std::optional<CsvReader> table;
   const std::vector<std::string_view> in_cols = columns_of(from);
   if (quat_in) {
-    quats.emplace(std::string(args.text("--in", "")), false, strict, from.kind == Rep::kQuatXyzw, false);
+    quats.emplace(o.in, false, strict, from.kind == Rep::kQuatXyzw, false);
   } else {
-    table.emplace(std::string(args.text("--in", "")));
+    table.emplace(o.in);
     table->select(in_cols);
   }
   std::vector<std::string> header;
   for (std::string_view c : columns_of(to)) header.emplace_back(c);
-  CsvWriter out(std::string(args.text("--out", "")), header, precision);
+  CsvWriter out(o.out, header, precision);
   std::vector<double> v(9), row(header.size());
   std::size_t locked = 0;
   for (;;) {
@@ -162,23 +158,16 @@ int run_convert(std::span<const std::string_view> argv, bool parse_only) {
   return 0;
 }
 
-int run_project(std::span<const std::string_view> argv, bool parse_only) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kProjectHelp, stdout);
-    return 0;
-  }
-  const Args args("project", argv, {"--mode", "--in", "--out", "--precision"}, {"--strict"});
-  for (const char* required : {"--mode", "--in", "--out"})
-    if (!args.has(required)) throw Error(std::string(required) + " is required (see 'quatviz project --help')");
-  const std::string_view mode = args.text("--mode", "");
+int project(const ProjectOptions& o, bool parse_only) {
+  const std::string_view mode = o.mode;
   if (mode != "parallel" && mode != "polar") throw Error("--mode: '" + std::string(mode) + "' is not parallel or polar");
   const bool parallel = mode == "parallel";
-  const int precision = int(args.integer("--precision", 17, 1, 17));
+  const int precision = int(o.precision);
   if (parse_only) return 0;  // the arguments are valid; no file is touched
-  QuatInput in(std::string(args.text("--in", "")), false, args.has("--strict"), false, false);
+  QuatInput in(o.in, false, o.strict, false, false);
   std::vector<std::string> header{"x", "y", "z"};
   if (parallel) header.emplace_back("hemisphere");
-  CsvWriter out(std::string(args.text("--out", "")), header, precision);
+  CsvWriter out(o.out, header, precision);
   std::vector<double> row(header.size());
   while (const auto r = in.next()) {
     if (parallel) {
@@ -198,8 +187,31 @@ int run_project(std::span<const std::string_view> argv, bool parse_only) {
   return 0;
 }
 
-int run_convert(std::span<const std::string_view> argv) { return run_convert(argv, false); }
+}  // namespace
 
-int run_project(std::span<const std::string_view> argv) { return run_project(argv, false); }
+Runner declare_convert(CLI::App& app) {
+  auto o = std::make_shared<ConvertOptions>();
+  app.footer(std::string(kConvertHelp) + "\n\n" + kConvertExample);
+  text_option(app, "--from", o->from, "the input representation (REP)")->required();
+  text_option(app, "--to", o->to, "the output representation (REP)")->required();
+  text_option(app, "--in", o->in, "the input CSV ('-': standard input)")->required();
+  text_option(app, "--out", o->out, "the output CSV ('-': standard output)")->required();
+  flag_option(app, "--strict", o->strict, "a quaternion off unit length is an error");
+  flag_option(app, "--nearest-rotation", o->nearest_rotation,
+              "replace a matrix that is not orthonormal by the nearest rotation");
+  integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
+  return [o](bool parse_only) { return convert(*o, parse_only); };
+}
+
+Runner declare_project(CLI::App& app) {
+  auto o = std::make_shared<ProjectOptions>();
+  app.footer(std::string(kProjectHelp) + "\n\n" + kProjectExample);
+  text_option(app, "--mode", o->mode, "parallel or polar")->required();
+  text_option(app, "--in", o->in, "the input CSV of quaternions w,x,y,z ('-': standard input)")->required();
+  text_option(app, "--out", o->out, "the output CSV ('-': standard output)")->required();
+  flag_option(app, "--strict", o->strict, "a quaternion off unit length is an error");
+  integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
+  return [o](bool parse_only) { return project(*o, parse_only); };
+}
 
 }  // namespace qv::app

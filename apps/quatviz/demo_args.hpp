@@ -1,9 +1,9 @@
 #pragma once
-// The arguments `render`, `gallery` and `view` share: a WxH size, the repeatable --set
-// NAME=VALUE, and a demo's parameters from --keys and --set.
+// What `render`, `gallery` and `view` read alike: a WxH size, and a demo's parameters from
+// --keys and the repeatable --set NAME=VALUE (Params::assign, which the viewer's script's `set`
+// uses too).
 
 #include <charconv>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,28 +34,13 @@ inline Size parse_size(std::string_view text, int min_side) {
   return {w, h};
 }
 
-// Splits out the repeatable --set NAME=VALUE arguments; the rest go to Args.
-inline std::vector<std::string_view> take_sets(std::span<const std::string_view> args,
-                                               std::vector<std::string_view>& rest) {
-  std::vector<std::string_view> sets;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--set") {
-      if (i + 1 >= args.size()) throw Error("--set needs NAME=VALUE");
-      sets.push_back(args[++i]);
-    } else {
-      rest.push_back(args[i]);
-    }
-  }
-  return sets;
-}
-
 // The demo's parameters: its defaults, then the keyframes of `keys_file` (if any), then each
 // --set in order; errors name the demo and the --set.
-inline demos::Params demo_params(const demos::Demo& demo, const std::vector<std::string_view>& sets,
+inline demos::Params demo_params(const demos::Demo& demo, const std::vector<std::string>& sets,
                                  std::string_view keys_file = {}) {
   demos::Params params = demo.default_params();
   if (!keys_file.empty()) load_keyframes(params, keys_file);
-  for (std::string_view s : sets) {
+  for (const std::string& s : sets) {
     try {
       params.assign(s);
     } catch (const Error& e) {

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "csv.hpp"
 #include "quatviz/core/frames.hpp"
@@ -22,20 +22,23 @@ namespace qv::app {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: quatviz frames (--curve NAME [--p P --q Q --radius R --minor-radius r --pitch H --turns N]
-                       | --in FILE) --frame frenet|parallel|rmf --samples N --out FILE [--close]
-                       [--precision D]
-
-Writes the frames of a curve as i,px,py,pz,w,x,y,z: the point, then the frame as a unit
+constexpr const char* kDescription = R"(Writes the frames of a curve as i,px,py,pz,w,x,y,z: the point, then the frame as a unit
 quaternion whose rotation matrix has the columns (T, N, B) for frenet and (T, U, V) for parallel
 and rmf, sign-continuous along the curve. Curves: circle, helix, torus-knot, trefoil, inflection
 (N samples), or --in FILE with columns x,y,z (a polyline; it is closed when its last point
 repeats its first; --samples is then not used). --close spreads a closed curve's holonomy so its
 transported frame closes. The last line on standard error says whether the quaternion curve
-closes, ends at -q0 (it closes twice around), or is open.
+closes, ends at -q0 (it closes twice around), or is open. '-' reads standard input or writes
+standard output.)";
+constexpr const char* kExample = "example: quatviz frames --curve trefoil --frame frenet --samples 400 --out trefoil.csv";
 
-example: quatviz frames --curve trefoil --frame frenet --samples 400 --out trefoil.csv
-)";
+struct FramesOptions {
+  std::string curve, in, frame, out;
+  long p = 2, q = 3, samples = 0, precision = 17;
+  double radius = 1.0, minor_radius = 0.4, pitch = 1.0, turns = 2.0;
+  bool close = false;
+  CLI::Option* samples_option = nullptr;  // whether --samples was given
+};
 
 // A bounding box, for the scale-free curvature threshold.
 struct Box {
@@ -150,44 +153,30 @@ class PolylineFile {
   std::size_t read_ = 0;
 };
 
-}  // namespace
-
-int run_frames(std::span<const std::string_view> argv, bool parse_only) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const Args args("frames", argv,
-                  {"--curve", "--in", "--p", "--q", "--radius", "--minor-radius", "--pitch", "--turns", "--frame",
-                   "--samples", "--out", "--precision"},
-                  {"--close"});
-  if (args.has("--curve") == args.has("--in")) throw Error("give one of --curve NAME or --in FILE");
-  for (const char* required : {"--frame", "--out"})
-    if (!args.has(required)) throw Error(std::string(required) + " is required (see 'quatviz frames --help')");
-  const FrameKind kind = parse_frame_kind(args.text("--frame", ""));
-  const int precision = int(args.integer("--precision", 17, 1, 17));
+int frames(const FramesOptions& o, bool parse_only) {
+  if (o.curve.empty() == o.in.empty()) throw Error("give one of --curve NAME or --in FILE");
+  const FrameKind kind = parse_frame_kind(o.frame);
+  const int precision = int(o.precision);
   std::unique_ptr<AnalyticCurve<double>> curve;
   std::size_t count = 0;
-  if (args.has("--curve")) {
-    if (!args.has("--samples")) throw Error("--samples is required with --curve");
+  if (!o.curve.empty()) {
+    if (o.samples_option->count() == 0) throw Error("--samples is required with --curve");
     // Sizes whose positions and derivatives (up to the third, size × p³ for a knot) stay finite.
     constexpr double kLargestSize = 1e100, kSmallestSize = 1e-100;
-    auto size = [&](const char* name, double fallback) {
-      const double v = args.number(name, fallback);
+    auto size = [&](const char* name, double v) {
       if (v != 0 && !(std::abs(v) >= kSmallestSize && std::abs(v) <= kLargestSize))
         throw Error(std::string(name) + ": " + detail::format_number(v) + " is outside the sizes the curves are sampled at (1e-100 to 1e100 in magnitude)");
       return v;
     };
-    curve = make_curve<double>(std::string(args.text("--curve", "")), int(args.integer("--p", 2, 1, 1000)),
-                               int(args.integer("--q", 3, 1, 1000)), size("--radius", 1.0), size("--minor-radius", 0.4),
-                               size("--pitch", 1.0), args.number("--turns", 2.0, -1e6, 1e6));
-    count = std::size_t(args.integer("--samples", 0, 2, 1000000000));
+    curve = make_curve<double>(o.curve, int(o.p), int(o.q), size("--radius", o.radius),
+                               size("--minor-radius", o.minor_radius), size("--pitch", o.pitch), o.turns);
+    count = std::size_t(o.samples);
   }
   if (parse_only) return 0;  // the arguments are valid; no file is touched
   FrameOptions<double> options;
-  options.close = args.has("--close");
+  options.close = o.close;
   const std::vector<std::string> header{"i", "px", "py", "pz", "w", "x", "y", "z"};
-  CsvWriter out(std::string(args.text("--out", "")), header, precision);
+  CsvWriter out(o.out, header, precision);
   const auto emit = [&out](std::size_t i, const FrameSample<double>& f) {
     const double row[] = {double(i), f.position[0], f.position[1], f.position[2], f.q.w, f.q.x, f.q.y, f.q.z};
     out.row(row);
@@ -212,7 +201,7 @@ int run_frames(std::span<const std::string_view> argv, bool parse_only) {
       return p;
     };
   } else {
-    file.emplace(std::string(args.text("--in", "")));
+    file.emplace(o.in);
     source.count = file->count();
     source.closed = file->closed();
     source.at = [&file](std::size_t i) { return file->sample(i); };
@@ -232,6 +221,25 @@ int run_frames(std::span<const std::string_view> argv, bool parse_only) {
   return 0;
 }
 
-int run_frames(std::span<const std::string_view> argv) { return run_frames(argv, false); }
+}  // namespace
+
+Runner declare_frames(CLI::App& app) {
+  auto o = std::make_shared<FramesOptions>();
+  app.footer(std::string(kDescription) + "\n\n" + kExample);
+  text_option(app, "--curve", o->curve, "an analytic curve: circle, helix, torus-knot, trefoil, inflection");
+  text_option(app, "--in", o->in, "or a polyline: a CSV of x,y,z ('-': standard input)");
+  integer_option(app, "--p", o->p, "torus-knot: times around the torus's axis", 1, 1000);
+  integer_option(app, "--q", o->q, "torus-knot: times around its tube", 1, 1000);
+  number_option(app, "--radius", o->radius, "the curve's radius");
+  number_option(app, "--minor-radius", o->minor_radius, "torus-knot: the tube's radius");
+  number_option(app, "--pitch", o->pitch, "helix: the rise a turn");
+  number_option(app, "--turns", o->turns, "helix: how many turns", -1e6, 1e6);
+  text_option(app, "--frame", o->frame, "frenet, parallel or rmf")->required();
+  o->samples_option = integer_option(app, "--samples", o->samples, "samples along an analytic curve", 2, 1000000000);
+  text_option(app, "--out", o->out, "the frames' CSV ('-': standard output)")->required();
+  flag_option(app, "--close", o->close, "spread a closed curve's holonomy so its transported frame closes");
+  integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
+  return [o](bool parse_only) { return frames(*o, parse_only); };
+}
 
 }  // namespace qv::app

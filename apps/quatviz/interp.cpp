@@ -17,7 +17,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "csv.hpp"
 #include "quat_input.hpp"
@@ -29,44 +29,28 @@ namespace qv::app {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: quatviz interp --in FILE --out FILE --scheme SCHEME [--space SPACE] [--ends ENDS]
-                      --samples N [--keep-signs] [--times] [--velocity] [--acceleration]
-                      [--scalar-last] [--tension T --continuity C --bias B] [--knots SPACING]
-                      [--period P] [--strict] [--precision D] [--chunk-segments K] [--force]
-
-Interpolates unit quaternions (columns w,x,y,z; t first with --times; x,y,z,w with
+constexpr const char* kDescription = R"(Interpolates unit quaternions (columns w,x,y,z; t first with --times; x,y,z,w with
 --scalar-last) and writes N samples: a header u,w,x,y,z (t,... with --times), rows at
 u = S k/(N-1), k = 0..N-1, S the number of segments (with --times: at evenly spaced times over
-the curve's span).
-
-  SCHEME  slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel
-  SPACE   sphere (Schlag's construction with slerp; the default), euclid (lerp on R^4, then
-          normalized), expmap (the cumulative exponential form), expmap-base (log relative to the
-          first point, a Euclidean spline in R^3)
-  ENDS    open (default), extrapolate, clamp, closed
-  --velocity      adds wx,wy,wz: the space-frame angular velocity per unit of u (or of t)
-  --acceleration  adds ax,ay,az: its derivative
-  --keep-signs    use the quaternions as given, as points of S^3 (default: unflip consecutive
-                  ones so each dot with its predecessor is >= 0)
-  --knots         catmull-rom knot spacing without times: uniform, centripetal, chordal
-  --period        closed curves with --times: the duration of the whole loop
-  --strict        any deviation from unit length is an error (default: a deviation up to 1e-2
-                  is normalized with a warning)
-  --precision     significant digits (default 17)
-  --chunk-segments  segments per evaluation window (default 4096): the memory bound; the
-                  output is the same for every window size
-  --force         allow more than 100 million samples (about 10 GB of CSV)
-'-' reads standard input or writes standard output. The output appears whole or not at all
-(written beside it and renamed; removed on an error, Ctrl-C or SIGTERM); a device such as
-/dev/null is written in place.
+the curve's span). '-' reads standard input or writes standard output. The output appears
+whole or not at all (written beside it and renamed; removed on an error, Ctrl-C or SIGTERM); a
+device such as /dev/null is written in place.
 
 Long key lists: slerp, bezier, catmull-rom, bspline, squad and kochanek-bartels cost O(1) a
 sample and stream in bounded memory; decasteljau (O(n^2) a sample: warned above 200 keys) and
-min-accel (a global optimization, about 14 KB a key) hold every key.
+min-accel (a global optimization, about 14 KB a key) hold every key.)";
+constexpr const char* kExample = R"(example: quatviz interp --in keys.csv --out curve.csv --scheme catmull-rom --space expmap
+         --ends extrapolate --samples 200 --velocity)";
 
-example: quatviz interp --in keys.csv --out curve.csv --scheme catmull-rom --space expmap
-         --ends extrapolate --samples 200 --velocity
-)";
+struct InterpOptions {
+  std::string in, out, scheme, space = "sphere", ends = "open", knots = "uniform";
+  std::optional<long> samples;  // required
+  long precision = 17, chunk_segments = 4096;
+  double tension = 0, continuity = 0, bias = 0;
+  std::optional<double> period;
+  bool keep_signs = false, times = false, velocity = false, acceleration = false, scalar_last = false, strict = false,
+       force = false;
+};
 
 // A temporary copy of standard input, so that it can be read twice; removed at the end, on an
 // error, or on SIGINT / SIGTERM. Errors about its rows name "<stdin>".
@@ -97,44 +81,32 @@ constexpr std::size_t kMaxSamplesWithoutForce = 100'000'000;
 // Above this many keys decasteljau (O(n²) a sample) takes seconds per thousand samples.
 constexpr std::size_t kSlowDeCasteljauKeys = 200;
 
-}  // namespace
-
-int run_interp(std::span<const std::string_view> argv, bool parse_only) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const Args args("interp", argv,
-                  {"--in", "--out", "--scheme", "--space", "--ends", "--samples", "--tension", "--continuity", "--bias",
-                   "--knots", "--period", "--precision", "--chunk-segments"},
-                  {"--keep-signs", "--times", "--velocity", "--acceleration", "--scalar-last", "--strict", "--force"});
-  for (const char* required : {"--in", "--out", "--scheme", "--samples"})
-    if (!args.has(required)) throw Error(std::string(required) + " is required (see 'quatviz interp --help')");
+int interp(const InterpOptions& o, bool parse_only) {
   CurveStreamOptions<double> s;
   QuatCurveOptions<double>& curve = s.curve;
-  curve.spline.scheme = parse_spline_scheme(args.text("--scheme", ""));
-  curve.spline.ends = parse_spline_ends(args.text("--ends", "open"));
-  curve.spline.spacing = parse_knot_spacing(args.text("--knots", "uniform"));
-  curve.spline.tension = args.number("--tension", 0);
-  curve.spline.continuity = args.number("--continuity", 0);
-  curve.spline.bias = args.number("--bias", 0);
-  curve.space = parse_curve_space(args.text("--space", "sphere"));
-  curve.keep_signs = args.has("--keep-signs");
-  s.timed = args.has("--times");
-  const bool strict = args.has("--strict"), scalar_last = args.has("--scalar-last");
-  const bool velocity = args.has("--velocity"), acceleration = args.has("--acceleration");
-  s.samples = std::size_t(args.integer("--samples", 0, 1, std::numeric_limits<long>::max()));
-  if (s.samples > kMaxSamplesWithoutForce && !args.has("--force"))
+  curve.spline.scheme = parse_spline_scheme(o.scheme);
+  curve.spline.ends = parse_spline_ends(o.ends);
+  curve.spline.spacing = parse_knot_spacing(o.knots);
+  curve.spline.tension = o.tension;
+  curve.spline.continuity = o.continuity;
+  curve.spline.bias = o.bias;
+  curve.space = parse_curve_space(o.space);
+  curve.keep_signs = o.keep_signs;
+  s.timed = o.times;
+  const bool strict = o.strict, scalar_last = o.scalar_last;
+  const bool velocity = o.velocity, acceleration = o.acceleration;
+  s.samples = std::size_t(o.samples.value_or(0));
+  if (s.samples > kMaxSamplesWithoutForce && !o.force)
     throw Error("--samples " + std::to_string(s.samples) + " would write over " +
                 std::to_string(kMaxSamplesWithoutForce / 1'000'000) +
                 " million rows (about 100 bytes each): add --force to write that many");
-  s.window_segments = std::size_t(args.integer("--chunk-segments", 4096, 1, 1L << 30));
-  const int precision = int(args.integer("--precision", 17, 1, 17));
+  s.window_segments = std::size_t(o.chunk_segments);
+  const int precision = int(o.precision);
   const bool closed = curve.spline.ends == SplineEnds::kClosed;
-  if (args.has("--period")) {
+  if (o.period) {
     if (!s.timed) throw Error("--period applies to closed curves with --times");
     if (!closed) throw Error("--period applies to closed curves (--ends closed)");
-    curve.spline.period = args.number("--period", 0);
+    curve.spline.period = *o.period;
     if (!(curve.spline.period > 0)) throw Error("--period: " + detail::format_number(curve.spline.period) + " is not > 0");
   } else if (s.timed && closed) {
     throw Error("a closed curve with --times needs --period (the duration of the whole loop)");
@@ -143,7 +115,8 @@ int run_interp(std::span<const std::string_view> argv, bool parse_only) {
     throw Error("--knots applies without --times (with times, the times are the knots)");
   s.order = acceleration ? 2 : velocity ? 1 : 0;
 
-  const std::string in_path(args.text("--in", "")), out_path(args.text("--out", ""));
+  const std::string& in_path = o.in;
+  const std::string& out_path = o.out;
   require_distinct_files(in_path, out_path);
   if (parse_only) return 0;  // the arguments are valid; no file is touched
   install_cleanup_on_signals();
@@ -213,6 +186,42 @@ int run_interp(std::span<const std::string_view> argv, bool parse_only) {
   return 0;
 }
 
-int run_interp(std::span<const std::string_view> argv) { return run_interp(argv, false); }
+}  // namespace
+
+Runner declare_interp(CLI::App& app) {
+  auto o = std::make_shared<InterpOptions>();
+  app.footer(std::string(kDescription) + "\n\n" + kExample);
+  text_option(app, "--in", o->in, "the keys: a CSV of w,x,y,z ('-': standard input)")->required();
+  text_option(app, "--out", o->out, "the samples' CSV ('-': standard output)")->required();
+  text_option(app, "--scheme", o->scheme,
+              "slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel")
+      ->required();
+  text_option(app, "--space", o->space,
+              "sphere (Schlag's construction with slerp), euclid (lerp on R^4, normalized), expmap (the "
+              "cumulative exponential form), expmap-base (logs relative to the first point)");
+  text_option(app, "--ends", o->ends, "open, extrapolate, clamp, closed");
+  integer_option(app, "--samples", o->samples, "how many samples to write", 1, std::numeric_limits<long>::max())
+      ->required();
+  flag_option(app, "--keep-signs", o->keep_signs,
+              "use the quaternions as given, as points of S^3 (default: unflip consecutive ones so each dot with "
+              "its predecessor is >= 0)");
+  flag_option(app, "--times", o->times, "the keys are timed: a first column t; samples evenly spaced in time");
+  flag_option(app, "--velocity", o->velocity, "add wx,wy,wz: the space-frame angular velocity per unit of u (or t)");
+  flag_option(app, "--acceleration", o->acceleration, "add ax,ay,az: its derivative");
+  flag_option(app, "--scalar-last", o->scalar_last, "quaternion columns x,y,z,w in and out");
+  number_option(app, "--tension", o->tension, "kochanek-bartels tension");
+  number_option(app, "--continuity", o->continuity, "kochanek-bartels continuity");
+  number_option(app, "--bias", o->bias, "kochanek-bartels bias");
+  text_option(app, "--knots", o->knots, "catmull-rom knot spacing without times: uniform, centripetal, chordal");
+  number_option(app, "--period", o->period, "closed curves with --times: the duration of the whole loop");
+  flag_option(app, "--strict", o->strict,
+              "any deviation from unit length is an error (default: up to 1e-2 is normalized with a warning)");
+  integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
+  integer_option(app, "--chunk-segments", o->chunk_segments,
+                 "segments per evaluation window (the memory bound; the output is the same for every size)", 1,
+                 1L << 30);
+  flag_option(app, "--force", o->force, "allow more than 100 million samples (about 10 GB of CSV)");
+  return [o](bool parse_only) { return interp(*o, parse_only); };
+}
 
 }  // namespace qv::app

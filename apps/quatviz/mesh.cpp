@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "quatviz/core/frames.hpp"
 #include "quatviz/core/quat_surface.hpp"
@@ -20,13 +20,7 @@ namespace qv::app {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: quatviz mesh --out FILE.obj|FILE.ply [--shape tube|ribbon|frames|joint]
-                    [--curve circle|helix|torus-knot|trefoil|inflection] [--p P --q Q]
-                    [--radius R] [--minor-radius r] [--pitch H] [--turns N]
-                    [--frame frenet|parallel|rmf] [--close] [--samples N]
-                    [--thickness T] [--glyphs K] [--order xy|yx] [--range A]
-
-Writes a mesh with normals (and per-vertex colours) for Blender or MeshLab:
+constexpr const char* kDescription = R"(Writes a mesh with normals (and per-vertex colours) for Blender or MeshLab:
   tube    a tube around the curve, swept by the frame family; a stripe along the frame's U
           (Frenet: N) direction shows its twist (the default shape)
   ribbon  a two-sided ribbon spanning the frame's U direction
@@ -35,45 +29,40 @@ Writes a mesh with normals (and per-vertex colours) for Blender or MeshLab:
           default 2.5), shown in the unit ball by its vector part, coloured by hemisphere
           (--order yx: the other order)
 --close spreads a closed curve's holonomy so its transported frame closes. Defaults: trefoil,
-parallel, 400 samples, thickness 0.05, glyphs every 25 samples.
+parallel, 400 samples (joint: 41), thickness 0.05, glyphs every 25 samples.)";
+constexpr const char* kExample =
+    "example: quatviz mesh --curve torus-knot --p 3 --q 5 --frame frenet --shape frames --out knot.ply";
 
-example: quatviz mesh --curve torus-knot --p 3 --q 5 --frame frenet --shape frames --out knot.ply
-)";
+struct MeshOptions {
+  std::string out, shape = "tube", curve = "trefoil", frame = "parallel", order = "xy";
+  long p = 2, q = 3, glyphs = 25;
+  std::optional<long> samples;
+  double radius = 1.0, minor_radius = 0.4, pitch = 1.0, turns = 2.0, thickness = 0.05, range = 2.5;
+  bool close = false;
+};
 
-}  // namespace
-
-int run_mesh(std::span<const std::string_view> argv) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const Args args("mesh", argv,
-                  {"--out", "--shape", "--curve", "--p", "--q", "--radius", "--minor-radius", "--pitch", "--turns",
-                   "--frame", "--samples", "--thickness", "--glyphs", "--order", "--range"},
-                  {"--close"});
-  if (!args.has("--out")) throw Error("--out FILE.obj or FILE.ply is required");
-  const std::string out(args.text("--out", ""));
-  const std::string_view shape = args.text("--shape", "tube");
+int mesh_command(const MeshOptions& o) {
+  const std::string& out = o.out;
+  const std::string_view shape = o.shape;
   Mesh mesh;
   if (shape == "joint") {
-    const std::string_view order = args.text("--order", "xy");
+    const std::string_view order = o.order;
     if (order != "xy" && order != "yx") throw Error("--order: '" + std::string(order) + "' is not xy or yx");
-    const double range = args.number("--range", 2.5);
+    const double range = o.range;
     if (!(range > 0)) throw Error("--range must be positive");
-    const auto n = std::size_t(args.integer("--samples", 41, 2, 2000));
+    if (o.samples && *o.samples > 2000) throw Error("--samples: " + std::to_string(*o.samples) + " is outside [2, 2000] for the joint surface");
+    const auto n = std::size_t(o.samples.value_or(41));
     const auto grid = joint_surface(-range, range, n, -range, range, n, order == "xy" ? JointOrder::kXThenY : JointOrder::kYThenX);
     mesh = quaternion_surface_mesh(grid);
   } else if (shape == "tube" || shape == "ribbon" || shape == "frames") {
-    const auto curve = make_curve<double>(std::string(args.text("--curve", "trefoil")), int(args.integer("--p", 2, 1, 1000)),
-                                          int(args.integer("--q", 3, 1, 1000)), args.number("--radius", 1.0),
-                                          args.number("--minor-radius", 0.4), args.number("--pitch", 1.0),
-                                          args.number("--turns", 2.0));
-    const auto samples = sample_curve(*curve, std::size_t(args.integer("--samples", 400, 3, 10000000)));
+    if (o.samples && *o.samples < 3) throw Error("--samples: " + std::to_string(*o.samples) + " is outside [3, 10000000] for a curve");
+    const auto curve = make_curve<double>(o.curve, int(o.p), int(o.q), o.radius, o.minor_radius, o.pitch, o.turns);
+    const auto samples = sample_curve(*curve, std::size_t(o.samples.value_or(400)));
     FrameOptions<double> options;
-    options.close = args.has("--close");
-    const FrameKind kind = parse_frame_kind(args.text("--frame", "parallel"));
+    options.close = o.close;
+    const FrameKind kind = parse_frame_kind(o.frame);
     const FrameFamily<double> family = compute_frames(samples, kind, options);
-    const auto thickness = float(args.number("--thickness", 0.05));
+    const auto thickness = float(o.thickness);
     if (shape == "ribbon") {
       mesh = sweep_ribbon(family, 2 * thickness);
     } else {
@@ -81,7 +70,7 @@ int run_mesh(std::span<const std::string_view> argv) {
       style.radius = shape == "frames" ? thickness / 2 : thickness;
       mesh = sweep_tube(family, style);
       if (shape == "frames") {
-        const auto every = std::size_t(args.integer("--glyphs", 25, 1, 10000000));
+        const auto every = std::size_t(o.glyphs);
         std::vector<std::size_t> picks;
         for (std::size_t i = 0; i < family.frames.size(); i += every) picks.push_back(i);
         mesh.append(frame_glyphs(family, picks, 6 * thickness, thickness / 4));
@@ -100,6 +89,30 @@ int run_mesh(std::span<const std::string_view> argv) {
   write_mesh(mesh, out);
   std::fprintf(stderr, "wrote %s: %zu vertices, %zu triangles\n", out.c_str(), mesh.vertex_count(), mesh.triangles.size());
   return 0;
+}
+
+}  // namespace
+
+Runner declare_mesh(CLI::App& app) {
+  auto o = std::make_shared<MeshOptions>();
+  app.footer(std::string(kDescription) + "\n\n" + kExample);
+  text_option(app, "--out", o->out, "the mesh file: FILE.obj or FILE.ply")->required();
+  text_option(app, "--shape", o->shape, "tube, ribbon, frames or joint");
+  text_option(app, "--curve", o->curve, "circle, helix, torus-knot, trefoil, inflection");
+  integer_option(app, "--p", o->p, "torus-knot: times around the torus's axis", 1, 1000);
+  integer_option(app, "--q", o->q, "torus-knot: times around its tube", 1, 1000);
+  number_option(app, "--radius", o->radius, "the curve's radius");
+  number_option(app, "--minor-radius", o->minor_radius, "torus-knot: the tube's radius");
+  number_option(app, "--pitch", o->pitch, "helix: the rise a turn");
+  number_option(app, "--turns", o->turns, "helix: how many turns");
+  text_option(app, "--frame", o->frame, "frenet, parallel or rmf");
+  flag_option(app, "--close", o->close, "spread a closed curve's holonomy so its transported frame closes");
+  integer_option(app, "--samples", o->samples, "samples along the curve (default 400), or a side of the joint's grid (default 41)", 2, 10000000);
+  number_option(app, "--thickness", o->thickness, "the tube's radius, the ribbon's half width");
+  integer_option(app, "--glyphs", o->glyphs, "frames: a glyph every K samples", 1, 10000000);
+  text_option(app, "--order", o->order, "joint: xy or yx");
+  number_option(app, "--range", o->range, "joint: a and b in [-A, A], radians");
+  return [o](bool parse_only) { return parse_only ? 0 : mesh_command(*o); };
 }
 
 }  // namespace qv::app

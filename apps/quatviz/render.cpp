@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "demo_args.hpp"
 #include "quatviz/core/error.hpp"
@@ -32,42 +32,36 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kRenderHelp =
-    R"(usage: quatviz render DEMO [--set NAME=VALUE ...] [--time T] [--size WxH] [--samples N]
-                      --out FILE.png
-       quatviz render DEMO [--set NAME=VALUE ...] --frames N [--fps F] [--size WxH] --out FILE.mp4
-
-Renders one demo of the notes headless (no display needed; Mesa's llvmpipe when there is no GPU).
-  --set NAME=VALUE  a parameter of the demo (repeatable; 'quatviz demos DEMO' lists them).
-                    Numbers may be written as pi, pi/2, -3pi/4; toggles as on/off.
-  --keys FILE.csv   keyframes for a demo that takes them (columns t,w,x,y,z, as 'quatviz interp'
-                    reads; the viewer saves this form)
-  --time T          seconds into the demo's animation (default: the gallery's time)
-  --size WxH        pixels (default 1280x960)
-  --samples N       MSAA samples (default 4)
-  --frames N        an animation of N frames over the demo's loop (or N/fps seconds if it
-                    does not loop), at --fps F (default 30). To FILE.mp4 through ffmpeg when it
-                    is installed (Debian: ffmpeg), else a numbered PNG sequence FILE-0001.png ...;
-                    to FILE.png always the numbered sequence.
-Files appear whole or not at all (written as FILE.partial, then renamed).
-
-examples:
+    R"(Renders one demo of the notes headless (no display needed; Mesa's llvmpipe when there is no GPU),
+a still to FILE.png, or with --frames an animation to FILE.mp4 (through ffmpeg when it is
+installed, Debian: ffmpeg; else a numbered PNG sequence FILE-0001.png ...). Parameter values may
+be written as pi, pi/2, -3pi/4; toggles as on/off. Files appear whole or not at all (written as
+FILE.partial, then renamed).)";
+constexpr const char* kRenderExamples = R"(examples:
   quatviz render growing-quaternion --set theta=pi/2 --out growing.png
-  quatviz render keyframe-animation --set scheme=squad --set space=expmap --frames 120 --out flight.mp4
-)";
+  quatviz render keyframe-animation --set scheme=squad --set space=expmap --frames 120 --out flight.mp4)";
+
+struct RenderOptions {
+  std::string demo, out, keys, size = "1280x960";
+  std::vector<std::string> sets;
+  std::optional<double> time;
+  double fps = 30;
+  long samples = 4;
+  std::optional<long> frames;
+};
+
+struct GalleryOptions {
+  std::string out, size = "1280x960", only;
+  long samples = 4;
+};
 
 constexpr const char* kGalleryHelp =
-    R"(usage: quatviz gallery --out DIR [--size WxH] [--samples N] [--only NAME,NAME...]
-
-Renders every demo of the notes at its defaults (the notes' multi-panel figures as panels) into
+    R"(Renders every demo of the notes at its defaults (the notes' multi-panel figures as panels) into
 DIR/NAME.png, and writes DIR/index.html with each image, its caption, the section of the notes
-it comes from, and its parameters. Headless: no display needed.
+it comes from, and its parameters. Headless: no display needed.)";
+constexpr const char* kGalleryExample = "example: quatviz gallery --out gallery && xdg-open gallery/index.html";
 
-example: quatviz gallery --out gallery && xdg-open gallery/index.html
-)";
-
-constexpr const char* kDemosHelp = R"(usage: quatviz demos [DEMO]
-
-Lists the demos of the notes, or one demo's parameters: name, kind, range or choices, default,
+constexpr const char* kDemosHelp = R"(Lists the demos of the notes, or one demo's parameters: name, kind, range or choices, default,
 and what it does. The same parameters are render's --set flags and the viewer's widgets.
 )";
 
@@ -178,34 +172,26 @@ void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, g
   if (ec) throw Error("cannot write " + out.string() + ": " + ec.message());
 }
 
-int render_command(std::span<const std::string_view> argv) {
-  if (argv.empty() || argv[0] == "--help" || argv[0] == "-h") {
-    std::fputs(kRenderHelp, argv.empty() ? stderr : stdout);
-    return argv.empty() ? 2 : 0;
-  }
-  const demos::Demo& demo = demos::find_demo(argv[0]);
-  std::vector<std::string_view> rest;
-  const auto sets = take_sets(argv.subspan(1), rest);
-  const Args args("render", rest, {"--time", "--size", "--samples", "--frames", "--fps", "--out", "--keys"}, {});
-  if (!args.has("--out")) throw Error("--out FILE.png (or FILE.mp4 with --frames) is required");
-  const demos::Params params = demo_params(demo, sets, args.text("--keys", ""));
-  const double time = args.number("--time", demo.gallery_time);
-  if (!std::isfinite(time) || time < 0) throw Error("--time: must be a finite time >= 0");
-  const Size size = parse_size(args.text("--size", "1280x960"), 16);
-  const int samples = int(args.integer("--samples", 4, 1, 16));
-  const int frames = int(args.integer("--frames", 1, 1, 100000));
-  const double fps = args.number("--fps", 30);
-  if (!(fps > 0 && fps <= 240)) throw Error("--fps: must be in (0, 240]");
-  const fs::path out(std::string(args.text("--out", "")));
+int render_command(const RenderOptions& o, bool parse_only) {
+  const demos::Demo& demo = demos::find_demo(o.demo);
+  const demos::Params params = demo_params(demo, o.sets, o.keys);
+  const double time = o.time.value_or(demo.gallery_time);
+  const Size size = parse_size(o.size, 16);
+  const int samples = int(o.samples);
+  const int frames = int(o.frames.value_or(1));
+  const double fps = o.fps;
+  if (!(fps > 0)) throw Error("--fps: must be in (0, 240]");
+  const fs::path out(o.out);
   check_output_folder(out);
-  if (!args.has("--frames") && out.extension() != ".png")
+  if (!o.frames && out.extension() != ".png")
     throw Error("--out " + out.string() + ": a still is written as .png (use --frames N for an animation)");
   // Build once before making a context, so a bad parameter is reported without touching GL.
   (void)demos::build_scene(demo, params, std::min(time, demo.duration));
+  if (parse_only) return 0;
 
   platform::HeadlessContext context;
   gl::Renderer renderer;
-  if (!args.has("--frames")) {
+  if (!o.frames) {
     gl::write_png(out, renderer.render(demos::build_scene(demo, params, time), size.width, size.height, samples));
     std::printf("%s\n", out.c_str());
     return 0;
@@ -291,19 +277,13 @@ std::string display_value(const demos::Params& params, const demos::ParamSpec& s
   }
 }
 
-int gallery_command(std::span<const std::string_view> argv) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kGalleryHelp, stdout);
-    return 0;
-  }
-  const Args args("gallery", argv, {"--out", "--size", "--samples", "--only"}, {});
-  if (!args.has("--out")) throw Error("--out DIR is required (see 'quatviz gallery --help')");
-  const fs::path dir(std::string(args.text("--out", "")));
-  const Size size = parse_size(args.text("--size", "1280x960"), 16);
-  const int samples = int(args.integer("--samples", 4, 1, 16));
+int gallery_command(const GalleryOptions& o, bool parse_only) {
+  const fs::path dir(o.out);
+  const Size size = parse_size(o.size, 16);
+  const int samples = int(o.samples);
   std::vector<const demos::Demo*> chosen;
-  if (args.has("--only")) {
-    std::string_view only = args.text("--only", "");
+  if (!o.only.empty()) {
+    std::string_view only = o.only;
     while (!only.empty()) {
       const std::size_t comma = only.find(',');
       chosen.push_back(&demos::find_demo(only.substr(0, comma)));
@@ -313,6 +293,7 @@ int gallery_command(std::span<const std::string_view> argv) {
   } else {
     for (const demos::Demo& d : demos::all_demos()) chosen.push_back(&d);
   }
+  if (parse_only) return 0;
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw Error(dir.string() + ": cannot make the folder (" + ec.message() + ")");
@@ -366,19 +347,14 @@ int gallery_command(std::span<const std::string_view> argv) {
   return 0;
 }
 
-int demos_command(std::span<const std::string_view> argv) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kDemosHelp, stdout);
-    return 0;
-  }
-  if (argv.size() > 1) throw Error("takes at most one demo name (see 'quatviz demos --help')");
-  if (argv.empty()) {
+int demos_command(const std::string& name) {
+  if (name.empty()) {
     for (const demos::Demo& d : demos::all_demos())
       std::printf("%-20s %s%s\n", d.name.c_str(), d.title.c_str(), d.duration > 0 ? "  (animated)" : "");
     std::printf("\n'quatviz demos DEMO' lists a demo's parameters; 'quatviz render DEMO --out FILE.png' renders it.\n");
     return 0;
   }
-  const demos::Demo& d = demos::find_demo(argv[0]);
+  const demos::Demo& d = demos::find_demo(name);
   const demos::Params params = d.default_params();
   std::printf("%s: %s\n%s\nsection: %s\n", d.name.c_str(), d.title.c_str(), d.caption.c_str(), d.section.c_str());
   if (d.duration > 0) std::printf("animated: loops every %g s (--time 0 .. %g)\n", d.duration, d.duration);
@@ -391,8 +367,38 @@ int demos_command(std::span<const std::string_view> argv) {
 
 }  // namespace
 
-int run_render(std::span<const std::string_view> args) { return render_command(args); }
-int run_gallery(std::span<const std::string_view> args) { return gallery_command(args); }
-int run_demos(std::span<const std::string_view> args) { return demos_command(args); }
+Runner declare_render(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  app.footer(std::string(kRenderHelp) + "\n\n" + kRenderExamples);
+  app.add_option("demo", o->demo, "the demo ('quatviz demos' lists them)")->required()->type_name("DEMO");
+  repeated_option(app, "--set", o->sets, "NAME=VALUE: a parameter of the demo (repeatable; 'quatviz demos DEMO' lists them)");
+  text_option(app, "--keys", o->keys,
+              "keyframes for a demo that takes them: a CSV of t,w,x,y,z, as 'quatviz interp' reads and the viewer saves");
+  number_option(app, "--time", o->time, "seconds into the demo's animation (default: the gallery's time)", 0);
+  text_option(app, "--size", o->size, "the image's size in pixels, WxH");
+  integer_option(app, "--samples", o->samples, "MSAA samples", 1, 16);
+  integer_option(app, "--frames", o->frames,
+                 "an animation of N frames over the demo's loop (or N/fps seconds if it does not loop)", 1, 100000);
+  number_option(app, "--fps", o->fps, "the animation's frames a second", 0, 240);
+  text_option(app, "--out", o->out, "FILE.png, or FILE.mp4 (FILE.png: a numbered sequence) with --frames")->required();
+  return [o](bool parse_only) { return render_command(*o, parse_only); };
+}
+
+Runner declare_gallery(CLI::App& app) {
+  auto o = std::make_shared<GalleryOptions>();
+  app.footer(std::string(kGalleryHelp) + "\n\n" + kGalleryExample);
+  text_option(app, "--out", o->out, "the folder to write (made if missing)")->required();
+  text_option(app, "--size", o->size, "the images' size in pixels, WxH");
+  integer_option(app, "--samples", o->samples, "MSAA samples", 1, 16);
+  text_option(app, "--only", o->only, "NAME,NAME...: just these demos");
+  return [o](bool parse_only) { return gallery_command(*o, parse_only); };
+}
+
+Runner declare_demos(CLI::App& app) {
+  auto name = std::make_shared<std::string>();
+  app.footer(kDemosHelp);
+  app.add_option("demo", *name, "one demo whose parameters to list")->type_name("DEMO");
+  return [name](bool parse_only) { return parse_only ? 0 : demos_command(*name); };
+}
 
 }  // namespace qv::app

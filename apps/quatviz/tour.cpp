@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "cli.hpp"
 #include "commands.hpp"
 #include "quatviz/core/core.hpp"
 
@@ -26,15 +27,7 @@ void print_vec(const char* label, const Vec3<double>& v) {
   std::printf("  %-28s (%+.6f, %+.6f, %+.6f)\n", label, tidy(v[0]), tidy(v[1]), tidy(v[2]));
 }
 
-}  // namespace
-
-int run_tour(std::span<const std::string_view> args) {
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::printf("usage: quatviz tour\n\nPrints a worked example of the notes' first sections.\n");
-    return 0;
-  }
-  if (!args.empty()) throw Error("tour takes no arguments, got '" + std::string(args[0]) + "'");
-
+int tour() {
   constexpr double kPi = std::numbers::pi;
   const Vec3<double> axis{{1.0, 1.0, 1.0}};
   const double theta = 2.0 * kPi / 3.0;
@@ -84,6 +77,12 @@ int run_tour(std::span<const std::string_view> args) {
   std::printf("(%.3f, %.3f, %.3f) deg%s\n", e.angles[0] * 180 / kPi, e.angles[1] * 180 / kPi, e.angles[2] * 180 / kPi,
               e.gimbal_lock ? "  [gimbal lock]" : "");
   return 0;
+}
+
+}  // namespace
+
+Runner declare_tour(CLI::App&) {
+  return [](bool parse_only) { return parse_only ? 0 : tour(); };
 }
 
 }  // namespace qv::app

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "demo_args.hpp"
 #include "quatviz/core/error.hpp"
@@ -33,28 +33,21 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr const char* kHelp =
-    R"(usage: quatviz view [DEMO] [--set NAME=VALUE ...] [--keys FILE.csv] [--time T] [--size WxH]
-                    [--samples N] [--screenshot FILE.png --frames N] [--script FILE]
-                    [--benchmark [--frames N]]
-
-Opens the demo (default s3-projection, the 4D unit vector projection) in a window: its parameters
+    R"(Opens the demo (default s3-projection, the 4D unit vector projection) in a window: its parameters
 as widgets, the camera on the mouse (left drag orbits, right drag pans, the wheel zooms), a
 timeline (space plays and pauses), a keyframe editor for the demos with keyframes, screenshots.
-  --screenshot FILE --frames N  render N frames in a real window, save the last one (the scene,
-                                without the widgets), and exit
-  --script FILE                 run a script of viewer commands (docs/viewer.md), then exit
-  --widgets                     screenshots include the widgets
-  --samples N                   the window's MSAA samples (default 4, but 0 in an interactive
-                                window on llvmpipe, where 4 halves the frame rate)
-  --print-params                on exit, print the parameters as --set flags
-  --benchmark                   frames per second with widgets and no vsync, over --frames N
-                                (default 240); without DEMO, every demo
-Without a display it says so and exits with status 2: use 'quatviz render' or 'quatviz gallery'.
-
-examples:
+Without a display it says so and exits with status 2: use 'quatviz render' or 'quatviz gallery'.)";
+constexpr const char* kExamples = R"(examples:
   quatviz view keyframe-animation --set scheme=squad --set compare=catmull-rom
-  quatviz view growing-quaternion --set theta=pi --screenshot growing.png --frames 3
-)";
+  quatviz view growing-quaternion --set theta=pi --screenshot growing.png --frames 3)";
+
+struct ViewOptions {
+  std::string demo, keys, size = "1280x800", screenshot, script;
+  std::vector<std::string> sets;
+  std::optional<long> samples, frames;
+  std::optional<double> time;
+  bool benchmark = false, print_params = false, widgets = false;
+};
 
 constexpr float kSidebar = 360;  // pixels
 constexpr float kTimeline = 64;
@@ -379,44 +372,29 @@ void benchmark(const std::vector<const demos::Demo*>& which, const demos::Params
   }
 }
 
-}  // namespace
-
-int run_view(std::span<const std::string_view> argv) {
-  if (!argv.empty() && (argv[0] == "--help" || argv[0] == "-h")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  std::string_view name = "s3-projection";
-  bool named = false;
-  if (!argv.empty() && !argv[0].starts_with("--")) {
-    name = argv[0];
-    named = true;
-    argv = argv.subspan(1);
-  }
-  std::vector<std::string_view> rest;
-  const auto sets = take_sets(argv, rest);
-  const Args args("view", rest, {"--size", "--screenshot", "--frames", "--script", "--time", "--keys", "--samples"},
-                  {"--benchmark", "--print-params", "--widgets"});
-  const demos::Demo& demo = demos::find_demo(name);
-  const demos::Params params = demo_params(demo, sets, args.text("--keys", ""));
-  const Size size = parse_size(args.text("--size", "1280x800"), 64);
+int view(const ViewOptions& o, bool parse_only) {
+  const bool named = !o.demo.empty();
+  const demos::Demo& demo = demos::find_demo(named ? std::string_view(o.demo) : std::string_view("s3-projection"));
+  const demos::Params params = demo_params(demo, o.sets, o.keys);
+  const Size size = parse_size(o.size, 64);
   // MSAA by default, except in an interactive window on a software renderer, where it would
   // halve the frame rate (lines and spheres antialias their own edges without it).
-  const bool samples_given = args.has("--samples");
-  const int samples = int(args.integer("--samples", 4, 0, 16));
-  const int frames = int(args.integer("--frames", args.has("--benchmark") ? 240 : 1, 1, 100000));
+  const bool samples_given = o.samples.has_value();
+  const int samples = int(o.samples.value_or(4));
+  const int frames = int(o.frames.value_or(o.benchmark ? 240 : 1));
   std::vector<std::string> script;
-  if (args.has("--script")) {
-    std::ifstream in{std::string(args.text("--script", ""))};
-    if (!in) throw Error(std::string(args.text("--script", "")) + ": cannot open the script");
+  if (!o.script.empty()) {
+    std::ifstream in{o.script};
+    if (!in) throw Error(o.script + ": cannot open the script");
     for (std::string line; std::getline(in, line);) script.push_back(line);
   }
-  if (args.has("--screenshot")) {
-    const fs::path out{std::string(args.text("--screenshot", ""))};
+  if (!o.screenshot.empty()) {
+    const fs::path out{o.screenshot};
     const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
     if (out.extension() != ".png" || !fs::is_directory(dir))
       throw Error("--screenshot " + out.string() + ": needs a .png in an existing folder");
   }
+  if (parse_only) return 0;
 
   if (!platform::display_available()) {
     std::fprintf(stderr,
@@ -426,7 +404,7 @@ int run_view(std::span<const std::string_view> argv) {
     return 2;
   }
 
-  if (args.has("--benchmark")) {
+  if (o.benchmark) {
     std::vector<const demos::Demo*> which;
     if (named) {
       which.push_back(&demo);
@@ -442,7 +420,7 @@ int run_view(std::span<const std::string_view> argv) {
   options.samples = samples;
   options.width = size.width;
   options.height = size.height;
-  const bool scripted = args.has("--screenshot") || args.has("--script");
+  const bool scripted = !o.screenshot.empty() || !o.script.empty();
   auto window_ptr = std::make_unique<platform::Window>(options);
   if (!samples_given && !scripted && window_ptr->software_renderer()) {
     window_ptr.reset();
@@ -452,12 +430,12 @@ int run_view(std::span<const std::string_view> argv) {
   platform::Window& window = *window_ptr;
   ViewerSession session(demo);
   session.params() = params;
-  if (args.has("--time")) session.set_time(args.number("--time", 0));
-  Viewer viewer(window, session, !args.has("--screenshot") || args.has("--widgets"), args.has("--widgets"));
+  if (o.time) session.set_time(*o.time);
+  Viewer viewer(window, session, o.screenshot.empty() || o.widgets, o.widgets);
 
   int status = 0;
   if (!script.empty()) {
-    const std::string file(args.text("--script", ""));
+    const std::string& file = o.script;
     for (std::size_t i = 0; i < script.size(); ++i) {
       const ScriptAction a = session.run_script_line(script[i], file + ":" + std::to_string(i + 1));
       if (a.kind == ScriptAction::kFrames) run_frames(window, viewer, a.frames, false);
@@ -467,10 +445,10 @@ int run_view(std::span<const std::string_view> argv) {
       }
     }
   }
-  if (args.has("--screenshot")) {
+  if (!o.screenshot.empty()) {
     const auto image = run_frames(window, viewer, frames, true);
     if (!image) throw Error("the window closed before the screenshot");
-    gl::write_png(std::string(args.text("--screenshot", "")), *image);
+    gl::write_png(o.screenshot, *image);
   }
   if (!scripted) {
     auto last = Clock::now();
@@ -480,8 +458,35 @@ int run_view(std::span<const std::string_view> argv) {
       last = now;
     }
   }
-  if (args.has("--print-params")) std::fputs(session.params_as_flags().c_str(), stdout);
+  if (o.print_params) std::fputs(session.params_as_flags().c_str(), stdout);
   return status;
+}
+
+}  // namespace
+
+Runner declare_view(CLI::App& app) {
+  auto o = std::make_shared<ViewOptions>();
+  app.footer(std::string(kHelp) + "\n\n" + kExamples);
+  app.add_option("demo", o->demo, "the demo (default s3-projection; 'quatviz demos' lists them)")->type_name("DEMO");
+  repeated_option(app, "--set", o->sets, "NAME=VALUE: a parameter of the demo (repeatable)");
+  text_option(app, "--keys", o->keys, "keyframes for a demo that takes them: a CSV of t,w,x,y,z");
+  number_option(app, "--time", o->time, "seconds into the demo's animation", 0);
+  text_option(app, "--size", o->size, "the window's size in pixels, WxH");
+  integer_option(app, "--samples", o->samples,
+                 "the window's MSAA samples (default 4, but 0 in an interactive window on llvmpipe, where 4 halves "
+                 "the frame rate)",
+                 0, 16);
+  text_option(app, "--screenshot", o->screenshot,
+              "FILE.png: render --frames N frames in a real window, save the last (the scene, without the widgets), "
+              "and exit");
+  integer_option(app, "--frames", o->frames, "frames before the screenshot (default 1), or to benchmark (default 240)",
+                 1, 100000);
+  text_option(app, "--script", o->script, "run a script of viewer commands (docs/viewer.md), then exit");
+  flag_option(app, "--widgets", o->widgets, "screenshots include the widgets");
+  flag_option(app, "--print-params", o->print_params, "on exit, print the parameters as --set flags");
+  flag_option(app, "--benchmark", o->benchmark,
+              "frames per second with widgets and no vsync, over --frames N; without DEMO, every demo");
+  return [o](bool parse_only) { return view(*o, parse_only); };
 }
 
 }  // namespace qv::app

@@ -302,10 +302,15 @@ ScriptAction ViewerSession::run_script_line(std::string_view line, const std::st
       need(2, "demo NAME");
       select_demo(demos::find_demo(w[1]));
     } else if (op == "set") {
-      if (w.size() < 3) throw Error("expected set NAME VALUE");
-      std::string value = w[2];
-      for (std::size_t i = 3; i < w.size(); ++i) value += " " + w[i];
-      params_.set_text(w[1], value);
+      // The parser --set uses: NAME=VALUE, or NAME VALUE as two words.
+      if (w.size() == 2 && w[1].find('=') != std::string::npos) {
+        params_.assign(w[1]);
+      } else {
+        if (w.size() < 3) throw Error("expected set NAME VALUE or set NAME=VALUE");
+        std::string value = w[2];
+        for (std::size_t i = 3; i < w.size(); ++i) value += " " + w[i];
+        params_.assign(w[1] + "=" + value);
+      }
     } else if (op == "time") {
       need(2, "time SECONDS");
       set_time(parse_number(w[1], where));

@@ -318,6 +318,58 @@ TEST(Cli, BadInputIsNamedAndLeavesNoOutput) {
   EXPECT_NE(missing.err.find("cannot read"), std::string::npos);
 }
 
+// The command line (CLI11, apps/quatviz/cli.hpp): --help anywhere on the line, even after a bad
+// value, prints the command's help and exits 0; every option a command takes is in its help (one
+// declaration makes both); --opt=value is --opt value; a repeated option or flag, an unknown
+// argument and a missing required option exit 2 naming it, and write nothing; the top-level help
+// lists every command.
+TEST(Cli, CommandLineRules) {
+  const fs::path in = scratch() / "rules_keys.csv", out = scratch() / "rules_out.csv", spaced = scratch() / "rules_spaced.csv";
+  write_keys(in, walk(6, 0.5, 301));
+  Outcome r = quatviz({"interp", "--samples", "abc", "--scheme", "nope", "--help"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("Usage: quatviz interp"), std::string::npos) << r.out;
+  for (const char* option : {"--in", "--out", "--scheme", "--space", "--ends", "--samples", "--keep-signs", "--times",
+                             "--velocity", "--acceleration", "--scalar-last", "--tension", "--continuity", "--bias",
+                             "--knots", "--period", "--strict", "--precision", "--chunk-segments", "--force"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  r = quatviz({"convert", "--in", in, "-h", "--to"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("--nearest-rotation"), std::string::npos) << r.out;
+
+  r = quatviz({"interp", "--in=" + in.string(), "--out=" + out.string(), "--scheme=catmull-rom", "--samples=9"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = quatviz({"interp", "--in", in.string(), "--out", spaced.string(), "--scheme", "catmull-rom", "--samples", "9"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(read_csv(out), read_csv(spaced));
+  fs::remove(out);
+
+  struct Refused {
+    std::vector<std::string> args;
+    const char* message;
+  };
+  const std::vector<Refused> refused{
+      {{"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "3", "--samples", "4"}, "--samples"},
+      {{"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "3", "--strict", "--strict"}, "--strict"},
+      {{"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "3", "--sample", "4"},
+       "unknown argument '--sample'"},
+      {{"interp", "--in", in, "--out", out, "--samples", "3"}, "--scheme is required"},
+      {{"project", "--in", in, "--out", out}, "--mode is required"},
+      {{"spin"}, "unknown command 'spin'"},
+  };
+  for (const Refused& c : refused) {
+    r = quatviz(c.args);
+    EXPECT_EQ(r.status, 2) << c.message << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.message;
+  }
+  r = quatviz({"--help"});
+  EXPECT_EQ(r.status, 0);
+  for (const char* command : {"tour", "continuity", "interp", "frames", "convert", "project", "view", "demos", "render",
+                              "gallery", "mesh"})
+    EXPECT_NE(r.out.find(std::string("  ") + command + " "), std::string::npos) << command;
+}
+
 // Frames are streamed too: 10^6 samples of a knot with the holonomy spread (two passes) stay
 // under 64 MiB (holding them would take about 150 MiB).
 TEST(Cli, FramesStreamInBoundedMemory) {

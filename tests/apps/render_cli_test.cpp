@@ -63,6 +63,7 @@ TEST(RenderCommand, BadArgumentsAreNamedAndWriteNothing) {
   struct Case {
     std::vector<std::string> args;
     const char* message;
+    int status = 1;
   };
   const std::vector<Case> cases{
       {{"render", "growing-quaternion", "--set", "theta=20", "--out", out.string()},
@@ -73,12 +74,15 @@ TEST(RenderCommand, BadArgumentsAreNamedAndWriteNothing) {
       {{"render", "s1-projection", "--size", "big", "--out", out.string()}, "--size: 'big' is not WxH"},
       {{"render", "s1-projection", "--out", (scratch() / "no" / "x.png").string()}, "does not exist"},
       {{"render", "s1-projection", "--out", (scratch() / "x.jpg").string()}, "a still is written as .png"},
-      {{"render", "s1-projection"}, "--out FILE.png"},
       {{"render", "s1-projection", "--out", out.string(), "--fps", "0", "--frames", "2"}, "--fps"},
+      // Command lines the parser refuses exit with status 2.
+      {{"render", "s1-projection"}, "--out is required", 2},
+      {{"render", "s1-projection", "--out", out.string(), "--out", out.string()}, "--out", 2},
+      {{"render", "s1-projection", "--sise", "10x10", "--out", out.string()}, "unknown argument '--sise'", 2},
   };
   for (const Case& c : cases) {
     const auto r = quatviz(c.args);
-    EXPECT_EQ(r.status, 1) << c.message << ": " << r.err;
+    EXPECT_EQ(r.status, c.status) << c.message << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(out));

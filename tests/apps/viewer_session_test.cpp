@@ -100,6 +100,13 @@ TEST(ViewerSession, ScriptsDriveEverythingAndNameTheirErrors) {
   ViewerSession s(demos::find_demo("keyframe-animation"));
   EXPECT_EQ(s.run_script_line("set scheme squad  # a comment", "t:1").kind, ScriptAction::kNone);
   EXPECT_EQ(s.params().choice("scheme"), "squad");
+  // The --set form is the same parser (Params::assign), with the same messages.
+  s.run_script_line("set scheme=bspline", "t:1");
+  EXPECT_EQ(s.params().choice("scheme"), "bspline");
+  demos::Params by_flag = s.params();
+  const std::string flag_error = error_of([&] { by_flag.assign("scheme=warp"); });
+  EXPECT_NE(error_of([&] { s.run_script_line("set scheme=warp", "s.txt:2"); }).find(flag_error), std::string::npos)
+      << flag_error;
   s.run_script_line("key axis-angle 2 0 0 1 1.5", "t:2");
   EXPECT_NEAR(rotation_angle(Quatd::identity(), s.keys()[1].q), 1.5, 1e-12);
   s.run_script_line("key euler 3 ZYX 0.5 0 0", "t:3");

@@ -1,0 +1,19 @@
+// The data tools' subcommands: the table the executable lists them from and the argument fuzzer
+// drives.
+
+#include "commands.hpp"
+
+namespace qv::app {
+
+std::span<const CommandSpec> data_tool_commands() {
+  static constexpr CommandSpec kDataTools[] = {
+      {"interp", "interpolate quaternions from a CSV file with any scheme, space and ends", declare_interp},
+      {"frames", "write the Frenet, parallel-transport or rotation-minimizing frames of a curve", declare_frames},
+      {"convert", "convert rotations between quaternions, matrices, axis-angle, rotation vectors, Euler angles",
+       declare_convert},
+      {"project", "project quaternions to R^3 by the parallel or the polar projection", declare_project},
+  };
+  return kDataTools;
+}
+
+}  // namespace qv::app
