@@ -553,19 +553,11 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
   // run, and put back; in blocks, with the caller's scratch (kept from call to call: allocating it
   // afresh each call costs more than the kernels, in page faults).
   constexpr std::size_t kScatterBlock = std::size_t(1) << 14;
-  Buffers* buffers = scratch.buffers_.get();
-  auto scratch_buffers = [&]() -> Buffers& {
-    if (!buffers) {
-      scratch.buffers_ = std::make_unique<Buffers>();
-      buffers = scratch.buffers_.get();
-    }
-    return *buffers;
-  };
-  if (buffers) buffers->index.clear(), buffers->segment.clear();
+  if (!scratch.buffers_) scratch.buffers_ = std::make_unique<Buffers>();
+  Buffers& sc = *scratch.buffers_;
+  sc.index.clear(), sc.segment.clear();
   const std::size_t segments = sphere_fused ? cubic_segments.size() : exp_segments.size();
   auto flush_scattered = [&] {
-    if (!buffers) return;
-    Buffers& sc = *buffers;
     const std::size_t m = sc.index.size();
     if (m == 0) return;
     sc.count.assign(segments + 1, 0);
@@ -595,7 +587,6 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
   };
   // Sample i, in segment k, waits for the grouping.
   auto collect = [&](std::size_t i, std::size_t k) {
-    Buffers& sc = scratch_buffers();
     sc.index.push_back(i), sc.segment.push_back(k);
     if (sc.index.size() == kScatterBlock) flush_scattered();
   };

@@ -60,7 +60,7 @@ class CompiledCurve;
 
 /// Working memory for sampling parameters in no order (they are grouped by segment first). One
 /// per thread; it keeps its buffers between calls, so a call allocates nothing once they have
-/// grown. Sorted parameters and evenly spaced ranges never touch it.
+/// grown (its first call allocates them).
 template <class T>
 class CurveSampleScratch {
  public:
@@ -74,7 +74,7 @@ class CurveSampleScratch {
  private:
   friend class CompiledCurve<T>;
   struct Buffers;
-  std::unique_ptr<Buffers> buffers_;  // made on first use
+  std::unique_ptr<Buffers> buffers_;  // made by the first call that uses it
 };
 
 /// A QuatCurve compiled for fast sampling. Immutable once built: copies share the compiled
@@ -94,7 +94,7 @@ class CompiledCurve {
   /// runs go through their segment's kernel as they come; samples in no order are grouped by
   /// segment in blocks of 16384 through `scratch`. NaN parameters give what the curve gives.
   void sample(std::span<const T> xs, std::span<Quat<T>> out, CurveSampleScratch<T>& scratch) const;
-  /// The same with a scratch of its own (allocated only if the samples are out of order).
+  /// The same with a scratch of its own (allocated for the call: pass one to sample often).
   void sample(std::span<const T> xs, std::span<Quat<T>> out) const;
 
   /// N = out.size() evenly spaced samples, x_i = begin + (end − begin)·i/(N − 1) computed in
