@@ -76,6 +76,9 @@ class Spool {
   std::optional<TemporaryFile> temp_;
 };
 
+// The most significant digits at which samples come from the compiled track.
+constexpr long kCompiledPrecision = 12;
+
 // The most samples written without --force: about 10 GB of CSV at 17 digits.
 constexpr std::size_t kMaxSamplesWithoutForce = 100'000'000;
 // Above this many keys decasteljau (O(n²) a sample) takes seconds per thousand samples.
@@ -114,6 +117,9 @@ int interp(const InterpOptions& o, bool parse_only) {
   if (curve.spline.spacing != KnotSpacing::kUniform && s.timed)
     throw Error("--knots applies without --times (with times, the times are the knots)");
   s.order = acceleration ? 2 : velocity ? 1 : 0;
+  // At 12 significant digits or fewer the compiled track's values (within 1e-13 rad of the
+  // curve's) print the same digits as evaluation would, to within the last one's rounding.
+  s.compiled = s.order == 0 && precision <= kCompiledPrecision;
 
   const std::string& in_path = o.in;
   const std::string& out_path = o.out;
@@ -216,7 +222,10 @@ Runner declare_interp(CLI::App& app) {
   number_option(app, "--period", o->period, "closed curves with --times: the duration of the whole loop");
   flag_option(app, "--strict", o->strict,
               "any deviation from unit length is an error (default: up to 1e-2 is normalized with a warning)");
-  integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
+  integer_option(app, "--precision", o->precision,
+                 "significant digits; at 12 or fewer, without derivatives, the samples come from the curve's "
+                 "compiled track (within 1e-13 rad), else from its evaluation",
+                 1, 17);
   integer_option(app, "--chunk-segments", o->chunk_segments,
                  "segments per evaluation window (the memory bound; the output is the same for every size)", 1,
                  1L << 30);

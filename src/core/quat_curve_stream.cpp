@@ -1,5 +1,7 @@
 #include "quatviz/core/quat_curve_stream.hpp"
 
+#include "quatviz/core/compiled_curve.hpp"
+
 #include <algorithm>
 #include <deque>
 #include <stdexcept>
@@ -216,6 +218,20 @@ CurveStreamSummary<T> stream_curve(const KeySource<T>& source, const CurveStream
   const std::size_t width = options.window_segments;
   reader.rewind();
   std::optional<QuatCurve<T>> window;
+  // options.compiled: the window's compiled track, and the samples waiting for it (sample i0 on).
+  const bool compiled = options.compiled && options.order == 0;
+  std::optional<CompiledCurve<T>> track;
+  constexpr std::size_t kBlock = 1024;
+  std::vector<T> block_x, block_at;
+  std::vector<Quat<T>> block_q;
+  std::size_t block_first = 0;
+  auto flush = [&] {
+    if (block_at.empty()) return;
+    block_q.resize(block_at.size());
+    track->sample(block_at, block_q);
+    for (std::size_t j = 0; j < block_at.size(); ++j) emit(block_first + j, block_x[j], CurveSample<T>{block_q[j], {}, {}});
+    block_x.clear(), block_at.clear();
+  };
   std::size_t c0 = 0, c1 = 0, k = 0;
   for (std::size_t i = 0; i < options.samples; ++i) {
     const T x = sample_parameter(i, options.samples, summary.domain_begin, summary.domain_end);
@@ -241,16 +257,26 @@ CurveStreamSummary<T> stream_curve(const KeySource<T>& source, const CurveStream
         const auto a = std::ptrdiff_t(bezier ? 3 * c0 : c0) - kReachBack;
         const auto b = std::ptrdiff_t(bezier ? 3 * c1 : c1 - 1) + kReachAhead;
         keys.hold(a, b);
+        if (compiled) flush();
+        track.reset();
         window.reset();
         window.emplace(window_of(c0, c1 - c0));
+        if (compiled) track.emplace(*window);
       }
       if (!options.timed || k + 1 >= segments || at < window->segment_span(k - c0).second) break;
       ++k;
+    }
+    if (compiled) {
+      if (block_at.empty()) block_first = i;
+      block_x.push_back(x), block_at.push_back(at);
+      if (block_at.size() == kBlock) flush();
+      continue;
     }
     CurveSample<T> sample = window->evaluate_segment(k - c0, at, order);
     if (order < options.order) sample.velocity = {}, sample.acceleration = {};
     emit(i, x, sample);
   }
+  if (compiled) flush();
   return summary;
 }
 

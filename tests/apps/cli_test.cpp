@@ -344,6 +344,19 @@ TEST(Cli, CommandLineRules) {
   EXPECT_EQ(read_csv(out), read_csv(spaced));
   fs::remove(out);
 
+  // At 12 digits the samples come from the compiled track: the same values to what 12 digits show.
+  r = quatviz({"interp", "--in", in.string(), "--out", out.string(), "--scheme", "catmull-rom", "--samples", "777",
+               "--precision", "12"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = quatviz({"interp", "--in", in.string(), "--out", spaced.string(), "--scheme", "catmull-rom", "--samples", "777"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto twelve = read_csv(out), full = read_csv(spaced);
+  ASSERT_EQ(twelve.size(), full.size());
+  for (std::size_t i = 0; i < full.size(); ++i)
+    for (std::size_t j = 0; j < full[i].size(); ++j)
+      ASSERT_NEAR(twelve[i][j], full[i][j], 1e-11 * std::max(1.0, std::abs(full[i][j]))) << i << "," << j;
+  fs::remove(out);
+
   struct Refused {
     std::vector<std::string> args;
     const char* message;

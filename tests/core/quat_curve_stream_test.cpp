@@ -205,6 +205,62 @@ TEST(StreamCurve, FloatCurvesEqualTheWholeCurve) {
   EXPECT_EQ(compared, 4u * 3 * 2 * 2 * 101);
 }
 
+// With options.compiled (order 0), each window is sampled through its compiled track: every
+// sample within 1e-13 rad of the whole curve's evaluate() at the same x, for every scheme with
+// windows (the global ones ignore the option), every space and ends, uniform and timed, windows
+// of 1, 3 and 6 segments, smooth keys and keys far apart; the x are the same.
+TEST(StreamCurve, CompiledWindowsStayWithinTheTracksBound) {
+  std::size_t compared = 0;
+  for (SplineScheme scheme : {SplineScheme::kSlerp, SplineScheme::kBezier, SplineScheme::kCatmullRom,
+                              SplineScheme::kBSpline, SplineScheme::kSquad, SplineScheme::kKochanekBartels,
+                              SplineScheme::kDeCasteljau})
+    for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kEuclid, CurveSpace::kExpMap, CurveSpace::kExpMapBase})
+      for (SplineEnds ends : {SplineEnds::kOpen, SplineEnds::kExtrapolate, SplineEnds::kClosed})
+        for (bool timed : {false, true})
+          for (std::size_t window : {1, 3, 6})
+            for (double step : {0.7, 2.6}) {
+              const Keys k = random_walk(19, step, 91 + window);
+              QuatCurveOptions<double> o;
+              o.spline.scheme = scheme;
+              o.spline.ends = ends;
+              o.space = space;
+              if (timed && ends == SplineEnds::kClosed) o.spline.period = k.t.back() - k.t.front() + 0.7;
+              std::optional<QuatCurve<double>> whole;
+              try {
+                whole.emplace(std::span<const Quatd>(k.q), o, timed ? std::span<const double>(k.t) : std::span<const double>());
+              } catch (const Error&) {
+                continue;  // a combination the curve refuses (the test above compares the errors)
+              }
+              std::size_t next = 0;
+              KeySource<double> source;
+              source.rewind = [&] { next = 0; };
+              source.next = [&]() -> std::optional<Key<double>> {
+                if (next == k.q.size()) return std::nullopt;
+                const std::size_t i = next++;
+                return Key<double>{k.t[i], k.q[i]};
+              };
+              CurveStreamOptions<double> so;
+              so.curve = o;
+              so.timed = timed;
+              so.samples = 500;
+              so.window_segments = window;
+              so.compiled = true;
+              std::size_t seen = 0;
+              const double a = whole->domain_begin(), b = whole->domain_end();
+              stream_curve<double>(source, so, [&](std::size_t i, double x, const CurveSample<double>& got) {
+                ASSERT_EQ(i, seen++);
+                const double want_x = i + 1 == so.samples ? b : a + (b - a) * double(i) / double(so.samples - 1);
+                ASSERT_EQ(x, want_x);
+                ASSERT_LE(rotation_angle(got.q, (*whole)(x)), 1e-13)
+                    << to_string(scheme) << "/" << to_string(space) << "/" << to_string(ends) << (timed ? " timed" : "")
+                    << " window " << window << " i=" << i;
+              });
+              EXPECT_EQ(seen, so.samples);
+              compared += seen;
+            }
+  EXPECT_GT(compared, 150000u);
+}
+
 // A closed expmap-base loop whose keys come back at −q0 keeps the rotation: at the middle of the
 // closing segment it lies between the last key and the first, as the sphere and expmap spaces
 // have it (keys about z by 0°, 80°, 160°, 240°; at u = 3.5 the rotation by 300°).

@@ -42,13 +42,18 @@ struct CurveStreamOptions {
   std::size_t samples = 0;       ///< N evenly spaced samples over the domain
   int order = 0;                 ///< derivatives to evaluate (0, 1, 2), as QuatCurve::evaluate
   std::size_t window_segments = 4096;  ///< segments a window holds: the memory bound (≥ 1)
+  /// order 0 only: sample each window through its compiled track (compiled_curve.hpp) in blocks,
+  /// the values within 1e-13 rad (double) of evaluate's rather than bit for bit; the global
+  /// schemes and orders 1 and 2 evaluate whatever this says.
+  bool compiled = false;
   /// Optional: called once the keys are surveyed (counted and checked), before the first sample.
   std::function<void(const CurveStreamSummary<T>&)> on_survey;
 };
 
 /// Evaluates the curve that QuatCurve(keys, options.curve, times) would be at N evenly spaced
 /// parameters x_i = begin + (end − begin)·i/(N − 1) of its domain (x_{N−1} = end; N = 1: begin),
-/// handing emit(i, x_i, sample) each in order, with QuatCurve::evaluate's values bit for bit.
+/// handing emit(i, x_i, sample) each in order, with QuatCurve::evaluate's values bit for bit
+/// (within the compiled track's bound with options.compiled).
 /// Memory: O(window_segments) keys and segments for every scheme but decasteljau and min-accel,
 /// which are global (every key moves every sample) and hold all keys. Errors (qv::Error, prefixed
 /// with source.where() where the key is known): those of QuatCurve's constructor on the same
