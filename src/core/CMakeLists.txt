@@ -6,6 +6,7 @@ quatviz_add_library(core
     min_accel.cpp
     quat_curve.cpp
     compiled_curve.cpp
+    compiled_curve_build.cpp
     curve_analysis.cpp
     quat_curve_stream.cpp
     pyramid.cpp
