@@ -1,7 +1,9 @@
 // Batched kernels against their peers on identical inputs: slerp (float, double; QuatViz exact
 // and fast, Eigen 3.4, GLM), vector rotation and quaternion products. Cache-resident batches of
 // 4096; each benchmark reports ns per element (time / items) and, for slerp, its largest error
-// in radians against a long-double evaluation of the same inputs (counter max_err_rad).
+// in radians against a long-double evaluation of the same inputs (counter max_err_rad). Also the
+// compiled tracks' sampling and compile cost. One file over 600 lines: every row must run in one
+// binary, on the same inputs, for scripts/bench's ratios.
 
 #include <benchmark/benchmark.h>
 #include <immintrin.h>

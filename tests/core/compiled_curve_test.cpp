@@ -1,7 +1,8 @@
 // compiled_curve.hpp: every path of the compiled track (fitted polynomials, the fused kernels of
 // the sphere and exponential-map spaces, the six slerp batches, evaluation) against the curve's
 // own evaluate(), sorted, reversed, shuffled and evenly spaced, on every instruction set; the
-// paths each segment takes; the scratch and its reuse.
+// paths each segment takes; the scratch and its reuse. One file over 600 lines: the paths share
+// its curve cases and helpers.
 
 #include "quatviz/core/compiled_curve.hpp"
 
