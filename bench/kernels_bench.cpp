@@ -608,6 +608,124 @@ BENCHMARK(compile_expmap_curve)->Name("compile-expmap/float/quatviz_curve");
 BENCHMARK(compile_expmap_fitted)->Name("compile-expmap/float/quatviz_fitted");
 BENCHMARK(compile_expmap_unfitted)->Name("compile-expmap/float/quatviz_unfitted");
 
+// Three key sets users have, 64 float keys each, 4096 sorted samples over a uniform Catmull-Rom
+// on S^3: a smooth walk (steps 0.2–0.8 rad of rotation), large steps (0.8–2.0 rad: 46°–115°, the
+// common case in keyframed animation) and independent random keys. Rows per set: the compiled
+// track (parameters, evenly spaced), per-sample evaluate, and Schlag's six slerps with Eigen —
+// on the library's raw S^3 path at every node (eigen_raw: Eigen's formula without its sign flip)
+// and with Eigen's own shortest-path nodes (eigen), which is a different curve where a node's
+// ends are more than a quarter turn apart.
+struct KeySet {
+  std::vector<Quatf> keys;
+  std::vector<float> xs;
+  std::vector<Quatf> out;
+  KeySet(double lo, double hi, bool independent, std::uint64_t seed) : xs(kN), out(kN) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> g;
+    std::uniform_real_distribution<double> u(lo, hi);
+    Quat<double> q = normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)});
+    for (int i = 0; i < 64; ++i) {
+      keys.push_back(quat_cast<float>(q));
+      if (independent) {
+        q = normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)});
+      } else {
+        const Vec3<double> axis = normalized(Vec3<double>{{g(rng), g(rng), g(rng)}});
+        q = normalized(q * from_axis_angle(axis, u(rng)));
+      }
+    }
+    for (std::size_t i = 0; i < kN; ++i) xs[i] = 61.0f * float(i) / float(kN);
+  }
+};
+KeySet& key_set(int which) {
+  static KeySet walk(0.2, 0.8, false, 31), large(0.8, 2.0, false, 32), random_keys(0, 0, true, 33);
+  return which == 0 ? walk : which == 1 ? large : random_keys;
+}
+
+void key_set_quatviz(benchmark::State& state, int which, int how) {
+  KeySet& d = key_set(which);
+  QuatCurveOptions<float> o;
+  o.spline.scheme = SplineScheme::kCatmullRom;
+  const QuatCurve<float> curve(d.keys, o);
+  const CompiledCurve<float> track(curve);
+  CurveSampleScratch<float> scratch;
+  run_batch(state, kN, [&] {
+    if (how == 0) track.sample(d.xs, d.out, scratch);
+    else if (how == 1) track.sample_uniform(d.xs.front(), d.xs.back(), d.out);
+    else curve.sample(std::span<const float>(d.xs), std::span<Quatf>(d.out));
+    benchmark::DoNotOptimize(d.out.data());
+  });
+  std::size_t fitted = 0;
+  for (std::size_t k = 0; k < curve.segment_count(); ++k) fitted += track.segment_path(k) == SegmentPath::kFitted;
+  state.counters["fitted_segments"] = double(fitted);
+  state.counters["segments"] = double(curve.segment_count());
+  // The largest rotation angle from the double curve on the same keys (the construction in double).
+  if (how != 2) {
+    std::vector<Quatd> dkeys;
+    for (const Quatf& k : d.keys) dkeys.push_back(quat_cast<double>(k));
+    QuatCurveOptions<double> od;
+    od.spline.scheme = SplineScheme::kCatmullRom;
+    const QuatCurve<double> exact(dkeys, od);
+    double worst = 0;
+    const double a = d.xs.front(), b = d.xs.back();
+    for (std::size_t i = 0; i < kN; ++i) {
+      const double x = how == 1 ? (i + 1 == kN ? b : a + (b - a) * double(i) / double(kN - 1)) : double(d.xs[i]);
+      worst = std::max(worst, rotation_angle(quat_cast<double>(d.out[i]), exact(x)));
+    }
+    state.counters["max_err_rad"] = worst;
+  }
+}
+
+// Eigen's slerp formula without its shortest-path flip: the library's raw path at a node.
+Eigen::Quaternionf eigen_raw_slerp(const Eigen::Quaternionf& a, float t, const Eigen::Quaternionf& b) {
+  const float d = a.dot(b);
+  float s0 = 1 - t, s1 = t;
+  if (std::abs(d) < 1 - 1e-6f) {
+    const float theta = std::acos(d), inv = 1 / std::sin(theta);
+    s0 = std::sin((1 - t) * theta) * inv;
+    s1 = std::sin(t * theta) * inv;
+  }
+  return Eigen::Quaternionf(s0 * a.coeffs() + s1 * b.coeffs());
+}
+
+void key_set_eigen(benchmark::State& state, int which, bool raw) {
+  KeySet& d = key_set(which);
+  using Q = Eigen::Quaternionf;
+  // The library's control points: unflipped so each key's dot with the last is ≥ 0.
+  std::vector<Q> k;
+  Quatf last = d.keys.front();
+  for (Quatf q : d.keys) {
+    if (dot(q, last) < 0) q = -q;
+    k.emplace_back(q.w, q.x, q.y, q.z);
+    last = q;
+  }
+  std::vector<Q> out(kN);
+  auto slerp_node = [raw](const Q& a, float t, const Q& b) { return raw ? eigen_raw_slerp(a, t, b) : a.slerp(t, b); };
+  run_batch(state, kN, [&] {
+    for (std::size_t i = 0; i < kN; ++i) {
+      const float u = d.xs[i];
+      const std::size_t s = std::min<std::size_t>(std::size_t(u), k.size() - 4);
+      const float t = u - float(s);
+      const Q l1 = slerp_node(k[s], t + 1, k[s + 1]), l2 = slerp_node(k[s + 1], t, k[s + 2]),
+              l3 = slerp_node(k[s + 2], t - 1, k[s + 3]);
+      out[i] = slerp_node(slerp_node(l1, (t + 1) / 2, l2), t, slerp_node(l2, t / 2, l3));
+    }
+    benchmark::DoNotOptimize(out.data());
+  });
+}
+
+const bool key_sets_registered = [] {
+  const char* names[] = {"walk", "large", "random"};
+  for (int which = 0; which < 3; ++which) {
+    const std::string set = std::string("keys-") + names[which] + "/float/";
+    benchmark::RegisterBenchmark((set + "quatviz_exact").c_str(), key_set_quatviz, which, 0);
+    benchmark::RegisterBenchmark((set + "quatviz_uniform").c_str(), key_set_quatviz, which, 1);
+    benchmark::RegisterBenchmark((set + "quatviz_per_sample").c_str(), key_set_quatviz, which, 2);
+    benchmark::RegisterBenchmark((set + "eigen_raw").c_str(), key_set_eigen, which, true);
+    benchmark::RegisterBenchmark((set + "eigen").c_str(), key_set_eigen, which, false);
+  }
+  return true;
+}();
+
 BENCHMARK(quatviz_rotate<float>)->Name("rotate/float/quatviz");
 BENCHMARK(eigen_rotate<float>)->Name("rotate/float/eigen");
 BENCHMARK(quatviz_multiply<float>)->Name("multiply/float/quatviz");

@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
@@ -133,9 +135,28 @@ int run_command_line(std::span<const std::string> args, std::span<const CommandS
 
 int parse_command_line(std::span<const std::string> args, std::span<const CommandSpec> commands) {
   CommandLine line(commands);
-  line.parse(args);
+  try {
+    line.parse(args);
+  } catch (const CLI::Success&) {
+    return 0;  // help (CallForHelp and CallForAllHelp are Success) and the version
+  } catch (const CLI::ParseError& e) {
+    throw Error(e.what());
+  }
   return line.runner()(true);
 }
+
+void describe(CLI::App& app, const std::string& text) { app.footer(text); }
+
+CLI::Option* positional_option(CLI::App& app, const std::string& name, std::string& into, const std::string& help,
+                               bool required) {
+  CLI::Option* o = app.add_option(name, into, help)->type_name("DEMO");
+  if (required) o->required();
+  return o;
+}
+
+void require(CLI::Option* option) { option->required(); }
+
+void accept_any_arguments(CLI::App& app) { app.allow_extras(); }
 
 CLI::Option* text_option(CLI::App& app, const std::string& name, std::string& into, const std::string& help) {
   CLI::Option* o = app.add_option(name, into, help)->type_name("TEXT");

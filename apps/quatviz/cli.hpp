@@ -5,8 +5,6 @@
 // values parse by the project's own rules (finite numbers only; errors name the option, the
 // value and the range), so every command reads them alike.
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
 #include <limits>
 #include <optional>
@@ -14,6 +12,13 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+// CLI11's types, named here only: cli.cpp alone includes CLI11 (a large header library), so the
+// commands compile without it.
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace qv::app {
 
@@ -37,9 +42,19 @@ std::span<const CommandSpec> data_tool_commands();
 // its exit status; 0 after printing help; 2 with a message on stderr for a command line CLI11
 // refuses; 1 for a qv::Error (the message names the command).
 int run_command_line(std::span<const std::string> args, std::span<const CommandSpec> commands);
-// The same without running: throws CLI::ParseError or qv::Error for a command line that would
-// fail, else returns 0 (the argument fuzzer's entry point).
+// The same without running: throws qv::Error for a command line that would fail (CLI11's refusals
+// too, with their messages), else returns 0, as for --help (the argument fuzzer's entry point).
 int parse_command_line(std::span<const std::string> args, std::span<const CommandSpec> commands);
+
+// The command's help text after its options: what it does, its examples.
+void describe(CLI::App& app, const std::string& text);
+// A positional argument (a demo's name), required or not.
+CLI::Option* positional_option(CLI::App& app, const std::string& name, std::string& into, const std::string& help,
+                               bool required);
+// The option must be given.
+void require(CLI::Option* option);
+// Takes any arguments (a command this build lacks, which says so when run).
+void accept_any_arguments(CLI::App& app);
 
 // A text option (a path, a name); `into` holds its default, shown in the help when not empty.
 CLI::Option* text_option(CLI::App& app, const std::string& name, std::string& into, const std::string& help);

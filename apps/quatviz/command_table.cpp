@@ -12,7 +12,7 @@ namespace {
 
 #ifndef QUATVIZ_HAS_RENDERER
 Runner without_renderer(CLI::App& app) {
-  app.allow_extras();
+  accept_any_arguments(app);
   return [](bool) -> int {
     throw Error("this quatviz was built without the renderer (QUATVIZ_BUILD_GL=OFF): rebuild with it for the demos");
   };

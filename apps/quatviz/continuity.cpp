@@ -95,7 +95,7 @@ int continuity(const ContinuityOptions& options) {
 
 Runner declare_continuity(CLI::App& app) {
   auto o = std::make_shared<ContinuityOptions>();
-  app.footer(std::string(kDescription) + "\n\n" + kExample);
+  describe(app, std::string(kDescription) + "\n\n" + kExample);
   integer_option(app, "--keys", o->keys, "how many keys", 4, 100000);
   number_option(app, "--step", o->step, "the rotation from key to key, radians");
   integer_option(app, "--seed", o->seed, "which random walk", 0, 1L << 62);

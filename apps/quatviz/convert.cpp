@@ -191,11 +191,11 @@ int project(const ProjectOptions& o, bool parse_only) {
 
 Runner declare_convert(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
-  app.footer(std::string(kConvertHelp) + "\n\n" + kConvertExample);
-  text_option(app, "--from", o->from, "the input representation (REP)")->required();
-  text_option(app, "--to", o->to, "the output representation (REP)")->required();
-  text_option(app, "--in", o->in, "the input CSV ('-': standard input)")->required();
-  text_option(app, "--out", o->out, "the output CSV ('-': standard output)")->required();
+  describe(app, std::string(kConvertHelp) + "\n\n" + kConvertExample);
+  require(text_option(app, "--from", o->from, "the input representation (REP)"));
+  require(text_option(app, "--to", o->to, "the output representation (REP)"));
+  require(text_option(app, "--in", o->in, "the input CSV ('-': standard input)"));
+  require(text_option(app, "--out", o->out, "the output CSV ('-': standard output)"));
   flag_option(app, "--strict", o->strict, "a quaternion off unit length is an error");
   flag_option(app, "--nearest-rotation", o->nearest_rotation,
               "replace a matrix that is not orthonormal by the nearest rotation");
@@ -205,10 +205,10 @@ Runner declare_convert(CLI::App& app) {
 
 Runner declare_project(CLI::App& app) {
   auto o = std::make_shared<ProjectOptions>();
-  app.footer(std::string(kProjectHelp) + "\n\n" + kProjectExample);
-  text_option(app, "--mode", o->mode, "parallel or polar")->required();
-  text_option(app, "--in", o->in, "the input CSV of quaternions w,x,y,z ('-': standard input)")->required();
-  text_option(app, "--out", o->out, "the output CSV ('-': standard output)")->required();
+  describe(app, std::string(kProjectHelp) + "\n\n" + kProjectExample);
+  require(text_option(app, "--mode", o->mode, "parallel or polar"));
+  require(text_option(app, "--in", o->in, "the input CSV of quaternions w,x,y,z ('-': standard input)"));
+  require(text_option(app, "--out", o->out, "the output CSV ('-': standard output)"));
   flag_option(app, "--strict", o->strict, "a quaternion off unit length is an error");
   integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
   return [o](bool parse_only) { return project(*o, parse_only); };

@@ -34,10 +34,10 @@ constexpr const char* kExample = "example: quatviz frames --curve trefoil --fram
 
 struct FramesOptions {
   std::string curve, in, frame, out;
-  long p = 2, q = 3, samples = 0, precision = 17;
+  long p = 2, q = 3, precision = 17;
+  std::optional<long> samples;
   double radius = 1.0, minor_radius = 0.4, pitch = 1.0, turns = 2.0;
   bool close = false;
-  CLI::Option* samples_option = nullptr;  // whether --samples was given
 };
 
 // A bounding box, for the scale-free curvature threshold.
@@ -160,7 +160,7 @@ int frames(const FramesOptions& o, bool parse_only) {
   std::unique_ptr<AnalyticCurve<double>> curve;
   std::size_t count = 0;
   if (!o.curve.empty()) {
-    if (o.samples_option->count() == 0) throw Error("--samples is required with --curve");
+    if (!o.samples) throw Error("--samples is required with --curve");
     // Sizes whose positions and derivatives (up to the third, size × p³ for a knot) stay finite.
     constexpr double kLargestSize = 1e100, kSmallestSize = 1e-100;
     auto size = [&](const char* name, double v) {
@@ -170,7 +170,7 @@ int frames(const FramesOptions& o, bool parse_only) {
     };
     curve = make_curve<double>(o.curve, int(o.p), int(o.q), size("--radius", o.radius),
                                size("--minor-radius", o.minor_radius), size("--pitch", o.pitch), o.turns);
-    count = std::size_t(o.samples);
+    count = std::size_t(*o.samples);
   }
   if (parse_only) return 0;  // the arguments are valid; no file is touched
   FrameOptions<double> options;
@@ -225,7 +225,7 @@ int frames(const FramesOptions& o, bool parse_only) {
 
 Runner declare_frames(CLI::App& app) {
   auto o = std::make_shared<FramesOptions>();
-  app.footer(std::string(kDescription) + "\n\n" + kExample);
+  describe(app, std::string(kDescription) + "\n\n" + kExample);
   text_option(app, "--curve", o->curve, "an analytic curve: circle, helix, torus-knot, trefoil, inflection");
   text_option(app, "--in", o->in, "or a polyline: a CSV of x,y,z ('-': standard input)");
   integer_option(app, "--p", o->p, "torus-knot: times around the torus's axis", 1, 1000);
@@ -234,9 +234,9 @@ Runner declare_frames(CLI::App& app) {
   number_option(app, "--minor-radius", o->minor_radius, "torus-knot: the tube's radius");
   number_option(app, "--pitch", o->pitch, "helix: the rise a turn");
   number_option(app, "--turns", o->turns, "helix: how many turns", -1e6, 1e6);
-  text_option(app, "--frame", o->frame, "frenet, parallel or rmf")->required();
-  o->samples_option = integer_option(app, "--samples", o->samples, "samples along an analytic curve", 2, 1000000000);
-  text_option(app, "--out", o->out, "the frames' CSV ('-': standard output)")->required();
+  require(text_option(app, "--frame", o->frame, "frenet, parallel or rmf"));
+  integer_option(app, "--samples", o->samples, "samples along an analytic curve", 2, 1000000000);
+  require(text_option(app, "--out", o->out, "the frames' CSV ('-': standard output)"));
   flag_option(app, "--close", o->close, "spread a closed curve's holonomy so its transported frame closes");
   integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
   return [o](bool parse_only) { return frames(*o, parse_only); };

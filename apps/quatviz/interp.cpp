@@ -196,18 +196,16 @@ int interp(const InterpOptions& o, bool parse_only) {
 
 Runner declare_interp(CLI::App& app) {
   auto o = std::make_shared<InterpOptions>();
-  app.footer(std::string(kDescription) + "\n\n" + kExample);
-  text_option(app, "--in", o->in, "the keys: a CSV of w,x,y,z ('-': standard input)")->required();
-  text_option(app, "--out", o->out, "the samples' CSV ('-': standard output)")->required();
-  text_option(app, "--scheme", o->scheme,
-              "slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel")
-      ->required();
+  describe(app, std::string(kDescription) + "\n\n" + kExample);
+  require(text_option(app, "--in", o->in, "the keys: a CSV of w,x,y,z ('-': standard input)"));
+  require(text_option(app, "--out", o->out, "the samples' CSV ('-': standard output)"));
+  require(text_option(app, "--scheme", o->scheme,
+              "slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel"));
   text_option(app, "--space", o->space,
               "sphere (Schlag's construction with slerp), euclid (lerp on R^4, normalized), expmap (the "
               "cumulative exponential form), expmap-base (logs relative to the first point)");
   text_option(app, "--ends", o->ends, "open, extrapolate, clamp, closed");
-  integer_option(app, "--samples", o->samples, "how many samples to write", 1, std::numeric_limits<long>::max())
-      ->required();
+  require(integer_option(app, "--samples", o->samples, "how many samples to write", 1, std::numeric_limits<long>::max()));
   flag_option(app, "--keep-signs", o->keep_signs,
               "use the quaternions as given, as points of S^3 (default: unflip consecutive ones so each dot with "
               "its predecessor is >= 0)");

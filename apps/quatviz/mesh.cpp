@@ -95,8 +95,8 @@ int mesh_command(const MeshOptions& o) {
 
 Runner declare_mesh(CLI::App& app) {
   auto o = std::make_shared<MeshOptions>();
-  app.footer(std::string(kDescription) + "\n\n" + kExample);
-  text_option(app, "--out", o->out, "the mesh file: FILE.obj or FILE.ply")->required();
+  describe(app, std::string(kDescription) + "\n\n" + kExample);
+  require(text_option(app, "--out", o->out, "the mesh file: FILE.obj or FILE.ply"));
   text_option(app, "--shape", o->shape, "tube, ribbon, frames or joint");
   text_option(app, "--curve", o->curve, "circle, helix, torus-knot, trefoil, inflection");
   integer_option(app, "--p", o->p, "torus-knot: times around the torus's axis", 1, 1000);

@@ -369,8 +369,8 @@ int demos_command(const std::string& name) {
 
 Runner declare_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  app.footer(std::string(kRenderHelp) + "\n\n" + kRenderExamples);
-  app.add_option("demo", o->demo, "the demo ('quatviz demos' lists them)")->required()->type_name("DEMO");
+  describe(app, std::string(kRenderHelp) + "\n\n" + kRenderExamples);
+  positional_option(app, "demo", o->demo, "the demo ('quatviz demos' lists them)", true);
   repeated_option(app, "--set", o->sets, "NAME=VALUE: a parameter of the demo (repeatable; 'quatviz demos DEMO' lists them)");
   text_option(app, "--keys", o->keys,
               "keyframes for a demo that takes them: a CSV of t,w,x,y,z, as 'quatviz interp' reads and the viewer saves");
@@ -380,14 +380,14 @@ Runner declare_render(CLI::App& app) {
   integer_option(app, "--frames", o->frames,
                  "an animation of N frames over the demo's loop (or N/fps seconds if it does not loop)", 1, 100000);
   number_option(app, "--fps", o->fps, "the animation's frames a second", 0, 240);
-  text_option(app, "--out", o->out, "FILE.png, or FILE.mp4 (FILE.png: a numbered sequence) with --frames")->required();
+  require(text_option(app, "--out", o->out, "FILE.png, or FILE.mp4 (FILE.png: a numbered sequence) with --frames"));
   return [o](bool parse_only) { return render_command(*o, parse_only); };
 }
 
 Runner declare_gallery(CLI::App& app) {
   auto o = std::make_shared<GalleryOptions>();
-  app.footer(std::string(kGalleryHelp) + "\n\n" + kGalleryExample);
-  text_option(app, "--out", o->out, "the folder to write (made if missing)")->required();
+  describe(app, std::string(kGalleryHelp) + "\n\n" + kGalleryExample);
+  require(text_option(app, "--out", o->out, "the folder to write (made if missing)"));
   text_option(app, "--size", o->size, "the images' size in pixels, WxH");
   integer_option(app, "--samples", o->samples, "MSAA samples", 1, 16);
   text_option(app, "--only", o->only, "NAME,NAME...: just these demos");
@@ -396,8 +396,8 @@ Runner declare_gallery(CLI::App& app) {
 
 Runner declare_demos(CLI::App& app) {
   auto name = std::make_shared<std::string>();
-  app.footer(kDemosHelp);
-  app.add_option("demo", *name, "one demo whose parameters to list")->type_name("DEMO");
+  describe(app, kDemosHelp);
+  positional_option(app, "demo", *name, "one demo whose parameters to list", false);
   return [name](bool parse_only) { return parse_only ? 0 : demos_command(*name); };
 }
 

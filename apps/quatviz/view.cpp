@@ -466,8 +466,8 @@ int view(const ViewOptions& o, bool parse_only) {
 
 Runner declare_view(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
-  app.footer(std::string(kHelp) + "\n\n" + kExamples);
-  app.add_option("demo", o->demo, "the demo (default s3-projection; 'quatviz demos' lists them)")->type_name("DEMO");
+  describe(app, std::string(kHelp) + "\n\n" + kExamples);
+  positional_option(app, "demo", o->demo, "the demo (default s3-projection; 'quatviz demos' lists them)", false);
   repeated_option(app, "--set", o->sets, "NAME=VALUE: a parameter of the demo (repeatable)");
   text_option(app, "--keys", o->keys, "keyframes for a demo that takes them: a CSV of t,w,x,y,z");
   number_option(app, "--time", o->time, "seconds into the demo's animation", 0);

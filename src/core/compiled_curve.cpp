@@ -61,29 +61,41 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
   // Shorter runs would leave most of a vector's lanes idle.
   constexpr std::size_t kMinRun = 8;
   std::uint64_t fallback[kernels::kCubicChunk / 64];
-  // Segment k's kernel over m parameters xk into outk — its fitted polynomials where it has
-  // them (float curves), else its fused kernel: whether it marked samples (and wrote the marks).
-  auto segment_kernel = [&](std::size_t k, const T* xk, T* outk, std::size_t m) {
+  // Samples go by bins: the fitted pieces of a float track's segments (several to a segment
+  // where its arc needs them), else the segments. Bin b's kernel over m parameters xk into outk
+  // — its fitted polynomials where it has them, else its segment's fused kernel: whether it
+  // marked samples (and wrote the marks).
+  auto fitted = [&](std::size_t bin) { return !pieces.empty() && pieces[bin].degree != 0; };
+  auto bin_kernel = [&](std::size_t bin, const T* xk, T* outk, std::size_t m) {
     if constexpr (std::is_same_v<T, float>) {
-      if (fitted_degree(k) != 0) return kernels::sample_poly_segment(fitted_segments[k], xk, outk, m, fallback);
+      if (fitted(bin)) return kernels::sample_poly_segment(pieces[bin], xk, outk, m, fallback);
     }
+    const std::size_t k = segment_of_bin(bin);
     return sphere_fused ? kernels::sample_cubic_segment(cubic_segments[k], xk, outk, m, mode, fallback)
                         : kernels::sample_exp_segment(exp_segments[k], xk, outk, m, fallback);
   };
-  // Segment k's kernel over n parameters xk into outk; the samples it marks are evaluated
+  // Bin b's kernel over n parameters xk into outk; the samples it marks are evaluated
   // directly (at xk[i], written to outk[i]).
-  auto run_fused = [&](std::size_t k, const T* xk, Quat<T>* outk, std::size_t n) {
+  auto run_fused = [&](std::size_t bin, const T* xk, Quat<T>* outk, std::size_t n) {
     for (std::size_t s = 0; s < n; s += kernels::kCubicChunk) {
       const std::size_t m = std::min(kernels::kCubicChunk, n - s);
-      if (!segment_kernel(k, xk + s, &outk[s].w, m)) continue;
+      if (!bin_kernel(bin, xk + s, &outk[s].w, m)) continue;
       for (std::size_t w = 0; w < (m + 63) / 64; ++w)
         for (std::uint64_t bits = fallback[w]; bits != 0; bits &= bits - 1) {
           const std::size_t at = s + w * 64 + std::size_t(__builtin_ctzll(bits));
-          outk[at] = curve(xk[at]);
+          outk[at] = marked_value(segment_of_bin(bin), xk[at]);
         }
     }
   };
-  auto fusable = [&](std::size_t k) { return sphere_fused ? cubic_segments[k].usable : exp_segments[k].usable; };
+  auto fusable = [&](std::size_t bin) {
+    if (fitted(bin)) return true;
+    const std::size_t k = segment_of_bin(bin);
+    return sphere_fused ? cubic_segments[k].usable : exp_segments[k].usable;
+  };
+  // The parameters a run in bin b takes (open past a clamped end of the domain).
+  auto bin_bounds = [&](std::size_t bin) {
+    return pieces.empty() ? run_bounds(bin) : std::pair<T, T>{pieces[bin].run_lo, pieces[bin].run_hi};
+  };
   // Samples in no order (look-ups at arbitrary times) are collected, grouped by segment with a
   // counting sort, so that each segment's share runs through its fused kernel like a sorted
   // run, and put back; in blocks, with the caller's scratch (kept from call to call: allocating it
@@ -92,7 +104,7 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
   if (!scratch.buffers_) scratch.buffers_ = std::make_unique<Buffers>();
   Buffers& sc = *scratch.buffers_;
   sc.index.clear(), sc.segment.clear();
-  const std::size_t segments = sphere_fused ? cubic_segments.size() : exp_segments.size();
+  const std::size_t segments = bin_count();
   auto flush_scattered = [&] {
     const std::size_t m = sc.index.size();
     if (m == 0) return;
@@ -121,7 +133,7 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
     }
     sc.index.clear(), sc.segment.clear();
   };
-  // Sample i, in segment k, waits for the grouping.
+  // Sample i, in bin k, waits for the grouping.
   auto collect = [&](std::size_t i, std::size_t k) {
     sc.index.push_back(i), sc.segment.push_back(k);
     if (sc.index.size() == kScatterBlock) flush_scattered();
@@ -135,19 +147,22 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
   for (std::size_t i = 0; i < n;) {
     if (short_runs == kShortRunsToScatter) {
       Access::with_spline(curve, [&](const auto& spline) {
-        for (; i < n; ++i) collect(i, spline.locate(clamped(xs[i])).segment);
+        for (; i < n; ++i) {
+          const T x = clamped(xs[i]);
+          collect(i, bin_of(spline.locate(x).segment, x));
+        }
       });
       break;
     }
     const T first = clamped(xs[i]);
-    const std::size_t k = Access::with_spline(curve, [first](const auto& s) { return s.locate(first).segment; });
+    const std::size_t k = bin_of(Access::with_spline(curve, [first](const auto& s) { return s.locate(first).segment; }), first);
     if constexpr (std::is_same_v<T, float>) {
-      // Fitted segments take sorted runs in one sweep, segment after segment, without coming
-      // back here for each (the look-up, the scan's call and the kernel's dispatch had been a
-      // fifth of a sorted batch's time).
-      if (fitted_degree(k) != 0) {
+      // Fitted pieces take sorted runs in one sweep, piece after piece, without coming back here
+      // for each (the look-up, the scan's call and the kernel's dispatch had been a fifth of a
+      // sorted batch's time).
+      if (fitted(k)) {
         std::size_t at = k;
-        const std::size_t done = kernels::sample_poly_sweep(fitted_segments, at, xs.data() + i, &out[i].w, n - i, kMinRun);
+        const std::size_t done = kernels::sample_poly_sweep(pieces, at, xs.data() + i, &out[i].w, n - i, kMinRun);
         if (done > 0) {
           i += done, short_runs = 0;
           continue;
@@ -157,7 +172,7 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
     // The run's end, with the clamp folded into the bounds (run_bounds), on the widest vectors
     // (one sample at a time, this scan took more time than the expmap kernels it feeds) once the
     // next sample is in (samples in no order rarely are: their runs of one cost no call).
-    const auto [lo, hi] = run_bounds(k);
+    const auto [lo, hi] = bin_bounds(k);
     std::size_t j = i + 1;
     if (j < n && xs[j] >= lo && xs[j] <= hi) j += 1 + kernels::run_length_within(xs.data() + j + 1, n - j - 1, lo, hi);
     short_runs = j - i < kMinRun ? short_runs + 1 : 0;
@@ -220,10 +235,54 @@ void CompiledCurve<T>::Track::sample_pyramid_batches(std::span<const T> xs, std:
     slerp(cspan_of(l2[0], m), cspan_of(l2[1], m), cspan_of(f[5], m), span_of(result, m), path, mode);
     for (std::size_t i = 0; i < m; ++i) {
       const std::size_t at = indices[start + i];
-      // Segments whose level-1 nodes extrapolate beyond one step (extreme knots) are done directly.
-      out[at] = built[seg[i]].usable ? result[i] : curve(xs[at]);
+      // Segments whose level-1 nodes extrapolate beyond one step (extreme knots) are done directly:
+      // float tracks by the construction in double.
+      if (built[seg[i]].usable) {
+        out[at] = result[i];
+      } else {
+        out[at] = marked_value(built_index[seg[i]], xs[at]);
+      }
     }
   }
+}
+
+template <class T>
+template <class X>
+bool CompiledCurve<T>::Track::fused_from_segment_start(std::size_t k, const X& x_at, std::size_t i0, std::size_t i1,
+                                                       std::span<Quat<T>> out) const {
+  const bool cubic = !cubic_segments.empty();
+  if (cubic ? !cubic_segments[k].usable : exp_segments.empty() || !exp_segments[k].usable) return false;
+  // The constants with x measured from the segment's start, the clamp moved with it.
+  auto shifted = [](auto c) {
+    const double from = double(c.x_begin);
+    c.x_lo = T(double(c.x_lo) - from), c.x_hi = T(double(c.x_hi) - from);
+    c.x_begin = T(0);
+    return std::pair{c, from};
+  };
+  constexpr std::size_t kBlock = 512;
+  T xs[kBlock];
+  std::uint64_t fallback[kBlock / 64];
+  auto run = [&](const auto& shift) {
+    const auto& [c, from] = shift;
+    for (std::size_t s = i0; s < i1; s += kBlock) {
+      const std::size_t m = std::min(kBlock, i1 - s);
+      for (std::size_t j = 0; j < m; ++j) xs[j] = T(x_at(s + j) - from);
+      bool marked;
+      if constexpr (std::is_same_v<std::decay_t<decltype(c)>, kernels::CubicSegmentConstants<T>>)
+        marked = kernels::sample_cubic_segment(c, xs, &out[s].w, m, options.mode, fallback);
+      else
+        marked = kernels::sample_exp_segment(c, xs, &out[s].w, m, fallback);
+      if (!marked) continue;
+      for (std::size_t w = 0; w < (m + 63) / 64; ++w)
+        for (std::uint64_t bits = fallback[w]; bits != 0; bits &= bits - 1) {
+          const std::size_t at = s + w * 64 + std::size_t(__builtin_ctzll(bits));
+          out[at] = cubic ? construction_value(k, x_at(at)) : curve(T(x_at(at)));
+        }
+    }
+  };
+  if (cubic) run(shifted(cubic_segments[k]));
+  else run(shifted(exp_segments[k]));
+  return true;
 }
 
 template <class T>
@@ -253,7 +312,7 @@ void CompiledCurve<T>::Track::sample_uniform(T begin, T end, std::span<Quat<T>> 
   if constexpr (!std::is_same_v<T, float>) {
     through_parameters(0, n);
   } else {
-    if (fitted_segments.empty() || h == 0.0) return through_parameters(0, n);
+    if (pieces.empty() || h == 0.0) return through_parameters(0, n);
     // The samples in the domain, first … last − 1, by arithmetic (x_i is monotonic): where the
     // rounding of an index could go either way, the sample is within about 1e-12 of the
     // domain's end, where either side gives the same value.
@@ -265,17 +324,26 @@ void CompiledCurve<T>::Track::sample_uniform(T begin, T end, std::span<Quat<T>> 
     through_parameters(last, n);
     if (first == last) return;
     const double x_first = a + h * double(first);
-    std::size_t k = Access::with_spline(curve, [&](const auto& s) { return s.locate(T(x_first)).segment; });
+    const T x_round = T(x_first);
+    std::size_t k = bin_of(Access::with_spline(curve, [&](const auto& s) { return s.locate(x_round).segment; }), x_round);
     // The float look-up can land in the neighbour of a sample next to a joint.
-    const auto [x0, x1] = curve.segment_span(k);
-    if (x_first > double(x1) && k + 1 < fitted_segments.size()) ++k;
-    if (x_first < double(x0) && k > 0) --k;
+    if (x_first > double(pieces[k].run_hi) && k + 1 < pieces.size()) ++k;
+    if (x_first < double(pieces[k].run_lo) && k > 0) --k;
     for (std::size_t i = first; i < last;) {
-      i = kernels::sample_poly_uniform_sweep(fitted_segments, k, a, h, i, last, &out[0].w);
+      i = kernels::sample_poly_uniform_sweep(pieces, k, a, h, i, last, &out[0].w);
       if (i == last) break;
-      // Segment k has no fit: its samples by their parameters.
-      const std::size_t j = kernels::uniform_run_end(fitted_segments, k, a, h, i, last);
-      through_parameters(i, j);
+      // Piece k has no fit: its samples through its segment's fused kernel at their parameters
+      // measured from the segment's start (x_i − x_begin in double, then rounded: a float x_i
+      // late on a long curve would carry its rounding into the curve), else by their parameters.
+      const std::size_t j = kernels::uniform_run_end(pieces, k, a, h, i, last);
+      const std::size_t segment = segment_of_bin(k);
+      if (!fused_from_segment_start(segment, x_at, i, j, out)) {
+        if (!cubic_segments.empty()) {
+          for (std::size_t m = i; m < j; ++m) out[m] = construction_value(segment, x_at(m));
+        } else {
+          through_parameters(i, j);
+        }
+      }
       i = j;
       if (i < last) k = h > 0 ? k + 1 : k - 1;
     }
@@ -411,6 +479,11 @@ SegmentPath CompiledCurve<T>::segment_path(std::size_t k) const noexcept {
 template <class T>
 int CompiledCurve<T>::fitted_degree(std::size_t k) const noexcept {
   return track_->fitted_degree(k);
+}
+
+template <class T>
+std::size_t CompiledCurve<T>::fitted_pieces(std::size_t k) const noexcept {
+  return track_->fitted_degree(k) != 0 ? track_->pieces_of(k) : 0;
 }
 
 template class CurveSampleScratch<float>;

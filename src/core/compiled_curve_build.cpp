@@ -208,15 +208,12 @@ kernels::ExpSegmentConstants<T> CompiledCurve<T>::Track::exp_segment_constants(s
 }
 
 template <class T>
-kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::poly_segment_constants(std::size_t k, T x_lo, T x_hi) const {
-  // Every segment's run bounds, fitted or not: the evenly spaced sweep finds each segment's
-  // samples from them, a segment with no fit included.
-  kernels::PolySegmentConstants<T> unfitted;
-  std::tie(unfitted.run_lo, unfitted.run_hi) = run_bounds(k);
-  kernels::PolySegmentConstants<T> c = unfitted;
+kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::fit_piece(std::size_t k, T x0, T x1, T x_lo, T x_hi) const {
+  kernels::PolySegmentConstants<T> c;
   const bool sphere_fused = !cubic_segments.empty();
-  if (sphere_fused ? !cubic_segments[k].usable : !exp_segments[k].usable) return c;
-  const auto [x0, x1] = curve.segment_span(k);
+  // The sphere space's pyramids have a reference whether their fused kernel takes every
+  // parameter or not (the construction in double, below); the exponential-map spaces need theirs.
+  if (!sphere_fused && !exp_segments[k].usable) return c;
   if (!(x1 > x0)) return c;
   const T scale = T(2) / (x1 - x0);
   if (!std::isfinite(scale)) return c;
@@ -252,18 +249,23 @@ kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::poly_segment_constants
   }
   std::array<double, 4 * (kNodes + kChecks)> ref{};
   std::uint64_t marks[1] = {0};
-  auto reference = [&] {
-    if (sphere_fused)
-      kernels::sample_cubic_segment(widened(cubic_segments[k]), xr.data(), ref.data(), xr.size(), SlerpMode::kExact, marks);
-    else
-      kernels::sample_exp_segment(widened(exp_segments[k]), xr.data(), ref.data(), xr.size(), marks);
-  };
-  reference();
+  if (sphere_fused && cubic_segments[k].usable)
+    kernels::sample_cubic_segment(widened(cubic_segments[k]), xr.data(), ref.data(), xr.size(), SlerpMode::kExact, marks);
+  else if (sphere_fused)
+    marks[0] = ~std::uint64_t(0);
+  else
+    kernels::sample_exp_segment(widened(exp_segments[k]), xr.data(), ref.data(), xr.size(), marks);
   // A node parameter may round outside [0, 1] at the segment's very ends (timed knots), where
   // the double kernel marks the sample: those two checks are left out (the truncation estimate
-  // below covers the ends); a mark anywhere else refuses the fit.
+  // below covers the ends). A sphere-space pyramid the fused kernel does not take everywhere (a
+  // node's arc over a quarter turn: large steps between keys) takes its reference from the
+  // construction itself in double; elsewhere a mark refuses the fit.
   const std::uint64_t ends = std::uint64_t(1) << kNodes | std::uint64_t(1) << (kNodes + kChecks - 1);
-  if ((marks[0] & ~ends) != 0) return c;
+  if ((marks[0] & ~ends) != 0) {
+    if (!sphere_fused) return c;
+    construction_in_double(k, xr, ref);
+    marks[0] = 0;
+  }
   for (std::size_t i = 0; i < ref.size(); ++i)
     if (!(marks[0] >> (i / 4) & 1u) && !std::isfinite(ref[i])) return c;
   // Chebyshev coefficients of each component through the nodes.
@@ -299,9 +301,9 @@ kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::poly_segment_constants
     std::uint64_t outside[1] = {0};
     if constexpr (std::is_same_v<T, float>) {
       // (No check point lies outside the segment; a mark would be a NaN from the fit itself.)
-      if (kernels::sample_poly_segment(c, xc.data(), fitted.data(), kChecks, outside)) return unfitted;
+      if (kernels::sample_poly_segment(c, xc.data(), fitted.data(), kChecks, outside)) return kernels::PolySegmentConstants<T>{};
     } else {
-      return unfitted;  // float curves only (the constructor's choice)
+      return kernels::PolySegmentConstants<T>{};  // float curves only (the constructor's choice)
     }
     bool good = true;
     for (int n = 0; n < kChecks && good; ++n) {
@@ -317,7 +319,73 @@ kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::poly_segment_constants
     c.x_lo = x_lo, c.x_hi = x_hi;
     return c;
   }
-  return unfitted;
+  return kernels::PolySegmentConstants<T>{};
+}
+
+template <class T>
+template <std::size_t N>
+void CompiledCurve<T>::Track::construction_in_double(std::size_t k, const std::array<double, N>& xs,
+                                                     std::array<double, 4 * N>& out) const {
+  const auto& spline = *sphere();
+  const auto& segment = spline.segment(k);
+  const Pyramid<double> pyramid = segment.pyramid.template cast<double>();
+  std::vector<Quat<double>> points;
+  for (const Quat<T>& p : spline.segment_points(k)) points.push_back(quat_cast<double>(p));
+  const Slerp<Quat<double>> interpolator{spline.interpolator().path};
+  for (std::size_t i = 0; i < N; ++i) {
+    const double s = double(segment.s_begin) + (xs[i] - double(segment.x_begin)) * double(segment.s_per_x);
+    const Quat<double> q = evaluate_pyramid(pyramid, std::span<const Quat<double>>(points), s, interpolator);
+    out[4 * i] = q.w, out[4 * i + 1] = q.x, out[4 * i + 2] = q.y, out[4 * i + 3] = q.z;
+  }
+}
+
+template <class T>
+Quat<T> CompiledCurve<T>::Track::construction_value(std::size_t k, double x) const {
+  const auto& spline = *sphere();
+  const auto& segment = spline.segment(k);
+  const auto keys = spline.segment_points(k);
+  std::array<Quat<double>, 4> points;
+  if (keys.size() > points.size()) return curve(T(x));
+  for (std::size_t i = 0; i < keys.size(); ++i) points[i] = quat_cast<double>(keys[i]);
+  const double s = double(segment.s_begin) + (x - double(segment.x_begin)) * double(segment.s_per_x);
+  return quat_cast<T>(evaluate_pyramid(segment.pyramid.template cast<double>(),
+                                       std::span<const Quat<double>>(points.data(), keys.size()), s,
+                                       Slerp<Quat<double>>{spline.interpolator().path}));
+}
+
+template <class T>
+void CompiledCurve<T>::Track::fit_segment(std::size_t k, T x_lo, T x_hi) {
+  const auto [x0, x1] = curve.segment_span(k);
+  const auto [run_lo, run_hi] = run_bounds(k);
+  // Pieces of equal length in x, as few as fit: 1, 2, 4, … kMaxPieces (a segment between keys
+  // 90°–180° apart needs more than degree 11 over its whole span, and a fraction of it far less).
+  std::vector<kernels::PolySegmentConstants<T>> fits;
+  for (std::size_t count = 1; count <= kMaxPieces; count *= 2) {
+    fits.clear();
+    for (std::size_t j = 0; j < count; ++j) {
+      const T p0 = j == 0 ? x0 : T(double(x0) + (double(x1) - double(x0)) * double(j) / double(count));
+      const T p1 = j + 1 == count ? x1 : T(double(x0) + (double(x1) - double(x0)) * double(j + 1) / double(count));
+      kernels::PolySegmentConstants<T> c = fit_piece(k, p0, p1, x_lo, x_hi);
+      if (c.degree == 0) break;
+      c.run_lo = j == 0 ? run_lo : p0;
+      c.run_hi = j + 1 == count ? run_hi : p1;
+      fits.push_back(c);
+    }
+    if (fits.size() == count) break;
+    fits.clear();
+  }
+  if (fits.empty()) {
+    // No fit: one piece with the segment's run bounds, which the evenly spaced sweep finds its
+    // samples from.
+    kernels::PolySegmentConstants<T> unfitted;
+    unfitted.run_lo = run_lo, unfitted.run_hi = run_hi;
+    fits.push_back(unfitted);
+  }
+  for (const auto& f : fits) {
+    pieces.push_back(f);
+    piece_segment.push_back(std::uint32_t(k));
+  }
+  piece_first.push_back(std::uint32_t(pieces.size()));
 }
 
 template <class T>
@@ -347,8 +415,10 @@ CompiledCurve<T>::Track::Track(QuatCurve<T> compiled, const CompileOptions& comp
   }
   if (std::is_same_v<T, float> && options.fit_polynomials && (!cubic_segments.empty() || !exp_segments.empty())) {
     const std::size_t segments = curve.segment_count();
-    fitted_segments.reserve(segments);
-    for (std::size_t k = 0; k < segments; ++k) fitted_segments.push_back(poly_segment_constants(k, x_lo, x_hi));
+    pieces.reserve(segments);
+    piece_first.reserve(segments + 1);
+    piece_first.push_back(0);
+    for (std::size_t k = 0; k < segments; ++k) fit_segment(k, x_lo, x_hi);
   }
 }
 
@@ -425,8 +495,9 @@ typename CompiledCurve<T>::Track::BatchedSegment CompiledCurve<T>::Track::batche
 #define QV_INSTANTIATE_TRACK_BUILD(T)                                                                            \
   template CompiledCurve<T>::Track::Track(QuatCurve<T>, const CompileOptions&);                                 \
   template kernels::ExpSegmentConstants<T> CompiledCurve<T>::Track::exp_segment_constants(std::size_t, T, T) const; \
-  template kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::poly_segment_constants(std::size_t, T, T)      \
-      const;                                                                                                    \
+  template kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::fit_piece(std::size_t, T, T, T, T) const;      \
+  template void CompiledCurve<T>::Track::fit_segment(std::size_t, T, T);                                        \
+  template Quat<T> CompiledCurve<T>::Track::construction_value(std::size_t, double) const;                      \
   template std::pair<T, T> CompiledCurve<T>::Track::run_bounds(std::size_t) const noexcept;                     \
   template SegmentPath CompiledCurve<T>::Track::segment_path(std::size_t) const noexcept;                       \
   template typename CompiledCurve<T>::Track::BatchedSegment CompiledCurve<T>::Track::batched_segment(std::size_t) \

@@ -166,10 +166,10 @@ TEST(CompiledCurve, BatchedSamplingOfAFloatTrackLateInTime) {
 
 // Float curves fit every segment of smooth keys (a rotation of 0.6 rad from key to key) with
 // polynomials of degree 3 … 11 in every space with a fused kernel, for every cubic family,
-// uniform and timed, and the optimizing spline open and closed; none with the fits off, in
-// euclid (no fused kernel) or in double;
-// keys 1.5 rad apart leave segments no fit reaches, whose samples keep their fused kernel — and
-// every way, the compiled track stays within 1e-6 rad of evaluate(), at the segments' ends too.
+// uniform and timed, and the optimizing spline open and closed, each over one piece; none with
+// the fits off, in euclid (no fused kernel) or in double. Keys 1.5 rad apart: every sphere-space
+// segment fitted, some over several pieces — and every way, the compiled track stays within
+// 1e-6 rad of evaluate(), at the segments' and pieces' ends too.
 TEST(CompiledCurve, FloatCurvesFitTheirSegmentsWithPolynomials) {
   std::vector<float> times;
   for (int i = 0; i < 13; ++i) times.push_back(3.0f + 0.6f * float(i) + 0.1f * float(i % 3));
@@ -187,8 +187,8 @@ TEST(CompiledCurve, FloatCurvesFitTheirSegmentsWithPolynomials) {
     for (int i = 0; i <= 2000; ++i)
       xs.push_back(curve.domain_begin() + (curve.domain_end() - curve.domain_begin()) * float(i) / 2000.0f);
     for (std::size_t k = 0; k < curve.segment_count(); ++k) {
-      xs.push_back(curve.segment_span(k).first);
-      xs.push_back(curve.segment_span(k).second);
+      const auto [x0, x1] = curve.segment_span(k);
+      for (int j = 0; j <= 8; ++j) xs.push_back(j == 8 ? x1 : x0 + (x1 - x0) * float(j) / 8.0f);
     }
     return xs;
   };
@@ -204,11 +204,18 @@ TEST(CompiledCurve, FloatCurvesFitTheirSegmentsWithPolynomials) {
           const QuatCurve<float> curve(keys, o, timed ? std::span<const float>(times) : std::span<const float>());
           const CompiledCurve<float> track(curve);
           for (int d : degrees(track)) {
-            if (step < 1) {
+            if (step < 1 || space == CurveSpace::kSphere) {
               EXPECT_GE(d, 3);
             }
             EXPECT_LE(d, 11);  // the largest degree compiled_curve.hpp documents
-            unfitted += d == 0;
+          }
+          for (std::size_t k = 0; k < curve.segment_count(); ++k) {
+            const std::size_t p = track.fitted_pieces(k);
+            EXPECT_TRUE(p == 0 || p == 1 || p == 2 || p == 4 || p == 8 || p == 16 || p == 32) << p;
+            if (step < 1) {
+              EXPECT_EQ(p, 1u) << "segment " << k;
+            }
+            unfitted += p > 1;  // segments that needed pieces
           }
           test::for_each_batch_isa([&] { EXPECT_LE(batched_error(track, samples(curve)), 1e-6); });
           const CompiledCurve<float> plain(curve, fitting(false));
@@ -216,7 +223,7 @@ TEST(CompiledCurve, FloatCurvesFitTheirSegmentsWithPolynomials) {
           for (std::size_t k = 0; k < curve.segment_count(); ++k) EXPECT_NE(plain.segment_path(k), SegmentPath::kFitted);
         }
     if (step > 1) {
-      EXPECT_GT(unfitted, 0u) << "keys 1.5 rad apart should leave segments no fit reaches";
+      EXPECT_GT(unfitted, 0u) << "keys 1.5 rad apart should need pieces somewhere";
     }
   }
   const std::vector<Quatf> keys = walk_float(13, 0.6, 181);
@@ -730,6 +737,97 @@ TEST(CompiledCurve, EvenlySpacedSamplesWithDerivativesAreEvaluates) {
   }
   EXPECT_THROW(etrack.sample_uniform(0.0, 1.0, eout, 3), Error);
   EXPECT_THROW(etrack.sample_uniform(0.0, std::numeric_limits<double>::infinity(), eout, 1), Error);
+}
+
+// The key sets users have — a smooth walk, large steps (0.8–2.0 rad of rotation from key to
+// key: 46°–115°) and independent random keys — compile with every sphere-space segment fitted
+// (pieces where needed), and sample within 1e-6 rad of the construction in double on the same
+// keys: sorted and shuffled parameters at those parameters, evenly spaced samples at the exact
+// x_i (no allowance for rounding x_i to float), on every instruction set; Catmull-Rom, B-spline
+// and Kochanek–Bartels, uniform and timed (the errors below are in units of the bound).
+TEST(CompiledCurve, LargeStepsAndRandomKeysAreFittedAndAccurate) {
+  std::mt19937_64 rng(211);
+  std::normal_distribution<double> g;
+  auto keys_of = [&](int kind) {
+    std::vector<Quatd> q{normalized(Quatd{g(rng), g(rng), g(rng), g(rng)})};
+    std::uniform_real_distribution<double> step(kind == 0 ? 0.2 : 0.8, kind == 0 ? 0.8 : 2.0);
+    while (q.size() < 40) {
+      if (kind == 2) q.push_back(normalized(Quatd{g(rng), g(rng), g(rng), g(rng)}));
+      else q.push_back(q.back() * test::rotation_about(test::random_unit_vec3<double>(rng), step(rng)));
+    }
+    return q;
+  };
+  std::vector<double> times;
+  for (int i = 0; i < 40; ++i) times.push_back(2.0 + 0.5 * i + 0.2 * (i % 3));
+  const std::vector<float> ftimes(times.begin(), times.end());
+  const std::vector<double> dtimes(ftimes.begin(), ftimes.end());
+  for (int kind : {0, 1, 2})
+    for (SplineScheme scheme : {SplineScheme::kCatmullRom, SplineScheme::kBSpline, SplineScheme::kKochanekBartels})
+      for (bool timed : {false, true}) {
+        SCOPED_TRACE(std::string(kind == 0 ? "walk" : kind == 1 ? "large steps" : "random keys") + " " +
+                     std::string(to_string(scheme)) + (timed ? " timed" : ""));
+        const std::vector<Quatd> dkeys = keys_of(kind);
+        std::vector<Quatf> fkeys;
+        for (const Quatd& q : dkeys) fkeys.push_back(quat_cast<float>(q));
+        QuatCurveOptions<float> of;
+        of.spline.scheme = scheme;
+        const CompiledCurve<float> track{QuatCurve<float>(fkeys, of, timed ? std::span<const float>(ftimes) : std::span<const float>())};
+        const QuatCurve<float>& curve = track.curve();
+        // The float curve's own control points (normalized in float), in double: on segments
+        // this ill-conditioned, keys normalized in double instead move the curve by more than
+        // 1e-6 rad themselves.
+        std::vector<Quatf> prepared(curve.control_points().begin(), curve.control_points().end());
+        QuatCurveOptions<double> od = options(scheme, CurveSpace::kSphere);
+        od.keep_signs = true;
+        const QuatCurve<double> exact(widened(prepared), od,
+                                      timed ? std::span<const double>(dtimes) : std::span<const double>());
+        // Against the construction in double at the same (float) parameters: float evaluate()
+        // itself drifts from it by up to 1e-6 rad and more on keys this far apart.
+        // Timed Catmull-Rom on keys this far apart has segments whose float knots alone move them
+        // by more than 1e-6 rad; there the track may be no further from the double curve than the
+        // float curve's own evaluate() is (twice that).
+        const bool ill_conditioned = timed && scheme == SplineScheme::kCatmullRom && kind > 0;
+        auto excess = [&](const Quatf& got, double x) {
+          const Quatd truth = exact(x);
+          double allowed = 1e-6;
+          if (ill_conditioned) allowed = std::max(allowed, 2 * rotation_angle(quat_cast<double>(curve(float(x))), truth));
+          return rotation_angle(quat_cast<double>(got), truth) / allowed;
+        };
+        auto error_at = [&](const std::vector<float>& at) {
+          std::vector<Quatf> got(at.size());
+          track.sample(at, got);
+          double worst = 0;
+          for (std::size_t i = 0; i < at.size(); ++i) worst = std::max(worst, excess(got[i], double(at[i])));
+          return worst;
+        };
+        // Every segment fitted; timed Catmull-Rom with uneven knots extrapolates its level-1 arcs
+        // over several key intervals, and keys this far apart leave a few segments no 32 pieces
+        // fit (they are evaluated, in double).
+        std::size_t fitted = 0;
+        for (std::size_t k = 0; k < curve.segment_count(); ++k) fitted += track.segment_path(k) == SegmentPath::kFitted;
+        if (timed && scheme == SplineScheme::kCatmullRom && kind > 0) {
+          EXPECT_GE(double(fitted), 0.8 * double(curve.segment_count()));
+        } else {
+          EXPECT_EQ(fitted, curve.segment_count());
+        }
+        const double a = exact.domain_begin(), b = exact.domain_end();
+        std::vector<float> xs;
+        for (int i = 0; i <= 3000; ++i) xs.push_back(float(a + (b - a) * i / 3000.0));
+        std::vector<float> shuffled = xs;
+        std::shuffle(shuffled.begin(), shuffled.end(), rng);
+        test::for_each_batch_isa([&] {
+          EXPECT_LE(error_at(xs), 1.0);
+          EXPECT_LE(error_at(shuffled), 1.0);
+          std::vector<Quatf> even(2501);
+          track.sample_uniform(float(a), float(b), even);
+          double worst = 0;
+          for (std::size_t i = 0; i < even.size(); ++i) {
+            const double x = i + 1 == even.size() ? double(float(b)) : double(float(a)) + (double(float(b)) - double(float(a))) * double(i) / 2500.0;
+            worst = std::max(worst, excess(even[i], x));
+          }
+          EXPECT_LE(worst, 1.0);
+        });
+      }
 }
 
 }  // namespace

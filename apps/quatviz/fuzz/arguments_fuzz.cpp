@@ -1,7 +1,7 @@
 // Fuzzes the command line of the data tools: the input's lines are argv, the first choosing the
 // command (interp, frames, convert, project). The command line is parsed and its options checked
-// together (parse_only), before any file: it must be accepted, or refused with a CLI11 parse error
-// or a qv::Error — nothing else.
+// together (parse_only), before any file: it must be accepted or refused with a qv::Error (the
+// parser's refusals included), nothing else.
 
 #include <cstdint>
 #include <string>
@@ -22,7 +22,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     qv::app::parse_command_line(args, qv::app::data_tool_commands());
-  } catch (const CLI::ParseError&) {
   } catch (const qv::Error&) {
   }
   return 0;

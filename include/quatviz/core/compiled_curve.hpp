@@ -10,8 +10,9 @@
 /// Each segment takes one of these paths (segment_path):
 ///  - kFitted (float tracks with fit_polynomials): four polynomials in the segment's parameter,
 ///    degree 3 to 11, the lowest within 2.5e-7 of the construction on R^4 (Chebyshev interpolation
-///    of the construction in double, checked at 33 points in the kernel's own float arithmetic);
-///    a sample is 4·degree fused multiply-adds;
+///    of the construction in double, checked at 33 points in the kernel's own float arithmetic),
+///    over the whole segment or, where its arc needs more (keys 90°–180° apart), over 2, 4, … 32
+///    equal pieces of it; a sample is 4·degree fused multiply-adds;
 ///  - kFused: the construction's own fused kernel, a vector of samples in registers through the
 ///    whole construction — the sphere space's cubic pyramids of slerps (Bezier, Catmull-Rom,
 ///    B-spline, Kochanek–Bartels, any knots, uniform or timed), the expmap space's cumulative form
@@ -120,8 +121,10 @@ class CompiledCurve {
 
   /// The path segment k's samples take (kEvaluate for k past the last segment).
   SegmentPath segment_path(std::size_t k) const noexcept;
-  /// The degree of segment k's fitted polynomials, 0 where it has none.
+  /// The degree of segment k's fitted polynomials (the highest over its pieces), 0 where it has none.
   int fitted_degree(std::size_t k) const noexcept;
+  /// How many pieces segment k's fits take (1, 2, 4, … 32), 0 where it has none.
+  std::size_t fitted_pieces(std::size_t k) const noexcept;
 
  private:
   struct Track;
