@@ -12,6 +12,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <limits>
 #include <random>
 #include <vector>
@@ -256,6 +259,137 @@ BENCHMARK(slerp_float_exact_avx2)->Name("slerp/float/quatviz_exact_avx2");
 BENCHMARK(slerp_float_fast_avx2)->Name("slerp/float/quatviz_fast_avx2");
 BENCHMARK(slerp_double_exact_baseline)->Name("slerp/double/quatviz_exact_sse2");
 BENCHMARK(slerp_double_exact_avx2)->Name("slerp/double/quatviz_exact_avx2");
+// The branch-free peer, written the way real-time math libraries write slerp: one quaternion in
+// one 128-bit register, the shortest path by a sign mask, acos by Abramowitz and Stegun's
+// polynomial (4.4.46, 2e-8), the three sines as one 4-lane polynomial (Taylor to y^11 on
+// [0, π/2]), lerp where sin θ is below 1e-6 by a blend: no data-dependent branch.
+inline Quatf branch_free_slerp(const Quatf& p, const Quatf& q, float t) {
+  const __m128 a = _mm_set_ps(p.z, p.y, p.x, p.w), b0 = _mm_set_ps(q.z, q.y, q.x, q.w);
+  __m128 d = _mm_mul_ps(a, b0);
+  d = _mm_add_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(2, 3, 0, 1)));
+  d = _mm_add_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(1, 0, 3, 2)));  // the dot in every lane
+  const __m128 sign = _mm_and_ps(d, _mm_set1_ps(-0.0f));
+  const __m128 b = _mm_xor_ps(b0, sign);
+  const __m128 c = _mm_min_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), d), _mm_set1_ps(1.0f));
+  __m128 poly = _mm_set1_ps(-0.0012624911f);
+  for (float k : {0.0066700901f, -0.0170881256f, 0.0308918810f, -0.0501743046f, 0.0889789874f, -0.2145988016f,
+                  1.5707963050f})
+    poly = _mm_add_ps(_mm_mul_ps(poly, c), _mm_set1_ps(k));
+  const __m128 theta = _mm_mul_ps(_mm_sqrt_ps(_mm_sub_ps(_mm_set1_ps(1.0f), c)), poly);
+  // Lanes: θ, (1 − t)θ, tθ, 0.
+  const __m128 y = _mm_mul_ps(theta, _mm_set_ps(0.0f, t, 1.0f - t, 1.0f));
+  const __m128 y2 = _mm_mul_ps(y, y);
+  __m128 sp = _mm_set1_ps(-1.0f / 39916800.0f);
+  for (float k : {1.0f / 362880.0f, -1.0f / 5040.0f, 1.0f / 120.0f, -1.0f / 6.0f, 1.0f}) sp = _mm_add_ps(_mm_mul_ps(sp, y2), _mm_set1_ps(k));
+  const __m128 sines = _mm_mul_ps(sp, y);
+  const __m128 sin_theta = _mm_shuffle_ps(sines, sines, _MM_SHUFFLE(0, 0, 0, 0));
+  const __m128 weights = _mm_div_ps(sines, _mm_max_ps(sin_theta, _mm_set1_ps(1e-30f)));
+  const __m128 lerp = _mm_set_ps(0.0f, t, 1.0f - t, 1.0f);
+  const __m128 small = _mm_cmplt_ps(sin_theta, _mm_set1_ps(1e-6f));
+  const __m128 w = _mm_or_ps(_mm_and_ps(small, lerp), _mm_andnot_ps(small, weights));
+  const __m128 r = _mm_add_ps(_mm_mul_ps(a, _mm_shuffle_ps(w, w, _MM_SHUFFLE(1, 1, 1, 1))),
+                              _mm_mul_ps(b, _mm_shuffle_ps(w, w, _MM_SHUFFLE(2, 2, 2, 2))));
+  alignas(16) float o[4];
+  _mm_store_ps(o, r);
+  return Quatf{o[0], o[1], o[2], o[3]};
+}
+
+void branch_free_slerp_bench(benchmark::State& state) {
+  auto& d = data<float>();
+  run_batch(state, kN, [&] {
+    for (std::size_t i = 0; i < kN; ++i) d.out[i] = branch_free_slerp(d.a[i], d.b[i], d.t[i]);
+    benchmark::DoNotOptimize(d.out.data());
+  });
+  state.counters["max_err_rad"] = max_error(d, d.out);
+  state.counters["max_err_small_rad"] = small_angle_error<float>(branch_free_slerp);
+}
+
+// Pair sets users have besides random pairs: a mix (random pairs, identical pairs, pairs 1e-7 to
+// 1e-3 rad apart, near-antipodal pairs within 1e-4 of −a, pairs about π apart in rotation, a
+// fifth each, shuffled), and fresh batches (64 batches of random pairs cycled, so that no
+// branch predictor learns one batch).
+template <class T>
+struct PairSet {
+  std::vector<Data<T>> batches;
+  explicit PairSet(bool mix, std::size_t count) {
+    std::mt19937_64 rng(mix ? 71 : 72);
+    std::normal_distribution<double> g;
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::size_t b = 0; b < count; ++b) {
+      Data<T> d;
+      for (std::size_t i = 0; i < kN; ++i) {
+        const Quat<double> p = normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)});
+        Quat<double> q = normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)});
+        const Vec3<double> axis = normalized(Vec3<double>{{g(rng), g(rng), g(rng)}});
+        switch (mix ? i % 5 : 0) {
+          case 1: q = p; break;
+          case 2: q = normalized(p * from_axis_angle(axis, 1e-7 * std::pow(1e4, u(rng)))); break;
+          case 3: q = normalized(-p * from_axis_angle(axis, 1e-4 * u(rng))); break;
+          case 4: q = normalized(p * from_axis_angle(axis, 3.14159265358979 - 1e-3 * u(rng))); break;
+          default: break;
+        }
+        d.a[i] = quat_cast<T>(p), d.b[i] = quat_cast<T>(q), d.t[i] = T(u(rng));
+      }
+      if (mix) {
+        std::vector<std::size_t> order(kN);
+        for (std::size_t i = 0; i < kN; ++i) order[i] = i;
+        std::shuffle(order.begin(), order.end(), rng);
+        Data<T> shuffled = d;
+        for (std::size_t i = 0; i < kN; ++i) shuffled.a[i] = d.a[order[i]], shuffled.b[i] = d.b[order[i]], shuffled.t[i] = d.t[order[i]];
+        d = shuffled;
+      }
+      batches.push_back(std::move(d));
+    }
+  }
+};
+template <class T>
+PairSet<T>& pair_set(bool mix) {
+  static PairSet<T> m(true, 1), f(false, 64);
+  return mix ? m : f;
+}
+
+// impl 0: QuatViz exact, 1: Eigen, 2: the branch-free peer (float).
+template <class T>
+void pair_set_bench(benchmark::State& state, bool mix, int impl) {
+  PairSet<T>& set = pair_set<T>(mix);
+  std::vector<Eigen::Quaternion<T>> ea, eb, eo(kN);
+  std::size_t next = 0;
+  for (auto _ : state) {
+    Data<T>& d = set.batches[next];
+    next = (next + 1) % set.batches.size();
+    if (impl == 0) {
+      slerp(std::span<const Quat<T>>(d.a), std::span<const Quat<T>>(d.b), std::span<const T>(d.t), std::span<Quat<T>>(d.out),
+            QuatPath::kShortest, SlerpMode::kExact);
+    } else if (impl == 1) {
+      for (std::size_t i = 0; i < kN; ++i) {
+        const Eigen::Quaternion<T> p(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z), q(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
+        const Eigen::Quaternion<T> r = p.slerp(d.t[i], q);
+        d.out[i] = Quat<T>{r.w(), r.x(), r.y(), r.z()};
+      }
+    } else if constexpr (std::is_same_v<T, float>) {
+      for (std::size_t i = 0; i < kN; ++i) d.out[i] = branch_free_slerp(d.a[i], d.b[i], d.t[i]);
+    }
+    benchmark::DoNotOptimize(d.out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kN));
+  double worst = 0;
+  for (const Data<T>& d : set.batches) worst = std::max(worst, max_error(d, d.out));
+  state.counters["max_err_rad"] = worst;
+}
+
+const bool pair_sets_registered = [] {
+  for (bool mix : {true, false}) {
+    const std::string set = mix ? "slerp-mix" : "slerp-fresh";
+    benchmark::RegisterBenchmark((set + "/float/quatviz_exact").c_str(), pair_set_bench<float>, mix, 0);
+    benchmark::RegisterBenchmark((set + "/float/eigen").c_str(), pair_set_bench<float>, mix, 1);
+    benchmark::RegisterBenchmark((set + "/float/branch_free").c_str(), pair_set_bench<float>, mix, 2);
+    benchmark::RegisterBenchmark((set + "/double/quatviz_exact").c_str(), pair_set_bench<double>, mix, 0);
+    benchmark::RegisterBenchmark((set + "/double/eigen").c_str(), pair_set_bench<double>, mix, 1);
+  }
+  return true;
+}();
+
 void slerp_float_exact(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kExact); }
 void slerp_float_fast(benchmark::State& s) { quatviz_slerp<float>(s, SlerpMode::kFast); }
 void slerp_double_exact(benchmark::State& s) { quatviz_slerp<double>(s, SlerpMode::kExact); }
@@ -264,6 +398,7 @@ BENCHMARK(slerp_float_exact)->Name("slerp/float/quatviz_exact");
 BENCHMARK(slerp_float_fast)->Name("slerp/float/quatviz_fast");
 BENCHMARK(eigen_slerp<float>)->Name("slerp/float/eigen");
 BENCHMARK(glm_slerp<float>)->Name("slerp/float/glm");
+BENCHMARK(branch_free_slerp_bench)->Name("slerp/float/branch_free");
 BENCHMARK(slerp_double_exact)->Name("slerp/double/quatviz_exact");
 BENCHMARK(slerp_double_fast)->Name("slerp/double/quatviz_fast");
 BENCHMARK(eigen_slerp<double>)->Name("slerp/double/eigen");
@@ -646,6 +781,15 @@ void key_set_quatviz(benchmark::State& state, int which, int how) {
   QuatCurveOptions<float> o;
   o.spline.scheme = SplineScheme::kCatmullRom;
   const QuatCurve<float> curve(d.keys, o);
+  if (how == 3) {
+    // Compiling the track, per segment (the curve built beforehand).
+    for (auto _ : state) {
+      const CompiledCurve<float> compiled(curve);
+      benchmark::DoNotOptimize(compiled.fitted_degree(0));
+    }
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(curve.segment_count()));
+    return;
+  }
   const CompiledCurve<float> track(curve);
   CurveSampleScratch<float> scratch;
   run_batch(state, kN, [&] {
@@ -720,6 +864,7 @@ const bool key_sets_registered = [] {
     benchmark::RegisterBenchmark((set + "quatviz_exact").c_str(), key_set_quatviz, which, 0);
     benchmark::RegisterBenchmark((set + "quatviz_uniform").c_str(), key_set_quatviz, which, 1);
     benchmark::RegisterBenchmark((set + "quatviz_per_sample").c_str(), key_set_quatviz, which, 2);
+    benchmark::RegisterBenchmark((set + "quatviz_compile").c_str(), key_set_quatviz, which, 3);
     benchmark::RegisterBenchmark((set + "eigen_raw").c_str(), key_set_eigen, which, true);
     benchmark::RegisterBenchmark((set + "eigen").c_str(), key_set_eigen, which, false);
   }
@@ -733,4 +878,29 @@ BENCHMARK(eigen_multiply<float>)->Name("multiply/float/eigen");
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// QUATVIZ_BENCH_ISA=baseline|avx2|avx512 runs every unsuffixed row on that instruction set (an
+// AVX2 table on an AVX-512 machine: the code an AVX2 laptop runs, timed on this processor); the
+// set every row ran on is in the output's context as batch_isa.
+int main(int argc, char** argv) {
+  if (const char* isa = std::getenv("QUATVIZ_BENCH_ISA")) {
+    const std::string name = isa;
+    const BatchIsa wanted = name == "avx512" ? BatchIsa::kAvx512 : name == "avx2" ? BatchIsa::kAvx2 : BatchIsa::kBaseline;
+    if (name != "avx512" && name != "avx2" && name != "baseline") {
+      std::fprintf(stderr, "QUATVIZ_BENCH_ISA: '%s' is not baseline, avx2 or avx512\n", isa);
+      return 2;
+    }
+    try {
+      set_batch_isa(wanted);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "QUATVIZ_BENCH_ISA: %s\n", e.what());
+      return 2;
+    }
+  }
+  benchmark::AddCustomContext("batch_isa", std::string(to_string(batch_isa())));
+  benchmark::AddCustomContext("best_batch_isa", std::string(to_string(best_batch_isa())));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
