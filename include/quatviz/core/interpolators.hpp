@@ -79,8 +79,16 @@ struct Slerp<Quat<T>> {
   static constexpr bool kHasTangents = true;
   QuatPath path = QuatPath::kRaw;
 
-  /// slerp(a, b, t, path), extrapolating along the great circle.
-  Quat<T> operator()(const Quat<T>& a, const Quat<T>& b, T t) const noexcept { return slerp(a, b, t, path); }
+  /// slerp(a, b, t, path), extrapolating along the great circle. The series form
+  /// (detail::slerp_by_series) is inlined into the spline's pyramid, where its independent nodes
+  /// overlap in the processor.
+  Quat<T> operator()(const Quat<T>& a, const Quat<T>& b, T t) const noexcept {
+    if (path == QuatPath::kRaw) {
+      Quat<T> r;
+      if (detail::slerp_by_series(a, b, t, r)) return r;
+    }
+    return slerp(a, b, t, path);
+  }
   /// The geodesic distance on S^3 (sign-sensitive, as the raw path is).
   T distance(const Quat<T>& a, const Quat<T>& b) const noexcept { return geodesic_distance(a, b); }
   /// log(a⁻¹ b) in the half-angle convention of log_map: the body-frame vector from a to b.
