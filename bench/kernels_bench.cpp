@@ -440,7 +440,8 @@ __attribute__((target("avx2,fma"))) float fma_chains_avx2(std::int64_t rounds) {
 }
 
 void fma_peak(benchmark::State& state) {
-  const bool wide = __builtin_cpu_supports("avx512f");
+  // The peak of the instruction set the kernels run on (a forced AVX2 run counts against AVX2's).
+  const bool wide = __builtin_cpu_supports("avx512f") && batch_isa() == BatchIsa::kAvx512;
   if (!wide && !__builtin_cpu_supports("fma")) {
     state.SkipWithError("the processor has no FMA");
     return;

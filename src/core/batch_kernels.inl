@@ -246,7 +246,9 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
                                typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
   using T = typename S::T;
   constexpr std::size_t L = S::kLanes;
-  constexpr int U = Stream ? 1 : 4;  // streaming: short steps keep the next loads in the window
+  // Streaming on 16 lanes: one vector a step keeps the next loads in the window; on 8 lanes four,
+  // as in cache (one 8-lane vector a step leaves the series' chains too short to hide their latency).
+  constexpr int U = Stream && L >= 16 ? 1 : 4;
   clear_marks(fallback, n);
   // One vector from pa, pb, pt into po, its first `count` lanes marked from element `first` on.
   auto one_vector = [&](const T* pa, const T* pb, const T* pt, T* po, std::size_t first, std::size_t count) {
