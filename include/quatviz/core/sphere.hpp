@@ -194,8 +194,9 @@ template <class T, int N>
 // (an arc of at most a quarter turn on S^3) and t in [−1, 2] (one step of extrapolation either
 // way, as Catmull-Rom's level-1 nodes take: the point at t ∈ (1, 2] is the slerp from b to the
 // reflection 2(a·b)b − a at t − 1, the same arc further on; t ∈ [−1, 0) likewise backwards).
-// The arc is cut at exact midpoints (float once, double twice) and the series takes 6 (float)
-// or 9 (double) terms: 8e-9 and 2e-17 series error, the batched exact mode's (batch.hpp). False
+// The arc is cut at exact midpoints until it is within the series' reach (float at most once,
+// double twice) and the series takes 6 (float) or 9 (double) terms: 8e-9 and 2e-17 series
+// error, the batched exact mode's (batch.hpp). False
 // elsewhere (the caller takes the trigonometric form); always false for long double.
 template <class T>
 [[gnu::always_inline]] inline bool slerp_by_series(const Quat<T>& a, const Quat<T>& b, T t, Quat<T>& out) noexcept {
@@ -218,7 +219,10 @@ template <class T>
     constexpr bool kFloat = std::is_same_v<T, float>;
     constexpr int kCuts = kFloat ? 1 : 2, kTerms = kFloat ? 6 : 9;
     constexpr T kMu = kFloat ? T(1.1502016) : T(1.0364);
-    for (int k = 0; k < kCuts; ++k) {
+    // The series reaches arcs up to π/4 on S^3 after one cut (float), π/8 after two (double):
+    // shorter arcs (smooth keys, most of a spline's nodes) need no cut.
+    constexpr T kReach = kFloat ? T(0.70710678118654752) : T(0.92387953251128675613);
+    for (int k = 0; k < kCuts && c < kReach; ++k) {
       const T n = std::sqrt(T(2) + T(2) * c);
       const Quat<T> m = (p + q) * (T(1) / n);
       c = n * T(0.5);
