@@ -158,8 +158,7 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
     const std::size_t k = bin_of(Access::with_spline(curve, [first](const auto& s) { return s.locate(first).segment; }), first);
     if constexpr (std::is_same_v<T, float>) {
       // Fitted pieces take sorted runs in one sweep, piece after piece, without coming back here
-      // for each (the look-up, the scan's call and the kernel's dispatch had been a fifth of a
-      // sorted batch's time).
+      // for each: one look-up, scan call and kernel dispatch a sweep rather than a run.
       if (fitted(k)) {
         std::size_t at = k;
         const std::size_t done = kernels::sample_poly_sweep(pieces, at, xs.data() + i, &out[i].w, n - i, kMinRun);
@@ -170,7 +169,7 @@ void CompiledCurve<T>::Track::sample(std::span<const T> xs, std::span<Quat<T>> o
       }
     }
     // The run's end, with the clamp folded into the bounds (run_bounds), on the widest vectors
-    // (one sample at a time, this scan took more time than the expmap kernels it feeds) once the
+    // (a scan one sample at a time would cost more than the expmap kernels it feeds) once the
     // next sample is in (samples in no order rarely are: their runs of one cost no call).
     const auto [lo, hi] = bin_bounds(k);
     std::size_t j = i + 1;
