@@ -15,41 +15,17 @@
 #include <vector>
 
 #include "../support/batch_isa.hpp"
+#include "../support/curve_keys.hpp"
 #include "../support/generators.hpp"
 #include "quatviz/core/rotation.hpp"
 
 namespace qv {
 namespace {
 
-// A random walk on S^3 with steps of about `step` radians of rotation.
-std::vector<Quatd> walk(std::size_t n, double step, std::uint64_t seed = 101) {
-  std::mt19937_64 rng(seed);
-  std::vector<Quatd> q{test::random_unit<double>(rng)};
-  while (q.size() < n) q.push_back(q.back() * test::rotation_about(test::random_unit_vec3<double>(rng), step));
-  return q;
-}
-
-// The same walk rounded to float (float curves' keys).
-std::vector<Quatf> walk_float(std::size_t n, double step, std::uint64_t seed = 101) {
-  std::vector<Quatf> q;
-  for (const Quatd& k : walk(n, step, seed)) q.push_back(quat_cast<float>(k));
-  return q;
-}
-
-// Float keys widened to double: a double curve on the very values a float one is built from.
-std::vector<Quatd> widened(const std::vector<Quatf>& keys) {
-  std::vector<Quatd> q;
-  for (const Quatf& k : keys) q.push_back(quat_cast<double>(k));
-  return q;
-}
-
-QuatCurveOptions<double> options(SplineScheme scheme, CurveSpace space, SplineEnds ends = SplineEnds::kOpen) {
-  QuatCurveOptions<double> o;
-  o.spline.scheme = scheme;
-  o.spline.ends = ends;
-  o.space = space;
-  return o;
-}
+using test::options;
+using test::walk;
+using test::walk_float;
+using test::widened;
 
 // Parameters far outside the domain, infinite or NaN, among sorted ones: CompiledCurve::sample gives
 // what evaluate() gives (the clamped end, or NaN for NaN), in every space and outside mode.
