@@ -7,9 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <array>
 #include <numbers>
+#include <random>
+#include <span>
 
 #include "quatviz/core/double_cover.hpp"
+#include "quatviz/core/pyramid.hpp"
 #include "quatviz/core/rotation.hpp"
 
 namespace qv {
@@ -61,6 +65,46 @@ TEST(Interpolators, NlerpHitsItsEndsAndStaysUnit) {
   // Not constant speed: the chord's midpoint is the arc's, its quarter points are not.
   EXPECT_LT(geodesic_distance(L(a, b, 0.5), slerp(a, b, 0.5, QuatPath::kRaw)), 1e-15);
   EXPECT_GT(geodesic_distance(L(a, b, 0.25), slerp(a, b, 0.25, QuatPath::kRaw)), 1e-3);
+}
+
+// The quaternion slerp's pyramid (the processor-specific path where it applies: a raw-path cubic
+// triangle) is the generic construction: Catmull-Rom, Bezier and B-spline pyramids over random
+// keys up to a quarter turn apart on S^3, at parameters inside and one step outside the segment,
+// within 4e-7 rad in float and 2e-15 in double of evaluate_pyramid's generic loop; the shortest
+// path and squad's pyramid take the generic loop itself (equal).
+template <class T>
+void check_slerp_pyramid(double bound) {
+  std::mt19937_64 rng(401);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(-0.5, 1.5);
+  const Slerp<Quat<T>> raw{QuatPath::kRaw}, shortest{QuatPath::kShortest};
+  // Bezier, uniform Catmull-Rom (Barry–Goldman over knots −1, 0, 1, 2), the uniform cubic B-spline.
+  const Pyramid<T> pyramids[] = {Pyramid<T>::bernstein(3), Pyramid<T>::barry_goldman(T(-1), T(0), T(1), T(2)),
+                                 Pyramid<T>::de_boor({T(-2), T(-1), T(0), T(1), T(2), T(3)})};
+  double worst = 0;
+  for (int n = 0; n < 400; ++n) {
+    std::array<Quat<T>, 4> p;
+    p[0] = quat_cast<T>(normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)}));
+    for (std::size_t k = 1; k < 4; ++k) {
+      Quat<T> q = quat_cast<T>(normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)}));
+      if (dot(q, p[k - 1]) < T(0)) q = -q;
+      p[k] = q;
+    }
+    for (const Pyramid<T>& pyramid : pyramids) {
+      const T s = T(u(rng));
+      const std::span<const Quat<T>> pts(p.data(), 4);
+      const Quat<T> fast = evaluate_pyramid(pyramid, pts, s, raw);
+      const Quat<T> generic = evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, pts, s, raw);
+      worst = std::max(worst, rotation_angle(quat_cast<double>(fast), quat_cast<double>(generic)));
+      EXPECT_EQ(evaluate_pyramid(pyramid, pts, s, shortest), (evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, pts, s, shortest)));
+    }
+  }
+  EXPECT_LE(worst, bound);
+}
+
+TEST(Interpolators, QuaternionSlerpPyramidIsTheGenericConstruction) {
+  check_slerp_pyramid<float>(4e-7);
+  check_slerp_pyramid<double>(2e-15);
 }
 
 }  // namespace

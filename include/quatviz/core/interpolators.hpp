@@ -11,10 +11,12 @@
 /// inverse of tangent), which Squad and Kochanek–Bartels need to place their inner points.
 
 #include <cstddef>
+#include <span>
 #include <type_traits>
 
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/exp_log.hpp"
+#include "quatviz/core/pyramid.hpp"
 #include "quatviz/core/quat.hpp"
 #include "quatviz/core/sphere.hpp"
 #include "quatviz/core/vec.hpp"
@@ -122,5 +124,52 @@ struct Nlerp<Quat<T>> {
   /// The geodesic distance on S^3.
   T distance(const Quat<T>& a, const Quat<T>& b) const noexcept { return geodesic_distance(a, b); }
 };
+
+namespace detail {
+
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__GNUC__)
+#define QV_SLERP_PYRAMID_FMA 1
+// Whether this processor has AVX2 and FMA (asked once).
+inline bool processor_has_fma() noexcept {
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+}
+
+// A triangle of raw-path slerps (degree ≤ 3) compiled for AVX2 + FMA, called only where the
+// processor has them: the series' steps fuse their multiply-adds (half the length of its chains),
+// the rest is evaluate_pyramid's own loop.
+template <class T>
+[[gnu::target("avx2,fma")]] Quat<T> slerp_triangle_fma(const Pyramid<T>& pyramid, std::span<const Quat<T>> points, T s) {
+  const int degree = pyramid.degree();
+  Quat<T> level[4];
+  for (int i = 0; i <= degree; ++i) level[i] = points[std::size_t(i)];
+  for (int r = 1; r <= degree; ++r)
+    for (int j = 0; j <= degree - r; ++j) {
+      const auto n = pyramid.node(r, j);
+      const T f = (s - n.a) / (n.b - n.a);
+      Quat<T> q;
+      if (!slerp_by_series(level[j], level[j + 1], f, q)) q = slerp(level[j], level[j + 1], f, QuatPath::kRaw);
+      level[j] = q;
+    }
+  return level[0];
+}
+#endif
+
+}  // namespace detail
+
+/// evaluate_pyramid (pyramid.hpp) for the quaternion slerp: the same construction, through a
+/// path compiled for AVX2 + FMA where the processor has them (raw-path triangles of degree ≤ 3:
+/// the cubic splines), the generic one elsewhere.
+template <class T>
+Quat<T> evaluate_pyramid(const Pyramid<T>& pyramid, std::span<const Quat<T>> points, T s, const Slerp<Quat<T>>& interp) {
+#ifdef QV_SLERP_PYRAMID_FMA
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    if (interp.path == QuatPath::kRaw && pyramid.kind() == Pyramid<T>::Kind::kTriangle && pyramid.degree() <= 3 &&
+        points.size() == std::size_t(pyramid.degree()) + 1 && detail::processor_has_fma())
+      return detail::slerp_triangle_fma(pyramid, points, s);
+  }
+#endif
+  return evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, points, s, interp);
+}
 
 }  // namespace qv
