@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "curve_args.hpp"
 #include "commands.hpp"
 #include "csv.hpp"
 #include "quatviz/core/frames.hpp"
@@ -34,9 +35,9 @@ constexpr const char* kExample = "example: quatviz frames --curve trefoil --fram
 
 struct FramesOptions {
   std::string curve, in, frame, out;
-  long p = 2, q = 3, precision = 17;
+  long precision = 17;
   std::optional<long> samples;
-  double radius = 1.0, minor_radius = 0.4, pitch = 1.0, turns = 2.0;
+  CurveArgs shape;
   bool close = false;
 };
 
@@ -161,15 +162,7 @@ int frames(const FramesOptions& o, bool parse_only) {
   std::size_t count = 0;
   if (!o.curve.empty()) {
     if (!o.samples) throw Error("--samples is required with --curve");
-    // Sizes whose positions and derivatives (up to the third, size × p³ for a knot) stay finite.
-    constexpr double kLargestSize = 1e100, kSmallestSize = 1e-100;
-    auto size = [&](const char* name, double v) {
-      if (v != 0 && !(std::abs(v) >= kSmallestSize && std::abs(v) <= kLargestSize))
-        throw Error(std::string(name) + ": " + detail::format_number(v) + " is outside the sizes the curves are sampled at (1e-100 to 1e100 in magnitude)");
-      return v;
-    };
-    curve = make_curve<double>(o.curve, int(o.p), int(o.q), size("--radius", o.radius),
-                               size("--minor-radius", o.minor_radius), size("--pitch", o.pitch), o.turns);
+    curve = make_curve_from(o.curve, o.shape);
     count = std::size_t(*o.samples);
   }
   if (parse_only) return 0;  // the arguments are valid; no file is touched
@@ -228,12 +221,7 @@ Runner declare_frames(CLI::App& app) {
   describe(app, std::string(kDescription) + "\n\n" + kExample);
   text_option(app, "--curve", o->curve, "an analytic curve: circle, helix, torus-knot, trefoil, inflection");
   text_option(app, "--in", o->in, "or a polyline: a CSV of x,y,z ('-': standard input)");
-  integer_option(app, "--p", o->p, "torus-knot: times around the torus's axis", 1, 1000);
-  integer_option(app, "--q", o->q, "torus-knot: times around its tube", 1, 1000);
-  number_option(app, "--radius", o->radius, "the curve's radius");
-  number_option(app, "--minor-radius", o->minor_radius, "torus-knot: the tube's radius");
-  number_option(app, "--pitch", o->pitch, "helix: the rise a turn");
-  number_option(app, "--turns", o->turns, "helix: how many turns", -1e6, 1e6);
+  declare_curve_args(app, o->shape);
   require(text_option(app, "--frame", o->frame, "frenet, parallel or rmf"));
   integer_option(app, "--samples", o->samples, "samples along an analytic curve", 2, 1000000000);
   require(text_option(app, "--out", o->out, "the frames' CSV ('-': standard output)"));

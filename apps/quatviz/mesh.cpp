@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "curve_args.hpp"
 #include "commands.hpp"
 #include "quatviz/core/frames.hpp"
 #include "quatviz/core/quat_surface.hpp"
@@ -35,9 +36,10 @@ constexpr const char* kExample =
 
 struct MeshOptions {
   std::string out, shape = "tube", curve = "trefoil", frame = "parallel", order = "xy";
-  long p = 2, q = 3, glyphs = 25;
+  long glyphs = 25;
   std::optional<long> samples;
-  double radius = 1.0, minor_radius = 0.4, pitch = 1.0, turns = 2.0, thickness = 0.05, range = 2.5;
+  CurveArgs curve_args;
+  double thickness = 0.05, range = 2.5;
   bool close = false;
 };
 
@@ -56,7 +58,7 @@ int mesh_command(const MeshOptions& o) {
     mesh = quaternion_surface_mesh(grid);
   } else if (shape == "tube" || shape == "ribbon" || shape == "frames") {
     if (o.samples && *o.samples < 3) throw Error("--samples: " + std::to_string(*o.samples) + " is outside [3, 10000000] for a curve");
-    const auto curve = make_curve<double>(o.curve, int(o.p), int(o.q), o.radius, o.minor_radius, o.pitch, o.turns);
+    const auto curve = make_curve_from(o.curve, o.curve_args);
     const auto samples = sample_curve(*curve, std::size_t(o.samples.value_or(400)));
     FrameOptions<double> options;
     options.close = o.close;
@@ -99,12 +101,7 @@ Runner declare_mesh(CLI::App& app) {
   require(text_option(app, "--out", o->out, "the mesh file: FILE.obj or FILE.ply"));
   text_option(app, "--shape", o->shape, "tube, ribbon, frames or joint");
   text_option(app, "--curve", o->curve, "circle, helix, torus-knot, trefoil, inflection");
-  integer_option(app, "--p", o->p, "torus-knot: times around the torus's axis", 1, 1000);
-  integer_option(app, "--q", o->q, "torus-knot: times around its tube", 1, 1000);
-  number_option(app, "--radius", o->radius, "the curve's radius");
-  number_option(app, "--minor-radius", o->minor_radius, "torus-knot: the tube's radius");
-  number_option(app, "--pitch", o->pitch, "helix: the rise a turn");
-  number_option(app, "--turns", o->turns, "helix: how many turns");
+  declare_curve_args(app, o->curve_args);
   text_option(app, "--frame", o->frame, "frenet, parallel or rmf");
   flag_option(app, "--close", o->close, "spread a closed curve's holonomy so its transported frame closes");
   integer_option(app, "--samples", o->samples, "samples along the curve (default 400), or a side of the joint's grid (default 41)", 2, 10000000);

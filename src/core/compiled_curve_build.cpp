@@ -326,31 +326,28 @@ template <class T>
 template <std::size_t N>
 void CompiledCurve<T>::Track::construction_in_double(std::size_t k, const std::array<double, N>& xs,
                                                      std::array<double, 4 * N>& out) const {
-  const auto& spline = *sphere();
-  const auto& segment = spline.segment(k);
-  const Pyramid<double> pyramid = segment.pyramid.template cast<double>();
-  std::vector<Quat<double>> points;
-  for (const Quat<T>& p : spline.segment_points(k)) points.push_back(quat_cast<double>(p));
-  const Slerp<Quat<double>> interpolator{spline.interpolator().path};
   for (std::size_t i = 0; i < N; ++i) {
-    const double s = double(segment.s_begin) + (xs[i] - double(segment.x_begin)) * double(segment.s_per_x);
-    const Quat<double> q = evaluate_pyramid(pyramid, std::span<const Quat<double>>(points), s, interpolator);
+    const Quat<double> q = construction_double(k, xs[i]);
     out[4 * i] = q.w, out[4 * i + 1] = q.x, out[4 * i + 2] = q.y, out[4 * i + 3] = q.z;
   }
 }
 
 template <class T>
-Quat<T> CompiledCurve<T>::Track::construction_value(std::size_t k, double x) const {
+Quat<double> CompiledCurve<T>::Track::construction_double(std::size_t k, double x) const {
   const auto& spline = *sphere();
   const auto& segment = spline.segment(k);
   const auto keys = spline.segment_points(k);
   std::array<Quat<double>, 4> points;
-  if (keys.size() > points.size()) return curve(T(x));
+  if (keys.size() > points.size()) return quat_cast<double>(curve(T(x)));
   for (std::size_t i = 0; i < keys.size(); ++i) points[i] = quat_cast<double>(keys[i]);
   const double s = double(segment.s_begin) + (x - double(segment.x_begin)) * double(segment.s_per_x);
-  return quat_cast<T>(evaluate_pyramid(segment.pyramid.template cast<double>(),
-                                       std::span<const Quat<double>>(points.data(), keys.size()), s,
-                                       Slerp<Quat<double>>{spline.interpolator().path}));
+  return evaluate_pyramid(segment.pyramid.template cast<double>(), std::span<const Quat<double>>(points.data(), keys.size()),
+                          s, Slerp<Quat<double>>{spline.interpolator().path});
+}
+
+template <class T>
+Quat<T> CompiledCurve<T>::Track::construction_value(std::size_t k, double x) const {
+  return quat_cast<T>(construction_double(k, x));
 }
 
 template <class T>
@@ -498,6 +495,7 @@ typename CompiledCurve<T>::Track::BatchedSegment CompiledCurve<T>::Track::batche
   template kernels::PolySegmentConstants<T> CompiledCurve<T>::Track::fit_piece(std::size_t, T, T, T, T) const;      \
   template void CompiledCurve<T>::Track::fit_segment(std::size_t, T, T);                                        \
   template Quat<T> CompiledCurve<T>::Track::construction_value(std::size_t, double) const;                      \
+  template Quat<double> CompiledCurve<T>::Track::construction_double(std::size_t, double) const;                \
   template std::pair<T, T> CompiledCurve<T>::Track::run_bounds(std::size_t) const noexcept;                     \
   template SegmentPath CompiledCurve<T>::Track::segment_path(std::size_t) const noexcept;                       \
   template typename CompiledCurve<T>::Track::BatchedSegment CompiledCurve<T>::Track::batched_segment(std::size_t) \

@@ -86,6 +86,7 @@ struct CompiledCurve<T>::Track {
   // where no kernel takes the sample (the float evaluation would carry x's rounding and its
   // own, up to 1e-4 rad on segments that extrapolate their level-1 arcs far).
   Quat<T> construction_value(std::size_t k, double x) const;
+  Quat<double> construction_double(std::size_t k, double x) const;
   // The value of a sample in segment k that a kernel marked: within the domain, on float
   // sphere-space tracks, the construction in double; else (extrapolated, clamped, NaN) the curve.
   Quat<T> marked_value(std::size_t k, T x) const {

@@ -87,7 +87,7 @@ struct Slerp<Quat<T>> {
   Quat<T> operator()(const Quat<T>& a, const Quat<T>& b, T t) const noexcept {
     if (path == QuatPath::kRaw) {
       Quat<T> r;
-      if (detail::slerp_by_series(a, b, t, r)) return r;
+      return detail::slerp_by_series(a, b, t, r) ? r : detail::slerp_trigonometric(a, b, t, 0);
     }
     return slerp(a, b, t, path);
   }
@@ -148,7 +148,7 @@ template <class T>
       const auto n = pyramid.node(r, j);
       const T f = (s - n.a) / (n.b - n.a);
       Quat<T> q;
-      if (!slerp_by_series(level[j], level[j + 1], f, q)) q = slerp(level[j], level[j + 1], f, QuatPath::kRaw);
+      if (!slerp_by_series(level[j], level[j + 1], f, q)) q = slerp_trigonometric(level[j], level[j + 1], f, 0);
       level[j] = q;
     }
   return level[0];

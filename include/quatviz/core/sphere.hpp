@@ -239,6 +239,16 @@ template <class T>
   }
 }
 
+// The Gram-Schmidt form with cos and sin (the S^N slerp of (w, x, y, z)), extra_spins half turns
+// on S^3 further: where the series does not reach.
+template <class T>
+Quat<T> slerp_trigonometric(const Quat<T>& a, const Quat<T>& b, T t, int extra_spins) noexcept {
+  const Vec4<T> va = a.to_vec4(), vb = b.to_vec4();
+  Vec4<T> r;
+  slerp(va.data(), vb.data(), 4, t, extra_spins, r.data());
+  return Quat<T>::from_vec4(r);
+}
+
 }  // namespace detail
 
 /// SLERP of unit quaternions with an explicit path: kRaw is the S^N slerp of (w, x, y, z);
@@ -259,9 +269,7 @@ Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t, QuatPath path, int extra_
     Quat<T> fast;
     if (detail::slerp_by_series(a, Quat<T>::from_vec4(vb), t, fast)) return fast;
   }
-  Vec4<T> r;
-  detail::slerp(va.data(), vb.data(), 4, t, extra_spins, r.data());
-  return Quat<T>::from_vec4(r);
+  return detail::slerp_trigonometric(a, Quat<T>::from_vec4(vb), t, extra_spins);
 }
 
 /// nlerp of unit quaternions with the same path choice as slerp.
