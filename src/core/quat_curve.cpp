@@ -200,7 +200,16 @@ template <class T>
 Quat<T> QuatCurve<T>::segment_value(std::size_t k, T x) const {
   if (analytic_) return cumulative(k, x, 0).q;
   if (sphere_) return sphere_->evaluate_segment(k, sphere_->s_at(k, x));
-  if (euclid_) return normalized(euclid_->evaluate_segment(k, euclid_->s_at(k, x)));
+  if (euclid_) {
+    const T s = euclid_->s_at(k, x);
+    const Quat<T> v = euclid_->evaluate_segment(k, s);
+    // Where the Euclidean construction passes through the origin (antipodal keys met halfway,
+    // or a cubic that crosses it) its direction is undefined: the slerp pyramid on the same points
+    // gives the value there, as nlerp falls back to slerp's circle.
+    constexpr T kTiny = T(16) * std::numeric_limits<T>::epsilon();
+    if (squared_norm(v) > kTiny * kTiny) return normalized(v);
+    return evaluate_pyramid(euclid_->segment(k).pyramid, euclid_->segment_points(k), s, Slerp<Quat<T>>{});
+  }
   return base_point_ * exp_map(base_->evaluate_segment(k, base_->s_at(k, x)));
 }
 

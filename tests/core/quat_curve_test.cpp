@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -15,6 +16,7 @@
 #include "../support/batch_isa.hpp"
 #include "../support/curve_keys.hpp"
 #include "../support/generators.hpp"
+#include "quatviz/core/compiled_curve.hpp"
 #include "quatviz/core/min_accel.hpp"
 #include "quatviz/core/rotation.hpp"
 
@@ -264,6 +266,33 @@ TEST(QuatCurve, SignsAreUnflippedUnlessKept) {
   std::vector<Quatd> zero = keys;
   zero[1] = Quatd{0, 0, 0, 0};
   EXPECT_THROW(QuatCurve<double>(zero, o), Error);
+}
+
+// Antipodal keys kept as given: the euclid space's chord passes through the origin halfway, where
+// normalizing has no direction; the value there is the slerp pyramid's on the same points (here
+// one slerp, on its deterministic circle), unit and finite with its derivatives, and a compiled
+// track gives the same.
+TEST(QuatCurve, EuclidChordThroughTheOriginTakesTheSphereValue) {
+  const Quatd a = normalized(Quatd{-1, -1, -1, -1}), b = from_axis_angle(Vec3<double>{{0, 0, 1}}, 0.5);
+  const std::vector<Quatd> keys{a, -a, b};
+  auto o = options(SplineScheme::kSlerp, CurveSpace::kEuclid);
+  o.keep_signs = true;
+  const QuatCurve<double> curve(keys, o);
+  const CurveSample<double> mid = curve.evaluate(0.5, 2);
+  EXPECT_NEAR(norm(mid.q), 1.0, 1e-15);
+  EXPECT_EQ(mid.q, slerp(a, -a, 0.5, QuatPath::kRaw));
+  for (double v : {mid.velocity[0], mid.velocity[1], mid.velocity[2], mid.acceleration[0], mid.acceleration[1],
+                   mid.acceleration[2]})
+    EXPECT_TRUE(std::isfinite(v));
+  // Beside the crossing it is the normalized chord, on a's side before and on −a's after.
+  EXPECT_LT(rotation_angle(curve(0.25), a), 1e-12);
+  EXPECT_GT(dot(curve(0.25), a), 0.0);
+  EXPECT_GT(dot(curve(0.75), -a), 0.0);
+  const std::vector<double> xs{0.25, 0.5, 0.75, 1.5};
+  std::vector<Quatd> got(xs.size());
+  const CompiledCurve<double> track(curve);
+  track.sample(xs, got);
+  for (std::size_t i = 0; i < xs.size(); ++i) EXPECT_EQ(got[i], curve(xs[i])) << "x=" << xs[i];
 }
 
 // A loop of rotations whose quaternions come back as −q_0 (three keys a third of a turn apart

@@ -6,7 +6,9 @@
 ///
 /// Spaces ("Quaternion Interpolations", "Exponential Quaternion Map"):
 ///  - sphere: Schlag's construction with SLERP on S^3 (the notes' spherical splines);
-///  - euclid: the same construction with lerp on R^4, then normalized;
+///  - euclid: the same construction with lerp on R^4, then normalized; where it passes within
+///    16 eps of the origin (antipodal keys met halfway with keep_signs), the slerp pyramid on
+///    the same points gives the value, as nlerp falls back to slerp's circle;
 ///  - expmap: the cumulative exponential form of Kim, Kim and Shin (SIGGRAPH 1995): for a segment
 ///    on control points x_0 … x_m, ω_j = log(x_{j−1}⁻¹ x_j) and
 ///    q(t) = x_0 ∏_{j=1..m} exp(ω_j B̃_j(t)), B̃_j = Σ_{i≥j} B_i the cumulative basis of the family
