@@ -273,6 +273,7 @@ CurveSample<T> QuatCurve<T>::cumulative(std::size_t k, T x, int order) const {
 template <class T>
 CurveSample<T> QuatCurve<T>::evaluate_segment(std::size_t k, T x, int order) const {
   if (analytic_) return cumulative(k, x, order);
+  if (order == 0) return CurveSample<T>{segment_value(k, x), {}, {}};
   const auto [x0, x1] = segment_span(k);
   return numeric([this, k](T at) { return segment_value(k, at); }, x, x1 - x0, order);
 }

@@ -198,31 +198,42 @@ TYPED_TEST(SphereTest, ExtraSpinsAddFullTurns) {
   EXPECT_LE(test::max_abs_diff(whole, -a), 8 * kEps<T>);
 }
 
-// Quaternion slerp by Eberly's polynomial (arcs a·b ≥ 0, t in [−1, 2]): against the notes'
-// formula in long double on random arcs up to a quarter turn on S^3, near-identical pairs and
-// arcs at the quarter turn itself, over t from −1 to 2 (extrapolation by reflection included):
-// within 4e-7 rad in float, 2e-15 in double, unit within the same; exactly a at t = 0 and b at
-// t = 1. Past t = 2, before t = −1, and for a·b < 0 on the raw path the trigonometric form is
-// used, and agrees with the formula too.
+// Quaternion slerp by Eberly's polynomial (arcs a·b ≥ −0.9, t in [−1, 2]): against the notes'
+// formula in long double on random arcs up to acos(−0.9) = 2.69 rad on S^3 (the raw path past
+// the equator, as keys far apart give), near-identical pairs, arcs at the quarter turn and at
+// the limit, over t from −1 to 2 (extrapolation by reflection included): within 4e-7 rad in
+// float and 2e-15 in double for a·b ≥ 0, 1e-6 and 8e-15 past the equator (where the formula
+// itself amplifies the inputs' rounding by 1/sin θ: the trigonometric form's errors there are
+// of the same size), unit within 4e-7 and 2e-15; exactly a at t = 0 and b at t = 1. Past t = 2,
+// before t = −1, and for a·b < −0.9 on the raw path the trigonometric form is used, and agrees
+// with the formula too.
 TYPED_TEST(SphereTest, QuaternionSlerpBySeriesHoldsItsBounds) {
   using T = TypeParam;
-  const double bound = std::is_same_v<T, float> ? 4e-7 : 2e-15;
+  const double bound = std::is_same_v<T, float> ? 4e-7 : 2e-15, far_bound = std::is_same_v<T, float> ? 1e-6 : 8e-15;
   std::mt19937_64 rng(307);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> g;
-  double worst = 0, worst_norm = 0;
+  double worst = 0, worst_far = 0, worst_norm = 0;
   for (int n = 0; n < 3000; ++n) {
     const Quat<double> p = normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)});
     const Vec3<double> axis = normalized(Vec3<double>{{g(rng), g(rng), g(rng)}});
-    // Half-angles on S^3 up to π/2: tiny, random, and at the quarter turn.
-    const double half = n % 3 == 0 ? 1e-7 * std::pow(1e6, u(rng)) : n % 3 == 1 ? u(rng) * 1.5707963 : 1.5707963267948966;
+    // Angles on S^3: tiny, random up to the limit acos(−0.9), at the quarter turn and at the limit.
+    constexpr double kLimit = 2.6905658417935308;
+    const double half = n % 4 == 0   ? 1e-7 * std::pow(1e6, u(rng))
+                        : n % 4 == 1 ? u(rng) * kLimit
+                        : n % 4 == 2 ? 1.5707963267948966
+                                     : kLimit * (1 - 1e-7 * u(rng));
     const Quat<double> q = p * Quat<double>{std::cos(half), axis[0] * std::sin(half), axis[1] * std::sin(half), axis[2] * std::sin(half)};
     const Quat<T> a = quat_cast<T>(p), b = quat_cast<T>(q);
-    if (dot(a, b) < T(0)) continue;
+    if (dot(a, b) < T(-0.9)) continue;
     for (double t : {0.0, 1.0, -1.0, 2.0, -0.999, 1.999, u(rng), 3 * u(rng) - 1}) {
       const Quat<T> r = slerp(a, b, T(t), QuatPath::kRaw);
       const Vec<T, 4> want = notes_slerp(a.to_vec4(), b.to_vec4(), (long double)T(t));
-      if (half > 1e-3) worst = std::max(worst, rotation_angle(quat_cast<double>(r), quat_cast<double>(Quat<T>::from_vec4(want))));
+      if (half > 1e-3) {
+        const double e = rotation_angle(quat_cast<double>(r), quat_cast<double>(Quat<T>::from_vec4(want)));
+        double& w = dot(a, b) < T(0) ? worst_far : worst;
+        w = std::max(w, e);
+      }
       worst_norm = std::max(worst_norm, std::abs(double(norm(r)) - 1));
       if (t == 0.0) {
         EXPECT_EQ(r, a);
@@ -232,15 +243,16 @@ TYPED_TEST(SphereTest, QuaternionSlerpBySeriesHoldsItsBounds) {
       }
     }
   }
-  EXPECT_LE(worst, bound);
-  EXPECT_LE(worst_norm, bound);
-  // Outside the series' reach the trigonometric form: t = 2.5, t = −1.5, and a raw path across the equator.
+  EXPECT_LE(worst, bound) << "worst " << worst;
+  EXPECT_LE(worst_far, far_bound) << "worst past the equator " << worst_far;
+  EXPECT_LE(worst_norm, bound) << "worst norm " << worst_norm;
+  // Outside the series' reach the trigonometric form: t = 2.5, t = −1.5, and a raw path nearly to the antipode.
   const Quat<T> a = quat_cast<T>(normalized(Quat<double>{1, 0.2, 0.1, 0})), b = quat_cast<T>(normalized(Quat<double>{0.3, 1, 0, 0.4}));
   for (double t : {2.5, -1.5}) {
     const Vec<T, 4> want = notes_slerp(a.to_vec4(), b.to_vec4(), (long double)t);
     EXPECT_LE(rotation_angle(quat_cast<double>(slerp(a, b, T(t), QuatPath::kRaw)), quat_cast<double>(Quat<T>::from_vec4(want))), 64 * kEps<T>);
   }
-  const Quat<T> far = -b;
+  const Quat<T> far = quat_cast<T>(normalized(quat_cast<double>(b) * 0.2 - quat_cast<double>(a)));  // a·far = −0.98
   const Vec<T, 4> want = notes_slerp(a.to_vec4(), far.to_vec4(), 0.3L);
   EXPECT_LE(test::max_abs_diff(slerp(a, far, T(0.3), QuatPath::kRaw).to_vec4(), want), 32 * kEps<T>);
 }
