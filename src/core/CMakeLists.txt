@@ -13,6 +13,7 @@ quatviz_add_library(core
     spline.cpp
     exp_log.cpp
     rotation.cpp
+    rotation_sets.cpp
     space_curve.cpp
     frames.cpp
     quat_surface.cpp)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <system_error>
 
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/projection.hpp"
@@ -23,9 +24,10 @@ std::string to_string(const Quat<double>& q) {
 namespace detail {
 
 std::string format_number(double v) {
+  // The shortest digits that read back as v (1e-06, not 9.9999999999999995e-07).
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, ec == std::errc() ? end : buf);
 }
 
 std::size_t parse_name(std::span<const std::string_view> names, std::string_view name, const char* what) {

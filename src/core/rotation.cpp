@@ -319,6 +319,23 @@ EulerAngles<T> to_euler(const Quat<T>& q, const EulerSequence& seq, T threshold)
   return r;
 }
 
+template <class T>
+Vec3<T> to_mrp(const Quat<T>& q) noexcept {
+  const Quat<T> c = canonicalize(q * (T(1) / norm(q)));
+  return c.vec() * (T(1) / (T(1) + c.w));
+}
+
+template <class T>
+Quat<T> from_mrp(const Vec3<T>& p) {
+  if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    throw Error("from_mrp: a component is NaN or infinite");
+  // Scaled to unit range first, so that |p|² cannot overflow: q ∝ (1 − |p|², 2p) = s²((1/s)² − |p/s|², 2p/s²).
+  const T scale = std::max({std::abs(p[0]), std::abs(p[1]), std::abs(p[2]), T(1)});
+  const Vec3<T> u = p / scale;
+  const T inv = T(1) / scale, n2 = dot(u, u);
+  return normalized(Quat<T>::from_scalar_vector(inv * inv - n2, u * (T(2) * inv)));
+}
+
 #define QV_INSTANTIATE_ROTATION(T)                                                  \
   template Mat3<T> to_matrix(const Quat<T>&) noexcept;                              \
   template Quat<T> from_matrix(const Mat3<T>&, MatrixRepair, T);                    \
@@ -327,6 +344,8 @@ EulerAngles<T> to_euler(const Quat<T>& q, const EulerSequence& seq, T threshold)
   template AxisAngle<T> to_axis_angle(const Quat<T>&) noexcept;                     \
   template Quat<T> from_rotation_vector(const Vec3<T>&) noexcept;                   \
   template Vec3<T> to_rotation_vector(const Quat<T>&) noexcept;                     \
+  template Vec3<T> to_mrp(const Quat<T>&) noexcept;                                 \
+  template Quat<T> from_mrp(const Vec3<T>&);                                        \
   template Quat<T> from_euler(const EulerSequence&, const Vec3<T>&) noexcept;       \
   template EulerAngles<T> to_euler(const Quat<T>&, const EulerSequence&, T) noexcept;
 QV_INSTANTIATE_ROTATION(float)

@@ -290,7 +290,7 @@ TEST(Cli, BadInputIsNamedAndLeavesNoOutput) {
   expect_error("w,x,y,z\n1,0,0,0\n2,0,0,0\n", interp, f + ":3: the quaternion (2, 0, 0, 0) has norm 2, too far from unit length");
   std::vector<std::string> strict = interp;
   strict.push_back("--strict");
-  expect_error("w,x,y,z\n1.001,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", strict, f + ":2: the quaternion (1.0009999999999999, 0, 0, 0) has norm");
+  expect_error("w,x,y,z\n1.001,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", strict, f + ":2: the quaternion (1.001, 0, 0, 0) has norm");
   expect_error("w,x,y,z\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", interp, f + ": catmull-rom with ends 'open' needs at least 4 control points, got 3");
   const std::vector<std::string> bezier{"interp", "--in", in, "--out", out, "--scheme", "bezier", "--samples", "5"};
   expect_error("w,x,y,z\n1,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", bezier,

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <cstdlib>
 #include <string>
 
 namespace qv {
@@ -57,8 +58,13 @@ TEST(ParseNumber, RefusesWhatIsNoFiniteNumber) {
 }
 
 TEST(ErrorHelpers, FormatAndParseNames) {
-  EXPECT_EQ(detail::format_number(0.1), "0.10000000000000001");
+  // The shortest digits that read back exactly: short where the value is, all 17 where needed.
+  EXPECT_EQ(detail::format_number(0.1), "0.1");
+  EXPECT_EQ(detail::format_number(1e-6), "1e-06");
   EXPECT_EQ(detail::format_number(-1e308), "-1e+308");
+  EXPECT_EQ(detail::format_number(0.1 + 0.2), "0.30000000000000004");
+  for (double v : {1.0 / 3, -2.718281828459045, 5e-324, 1.7976931348623157e308})
+    EXPECT_EQ(std::strtod(detail::format_number(v).c_str(), nullptr), v) << detail::format_number(v);
   const std::string_view names[] = {"open", "closed"};
   EXPECT_EQ(detail::parse_name(names, "closed", "ends"), 1u);
   try {

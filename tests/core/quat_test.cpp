@@ -99,8 +99,9 @@ TYPED_TEST(QuatTest, RotationIsActiveAndRightHanded) {
   }
 }
 
-TEST(QuatToString, PrintsSeventeenDigits) {
-  EXPECT_EQ(to_string(Quatd{0.1, -2, 0, 1e-300}), "(0.10000000000000001, -2, 0, 1e-300)");
+TEST(QuatToString, PrintsTheShortestDigitsThatReadBack) {
+  EXPECT_EQ(to_string(Quatd{0.1, -2, 0, 1e-300}), "(0.1, -2, 0, 1e-300)");
+  EXPECT_EQ(to_string(Quatd{1.0 / 3, 0, 0, 0}), "(0.3333333333333333, 0, 0, 0)");
 }
 
 }  // namespace

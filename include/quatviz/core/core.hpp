@@ -18,6 +18,7 @@
 #include "quatviz/core/quat_surface.hpp"
 #include "quatviz/core/quat.hpp"
 #include "quatviz/core/rotation.hpp"
+#include "quatviz/core/rotation_sets.hpp"
 #include "quatviz/core/space_curve.hpp"
 #include "quatviz/core/sphere.hpp"
 #include "quatviz/core/spline.hpp"

@@ -19,7 +19,8 @@ class Error : public std::runtime_error {
 };
 
 namespace detail {
-/// `v` with 17 significant digits ("%.17g"), the form error messages quote values in.
+/// `v` in the shortest digits that read back as it (1e-06, 0.1), the form error messages quote
+/// values in.
 std::string format_number(double v);
 /// The index of `name` in `names`; otherwise throws qv::Error "unknown WHAT 'NAME' (use one of …)".
 std::size_t parse_name(std::span<const std::string_view> names, std::string_view name, const char* what);

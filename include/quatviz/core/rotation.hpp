@@ -80,6 +80,19 @@ Quat<T> from_rotation_vector(const Vec3<T>& r) noexcept;
 template <class T>
 Vec3<T> to_rotation_vector(const Quat<T>& q) noexcept;
 
+/// The modified Rodrigues parameters p = tan(θ/4) n̂ of q (scipy's as_mrp): p = q⃗/(1 + w) after
+/// canonicalizing (w ≥ 0), so |p| ≤ 1 and θ ∈ [0, π]. This is the notes' polar projection
+/// (stereographic_project) of the canonical q: the rotations fill the unit ball, the half
+/// turns on its sphere. Sign-blind; any non-zero q (normalized first).
+template <class T>
+Vec3<T> to_mrp(const Quat<T>& q) noexcept;
+
+/// The rotation of the modified Rodrigues parameters p: q = (1 − |p|², 2p)/(1 + |p|²), the inverse
+/// stereographic projection; any finite p (|p| > 1, the shadow parameters, gives the same rotation
+/// as p/|p|² with the other sign, w < 0). Errors (qv::Error): a non-finite component.
+template <class T>
+Quat<T> from_mrp(const Vec3<T>& p);
+
 /// An Euler-angle convention, named as scipy names them: three letters from x, y, z with no
 /// two neighbours equal; upper case ("XYZ") is intrinsic (about the moving axes), lower case
 /// ("xyz") extrinsic (about the fixed axes). 6 Tait-Bryan ("XYZ"...) and 6 proper ("ZXZ"...)
@@ -141,6 +154,8 @@ EulerAngles<T> to_euler(const Quat<T>& q, const EulerSequence& seq,
   extern template AxisAngle<T> to_axis_angle(const Quat<T>&) noexcept;                     \
   extern template Quat<T> from_rotation_vector(const Vec3<T>&) noexcept;                   \
   extern template Vec3<T> to_rotation_vector(const Quat<T>&) noexcept;                     \
+  extern template Vec3<T> to_mrp(const Quat<T>&) noexcept;                                 \
+  extern template Quat<T> from_mrp(const Vec3<T>&);                                        \
   extern template Quat<T> from_euler(const EulerSequence&, const Vec3<T>&) noexcept;       \
   extern template EulerAngles<T> to_euler(const Quat<T>&, const EulerSequence&, T) noexcept;
 QV_DECLARE_ROTATION(float)

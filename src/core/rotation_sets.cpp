@@ -1,0 +1,220 @@
+#include "quatviz/core/rotation_sets.hpp"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "quatviz/core/double_cover.hpp"
+#include "quatviz/core/error.hpp"
+
+namespace qv {
+
+namespace {
+
+using Matrix4 = std::array<std::array<double, 4>, 4>;
+
+// The eigenvalues (descending) and unit eigenvectors (columns of `vectors`, in the same order)
+// of a symmetric 4×4 matrix, by cyclic Jacobi rotations until the off-diagonal part is below
+// round-off of the diagonal (Golub and Van Loan, §8.5): quadratic convergence, a few sweeps.
+struct SymmetricEigen {
+  std::array<double, 4> values{};
+  Matrix4 vectors{};
+};
+
+SymmetricEigen symmetric_eigen(Matrix4 a) {
+  SymmetricEigen r;
+  for (int i = 0; i < 4; ++i) r.vectors[i][i] = 1;
+  for (int sweep = 0; sweep < 64; ++sweep) {
+    double off = 0, diag = 0;
+    for (int i = 0; i < 4; ++i) {
+      diag += a[i][i] * a[i][i];
+      for (int j = i + 1; j < 4; ++j) off += a[i][j] * a[i][j];
+    }
+    if (off <= 1e-36 * diag || off == 0) break;
+    for (int p = 0; p < 3; ++p)
+      for (int q = p + 1; q < 4; ++q) {
+        if (a[p][q] == 0) continue;
+        const double theta = (a[q][q] - a[p][p]) / (2 * a[p][q]);
+        const double t = (theta >= 0 ? 1 : -1) / (std::abs(theta) + std::sqrt(theta * theta + 1));
+        const double c = 1 / std::sqrt(t * t + 1), s = t * c;
+        for (int k = 0; k < 4; ++k) {
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+        for (int k = 0; k < 4; ++k) {
+          const double vkp = r.vectors[k][p], vkq = r.vectors[k][q];
+          r.vectors[k][p] = c * vkp - s * vkq;
+          r.vectors[k][q] = s * vkp + c * vkq;
+        }
+      }
+  }
+  std::array<int, 4> order{0, 1, 2, 3};
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (a[order[j]][order[j]] > a[order[i]][order[i]]) std::swap(order[i], order[j]);
+  SymmetricEigen sorted;
+  for (int j = 0; j < 4; ++j) {
+    sorted.values[j] = a[order[j]][order[j]];
+    for (int k = 0; k < 4; ++k) sorted.vectors[k][j] = r.vectors[k][order[j]];
+  }
+  return sorted;
+}
+
+Quat<double> largest_eigenvector(const SymmetricEigen& e) {
+  return canonicalize(normalized(Quat<double>{e.vectors[0][0], e.vectors[1][0], e.vectors[2][0], e.vectors[3][0]}));
+}
+
+// The weights as doubles (all 1 when empty), checked: one per item, finite, ≥ 0, not all 0.
+template <class T>
+std::vector<double> checked_weights(std::span<const T> weights, std::size_t count, const char* function) {
+  std::vector<double> w(count, 1.0);
+  if (weights.empty()) return w;
+  if (weights.size() != count)
+    throw Error(std::string(function) + ": " + std::to_string(weights.size()) + " weights for " + std::to_string(count) +
+                " items: give one weight each, or none");
+  double total = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double v = double(weights[i]);
+    if (!std::isfinite(v) || v < 0)
+      throw Error(std::string(function) + ": weight " + std::to_string(i) + " is " + detail::format_number(v) +
+                  " (weights are finite and >= 0)");
+    w[i] = v;
+    total += v;
+  }
+  if (!(total > 0)) throw Error(std::string(function) + ": every weight is 0");
+  return w;
+}
+
+template <class T>
+Vec3<double> widened(const Vec3<T>& v) {
+  return Vec3<double>{{double(v[0]), double(v[1]), double(v[2])}};
+}
+
+// The shortest arc from unit u to unit v; a half turn about an axis perpendicular to u when
+// they are opposite.
+Quat<double> shortest_arc(const Vec3<double>& u, const Vec3<double>& v) {
+  const double c = dot(u, v);
+  if (c < -1 + 1e-15) {
+    const Vec3<double> trial = std::abs(u[0]) < 0.9 ? Vec3<double>{{1, 0, 0}} : Vec3<double>{{0, 1, 0}};
+    return Quat<double>::from_scalar_vector(0, normalized(cross(u, trial)));
+  }
+  return canonicalize(normalized(Quat<double>::from_scalar_vector(1 + c, cross(u, v))));
+}
+
+}  // namespace
+
+Quat<double> RandomRotations::next() noexcept {
+  const double u1 = uniform(), u2 = uniform(), u3 = uniform();
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  const double r1 = std::sqrt(1 - u1), r2 = std::sqrt(u1);
+  return Quat<double>{r2 * std::cos(kTwoPi * u3), r1 * std::sin(kTwoPi * u2), r1 * std::cos(kTwoPi * u2),
+                      r2 * std::sin(kTwoPi * u3)};
+}
+
+double RandomRotations::uniform() noexcept {
+  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return double(z >> 11) * 0x1.0p-53;
+}
+
+template <class T>
+Quat<T> rotation_mean(std::span<const Quat<T>> rotations, std::span<const T> weights) {
+  if (rotations.empty()) throw Error("rotation_mean: no rotations to average");
+  const std::vector<double> w = checked_weights(weights, rotations.size(), "rotation_mean");
+  Matrix4 m{};
+  for (std::size_t i = 0; i < rotations.size(); ++i) {
+    const Quat<double> q{double(rotations[i].w), double(rotations[i].x), double(rotations[i].y), double(rotations[i].z)};
+    const double n = norm(q);
+    if (!(n > 0) || !std::isfinite(n))
+      throw Error("rotation_mean: rotation " + std::to_string(i) + " " + to_string(q) + " is zero or not finite");
+    const double c[4] = {q.w / n, q.x / n, q.y / n, q.z / n};
+    for (int r = 0; r < 4; ++r)
+      for (int s = 0; s < 4; ++s) m[r][s] += w[i] * c[r] * c[s];
+  }
+  const SymmetricEigen e = symmetric_eigen(m);
+  if (e.values[0] - e.values[1] <= 1e-10 * (std::abs(e.values[0]) + std::abs(e.values[1])))
+    throw Error("rotation_mean: the mean is not unique (the rotations are spread so that two directions of S^3 "
+                "average alike, as two rotations a half turn apart do)");
+  return quat_cast<T>(largest_eigenvector(e));
+}
+
+template <class T>
+VectorAlignment<T> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec3<T>> b, std::span<const T> weights) {
+  if (a.size() != b.size())
+    throw Error("align_vectors: " + std::to_string(a.size()) + " vectors a but " + std::to_string(b.size()) +
+                " vectors b: give them in pairs");
+  if (a.empty()) throw Error("align_vectors: no vector pairs to align");
+  const std::vector<double> w = checked_weights(weights, a.size(), "align_vectors");
+  std::array<std::array<double, 3>, 3> s{};
+  std::size_t first = a.size();
+  bool parallel = true;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec3<double> ai = widened(a[i]), bi = widened(b[i]);
+    for (const Vec3<double>* v : {&ai, &bi}) {
+      if (!std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
+        throw Error("align_vectors: pair " + std::to_string(i) + " has a component that is NaN or infinite");
+    }
+    if (norm(bi) == 0 || norm(ai) == 0)
+      throw Error("align_vectors: pair " + std::to_string(i) + " has a zero vector, which has no direction to align");
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) s[r][c] += w[i] * bi[r] * ai[c];
+    if (w[i] > 0) {
+      if (first == a.size()) {
+        first = i;
+      } else {
+        const Vec3<double> u = normalized(widened(b[first])), v = normalized(bi);
+        parallel = parallel && norm(cross(u, v)) <= 1e-10;
+      }
+    }
+  }
+  Quat<double> q;
+  if (parallel) {
+    // Rotations about the common line are free: R b̂ must point along d = Σ wᵢ (bᵢ·b̂) aᵢ.
+    const Vec3<double> u = normalized(widened(b[first]));
+    Vec3<double> d{};
+    for (std::size_t i = 0; i < a.size(); ++i) d = d + widened(a[i]) * (w[i] * dot(widened(b[i]), u));
+    if (!(norm(d) > 0)) throw Error("align_vectors: the a vectors cancel out, so no rotation aligns the sets better than another");
+    q = shortest_arc(u, normalized(d));
+  } else {
+    const double sxx = s[0][0], sxy = s[0][1], sxz = s[0][2], syx = s[1][0], syy = s[1][1], syz = s[1][2],
+                 szx = s[2][0], szy = s[2][1], szz = s[2][2];
+    const Matrix4 n{{{sxx + syy + szz, syz - szy, szx - sxz, sxy - syx},
+                     {syz - szy, sxx - syy - szz, sxy + syx, szx + sxz},
+                     {szx - sxz, sxy + syx, -sxx + syy - szz, syz + szy},
+                     {sxy - syx, szx + sxz, syz + szy, -sxx - syy + szz}}};
+    const SymmetricEigen e = symmetric_eigen(n);
+    if (e.values[0] - e.values[1] <= 1e-10 * (std::abs(e.values[0]) + std::abs(e.values[1])))
+      throw Error("align_vectors: the vectors do not determine the rotation (two rotations align them equally well)");
+    q = largest_eigenvector(e);
+  }
+  VectorAlignment<T> r;
+  r.rotation = quat_cast<T>(q);
+  double sum = 0, total = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec3<double> d = widened(a[i]) - rotate(q, widened(b[i]));
+    sum += w[i] * dot(d, d);
+    total += w[i];
+  }
+  r.rssd = T(std::sqrt(sum));
+  r.rmsd = T(std::sqrt(sum / total));
+  return r;
+}
+
+#define QV_DEFINE_ROTATION_SETS(T)                                                     \
+  template Quat<T> rotation_mean(std::span<const Quat<T>>, std::span<const T>);        \
+  template VectorAlignment<T> align_vectors(std::span<const Vec3<T>>, std::span<const Vec3<T>>, std::span<const T>);
+QV_DEFINE_ROTATION_SETS(float)
+QV_DEFINE_ROTATION_SETS(double)
+#undef QV_DEFINE_ROTATION_SETS
+
+}  // namespace qv
