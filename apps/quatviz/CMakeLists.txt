@@ -1,6 +1,6 @@
 # The quatviz executable: its subcommands live in internal libraries that the executable and
 # the fuzzers (fuzz/) share; main.cpp only dispatches. The data tools (interp, frames, convert,
-# project, mesh, continuity, tour) need only core and scene; the demos' commands (render,
+# project, apply, random, mean, align, mesh, continuity, tour) need only core and scene; the demos' commands (render,
 # gallery, demos, view) need the renderer and are built with QUATVIZ_BUILD_GL. A build without it
 # (the sanitizer preset) has the data tools alone, and the other commands say so.
 # The command line is CLI11 (Debian: libcli11-dev): each option declared once (cli.hpp).
@@ -14,6 +14,7 @@ add_library(quatviz_data_tools STATIC
   frames.cpp
   interp.cpp
   mesh.cpp
+  rotation_tools.cpp
   tour.cpp)
 target_include_directories(quatviz_data_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quatviz_data_tools PUBLIC quatviz::core quatviz::scene CLI11::CLI11 PRIVATE quatviz_build_flags)

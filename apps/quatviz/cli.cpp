@@ -164,6 +164,14 @@ CLI::Option* text_option(CLI::App& app, const std::string& name, std::string& in
   return o;
 }
 
+CLI::Option* text_option(CLI::App& app, const std::string& name, std::optional<std::string>& into,
+                         const std::string& help, const std::string& shown_default) {
+  CLI::Option* o =
+      app.add_option_function<std::string>(name, [&into](const std::string& text) { into = text; }, help)->type_name("TEXT");
+  if (!shown_default.empty()) o->default_str(shown_default);
+  return o;
+}
+
 CLI::Option* number_option(CLI::App& app, const std::string& name, double& into, const std::string& help, double lo,
                            double hi) {
   const std::string shown = " (default " + detail::format_number(into) + ")";

@@ -35,7 +35,8 @@ struct CommandSpec {
 
 // The subcommands of this build, in the order `quatviz --help` lists them.
 std::span<const CommandSpec> all_commands();
-// The data tools alone (interp, frames, convert, project): what the argument fuzzer drives.
+// The data tools alone (interp, frames, convert, project, apply, random, mean, align): what the
+// argument fuzzer drives.
 std::span<const CommandSpec> data_tool_commands();
 
 // Parses `args` (the words after the program's name) against `commands` and runs the chosen one:
@@ -58,6 +59,10 @@ void accept_any_arguments(CLI::App& app);
 
 // A text option (a path, a name); `into` holds its default, shown in the help when not empty.
 CLI::Option* text_option(CLI::App& app, const std::string& name, std::string& into, const std::string& help);
+// The same with no default: empty unless given (so a command can tell whether it was), the
+// default it stands for shown in the help when not empty.
+CLI::Option* text_option(CLI::App& app, const std::string& name, std::optional<std::string>& into,
+                         const std::string& help, const std::string& shown_default = {});
 // A finite number in [lo, hi] (the range and the default shown in the help).
 CLI::Option* number_option(CLI::App& app, const std::string& name, double& into, const std::string& help,
                            double lo = -std::numeric_limits<double>::max(),

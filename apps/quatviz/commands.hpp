@@ -13,6 +13,10 @@ Runner declare_interp(CLI::App& app);
 Runner declare_frames(CLI::App& app);
 Runner declare_convert(CLI::App& app);
 Runner declare_project(CLI::App& app);
+Runner declare_apply(CLI::App& app);
+Runner declare_random(CLI::App& app);
+Runner declare_mean(CLI::App& app);
+Runner declare_align(CLI::App& app);
 Runner declare_mesh(CLI::App& app);
 // The demos of the notes: the interactive viewer (a window; without a display it says so and
 // returns 2), rendered headless to PNG or video, as a gallery, and listed.

@@ -5,11 +5,38 @@
 #include <cstring>
 #include <system_error>
 
+#include "cli.hpp"
 #include "quatviz/core/error.hpp"
 
 namespace qv::app {
 
 namespace {
+
+bool same_name(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
+    if (lower(a[i]) != lower(b[i])) return false;
+  }
+  return true;
+}
+
+// A 1-based column position written as digits, or 0.
+std::size_t position_of(std::string_view name) {
+  std::size_t v = 0;
+  if (name.empty() || name.size() > 9) return 0;
+  for (char c : name) {
+    if (c < '0' || c > '9') return 0;
+    v = v * 10 + std::size_t(c - '0');
+  }
+  return v;
+}
+
+std::string joined(std::span<const std::string_view> names) {
+  std::string list;
+  for (std::string_view n : names) list += (list.empty() ? "" : ",") + std::string(n);
+  return list;
+}
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -30,7 +57,30 @@ void split(std::string_view line, std::vector<std::string_view>& out) {
 
 }  // namespace
 
-CsvReader::CsvReader(const std::string& path) : path_(path == "-" ? "<stdin>" : path) {
+void declare_table_options(CLI::App& app, TableOptions& options, const std::string& reads) {
+  repeated_option(app, "--columns", options.columns,
+                  "the input's names (or 1-based positions) for the columns read, in the order " + reads +
+                      ", comma-separated: when they are called something else");
+  flag_option(app, "--no-header", options.no_header,
+              "the input has no header row: its columns are c1, c2, ... and those read are the first ones "
+              "(or those --columns numbers)");
+}
+
+InputSpool::InputSpool(const std::string& path) : path_(path), name_(path) {
+  if (path != "-") return;
+  temp_.emplace(std::filesystem::temp_directory_path(), "quatviz-stdin");
+  char buf[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0)
+    if (std::fwrite(buf, 1, n, temp_->get()) != n) break;
+  const bool failed = std::fflush(temp_->get()) != 0 || std::ferror(temp_->get()) || std::ferror(stdin);
+  if (failed) throw Error("cannot spool standard input to " + temp_->path().string() + ": " + std::strerror(errno));
+  path_ = temp_->path().string();
+  name_ = "<stdin>";
+}
+
+CsvReader::CsvReader(const std::string& path, const TableOptions& table)
+    : table_(table), path_(path == "-" ? "<stdin>" : path) {
   if (path == "-") {
     file_ = stdin;
   } else {
@@ -41,9 +91,13 @@ CsvReader::CsvReader(const std::string& path) : path_(path == "-" ? "<stdin>" : 
   read_header();
 }
 
-CsvReader::CsvReader(std::FILE* file, const std::string& name) : path_(name), file_(file) { read_header(); }
+CsvReader::CsvReader(std::FILE* file, const std::string& name, const TableOptions& table)
+    : table_(table), path_(name), file_(file) {
+  read_header();
+}
 
-CsvReader::CsvReader(const std::string& path, const std::string& name) : path_(name) {
+CsvReader::CsvReader(const std::string& path, const std::string& name, const TableOptions& table)
+    : table_(table), path_(name) {
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) throw Error("cannot read " + name + ": " + std::strerror(errno));
   owns_ = true;
@@ -51,15 +105,47 @@ CsvReader::CsvReader(const std::string& path, const std::string& name) : path_(n
 }
 
 void CsvReader::read_header() {
+  // --columns may be given once with commas or repeated: one list either way.
+  std::vector<std::string> names;
+  for (const std::string& c : table_.columns) {
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = c.find(',', start);
+      names.emplace_back(trim(std::string_view(c).substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+      if (names.back().empty()) throw Error("--columns: an empty column name in '" + c + "'");
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  table_.columns = std::move(names);
   do {
-    if (!read_line()) throw Error(path_ + ": empty input (a header row naming the columns is needed)");
+    if (!read_line()) {
+      if (table_.no_header) throw Error(path_ + ": empty input (no rows)");
+      throw Error(path_ + ": empty input (a header row naming the columns is needed; --no-header reads a file "
+                          "without one)");
+    }
   } while (trim(text_).empty());
   split(text_, fields_);
+  if (table_.detect_header && !table_.no_header) {
+    bool numbers = true;
+    for (std::string_view f : fields_) {
+      double v = 0;
+      numbers = numbers && parse_number(f, v) == NumberText::kFinite;
+    }
+    table_.no_header = numbers;
+  }
+  if (table_.no_header) {
+    for (std::size_t i = 0; i < fields_.size(); ++i) header_.push_back("c" + std::to_string(i + 1));
+    pending_ = true;
+    return;
+  }
   for (std::size_t i = 0; i < fields_.size(); ++i) {
     const std::string name(fields_[i]);
     if (name.empty()) throw Error(path_ + ":" + std::to_string(line_) + ":" + std::to_string(i + 1) + ": empty column name");
     for (const std::string& h : header_)
-      if (h == name) throw Error(path_ + ":" + std::to_string(line_) + ":" + std::to_string(i + 1) + ": column '" + name + "' appears twice");
+      if (same_name(h, name))
+        throw Error(path_ + ":" + std::to_string(line_) + ":" + std::to_string(i + 1) + ": column '" + name +
+                    "' appears twice" + (h == name ? "" : " (as '" + h + "': names match in any case)"));
     header_.push_back(name);
   }
 }
@@ -69,6 +155,10 @@ CsvReader::~CsvReader() {
 }
 
 bool CsvReader::read_line() {
+  if (pending_) {
+    pending_ = false;
+    return true;
+  }
   text_.clear();
   bool any = false;
   // Byte by byte through the stream's buffer (not fgets, whose strlen would stop at a NUL byte
@@ -91,27 +181,51 @@ bool CsvReader::read_line() {
   return true;
 }
 
-void CsvReader::select(std::span<const std::string_view> wanted, std::span<const std::string_view> optional) {
-  for (std::size_t i = 0; i < header_.size(); ++i) {
-    bool known = false;
-    for (std::string_view w : wanted) known = known || w == header_[i];
-    if (!known) {
-      std::string list;
-      for (std::string_view w : wanted) list += (list.empty() ? "" : ", ") + std::string(w);
-      throw Error(path_ + ":1:" + std::to_string(i + 1) + ": unknown column '" + header_[i] + "' (expected " + list + ")");
-    }
+void CsvReader::select(std::span<const std::string_view> wanted, std::span<const std::string_view> optional,
+                       OtherColumns others) {
+  const std::vector<std::string>& given = table_.columns;
+  if (!given.empty() && given.size() != wanted.size()) {
+    throw Error("--columns names " + std::to_string(given.size()) + " columns, but " + std::to_string(wanted.size()) +
+                " are read here (" + joined(wanted) + ", in this order)");
   }
   index_.clear();
-  selected_names_.assign(wanted.begin(), wanted.end());
-  for (std::string_view w : wanted) {
+  selected_names_.clear();
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    const std::string_view look = given.empty() ? wanted[k] : std::string_view(given[k]);
     int found = -1;
-    for (std::size_t i = 0; i < header_.size(); ++i)
-      if (header_[i] == w) found = int(i);
+    if (const std::size_t at = position_of(look); at > 0 && (!given.empty())) {
+      if (at > header_.size())
+        throw Error("--columns: column " + std::to_string(at) + " (for " + std::string(wanted[k]) + ") is past the " +
+                    std::to_string(header_.size()) + " columns of " + path_);
+      found = int(at - 1);
+    } else if (table_.no_header && given.empty()) {
+      if (k < header_.size()) found = int(k);
+    } else {
+      for (std::size_t i = 0; i < header_.size(); ++i)
+        if (same_name(header_[i], look)) found = int(i);
+    }
     bool is_optional = false;
-    for (std::string_view o : optional) is_optional = is_optional || o == w;
-    if (found < 0 && !is_optional) throw Error(path_ + ":1: missing column '" + std::string(w) + "'");
+    for (std::string_view o : optional) is_optional = is_optional || o == wanted[k];
+    if (found < 0 && !is_optional) {
+      std::string header;
+      for (const std::string& h : header_) header += (header.empty() ? "" : ",") + h;
+      throw Error(path_ + ":1: no column '" + std::string(look) + "'" +
+                  (look == wanted[k] ? "" : " (for " + std::string(wanted[k]) + ")") + " among " + header +
+                  (given.empty() ? " (--columns names the columns when they are called something else)" : ""));
+    }
+    for (int j : index_)
+      if (found >= 0 && j == found)
+        throw Error("--columns: column " + std::to_string(found + 1) + " is named for two of " + joined(wanted));
     index_.push_back(found);
+    selected_names_.push_back(found >= 0 ? std::string_view(header_[std::size_t(found)]) : wanted[k]);
   }
+  passed_.clear();
+  if (others == OtherColumns::kPass)
+    for (std::size_t i = 0; i < header_.size(); ++i) {
+      bool read = false;
+      for (int j : index_) read = read || j == int(i);
+      if (!read) passed_.push_back(i);
+    }
 }
 
 bool CsvReader::next(std::span<double> values) {
@@ -120,8 +234,9 @@ bool CsvReader::next(std::span<double> values) {
   } while (trim(text_).empty());
   split(text_, fields_);
   if (fields_.size() != header_.size())
-    throw Error(where() + ": " + std::to_string(fields_.size()) + " fields, but the header names " +
-                std::to_string(header_.size()) + " columns");
+    throw Error(where() + ": " + std::to_string(fields_.size()) + " fields, but " +
+                (table_.no_header ? "the first row has " : "the header names ") + std::to_string(header_.size()) +
+                " columns");
   for (std::size_t k = 0; k < index_.size() && k < values.size(); ++k) {
     if (index_[k] < 0) continue;
     const std::string_view f = fields_[std::size_t(index_[k])];
@@ -138,6 +253,8 @@ bool CsvReader::next(std::span<double> values) {
     }
     values[k] = v;
   }
+  passed_fields_.clear();
+  for (std::size_t i : passed_) passed_fields_.push_back(fields_[i]);
   return true;
 }
 
@@ -147,18 +264,70 @@ std::string CsvReader::where(std::size_t selected) const {
   return where() + ":" + std::to_string(index_[selected] + 1) + " (" + std::string(selected_names_[selected]) + ")";
 }
 
-CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> header, int precision)
-    : out_(path), file_(out_.get()), precision_(precision) {
+RowLayout pass_through_layout(const CsvReader& in, std::span<const std::size_t> consumed,
+                              std::span<const std::string> outputs) {
+  RowLayout layout;
+  const auto& header = in.header();
+  const auto& passed = in.passed_columns();
+  auto add_outputs = [&] {
+    for (std::size_t j = 0; j < outputs.size(); ++j) {
+      layout.header.push_back(outputs[j]);
+      layout.source.push_back(int(j));
+    }
+  };
+  bool placed = false;
   for (std::size_t i = 0; i < header.size(); ++i) {
+    bool is_consumed = false;
+    for (std::size_t c : consumed) is_consumed = is_consumed || c == i;
+    if (is_consumed) {
+      if (!placed) add_outputs(), placed = true;
+      continue;
+    }
+    for (std::size_t p = 0; p < passed.size(); ++p)
+      if (passed[p] == i) {
+        for (const std::string& o : outputs)
+          if (same_name(o, header[i]))
+            throw Error(in.path() + ":1: the input's column '" + header[i] + "' would pass through beside this tool's '" +
+                        o + "': rename it, or name the columns to read with --columns");
+        layout.header.push_back(header[i]);
+        layout.source.push_back(-int(p) - 1);
+      }
+  }
+  if (!placed) add_outputs();
+  return layout;
+}
+
+RowLayout own_layout(std::span<const std::string> outputs) {
+  RowLayout layout;
+  for (std::size_t j = 0; j < outputs.size(); ++j) {
+    layout.header.push_back(outputs[j]);
+    layout.source.push_back(int(j));
+  }
+  return layout;
+}
+
+CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> header, int precision)
+    : CsvWriter(path, own_layout(header), precision) {}
+
+CsvWriter::CsvWriter(const std::string& path, RowLayout layout, int precision)
+    : out_(path), file_(out_.get()), layout_(std::move(layout)), precision_(precision) {
+  for (std::size_t i = 0; i < layout_.header.size(); ++i) {
     if (i) std::fputc(',', file_);
-    std::fputs(header[i].c_str(), file_);
+    std::fputs(layout_.header[i].c_str(), file_);
   }
   std::fputc('\n', file_);
 }
 
 CsvWriter::~CsvWriter() = default;
 
-void CsvWriter::row(std::span<const double> values) {
+void CsvWriter::write_number(double v) {
+  char buf[40];
+  // +0.0 turns −0.0 into 0, so a value that is zero prints as 0.
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v + 0.0, std::chars_format::general, precision_);
+  std::fwrite(buf, 1, std::size_t(end - buf), file_);
+}
+
+void CsvWriter::row(std::span<const double> values, std::span<const std::string_view> passed) {
   // The contract of every tool: a finite, correct result or an error. A computed value that is
   // not finite is a fault of the tool; the output is discarded rather than written with it.
   ++rows_;
@@ -166,12 +335,15 @@ void CsvWriter::row(std::span<const double> values) {
     if (!std::isfinite(values[i]))
       throw Error("internal error: output row " + std::to_string(rows_) + ", column " + std::to_string(i + 1) +
                   " is not finite (" + detail::format_number(values[i]) + "): stopped before writing it to " + out_.path());
-  char buf[40];
-  for (std::size_t i = 0; i < values.size(); ++i) {
+  for (std::size_t i = 0; i < layout_.source.size(); ++i) {
     if (i) std::fputc(',', file_);
-    // +0.0 turns −0.0 into 0, so a value that is zero prints as 0.
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, values[i] + 0.0, std::chars_format::general, precision_);
-    std::fwrite(buf, 1, std::size_t(end - buf), file_);
+    const int s = layout_.source[i];
+    if (s >= 0) {
+      write_number(values[std::size_t(s)]);
+    } else {
+      const std::string_view f = passed[std::size_t(-s - 1)];
+      std::fwrite(f.data(), 1, f.size(), file_);
+    }
   }
   std::fputc('\n', file_);
 }

@@ -12,6 +12,10 @@ std::span<const CommandSpec> data_tool_commands() {
       {"convert", "convert rotations between quaternions, matrices, axis-angle, rotation vectors, Euler angles",
        declare_convert},
       {"project", "project quaternions to R^3 by the parallel or the polar projection", declare_project},
+      {"apply", "rotate vectors by each row's rotation (or one rotation)", declare_apply},
+      {"random", "write uniformly distributed random rotations from a seed", declare_random},
+      {"mean", "the chordal mean of rotations, with weights", declare_mean},
+      {"align", "the rotation that best aligns two sets of vectors, with its residual", declare_align},
   };
   return kDataTools;
 }

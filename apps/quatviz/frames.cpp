@@ -26,8 +26,8 @@ namespace {
 constexpr const char* kDescription = R"(Writes the frames of a curve as i,px,py,pz,w,x,y,z: the point, then the frame as a unit
 quaternion whose rotation matrix has the columns (T, N, B) for frenet and (T, U, V) for parallel
 and rmf, sign-continuous along the curve. Curves: circle, helix, torus-knot, trefoil, inflection
-(N samples), or --in FILE with columns x,y,z (a polyline; it is closed when its last point
-repeats its first; --samples is then not used). --close spreads a closed curve's holonomy so its
+(N samples), or --in FILE with columns x,y,z (a polyline, its other columns ignored; it is closed
+when its last point repeats its first; --samples is then not used). --close spreads a closed curve's holonomy so its
 transported frame closes. The last line on standard error says whether the quaternion curve
 closes, ends at -q0 (it closes twice around), or is open. '-' reads standard input or writes
 standard output.)";
@@ -39,6 +39,7 @@ struct FramesOptions {
   std::optional<long> samples;
   CurveArgs shape;
   bool close = false;
+  TableOptions table;
 };
 
 // A bounding box, for the scale-free curvature threshold.
@@ -60,7 +61,8 @@ struct Box {
 // are equal (naming their lines) and sees whether the last repeats the first (a closed curve).
 class PolylineFile {
  public:
-  explicit PolylineFile(const std::string& path) : path_(path) {
+  PolylineFile(const std::string& path, const std::string& name, const TableOptions& table)
+      : path_(path), name_(name), table_(table) {
     std::optional<CsvReader> reader;
     open(reader);
     CsvReader& in = *reader;
@@ -111,9 +113,9 @@ class PolylineFile {
 
  private:
   void open(std::optional<CsvReader>& reader) const {
-    reader.emplace(path_);
+    reader.emplace(path_, name_, table_);
     const std::string_view cols[] = {"x", "y", "z"};
-    reader->select(cols);
+    reader->select(cols, {}, OtherColumns::kIgnore);
   }
 
   // Point k (wrapping on closed curves), from the kept ends or a window read forward.
@@ -130,7 +132,7 @@ class PolylineFile {
     }
     double v[3];
     while (std::ptrdiff_t(read_) <= k) {
-      if (!reader_->next(std::span<double>(v, 3))) throw Error(path_ + ": the input changed between two passes");
+      if (!reader_->next(std::span<double>(v, 3))) throw Error(name_ + ": the input changed between two passes");
       window_.push_back(Vec3<double>{{v[0], v[1], v[2]}});
       ++read_;
       if (window_.size() > 8) {
@@ -141,7 +143,8 @@ class PolylineFile {
     return window_[std::size_t(k - window_first_)];
   }
 
-  std::string path_;
+  std::string path_, name_;
+  TableOptions table_;
   std::size_t n_ = 0;
   bool closed_ = false;
   Vec3<double> first_{};
@@ -175,6 +178,7 @@ int frames(const FramesOptions& o, bool parse_only) {
     out.row(row);
   };
   FrameSource<double> source;
+  std::optional<InputSpool> spool;  // a polyline is read in passes: standard input is spooled
   std::optional<PolylineFile> file;
   if (curve) {
     // Samples are computed as they are asked for; a first sweep finds the curve's size.
@@ -194,7 +198,8 @@ int frames(const FramesOptions& o, bool parse_only) {
       return p;
     };
   } else {
-    file.emplace(o.in);
+    spool.emplace(o.in);
+    file.emplace(spool->path(), spool->name(), o.table);
     source.count = file->count();
     source.closed = file->closed();
     source.at = [&file](std::size_t i) { return file->sample(i); };
@@ -227,6 +232,7 @@ Runner declare_frames(CLI::App& app) {
   require(text_option(app, "--out", o->out, "the frames' CSV ('-': standard output)"));
   flag_option(app, "--close", o->close, "spread a closed curve's holonomy so its transported frame closes");
   integer_option(app, "--precision", o->precision, "significant digits", 1, 17);
+  declare_table_options(app, o->table, "x,y,z");
   return [o](bool parse_only) { return frames(*o, parse_only); };
 }
 

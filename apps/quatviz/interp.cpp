@@ -3,6 +3,7 @@
 // window, with the whole curve's values bit for bit).
 
 #include <array>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <cerrno>
@@ -43,38 +44,84 @@ constexpr const char* kExample = R"(example: quatviz interp --in keys.csv --out 
          --ends extrapolate --samples 200 --velocity)";
 
 struct InterpOptions {
-  std::string in, out, scheme, space = "sphere", ends = "open", knots = "uniform";
-  std::optional<long> samples;  // required
+  std::string in, out, scheme, ends = "open", at;
+  std::optional<std::string> space, knots;
+  std::optional<long> samples;  // this or --at
   long precision = 17, chunk_segments = 4096;
-  double tension = 0, continuity = 0, bias = 0;
+  std::optional<double> tension, continuity, bias;
   std::optional<double> period;
   bool keep_signs = false, times = false, velocity = false, acceleration = false, scalar_last = false, strict = false,
-       force = false;
+       normalize = false, force = false;
+  TableOptions table;
 };
 
-// A temporary copy of standard input, so that it can be read twice; removed at the end, on an
-// error, or on SIGINT / SIGTERM. Errors about its rows name "<stdin>".
-class Spool {
- public:
-  explicit Spool(const std::string& path) : path_(path), name_(path) {
-    if (path != "-") return;
-    temp_.emplace(std::filesystem::temp_directory_path(), "quatviz-stdin");
-    char buf[1 << 16];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, stdin)) > 0)
-      if (std::fwrite(buf, 1, n, temp_->get()) != n) break;
-    const bool failed = std::fflush(temp_->get()) != 0 || std::ferror(temp_->get()) || std::ferror(stdin);
-    if (failed) throw Error("cannot spool standard input to " + temp_->path().string() + ": " + std::strerror(errno));
-    path_ = temp_->path().string();
-    name_ = "<stdin>";
+// Options that only some schemes read are errors elsewhere, saying which scheme reads them.
+void check_scheme_options(const InterpOptions& o, SplineScheme scheme) {
+  const std::string name(to_string(scheme));
+  for (const auto& [option, given] : {std::pair<const char*, bool>{"--tension", o.tension.has_value()},
+                                      {"--continuity", o.continuity.has_value()},
+                                      {"--bias", o.bias.has_value()}})
+    if (given && scheme != SplineScheme::kKochanekBartels)
+      throw Error(std::string(option) + " shapes kochanek-bartels tangents; " + name + " has no such parameter");
+  if (o.knots && scheme != SplineScheme::kCatmullRom)
+    throw Error("--knots spaces catmull-rom's knots; " + name + " has none to space");
+  if (o.space && *o.space != "sphere" && scheme == SplineScheme::kMinAccel)
+    throw Error("--space " + *o.space + " does not apply to min-accel: it optimizes on S^3 itself (the sphere space)");
+}
+
+// The curve at the parameters of an --at file (column u, or t with --times), in its order, each
+// row's other columns passed through; the keys are read whole.
+void interp_at(const InterpOptions& o, const QuatCurveOptions<double>& curve_options, int order, int precision,
+               const InputSpool& keys) {
+  QuatInputOptions q;
+  q.times = o.times, q.strict = o.strict, q.normalize = o.normalize, q.scalar_last = o.scalar_last;
+  q.table = o.table, q.others = OtherColumns::kIgnore;
+  QuatInput input(keys.path(), keys.name(), q);
+  std::vector<Quatd> qs;
+  std::vector<double> ts;
+  while (const auto r = input.next()) {
+    qs.push_back(r->q);
+    if (o.times) ts.push_back(r->t);
   }
-  const std::string& path() const noexcept { return path_; }
-  const std::string& name() const noexcept { return name_; }
-
- private:
-  std::string path_, name_;
-  std::optional<TemporaryFile> temp_;
-};
+  input.report_normalized();
+  std::optional<QuatCurve<double>> curve;
+  try {
+    curve.emplace(std::span<const Quatd>(qs), curve_options, std::span<const double>(ts));
+  } catch (const Error& e) {
+    throw Error(keys.name() + ": " + e.what());
+  }
+  TableOptions at_table;
+  at_table.detect_header = true;  // a bare column of numbers is read as u (or t)
+  CsvReader at(o.at, at_table);
+  const std::string_view column = o.times ? "t" : "u";
+  const std::string_view wanted[] = {column};
+  at.select(wanted);
+  const std::size_t consumed[] = {std::size_t(at.column_of(0))};
+  std::vector<std::string> header{std::string(column)};
+  static constexpr std::array<const char*, 4> kScalarFirst{"w", "x", "y", "z"}, kScalarLast{"x", "y", "z", "w"};
+  for (const char* c : o.scalar_last ? kScalarLast : kScalarFirst) header.emplace_back(c);
+  if (order >= 1) header.insert(header.end(), {"wx", "wy", "wz"});
+  if (order >= 2) header.insert(header.end(), {"ax", "ay", "az"});
+  CsvWriter out(o.out, pass_through_layout(at, consumed, header), precision);
+  std::vector<double> row(header.size());
+  double x = 0;
+  while (at.next(std::span<double>(&x, 1))) {
+    const CurveSample<double> c = curve->evaluate(x, order);
+    std::size_t f = 0;
+    row[f++] = x;
+    if (o.scalar_last) {
+      for (double value : {c.q.x, c.q.y, c.q.z, c.q.w}) row[f++] = value;
+    } else {
+      for (double value : {c.q.w, c.q.x, c.q.y, c.q.z}) row[f++] = value;
+    }
+    if (order >= 1)
+      for (double value : c.velocity) row[f++] = value;
+    if (order >= 2)
+      for (double value : c.acceleration) row[f++] = value;
+    out.row(row, at.passed());
+  }
+  out.finish();
+}
 
 // The most significant digits at which samples come from the compiled track.
 constexpr long kCompiledPrecision = 12;
@@ -88,12 +135,15 @@ int interp(const InterpOptions& o, bool parse_only) {
   CurveStreamOptions<double> s;
   QuatCurveOptions<double>& curve = s.curve;
   curve.spline.scheme = parse_spline_scheme(o.scheme);
+  check_scheme_options(o, curve.spline.scheme);
   curve.spline.ends = parse_spline_ends(o.ends);
-  curve.spline.spacing = parse_knot_spacing(o.knots);
-  curve.spline.tension = o.tension;
-  curve.spline.continuity = o.continuity;
-  curve.spline.bias = o.bias;
-  curve.space = parse_curve_space(o.space);
+  curve.spline.spacing = parse_knot_spacing(o.knots.value_or("uniform"));
+  curve.spline.tension = o.tension.value_or(0);
+  curve.spline.continuity = o.continuity.value_or(0);
+  curve.spline.bias = o.bias.value_or(0);
+  curve.space = parse_curve_space(o.space.value_or("sphere"));
+  if (o.samples.has_value() == !o.at.empty()) throw Error("give one of --samples N or --at FILE (the parameters to sample at)");
+  if (o.normalize && o.strict) throw Error("--normalize and --strict contradict each other: give one");
   curve.keep_signs = o.keep_signs;
   s.timed = o.times;
   const bool strict = o.strict, scalar_last = o.scalar_last;
@@ -124,15 +174,26 @@ int interp(const InterpOptions& o, bool parse_only) {
   const std::string& in_path = o.in;
   const std::string& out_path = o.out;
   require_distinct_files(in_path, out_path);
+  if (!o.at.empty()) {
+    if (o.at == "-" && in_path == "-") throw Error("--at - and --in - would both read standard input: give one a file");
+    require_distinct_files(o.at, out_path);
+  }
   if (parse_only) return 0;  // the arguments are valid; no file is touched
   install_cleanup_on_signals();
-  const Spool spool(in_path);
+  const InputSpool spool(in_path);
+  if (!o.at.empty()) {
+    interp_at(o, curve, s.order, precision, spool);
+    return 0;
+  }
 
   std::optional<QuatInput> input;
   KeySource<double> source;
   source.rewind = [&] {
     input.reset();
-    input.emplace(spool.path(), spool.name(), s.timed, strict, scalar_last);
+    QuatInputOptions q;
+    q.times = s.timed, q.strict = strict, q.normalize = o.normalize, q.scalar_last = scalar_last;
+    q.table = o.table, q.others = OtherColumns::kIgnore;
+    input.emplace(spool.path(), spool.name(), q);
   };
   source.next = [&]() -> std::optional<Key<double>> {
     const std::optional<QuatRow> r = input->next();
@@ -203,9 +264,14 @@ Runner declare_interp(CLI::App& app) {
               "slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel"));
   text_option(app, "--space", o->space,
               "sphere (Schlag's construction with slerp), euclid (lerp on R^4, normalized), expmap (the "
-              "cumulative exponential form), expmap-base (logs relative to the first point)");
+              "cumulative exponential form), expmap-base (logs relative to the first point)",
+              "sphere");
   text_option(app, "--ends", o->ends, "open, extrapolate, clamp, closed");
-  require(integer_option(app, "--samples", o->samples, "how many samples to write", 1, std::numeric_limits<long>::max()));
+  integer_option(app, "--samples", o->samples, "how many samples to write, evenly spaced", 1, std::numeric_limits<long>::max());
+  text_option(app, "--at", o->at,
+              "or sample at the parameters of this CSV's column u (t with --times; a bare column of numbers "
+              "needs no header), in its order, repeats allowed, its other columns passed through ('-': "
+              "standard input)");
   flag_option(app, "--keep-signs", o->keep_signs,
               "use the quaternions as given, as points of S^3 (default: unflip consecutive ones so each dot with "
               "its predecessor is >= 0)");
@@ -213,13 +279,15 @@ Runner declare_interp(CLI::App& app) {
   flag_option(app, "--velocity", o->velocity, "add wx,wy,wz: the space-frame angular velocity per unit of u (or t)");
   flag_option(app, "--acceleration", o->acceleration, "add ax,ay,az: its derivative");
   flag_option(app, "--scalar-last", o->scalar_last, "quaternion columns x,y,z,w in and out");
-  number_option(app, "--tension", o->tension, "kochanek-bartels tension");
-  number_option(app, "--continuity", o->continuity, "kochanek-bartels continuity");
-  number_option(app, "--bias", o->bias, "kochanek-bartels bias");
-  text_option(app, "--knots", o->knots, "catmull-rom knot spacing without times: uniform, centripetal, chordal");
+  number_option(app, "--tension", o->tension, "kochanek-bartels tension (default 0)");
+  number_option(app, "--continuity", o->continuity, "kochanek-bartels continuity (default 0)");
+  number_option(app, "--bias", o->bias, "kochanek-bartels bias (default 0)");
+  text_option(app, "--knots", o->knots, "catmull-rom knot spacing without times: uniform, centripetal, chordal", "uniform");
   number_option(app, "--period", o->period, "closed curves with --times: the duration of the whole loop");
   flag_option(app, "--strict", o->strict,
               "any deviation from unit length is an error (default: up to 1e-2 is normalized with a warning)");
+  flag_option(app, "--normalize", o->normalize, "accept any non-zero quaternion and normalize it");
+  declare_table_options(app, o->table, "w,x,y,z (t,w,x,y,z with --times)");
   integer_option(app, "--precision", o->precision,
                  "significant digits; at 12 or fewer, without derivatives, the samples come from the curve's "
                  "compiled track (within 1e-13 rad), else from its evaluation",

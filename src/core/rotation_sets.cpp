@@ -127,25 +127,42 @@ double RandomRotations::uniform() noexcept {
   return double(z >> 11) * 0x1.0p-53;
 }
 
-template <class T>
-Quat<T> rotation_mean(std::span<const Quat<T>> rotations, std::span<const T> weights) {
-  if (rotations.empty()) throw Error("rotation_mean: no rotations to average");
-  const std::vector<double> w = checked_weights(weights, rotations.size(), "rotation_mean");
+void ChordalMean::add(const Quat<double>& q, double weight) {
+  const double n = norm(q);
+  if (!(n > 0) || !std::isfinite(n))
+    throw Error("rotation_mean: rotation " + std::to_string(count_) + " " + to_string(q) + " is zero or not finite");
+  if (!std::isfinite(weight) || weight < 0)
+    throw Error("rotation_mean: weight " + std::to_string(count_) + " is " + detail::format_number(weight) +
+                " (weights are finite and >= 0)");
+  const double c[4] = {q.w / n, q.x / n, q.y / n, q.z / n};
+  for (int r = 0; r < 4; ++r)
+    for (int s = 0; s < 4; ++s) m_[r][s] += weight * c[r] * c[s];
+  total_ += weight;
+  ++count_;
+}
+
+Quat<double> ChordalMean::mean() const {
+  if (count_ == 0) throw Error("rotation_mean: no rotations to average");
+  if (!(total_ > 0)) throw Error("rotation_mean: every weight is 0");
   Matrix4 m{};
-  for (std::size_t i = 0; i < rotations.size(); ++i) {
-    const Quat<double> q{double(rotations[i].w), double(rotations[i].x), double(rotations[i].y), double(rotations[i].z)};
-    const double n = norm(q);
-    if (!(n > 0) || !std::isfinite(n))
-      throw Error("rotation_mean: rotation " + std::to_string(i) + " " + to_string(q) + " is zero or not finite");
-    const double c[4] = {q.w / n, q.x / n, q.y / n, q.z / n};
-    for (int r = 0; r < 4; ++r)
-      for (int s = 0; s < 4; ++s) m[r][s] += w[i] * c[r] * c[s];
-  }
+  for (int r = 0; r < 4; ++r)
+    for (int s = 0; s < 4; ++s) m[r][s] = m_[r][s];
   const SymmetricEigen e = symmetric_eigen(m);
   if (e.values[0] - e.values[1] <= 1e-10 * (std::abs(e.values[0]) + std::abs(e.values[1])))
     throw Error("rotation_mean: the mean is not unique (the rotations are spread so that two directions of S^3 "
                 "average alike, as two rotations a half turn apart do)");
-  return quat_cast<T>(largest_eigenvector(e));
+  return largest_eigenvector(e);
+}
+
+template <class T>
+Quat<T> rotation_mean(std::span<const Quat<T>> rotations, std::span<const T> weights) {
+  if (!weights.empty() && weights.size() != rotations.size())
+    throw Error("rotation_mean: " + std::to_string(weights.size()) + " weights for " + std::to_string(rotations.size()) +
+                " items: give one weight each, or none");
+  ChordalMean mean;
+  for (std::size_t i = 0; i < rotations.size(); ++i)
+    mean.add(quat_cast<double>(rotations[i]), weights.empty() ? 1.0 : double(weights[i]));
+  return quat_cast<T>(mean.mean());
 }
 
 template <class T>

@@ -282,12 +282,11 @@ TEST(Cli, BadInputIsNamedAndLeavesNoOutput) {
   };
   const std::vector<std::string> interp{"interp", "--in", in, "--out", out, "--scheme", "catmull-rom", "--samples", "5"};
   const std::string f = in.string();
-  expect_error("w,x,y\n1,0,0\n", interp, f + ":1: missing column 'z'");
-  expect_error("w,x,y,z,q\n1,0,0,0,0\n", interp, f + ":1:5: unknown column 'q' (expected w, x, y, z)");
+  expect_error("w,x,y\n1,0,0\n", interp, f + ":1: no column 'z' among w,x,y (--columns names the columns");
   expect_error("w,x,y,z\n1,0,0,0\n1,0,zero,0\n", interp, f + ":3:3 (y): 'zero' is not a number");
   expect_error("w,x,y,z\n1,0,0,0\nnan,0,0,0\n", interp, f + ":3:1 (w): 'nan' is not finite");
   expect_error("w,x,y,z\n1,0,0,0\ninf,0,0,0\n", interp, f + ":3:1 (w): 'inf' is not finite");
-  expect_error("w,x,y,z\n1,0,0,0\n2,0,0,0\n", interp, f + ":3: the quaternion (2, 0, 0, 0) has norm 2, too far from unit length");
+  expect_error("w,x,y,z\n1,0,0,0\n2,0,0,0\n", interp, f + ":3: the quaternion (2, 0, 0, 0) has norm 2, more than 0.01 off unit length (--normalize accepts");
   std::vector<std::string> strict = interp;
   strict.push_back("--strict");
   expect_error("w,x,y,z\n1.001,0,0,0\n1,0,0,0\n1,0,0,0\n1,0,0,0\n", strict, f + ":2: the quaternion (1.001, 0, 0, 0) has norm");
@@ -302,7 +301,7 @@ TEST(Cli, BadInputIsNamedAndLeavesNoOutput) {
   expect_error("w,x,y,z\n1,0,0,0,7\n", interp, f + ":2: 5 fields, but the header names 4 columns");
   expect_error("w,x,y,z\n1,0,0,0\n", {"interp", "--in", in, "--out", out, "--scheme", "cubic", "--samples", "5"},
                "unknown scheme 'cubic'");
-  expect_error("w,x,y,z\n1,0,0,0\n", {"interp", "--in", in, "--out", out, "--scheme", "slerp"}, "--samples is required");
+  expect_error("w,x,y,z\n1,0,0,0\n", {"interp", "--in", in, "--out", out, "--scheme", "slerp"}, "give one of --samples N or --at FILE");
   expect_error("w,x,y,z\n1,0,0,0\n", {"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "x"},
                "--samples: 'x' is not an integer");
   expect_error("m00,m01,m02,m10,m11,m12,m20,m21,m22\n1,0,0,0,1,0,0,0,-1\n",

@@ -5,6 +5,7 @@
 /// The mean and the alignment are the largest eigenvector of a symmetric 4×4 matrix (a cyclic
 /// Jacobi iteration in double, to round-off); conventions as docs/conventions.md.
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -27,6 +28,24 @@ class RandomRotations {
  private:
   double uniform() noexcept;
   std::uint64_t state_;
+};
+
+/// rotation_mean one rotation at a time, in constant memory (a data file of any length): the
+/// sums of M = Σ wᵢ qᵢ qᵢᵀ, then its largest eigenvector. Errors as rotation_mean's, from add
+/// (the rotation, its weight, naming its index) and from mean (none added, not unique).
+class ChordalMean {
+ public:
+  /// Adds q (any non-zero finite quaternion, normalized here) with weight w (finite, ≥ 0).
+  void add(const Quat<double>& q, double weight = 1);
+  /// The mean so far, canonicalized (w ≥ 0).
+  Quat<double> mean() const;
+  /// How many rotations were added.
+  std::size_t count() const noexcept { return count_; }
+
+ private:
+  double m_[4][4] = {};
+  double total_ = 0;
+  std::size_t count_ = 0;
 };
 
 /// The chordal L2 mean of rotations (Markley, Cheng, Crassidis and Oshman, "Averaging
