@@ -59,12 +59,18 @@ if(TARGET quatviz)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/quatviz_cli.cmake)
   set_tests_properties(quatviz_cli PROPERTIES LABELS apps)
 
-  add_executable(quatviz_cli_tests apps/cli_test.cpp apps/hardening_test.cpp)
+  add_executable(quatviz_cli_tests apps/cli_test.cpp apps/data_chain_test.cpp apps/hardening_test.cpp)
   target_link_libraries(quatviz_cli_tests PRIVATE quatviz::core GTest::gtest_main quatviz_build_flags)
   target_compile_definitions(quatviz_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
   add_dependencies(quatviz_cli_tests quatviz)
   gtest_discover_tests(quatviz_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
 
+  # The data tools against scipy's Rotation and Slerp, with Debian's python3 (not whichever one is
+  # first on PATH); skipped, saying so, where python3-scipy is not installed.
+  if(EXISTS /usr/bin/python3)
+    add_test(NAME scipy_peer COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/peer/scipy_peer.py $<TARGET_FILE:quatviz>)
+    set_tests_properties(scipy_peer PROPERTIES LABELS apps SKIP_RETURN_CODE 77)
+  endif()
 endif()
 
 if(TARGET quatviz AND TARGET quatviz_app)
