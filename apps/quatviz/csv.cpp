@@ -154,6 +154,14 @@ CsvReader::~CsvReader() {
   if (owns_ && file_) std::fclose(file_);
 }
 
+bool CsvReader::fill() {
+  if (buffer_.empty()) buffer_.resize(1 << 16);
+  begin_ = 0;
+  end_ = std::fread(buffer_.data(), 1, buffer_.size(), file_);
+  if (std::ferror(file_)) throw Error("cannot read " + path_ + ": " + std::strerror(errno));
+  return end_ > 0;
+}
+
 bool CsvReader::read_line() {
   if (pending_) {
     pending_ = false;
@@ -161,22 +169,29 @@ bool CsvReader::read_line() {
   }
   text_.clear();
   bool any = false;
-  // Byte by byte through the stream's buffer (not fgets, whose strlen would stop at a NUL byte
-  // and lose the rest of the line); one reader per stream, so without its lock.
-  int c;
-  while ((c = getc_unlocked(file_)) != EOF) {
+  // Block by block with memchr for the line's end (not fgets, whose strlen would stop at a NUL
+  // byte and lose the rest of the line).
+  for (;;) {
+    if (begin_ == end_ && !fill()) break;
     any = true;
-    if (c == '\n') break;
-    text_.push_back(char(c));
+    const char* start = buffer_.data() + begin_;
+    const void* newline = std::memchr(start, '\n', end_ - begin_);
+    if (newline) {
+      const std::size_t n = std::size_t(static_cast<const char*>(newline) - start);
+      text_.append(start, n);
+      begin_ += n + 1;
+      break;
+    }
+    text_.append(start, end_ - begin_);
+    begin_ = end_;
   }
-  if (std::ferror(file_)) throw Error("cannot read " + path_ + ": " + std::strerror(errno));
   if (!any) return false;
   ++line_;
   // A UTF-8 byte order mark before the header is no part of the first column's name.
   if (line_ == 1 && text_.compare(0, 3, "\xEF\xBB\xBF") == 0) text_.erase(0, 3);
-  const std::size_t nul = text_.find('\0');
-  if (nul != std::string::npos)
-    throw Error(path_ + ":" + std::to_string(line_) + ":" + std::to_string(nul + 1) +
+  if (const void* nul = std::memchr(text_.data(), '\0', text_.size()))
+    throw Error(path_ + ":" + std::to_string(line_) + ":" +
+                std::to_string(static_cast<const char*>(nul) - text_.data() + 1) +
                 ": a NUL byte (the file is binary, or not text in UTF-8 or ASCII)");
   return true;
 }
@@ -321,10 +336,10 @@ CsvWriter::CsvWriter(const std::string& path, RowLayout layout, int precision)
 CsvWriter::~CsvWriter() = default;
 
 void CsvWriter::write_number(double v) {
-  char buf[40];
   // +0.0 turns −0.0 into 0, so a value that is zero prints as 0.
+  char buf[40];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v + 0.0, std::chars_format::general, precision_);
-  std::fwrite(buf, 1, std::size_t(end - buf), file_);
+  line_.append(buf, std::size_t(end - buf));
 }
 
 void CsvWriter::row(std::span<const double> values, std::span<const std::string_view> passed) {
@@ -335,17 +350,18 @@ void CsvWriter::row(std::span<const double> values, std::span<const std::string_
     if (!std::isfinite(values[i]))
       throw Error("internal error: output row " + std::to_string(rows_) + ", column " + std::to_string(i + 1) +
                   " is not finite (" + detail::format_number(values[i]) + "): stopped before writing it to " + out_.path());
+  line_.clear();
   for (std::size_t i = 0; i < layout_.source.size(); ++i) {
-    if (i) std::fputc(',', file_);
+    if (i) line_.push_back(',');
     const int s = layout_.source[i];
     if (s >= 0) {
       write_number(values[std::size_t(s)]);
     } else {
-      const std::string_view f = passed[std::size_t(-s - 1)];
-      std::fwrite(f.data(), 1, f.size(), file_);
+      line_.append(passed[std::size_t(-s - 1)]);
     }
   }
-  std::fputc('\n', file_);
+  line_.push_back('\n');
+  std::fwrite(line_.data(), 1, line_.size(), file_);
 }
 
 void CsvWriter::finish() { out_.commit(); }

@@ -100,7 +100,11 @@ class CsvReader {
 
  private:
   bool read_line();
+  bool fill();
   void read_header();
+
+  std::vector<char> buffer_;  // the stream's next bytes, [begin_, end_) unread
+  std::size_t begin_ = 0, end_ = 0;
 
   TableOptions table_;
   bool pending_ = false;  // with no_header: the first line, read, is the first data row
@@ -154,6 +158,7 @@ class CsvWriter {
   OutputFile out_;
   std::FILE* file_ = nullptr;
   RowLayout layout_;
+  std::string line_;  // the row being written, one fwrite a row
   int precision_;
   std::size_t rows_ = 0;
 };

@@ -123,6 +123,67 @@ void interp_at(const InterpOptions& o, const QuatCurveOptions<double>& curve_opt
   out.finish();
 }
 
+// The keys of a pass in binary (a temporary file, removed at the end), so that a second pass
+// replays them without parsing the CSV again: 48 bytes a key on disk, one block in memory.
+class KeyRecord {
+ public:
+  void add(const Key<double>& k, std::size_t line) {
+    if (!file_) file_.emplace(std::filesystem::temp_directory_path(), "quatviz-keys");
+    block_.push_back(Entry{k.time, k.q.w, k.q.x, k.q.y, k.q.z, double(line)});
+    if (block_.size() == kBlock) flush();
+  }
+  void finish() {
+    if (file_) {
+      flush();
+      if (std::fflush(file_->get()) != 0) throw Error("cannot write " + file_->path().string() + ": " + std::strerror(errno));
+    }
+    complete_ = true;
+  }
+  bool complete() const noexcept { return complete_; }
+  void clear() {
+    file_.reset();
+    block_.clear();
+    complete_ = false;
+  }
+  void rewind() {
+    if (file_ && std::fseek(file_->get(), 0, SEEK_SET) != 0)
+      throw Error("cannot reread " + file_->path().string() + ": " + std::strerror(errno));
+    block_.clear();
+    at_ = 0;
+  }
+  std::optional<Key<double>> next() {
+    if (at_ == block_.size()) {
+      if (!file_) return std::nullopt;
+      block_.resize(kBlock);
+      const std::size_t n = std::fread(block_.data(), sizeof(Entry), kBlock, file_->get());
+      if (std::ferror(file_->get())) throw Error("cannot reread " + file_->path().string() + ": " + std::strerror(errno));
+      block_.resize(n);
+      at_ = 0;
+      if (n == 0) return std::nullopt;
+    }
+    const Entry& e = block_[at_++];
+    line_ = std::size_t(e.line);
+    return Key<double>{e.t, Quatd{e.w, e.x, e.y, e.z}};
+  }
+  // The line of the key last replayed.
+  std::size_t line() const noexcept { return line_; }
+
+ private:
+  struct Entry {
+    double t, w, x, y, z, line;
+  };
+  static constexpr std::size_t kBlock = 4096;
+  void flush() {
+    if (!block_.empty() && std::fwrite(block_.data(), sizeof(Entry), block_.size(), file_->get()) != block_.size())
+      throw Error("cannot write " + file_->path().string() + ": " + std::strerror(errno));
+    block_.clear();
+  }
+  std::optional<TemporaryFile> file_;
+  std::vector<Entry> block_;
+  std::size_t at_ = 0, line_ = 0;
+  bool complete_ = false;
+};
+
 // The most significant digits at which samples come from the compiled track.
 constexpr long kCompiledPrecision = 12;
 
@@ -186,9 +247,19 @@ int interp(const InterpOptions& o, bool parse_only) {
     return 0;
   }
 
+  // The first pass parses and checks the CSV and records each key (time, quaternion, line) in
+  // binary; the later passes replay the record instead of parsing the text again.
   std::optional<QuatInput> input;
+  KeyRecord record;
+  bool replaying = false;
   KeySource<double> source;
   source.rewind = [&] {
+    if (record.complete()) {
+      record.rewind();
+      replaying = true;
+      return;
+    }
+    record.clear();
     input.reset();
     QuatInputOptions q;
     q.times = s.timed, q.strict = strict, q.normalize = o.normalize, q.scalar_last = scalar_last;
@@ -196,11 +267,16 @@ int interp(const InterpOptions& o, bool parse_only) {
     input.emplace(spool.path(), spool.name(), q);
   };
   source.next = [&]() -> std::optional<Key<double>> {
+    if (replaying) return record.next();
     const std::optional<QuatRow> r = input->next();
-    if (!r) return std::nullopt;
+    if (!r) {
+      record.finish();
+      return std::nullopt;
+    }
+    record.add(Key<double>{r->t, r->q}, r->line);
     return Key<double>{r->t, r->q};
   };
-  source.where = [&] { return input->where(); };
+  source.where = [&] { return replaying ? spool.name() + ":" + std::to_string(record.line()) : input->where(); };
   bool warned = false;
   s.on_survey = [&](const CurveStreamSummary<double>& v) {
     input->report_normalized();

@@ -219,7 +219,8 @@ CurveStreamSummary<T> stream_curve(const KeySource<T>& source, const CurveStream
   reader.rewind();
   std::optional<QuatCurve<T>> window;
   // options.compiled: the window's compiled track, and the samples waiting for it (sample i0 on).
-  const bool compiled = options.compiled && options.order == 0;
+  const bool compiled = options.compiled && options.order == 0 &&
+                        options.samples >= kCompiledSamplesPerSegment * summary.segments;
   std::optional<CompiledCurve<T>> track;
   constexpr std::size_t kBlock = 1024;
   std::vector<T> block_x, block_at;

@@ -242,7 +242,7 @@ TEST(StreamCurve, CompiledWindowsStayWithinTheTracksBound) {
               CurveStreamOptions<double> so;
               so.curve = o;
               so.timed = timed;
-              so.samples = 500;
+              so.samples = kCompiledSamplesPerSegment * 20;  // enough a segment for the tracks to be used
               so.window_segments = window;
               so.compiled = true;
               std::size_t seen = 0;

@@ -34,6 +34,10 @@ struct CurveStreamSummary {
   T domain_begin = 0, domain_end = 0;
 };
 
+/// The fewest samples a segment at which stream_curve samples through compiled tracks: a
+/// track's construction is repaid after 10 to 77 samples a segment (docs/performance.md).
+inline constexpr std::size_t kCompiledSamplesPerSegment = 32;
+
 /// The settings of stream_curve.
 template <class T>
 struct CurveStreamOptions {
@@ -43,8 +47,10 @@ struct CurveStreamOptions {
   int order = 0;                 ///< derivatives to evaluate (0, 1, 2), as QuatCurve::evaluate
   std::size_t window_segments = 4096;  ///< segments a window holds: the memory bound (≥ 1)
   /// order 0 only: sample each window through its compiled track (compiled_curve.hpp) in blocks,
-  /// the values within 1e-13 rad (double) of evaluate's rather than bit for bit; the global
-  /// schemes and orders 1 and 2 evaluate whatever this says.
+  /// the values within 1e-13 rad (double) of evaluate's rather than bit for bit, where there are
+  /// at least kCompiledSamplesPerSegment samples a segment (fewer do not repay a track's
+  /// construction: docs/performance.md's break-even); the global schemes and orders 1 and 2
+  /// evaluate whatever this says.
   bool compiled = false;
   /// Optional: called once the keys are surveyed (counted and checked), before the first sample.
   std::function<void(const CurveStreamSummary<T>&)> on_survey;
