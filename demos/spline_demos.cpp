@@ -303,8 +303,8 @@ Figure expmap_catmull_rom(const Params& p, double time) {
   return f;
 }
 
-const std::vector<std::string> kAnimationSchemes{"slerp", "bezier",           "catmull-rom", "bspline",
-                                                 "squad", "kochanek-bartels", "min-accel"};
+const std::vector<std::string> kAnimationSchemes{"slerp",     "bezier",          "catmull-rom", "bspline", "squad",
+                                                 "kochanek-bartels", "min-accel", "rotation-spline"};
 
 std::vector<std::string> compare_choices() {
   std::vector<std::string> c{"none"};

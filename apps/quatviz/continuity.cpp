@@ -56,12 +56,13 @@ int continuity(const ContinuityOptions& options) {
   const Row rows[] = {{SplineScheme::kSlerp, SplineEnds::kOpen},      {SplineScheme::kBezier, SplineEnds::kOpen},
                       {SplineScheme::kCatmullRom, SplineEnds::kOpen}, {SplineScheme::kBSpline, SplineEnds::kOpen},
                       {SplineScheme::kSquad, SplineEnds::kOpen},      {SplineScheme::kKochanekBartels, SplineEnds::kOpen},
-                      {SplineScheme::kMinAccel, SplineEnds::kOpen}};
+                      {SplineScheme::kMinAccel, SplineEnds::kOpen},   {SplineScheme::kRotationSpline, SplineEnds::kOpen}};
   for (const Row& row : rows) {
     std::vector<Quatd> pts = keys;
     if (row.scheme == SplineScheme::kBezier) pts.resize(((n - 1) / 3) * 3 + 1);
     for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kEuclid, CurveSpace::kExpMap, CurveSpace::kExpMapBase}) {
-      if (row.scheme == SplineScheme::kMinAccel && space != CurveSpace::kSphere) continue;
+      const bool own_space = row.scheme == SplineScheme::kMinAccel || row.scheme == SplineScheme::kRotationSpline;
+      if (own_space && space != CurveSpace::kSphere) continue;
       QuatCurveOptions<double> o;
       o.spline.scheme = row.scheme;
       o.spline.ends = row.ends;
@@ -82,7 +83,7 @@ int continuity(const ContinuityOptions& options) {
         off = std::max(off, geodesic_distance(curve(x), pts[k]));
       }
       std::printf("%-17s %-12s %-12s %12.2e %12.2e %12.2e %12.2e\n", std::string(to_string(row.scheme)).c_str(),
-                  std::string(row.scheme == SplineScheme::kMinAccel ? "(own)" : to_string(space)).c_str(),
+                  std::string(own_space ? "(own)" : to_string(space)).c_str(),
                   std::string(to_string(row.ends)).c_str(), r.max_value_jump,
                   r.max_velocity_jump / std::max(r.max_speed, 1e-300),
                   r.max_acceleration_jump / std::max(r.max_acceleration, 1e-300), off);

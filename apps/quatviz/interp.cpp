@@ -48,7 +48,7 @@ struct InterpOptions {
   std::optional<std::string> space, knots;
   std::optional<long> samples;  // this or --at
   long precision = 17, chunk_segments = 4096;
-  std::optional<double> tension, continuity, bias;
+  std::optional<double> tension, continuity, bias, alpha;
   std::optional<double> period;
   bool keep_signs = false, times = false, velocity = false, acceleration = false, scalar_last = false, strict = false,
        normalize = false, force = false;
@@ -65,8 +65,14 @@ void check_scheme_options(const InterpOptions& o, SplineScheme scheme) {
       throw Error(std::string(option) + " shapes kochanek-bartels tangents; " + name + " has no such parameter");
   if (o.knots && scheme != SplineScheme::kCatmullRom)
     throw Error("--knots spaces catmull-rom's knots; " + name + " has none to space");
+  if (o.alpha && scheme != SplineScheme::kCatmullRom)
+    throw Error("--alpha spaces catmull-rom's knots; " + name + " has none to space");
+  if (o.alpha && o.knots) throw Error("--alpha and --knots both space the knots: give one (--alpha 0.5 is centripetal)");
+  if ((o.alpha || o.knots) && o.times) throw Error(std::string(o.alpha ? "--alpha" : "--knots") + " applies without --times (with times, the times are the knots)");
   if (o.space && *o.space != "sphere" && scheme == SplineScheme::kMinAccel)
     throw Error("--space " + *o.space + " does not apply to min-accel: it optimizes on S^3 itself (the sphere space)");
+  if (o.space && scheme == SplineScheme::kRotationSpline)
+    throw Error("--space does not apply to rotation-spline: it is a cubic in rotation vectors from each key");
 }
 
 // The curve at the parameters of an --at file (column u, or t with --times), in its order, each
@@ -199,6 +205,7 @@ int interp(const InterpOptions& o, bool parse_only) {
   check_scheme_options(o, curve.spline.scheme);
   curve.spline.ends = parse_spline_ends(o.ends);
   curve.spline.spacing = parse_knot_spacing(o.knots.value_or("uniform"));
+  curve.spline.alpha = o.alpha;
   curve.spline.tension = o.tension.value_or(0);
   curve.spline.continuity = o.continuity.value_or(0);
   curve.spline.bias = o.bias.value_or(0);
@@ -337,7 +344,8 @@ Runner declare_interp(CLI::App& app) {
   require(text_option(app, "--in", o->in, "the keys: a CSV of w,x,y,z ('-': standard input)"));
   require(text_option(app, "--out", o->out, "the samples' CSV ('-': standard output)"));
   require(text_option(app, "--scheme", o->scheme,
-              "slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel"));
+              "slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel, "
+              "rotation-spline (C2, as scipy's RotationSpline)"));
   text_option(app, "--space", o->space,
               "sphere (Schlag's construction with slerp), euclid (lerp on R^4, normalized), expmap (the "
               "cumulative exponential form), expmap-base (logs relative to the first point)",
@@ -359,6 +367,8 @@ Runner declare_interp(CLI::App& app) {
   number_option(app, "--continuity", o->continuity, "kochanek-bartels continuity (default 0)");
   number_option(app, "--bias", o->bias, "kochanek-bartels bias (default 0)");
   text_option(app, "--knots", o->knots, "catmull-rom knot spacing without times: uniform, centripetal, chordal", "uniform");
+  number_option(app, "--alpha", o->alpha,
+                "or any catmull-rom knot exponent: intervals d(p_j, p_j+1)^alpha (0 uniform, 0.5 centripetal, 1 chordal)", 0, 1);
   number_option(app, "--period", o->period, "closed curves with --times: the duration of the whole loop");
   flag_option(app, "--strict", o->strict,
               "any deviation from unit length is an error (default: up to 1e-2 is normalized with a warning)");

@@ -14,6 +14,7 @@ quatviz_add_library(core
     exp_log.cpp
     rotation.cpp
     rotation_sets.cpp
+    rotation_spline.cpp
     space_curve.cpp
     frames.cpp
     quat_surface.cpp)

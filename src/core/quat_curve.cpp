@@ -21,6 +21,7 @@
 #include "quatviz/core/min_accel.hpp"
 #include "curve_differences.hpp"
 #include "curve_window.hpp"
+#include "rotation_spline.hpp"
 
 namespace qv {
 
@@ -77,7 +78,26 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     options_.spline.negate_on_wrap = true;
   const SplineOptions<T>& so = options_.spline;
 
-  if (so.scheme == SplineScheme::kMinAccel) {
+  if (so.scheme == SplineScheme::kRotationSpline) {
+    check_spline_points(so.scheme, so.ends, points_.size());
+    const std::size_t n = points_.size();
+    std::vector<T> knots(times.begin(), times.end());
+    if (timed_) {
+      if (times.size() != n)
+        throw Error(std::to_string(times.size()) + " times for " + std::to_string(n) +
+                    " control points: give one time per point");
+      for (std::size_t i = 0; i < n; ++i) check_key_time(i, times[i], i ? times[i - 1] : T(0));
+    } else {
+      for (std::size_t i = 0; i < n; ++i) knots.push_back(T(i));
+    }
+    SplineOptions<T> structure;
+    structure.scheme = SplineScheme::kSlerp;
+    const std::vector<Vec3<T>> zeros(n);
+    rotvec_knots_.emplace(std::span<const Vec3<T>>(zeros), structure, Lerp<Vec3<T>>{},
+                          timed_ ? std::span<const T>(knots) : std::span<const T>());
+    rotvec_keys_ = points_;
+    rotvec_cubics_ = detail::rotation_spline_cubics<T>(rotvec_keys_, knots);
+  } else if (so.scheme == SplineScheme::kMinAccel) {
     check_spline_points(so.scheme, so.ends, points_.size());
     const bool closed = so.ends == SplineEnds::kClosed;
     MinAccelOptions<T> mo;
@@ -85,15 +105,26 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
     mo.max_iterations = options_.min_accel_max_iterations;
     const T period = timed_ ? so.period : T(points_.size());
     const MinAccelResult<T> r = min_accel_spline(std::span<const Quat<T>>(points_), times, closed, period, mo);
-    SplineOptions<T> inner = so;
-    inner.scheme = SplineScheme::kCatmullRom;
-    inner.ends = closed ? SplineEnds::kClosed : SplineEnds::kExtrapolate;
-    inner.spacing = KnotSpacing::kUniform;
-    inner.period = period;
-    sphere_.emplace(std::span<const Quat<T>>(r.samples), inner, Slerp<Quat<T>>{}, std::span<const T>(r.params));
     timed_ = !times.empty();
-    analytic_ = true;
-    build_model_omegas();
+    if (!closed) {
+      // Open curves are evaluated through the C2 rotation spline on the optimized samples, so
+      // the angular acceleration is continuous at their joints too.
+      const std::vector<Vec3<T>> zeros(r.samples.size());
+      SplineOptions<T> structure;
+      structure.scheme = SplineScheme::kSlerp;
+      rotvec_knots_.emplace(std::span<const Vec3<T>>(zeros), structure, Lerp<Vec3<T>>{}, std::span<const T>(r.params));
+      rotvec_keys_ = r.samples;
+      rotvec_cubics_ = detail::rotation_spline_cubics<T>(rotvec_keys_, r.params);
+    } else {
+      SplineOptions<T> inner = so;
+      inner.scheme = SplineScheme::kCatmullRom;
+      inner.ends = SplineEnds::kClosed;
+      inner.spacing = KnotSpacing::kUniform;
+      inner.period = period;
+      sphere_.emplace(std::span<const Quat<T>>(r.samples), inner, Slerp<Quat<T>>{}, std::span<const T>(r.params));
+      analytic_ = true;
+      build_model_omegas();
+    }
   } else {
     const std::size_t n = points_.size();
     check_spline_points(so.scheme, so.ends, n);
@@ -198,6 +229,12 @@ std::pair<T, T> QuatCurve<T>::segment_span(std::size_t k) const noexcept {
 
 template <class T>
 Quat<T> QuatCurve<T>::segment_value(std::size_t k, T x) const {
+  if (rotvec_knots_) {
+    const T tau = x - rotvec_knots_->segment(k).x_begin;
+    const auto& c = rotvec_cubics_[k];
+    const Vec3<T> theta = ((c[0] * tau + c[1]) * tau + c[2]) * tau;
+    return rotvec_keys_[k] * exp_map(theta * T(0.5));
+  }
   if (analytic_) return cumulative(k, x, 0).q;
   if (sphere_) return sphere_->evaluate_segment(k, sphere_->s_at(k, x));
   if (euclid_) {

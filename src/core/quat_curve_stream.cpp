@@ -14,7 +14,8 @@
 namespace qv {
 
 bool is_global_scheme(SplineScheme scheme) noexcept {
-  return scheme == SplineScheme::kDeCasteljau || scheme == SplineScheme::kMinAccel;
+  return scheme == SplineScheme::kDeCasteljau || scheme == SplineScheme::kMinAccel ||
+         scheme == SplineScheme::kRotationSpline;
 }
 
 namespace {

@@ -8,8 +8,9 @@ namespace qv {
 namespace {
 
 // In the order of the enumerations.
-constexpr std::array<std::string_view, 8> kSchemeNames{"slerp",  "bezier", "catmull-rom",      "bspline",
-                                                       "decasteljau", "squad", "kochanek-bartels", "min-accel"};
+constexpr std::array<std::string_view, 9> kSchemeNames{"slerp",       "bezier", "catmull-rom",      "bspline",
+                                                       "decasteljau", "squad",  "kochanek-bartels", "min-accel",
+                                                       "rotation-spline"};
 constexpr std::array<std::string_view, 4> kEndsNames{"open", "extrapolate", "clamp", "closed"};
 constexpr std::array<std::string_view, 3> kSpacingNames{"uniform", "centripetal", "chordal"};
 
@@ -48,6 +49,7 @@ void check_spline_points(SplineScheme scheme, SplineEnds ends, std::size_t n) {
       if (n < 4 || (n - 1) % 3 != 0) throw_points(scheme, ends, "3m + 1 control points (4, 7, 10, ...)", n);
       return;
     case SplineScheme::kDeCasteljau:
+    case SplineScheme::kRotationSpline:
       if (ends != SplineEnds::kOpen) throw_ends(scheme, ends, "'open' only");
       if (n < 2) throw_points(scheme, ends, "at least 2 control points", n);
       return;
@@ -79,6 +81,7 @@ std::size_t spline_segment_count(SplineScheme scheme, SplineEnds ends, std::size
     case SplineScheme::kSquad:
     case SplineScheme::kKochanekBartels:
     case SplineScheme::kMinAccel: return closed ? n : n - 1;
+    case SplineScheme::kRotationSpline: return n - 1;
   }
   return 0;
 }

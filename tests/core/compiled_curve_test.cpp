@@ -203,12 +203,19 @@ TEST(CompiledCurve, FloatCurvesFitTheirSegmentsWithPolynomials) {
     }
   }
   const std::vector<Quatf> keys = walk_float(13, 0.6, 181);
-  // The optimizing spline (an expmap Catmull-Rom through its many samples), open and closed.
+  // The optimizing spline: closed, an expmap Catmull-Rom through its many samples (fitted); open,
+  // the C2 rotation spline through them (evaluated).
   for (SplineEnds ends : {SplineEnds::kOpen, SplineEnds::kClosed}) {
     QuatCurveOptions<float> o = float_options(SplineScheme::kMinAccel, CurveSpace::kSphere);
     o.spline.ends = ends;
     const CompiledCurve<float> track(QuatCurve<float>(keys, o));
-    for (int d : degrees(track)) EXPECT_GE(d, 3) << "min-accel " << to_string(ends);
+    for (int d : degrees(track)) {
+      if (ends == SplineEnds::kClosed) {
+        EXPECT_GE(d, 3) << "min-accel closed";
+      } else {
+        EXPECT_EQ(d, 0) << "min-accel open";
+      }
+    }
     EXPECT_LE(batched_error(track, samples(track.curve())), 1e-6) << "min-accel " << to_string(ends);
   }
   QuatCurveOptions<float> euclid;

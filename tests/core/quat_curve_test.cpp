@@ -295,6 +295,50 @@ TEST(QuatCurve, EuclidChordThroughTheOriginTakesTheSphereValue) {
   for (std::size_t i = 0; i < xs.size(); ++i) EXPECT_EQ(got[i], curve(xs[i])) << "x=" << xs[i];
 }
 
+// The C2 rotation spline (scipy's RotationSpline): through every key at its time; ω and α
+// continuous at the inner keys (one-sided evaluations of the two segments meeting there agree);
+// two keys give the constant-rate slerp; the end keys turn at their segment's mean rate; timed
+// and uniform; keys far apart as well as a smooth walk.
+TEST(QuatCurve, RotationSplineIsC2ThroughEveryKey) {
+  for (double step : {0.4, 2.5}) {
+    const auto keys = walk(9, step, 131);
+    std::vector<double> times{0};
+    for (std::size_t i = 1; i < keys.size(); ++i) times.push_back(times.back() + 0.4 + 0.3 * double(i % 3));
+    for (bool timed : {false, true}) {
+      auto o = options(SplineScheme::kRotationSpline, CurveSpace::kSphere);
+      const QuatCurve<double> curve(keys, o, timed ? std::span<const double>(times) : std::span<const double>());
+      ASSERT_EQ(curve.segment_count(), keys.size() - 1);
+      const auto& q = curve.control_points();
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        const double x = timed ? times[k] : double(k);
+        EXPECT_LT(rotation_angle(curve(x), q[k]), 1e-14) << "key " << k;
+      }
+      double max_alpha = 0;
+      for (double u = 0; u <= 1; u += 1.0 / 64) {
+        const double x = timed ? times.front() + u * (times.back() - times.front()) : u * double(keys.size() - 1);
+        max_alpha = std::max(max_alpha, norm(curve.evaluate(x, 2).acceleration));
+      }
+      for (std::size_t k = 1; k + 1 < keys.size(); ++k) {
+        const double x = timed ? times[k] : double(k);
+        const CurveSample<double> before = curve.evaluate_segment(k - 1, x, 2), after = curve.evaluate_segment(k, x, 2);
+        EXPECT_LT(rotation_angle(before.q, after.q), 1e-14);
+        EXPECT_LT(norm(before.velocity - after.velocity), 1e-7 * (1 + norm(after.velocity))) << "ω at key " << k;
+        EXPECT_LT(norm(before.acceleration - after.acceleration), 1e-4 * max_alpha) << "α at key " << k;
+      }
+      // The first key turns at its segment's mean rate: the space-frame ω there is the rotation
+      // vector of q_0⁻¹ q_1 over the interval, seen in the world frame.
+      const double h = timed ? times[1] - times[0] : 1;
+      const Vec3<double> mean_rate = rotate(q[0], log_map(conjugate(q[0]) * q[1]) * (2 / h));
+      EXPECT_LT(norm(curve.evaluate(timed ? times[0] : 0, 1).velocity - mean_rate), 1e-8 * norm(mean_rate));
+    }
+  }
+  const std::vector<Quatd> two{Quatd::identity(), from_axis_angle(Vec3<double>{{0, 1, 0}}, 1.2)};
+  const QuatCurve<double> line(two, options(SplineScheme::kRotationSpline, CurveSpace::kSphere));
+  for (double u : {0.25, 0.5, 0.9}) EXPECT_LT(rotation_angle(line(u), slerp(two[0], two[1], u, QuatPath::kRaw)), 1e-15);
+  auto closed = options(SplineScheme::kRotationSpline, CurveSpace::kSphere, SplineEnds::kClosed);
+  EXPECT_THROW(QuatCurve<double>(two, closed), Error);
+}
+
 // A loop of rotations whose quaternions come back as −q_0 (three keys a third of a turn apart
 // about z): the closed curve wraps through −q_0, so it is the uniform turn about z everywhere,
 // the closing segment included, and the joint there is continuous.

@@ -99,7 +99,7 @@ TEST(Spline, ErrorsSayWhatIsNeeded) {
   EXPECT_EQ(parse_spline_scheme("kochanek-bartels"), SplineScheme::kKochanekBartels);
   EXPECT_EQ(error_of([] { parse_spline_scheme("cubic"); }),
             "unknown scheme 'cubic' (use one of slerp, bezier, catmull-rom, bspline, decasteljau, squad, "
-            "kochanek-bartels, min-accel)");
+            "kochanek-bartels, min-accel, rotation-spline)");
   EXPECT_EQ(parse_spline_ends("clamp"), SplineEnds::kClamp);
   EXPECT_THROW(parse_spline_ends("loop"), Error);
   EXPECT_EQ(parse_knot_spacing("centripetal"), KnotSpacing::kCentripetal);

@@ -103,6 +103,31 @@ got = run(["interp", "--in", keyfile, "--times", "--scheme", "slerp", "--at", "-
 want = Slerp(times, keys)(query).as_quat()[:, [3, 0, 1, 2]]
 check("Slerp(times, rotations)(query)", canonical(got[:, 1:5]), canonical(want), 1e-14)
 
+# RotationSpline: the C2 spline through the same timed keys, smooth and far apart; scipy's rates
+# are body-frame (Rᵀω, Rᵀα), quatviz's space-frame, so they are compared in the body frame.
+from scipy.spatial.transform import RotationSpline
+for label, spline_keys in [("walk", Rotation.from_rotvec(np.cumsum(0.4 * rng.normal(size=(15, 3)), axis=0))),
+                           ("far apart", Rotation.random(15, random_state=11))]:
+    st = np.cumsum(rng.uniform(0.3, 1.5, size=15))
+    sq = spline_keys.as_quat()[:, [3, 0, 1, 2]]
+    for i in range(1, 15):
+        if np.dot(sq[i - 1], sq[i]) < 0:
+            sq[i] = -sq[i]
+    with tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False) as f:
+        f.write(table("t,w,x,y,z", np.hstack([st[:, None], sq])))
+        spline_file = f.name
+    query = np.linspace(st[0], st[-1], 401)
+    got = run(["interp", "--in", spline_file, "--times", "--scheme", "rotation-spline", "--at", "-", "--velocity",
+               "--acceleration", "--out", "-"], table("t", query[:, None]))
+    os.unlink(spline_file)
+    spline = RotationSpline(st, spline_keys)
+    check(f"RotationSpline ({label})", canonical(got[:, 1:5]), canonical(spline(query).as_quat()[:, [3, 0, 1, 2]]), 1e-14)
+    body = Rotation.from_quat(got[:, [2, 3, 4, 1]])
+    w, a = spline(query, 1), spline(query, 2)
+    check(f"RotationSpline ({label}) angular rate / max", body.apply(got[:, 5:8], inverse=True) / np.abs(w).max(), w / np.abs(w).max(), 1e-8)
+    check(f"RotationSpline ({label}) angular acceleration / max", body.apply(got[:, 8:11], inverse=True) / np.abs(a).max(),
+          a / np.abs(a).max(), 1e-5)
+
 os.unlink(quats)
 os.unlink(keyfile)
 if failures:

@@ -96,8 +96,13 @@ class QuatCurve {
   /// Builds the curve through (or near) `points`. Points are normalized (a zero or non-finite
   /// point is an error naming its index) and, unless keep_signs, unflipped. `times` as in Spline:
   /// empty for the uniform parameter, or one strictly increasing time per point. kMinAccel
-  /// solves the optimizing spline (min_accel.hpp) on the keys and evaluates it by an expmap
-  /// Catmull-Rom through its samples. Errors (qv::Error) as for Spline, with their messages.
+  /// solves the optimizing spline (min_accel.hpp) on the keys and evaluates it through its
+  /// samples by the C2 rotation spline (open ends; closed loops: an expmap Catmull-Rom, C1 at
+  /// the samples). kRotationSpline (open ends, 2 or more keys) is scipy's
+  /// RotationSpline: on segment k, q = q_k exp(θ(τ)/2) with θ a cubic rotation vector from 0 to
+  /// r_k = 2 log(q_k⁻¹ q_{k+1}), through every key at its time with ω and α continuous at the
+  /// inner keys (the end keys take their segment's mean rate r_k/h_k); the space is not used.
+  /// Errors (qv::Error) as for Spline, with their messages.
   QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<T>& options, std::span<const T> times = {});
 
   std::size_t segment_count() const noexcept;
@@ -141,6 +146,7 @@ class QuatCurve {
   // Calls f with whichever spline this curve evaluates through (they share segment structure).
   template <class F>
   decltype(auto) with_spline(F&& f) const {
+    if (rotvec_knots_) return f(*rotvec_knots_);
     if (sphere_) return f(*sphere_);
     if (euclid_) return f(*euclid_);
     return f(*base_);
@@ -157,6 +163,12 @@ class QuatCurve {
   std::optional<Spline<Quat<T>, Lerp<Quat<T>>>> euclid_;
   std::optional<Spline<Vec3<T>, Lerp<Vec3<T>>>> base_;     // expmap-base
   Quat<T> base_point_{};
+  // kRotationSpline (and open kMinAccel, through its samples): the segments' knots (a
+  // piecewise-linear spline of zero vectors, for its segment structure), the key starting each
+  // segment and its rotation-vector cubic {c0, c1, c2}.
+  std::optional<Spline<Vec3<T>, Lerp<Vec3<T>>>> rotvec_knots_;
+  std::vector<Quat<T>> rotvec_keys_;
+  std::vector<std::array<Vec3<T>, 3>> rotvec_cubics_;
   std::vector<Vec3<T>> omegas_;  // expmap: log(x_{j−1}⁻¹ x_j) at each segment point j ≥ 1
   bool analytic_ = false;
 };

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,9 +36,20 @@
 
 namespace qv {
 
-/// The curve constructions. kMinAccel (the optimizing spline of Barr et al.) is built by
-/// QuatCurve (quat_curve.hpp), on quaternions only.
-enum class SplineScheme { kSlerp, kBezier, kCatmullRom, kBSpline, kDeCasteljau, kSquad, kKochanekBartels, kMinAccel };
+/// The curve constructions. kMinAccel (the optimizing spline of Barr et al.) and
+/// kRotationSpline (the C2 interpolating cubic in rotation vectors, scipy's RotationSpline) are
+/// built by QuatCurve (quat_curve.hpp), on quaternions only.
+enum class SplineScheme {
+  kSlerp,
+  kBezier,
+  kCatmullRom,
+  kBSpline,
+  kDeCasteljau,
+  kSquad,
+  kKochanekBartels,
+  kMinAccel,
+  kRotationSpline,
+};
 
 /// What happens at the first and last control points (see the table above).
 enum class SplineEnds { kOpen, kExtrapolate, kClamp, kClosed };
@@ -47,7 +59,7 @@ enum class SplineEnds { kOpen, kExtrapolate, kClamp, kClosed };
 enum class KnotSpacing { kUniform, kCentripetal, kChordal };
 
 /// The name the command line uses: "slerp", "bezier", "catmull-rom", "bspline", "decasteljau",
-/// "squad", "kochanek-bartels", "min-accel".
+/// "squad", "kochanek-bartels", "min-accel", "rotation-spline".
 std::string_view to_string(SplineScheme scheme) noexcept;
 /// "open", "extrapolate", "clamp", "closed".
 std::string_view to_string(SplineEnds ends) noexcept;
@@ -73,6 +85,9 @@ struct SplineOptions {
   SplineScheme scheme = SplineScheme::kCatmullRom;
   SplineEnds ends = SplineEnds::kOpen;
   KnotSpacing spacing = KnotSpacing::kUniform;  ///< Catmull-Rom without times only
+  /// Catmull-Rom without times: any knot exponent α ∈ [0, 1] (the `splines` package's alpha),
+  /// t_{j+1} − t_j = d(p_j, p_{j+1})^α; when set it takes the place of `spacing`.
+  std::optional<T> alpha;
   T tension = 0, continuity = 0, bias = 0;      ///< Kochanek–Bartels only
   /// Closed curves built with times: the duration of the whole loop, so the last key's segment
   /// back to the first ends at times[0] + period. Must exceed times.back() − times.front().
@@ -165,7 +180,7 @@ class Spline {
   /// keys are handled as such. Errors (qv::Error, naming the problem): see check_spline_points;
   /// times of the wrong count, not finite or not increasing (naming the key); a closed timed
   /// curve without a long enough period; Squad or Kochanek–Bartels with an interpolator that
-  /// has no tangents (Slerp on S^n); kMinAccel (use QuatCurve).
+  /// has no tangents (Slerp on S^n); kMinAccel and kRotationSpline (use QuatCurve).
   Spline(std::span<const P> points, const SplineOptions<T>& options, L interp = {}, std::span<const T> times = {})
       : interp_(interp), options_(options), timed_(!times.empty()) {
     build(points, times);
@@ -310,6 +325,8 @@ void Spline<P, L>::build(std::span<const P> points, std::span<const T> times) {
   const SplineEnds ends = options_.ends;
   if (scheme == SplineScheme::kMinAccel)
     throw Error("the min-accel scheme optimizes quaternion curves: build it with QuatCurve");
+  if (scheme == SplineScheme::kRotationSpline)
+    throw Error("the rotation-spline scheme interpolates rotations: build it with QuatCurve");
   check_spline_points(scheme, ends, points.size());
   const std::size_t n = points.size();
   if (timed_) {
@@ -393,8 +410,8 @@ void Spline<P, L>::build_segments(const PointAt& point, const TimeAt& time, std:
         std::array<T, 4> knots{T(-1), T(0), T(1), T(2)};
         if (timed_) {
           knots = {ext_time(i), ext_time(i + 1), ext_time(i + 2), ext_time(i + 3)};
-        } else if (options_.spacing != KnotSpacing::kUniform) {
-          const T alpha = options_.spacing == KnotSpacing::kCentripetal ? T(0.5) : T(1);
+        } else if (options_.spacing != KnotSpacing::kUniform || options_.alpha) {
+          const T alpha = options_.alpha ? *options_.alpha : options_.spacing == KnotSpacing::kCentripetal ? T(0.5) : T(1);
           std::array<T, 3> d{std::pow(interp_.distance(p0, p1), alpha), std::pow(interp_.distance(p1, p2), alpha),
                              std::pow(interp_.distance(p2, p3), alpha)};
           // A zero interval (a repeated point, clamp's repeated end) takes the mean of the others.
@@ -463,6 +480,7 @@ void Spline<P, L>::build_segments(const PointAt& point, const TimeAt& time, std:
       }
       break;
     case SplineScheme::kMinAccel:
+    case SplineScheme::kRotationSpline:
       break;
   }
   if (timed_) uniform_ = false;
