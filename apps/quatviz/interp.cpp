@@ -2,6 +2,7 @@
 // sampled into a CSV file, in bounded memory through qv::stream_curve (local schemes window by
 // window, with the whole curve's values bit for bit).
 
+#include <algorithm>
 #include <array>
 #include <utility>
 #include <cmath>
@@ -51,7 +52,7 @@ struct InterpOptions {
   std::optional<double> tension, continuity, bias, alpha;
   std::optional<double> period;
   bool keep_signs = false, times = false, velocity = false, acceleration = false, scalar_last = false, strict = false,
-       normalize = false, force = false;
+       normalize = false, force = false, unit_speed = false;
   TableOptions table;
 };
 
@@ -75,10 +76,8 @@ void check_scheme_options(const InterpOptions& o, SplineScheme scheme) {
     throw Error("--space does not apply to rotation-spline: it is a cubic in rotation vectors from each key");
 }
 
-// The curve at the parameters of an --at file (column u, or t with --times), in its order, each
-// row's other columns passed through; the keys are read whole.
-void interp_at(const InterpOptions& o, const QuatCurveOptions<double>& curve_options, int order, int precision,
-               const InputSpool& keys) {
+// The whole curve from the keys file, read at once (--at and --unit-speed sample it anywhere).
+QuatCurve<double> whole_curve(const InterpOptions& o, const QuatCurveOptions<double>& curve_options, const InputSpool& keys) {
   QuatInputOptions q;
   q.times = o.times, q.strict = o.strict, q.normalize = o.normalize, q.scalar_last = o.scalar_last;
   q.table = o.table, q.others = OtherColumns::kIgnore;
@@ -90,12 +89,124 @@ void interp_at(const InterpOptions& o, const QuatCurveOptions<double>& curve_opt
     if (o.times) ts.push_back(r->t);
   }
   input.report_normalized();
-  std::optional<QuatCurve<double>> curve;
   try {
-    curve.emplace(std::span<const Quatd>(qs), curve_options, std::span<const double>(ts));
+    return QuatCurve<double>(std::span<const Quatd>(qs), curve_options, std::span<const double>(ts));
   } catch (const Error& e) {
     throw Error(keys.name() + ": " + e.what());
   }
+}
+
+// The header of a sample row: the parameter, the quaternion, ω and α as the order asks.
+std::vector<std::string> sample_header(const InterpOptions& o, int order) {
+  std::vector<std::string> header{o.times ? "t" : "u"};
+  static constexpr std::array<const char*, 4> kScalarFirst{"w", "x", "y", "z"}, kScalarLast{"x", "y", "z", "w"};
+  for (const char* c : o.scalar_last ? kScalarLast : kScalarFirst) header.emplace_back(c);
+  if (order >= 1) header.insert(header.end(), {"wx", "wy", "wz"});
+  if (order >= 2) header.insert(header.end(), {"ax", "ay", "az"});
+  return header;
+}
+
+void fill_sample_row(const InterpOptions& o, int order, double x, const CurveSample<double>& c, std::vector<double>& row) {
+  std::size_t f = 0;
+  row[f++] = x;
+  if (o.scalar_last) {
+    for (double value : {c.q.x, c.q.y, c.q.z, c.q.w}) row[f++] = value;
+  } else {
+    for (double value : {c.q.w, c.q.x, c.q.y, c.q.z}) row[f++] = value;
+  }
+  if (order >= 1)
+    for (double value : c.velocity) row[f++] = value;
+  if (order >= 2)
+    for (double value : c.acceleration) row[f++] = value;
+}
+
+// --unit-speed: N samples at equal arc length on S^3 (the angle travelled, a half of the
+// rotation's), like the splines package's UnitSpeedAdapter. The length is tabulated on a fine
+// polyline of the curve (kSteps geodesic chords a segment), each sample placed by inverting the
+// table linearly and correcting once by the length measured to it, and a last column s (the arc length from the start) written; the spacing's
+// largest relative deviation, measured between the written samples on a polyline of 16 chords
+// of its own, is reported on stderr.
+void interp_unit_speed(const InterpOptions& o, const QuatCurveOptions<double>& curve_options, int order, int precision,
+                       const InputSpool& keys) {
+  const QuatCurve<double> curve = whole_curve(o, curve_options, keys);
+  // At least 64 chords a segment, and 4 a sample where the samples are denser (up to 1024).
+  const std::size_t kSteps = std::clamp<std::size_t>(4 * std::size_t(*o.samples) / curve.segment_count(), 64, 1024);
+  std::vector<double> xs{curve.domain_begin()}, lengths{0};
+  Quatd previous = curve(xs.front());
+  for (std::size_t k = 0; k < curve.segment_count(); ++k) {
+    const auto [x0, x1] = curve.segment_span(k);
+    for (std::size_t j = 1; j <= kSteps; ++j) {
+      const double x = j == kSteps ? x1 : x0 + (x1 - x0) * double(j) / kSteps;
+      const Quatd q = curve.evaluate_segment(k, x, 0).q;
+      xs.push_back(x);
+      lengths.push_back(lengths.back() + geodesic_distance(previous, q));
+      previous = q;
+    }
+  }
+  std::vector<double> joints;
+  for (std::size_t k = 1; k < curve.segment_count(); ++k) joints.push_back(curve.segment_span(k).first);
+  const double total = lengths.back();
+  if (!(total > 0)) throw Error(keys.name() + ": the curve does not move (its length on S^3 is 0), so it has no unit-speed form");
+  const std::size_t n = std::size_t(*o.samples);
+  std::vector<std::string> header = sample_header(o, order);
+  header.emplace_back("s");
+  CsvWriter out(o.out, header, precision);
+  std::vector<double> row(header.size());
+  std::size_t j = 1;
+  double last_x = 0, worst = 0;
+  const double spacing = n > 1 ? total / double(n - 1) : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double target = n > 1 ? total * double(i) / double(n - 1) : 0;
+    while (j + 1 < lengths.size() && lengths[j] < target) ++j;
+    const double l0 = lengths[j - 1], l1 = lengths[j];
+    const double f = l1 > l0 ? std::clamp((target - l0) / (l1 - l0), 0.0, 1.0) : 0.0;
+    double x = i + 1 == n ? curve.domain_end() : xs[j - 1] + f * (xs[j] - xs[j - 1]);
+    if (i + 1 < n && f > 0 && f < 1) {
+      // One secant correction: the length from the table's point to the guess, on 8 chords.
+      double length = l0;
+      Quatd p = curve(xs[j - 1]);
+      for (int m = 1; m <= 8; ++m) {
+        const Quatd q = curve(xs[j - 1] + (x - xs[j - 1]) * m / 8.0);
+        length += geodesic_distance(p, q);
+        p = q;
+      }
+      const double speed = (l1 - l0) / (xs[j] - xs[j - 1]);
+      x = std::clamp(x + (target - length) / speed, xs[j - 1], xs[j]);
+    }
+    const CurveSample<double> c = curve.evaluate(x, order);
+    if (i > 0) {
+      // The length from the previous sample on a polyline of its own (not the table's): 16 chords
+      // on each piece between the joints it crosses (a C0 scheme turns a corner there).
+      std::vector<double> cuts{last_x};
+      for (auto it = std::upper_bound(joints.begin(), joints.end(), last_x); it != joints.end() && *it < x; ++it)
+        cuts.push_back(*it);
+      cuts.push_back(x);
+      double length = 0;
+      for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece) {
+        Quatd p = curve(cuts[piece]);
+        for (int m = 1; m <= 16; ++m) {
+          const Quatd q = curve(cuts[piece] + (cuts[piece + 1] - cuts[piece]) * m / 16.0);
+          length += geodesic_distance(p, q);
+          p = q;
+        }
+      }
+      worst = std::max(worst, std::abs(length - spacing) / spacing);
+    }
+    last_x = x;
+    fill_sample_row(o, order, x, c, row);
+    row.back() = target;
+    out.row(row);
+  }
+  out.finish();
+  std::fprintf(stderr, "quatviz: unit speed: %zu samples %.6g rad apart on S^3, spacing within %.2g (relative)\n", n,
+               spacing, worst);
+}
+
+// The curve at the parameters of an --at file (column u, or t with --times), in its order, each
+// row's other columns passed through; the keys are read whole.
+void interp_at(const InterpOptions& o, const QuatCurveOptions<double>& curve_options, int order, int precision,
+               const InputSpool& keys) {
+  const QuatCurve<double> curve = whole_curve(o, curve_options, keys);
   TableOptions at_table;
   at_table.detect_header = true;  // a bare column of numbers is read as u (or t)
   CsvReader at(o.at, at_table);
@@ -103,27 +214,12 @@ void interp_at(const InterpOptions& o, const QuatCurveOptions<double>& curve_opt
   const std::string_view wanted[] = {column};
   at.select(wanted);
   const std::size_t consumed[] = {std::size_t(at.column_of(0))};
-  std::vector<std::string> header{std::string(column)};
-  static constexpr std::array<const char*, 4> kScalarFirst{"w", "x", "y", "z"}, kScalarLast{"x", "y", "z", "w"};
-  for (const char* c : o.scalar_last ? kScalarLast : kScalarFirst) header.emplace_back(c);
-  if (order >= 1) header.insert(header.end(), {"wx", "wy", "wz"});
-  if (order >= 2) header.insert(header.end(), {"ax", "ay", "az"});
+  const std::vector<std::string> header = sample_header(o, order);
   CsvWriter out(o.out, pass_through_layout(at, consumed, header), precision);
   std::vector<double> row(header.size());
   double x = 0;
   while (at.next(std::span<double>(&x, 1))) {
-    const CurveSample<double> c = curve->evaluate(x, order);
-    std::size_t f = 0;
-    row[f++] = x;
-    if (o.scalar_last) {
-      for (double value : {c.q.x, c.q.y, c.q.z, c.q.w}) row[f++] = value;
-    } else {
-      for (double value : {c.q.w, c.q.x, c.q.y, c.q.z}) row[f++] = value;
-    }
-    if (order >= 1)
-      for (double value : c.velocity) row[f++] = value;
-    if (order >= 2)
-      for (double value : c.acceleration) row[f++] = value;
+    fill_sample_row(o, order, x, curve.evaluate(x, order), row);
     out.row(row, at.passed());
   }
   out.finish();
@@ -211,6 +307,7 @@ int interp(const InterpOptions& o, bool parse_only) {
   curve.spline.bias = o.bias.value_or(0);
   curve.space = parse_curve_space(o.space.value_or("sphere"));
   if (o.samples.has_value() == !o.at.empty()) throw Error("give one of --samples N or --at FILE (the parameters to sample at)");
+  if (o.unit_speed && !o.samples) throw Error("--unit-speed places --samples N at equal arc length; --at gives its own parameters");
   if (o.normalize && o.strict) throw Error("--normalize and --strict contradict each other: give one");
   curve.keep_signs = o.keep_signs;
   s.timed = o.times;
@@ -251,6 +348,10 @@ int interp(const InterpOptions& o, bool parse_only) {
   const InputSpool spool(in_path);
   if (!o.at.empty()) {
     interp_at(o, curve, s.order, precision, spool);
+    return 0;
+  }
+  if (o.unit_speed) {
+    interp_unit_speed(o, curve, s.order, precision, spool);
     return 0;
   }
 
@@ -373,6 +474,9 @@ Runner declare_interp(CLI::App& app) {
   flag_option(app, "--strict", o->strict,
               "any deviation from unit length is an error (default: up to 1e-2 is normalized with a warning)");
   flag_option(app, "--normalize", o->normalize, "accept any non-zero quaternion and normalize it");
+  flag_option(app, "--unit-speed", o->unit_speed,
+              "place the samples at equal arc length on S^3 (constant angular speed) and add a column s, the "
+              "length from the start; the keys are held in memory");
   declare_table_options(app, o->table, "w,x,y,z (t,w,x,y,z with --times)");
   integer_option(app, "--precision", o->precision,
                  "significant digits; at 12 or fewer, without derivatives, the samples come from the curve's "

@@ -264,6 +264,49 @@ TEST(DataChain, NormalizeAndOptionsThatDoNotApply) {
   EXPECT_NE(two.err.find("'euler:XY' has 2 axes; Euler sequences here have three"), std::string::npos) << two.err;
 }
 
+// --unit-speed: the samples equally spaced in arc length on S^3 (measured here on a fine
+// polyline of the library's curve), s their length from the start, from one end to the other.
+// --alpha: any Catmull-Rom knot exponent, 0.5 and 1 giving centripetal and chordal exactly.
+TEST(DataChain, UnitSpeedAndKnotExponents) {
+  const fs::path k = write("keys.csv", keys_csv());
+  const Outcome r = quatviz({"interp", "--in", k, "--scheme", "catmull-rom", "--ends", "extrapolate", "--samples", "41",
+                             "--unit-speed", "--out", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("unit speed: 41 samples"), std::string::npos) << r.err;
+  const Table t = parse(r.out);
+  EXPECT_EQ(t.header.back(), "s");
+  QuatCurveOptions<double> o;
+  o.spline.scheme = SplineScheme::kCatmullRom;
+  o.spline.ends = SplineEnds::kExtrapolate;
+  const QuatCurve<double> curve(keys(), o);
+  EXPECT_EQ(t.at(0, "u"), curve.domain_begin());
+  EXPECT_EQ(t.at(40, "u"), curve.domain_end());
+  auto arc = [&](double a, double b) {
+    double length = 0;
+    for (int m = 0; m < 2000; ++m) length += geodesic_distance(curve(a + (b - a) * m / 2000.0), curve(a + (b - a) * (m + 1) / 2000.0));
+    return length;
+  };
+  const double total = arc(curve.domain_begin(), curve.domain_end());
+  EXPECT_NEAR(t.at(40, "s"), total, 1e-4 * total);
+  for (std::size_t i = 1; i < t.rows.size(); ++i) {
+    EXPECT_LT(geodesic_distance(t.quat(i), curve(t.at(i, "u"))), 1e-15);
+    EXPECT_NEAR(arc(t.at(i - 1, "u"), t.at(i, "u")), total / 40, 1e-3 * total / 40) << "sample " << i;
+  }
+  auto samples = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"interp", "--in", k.string(), "--scheme", "catmull-rom", "--samples", "9", "--out", "-"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Outcome run = quatviz(args);
+    EXPECT_EQ(run.status, 0) << run.err;
+    return run.out;
+  };
+  EXPECT_EQ(samples({"--alpha", "0.5"}), samples({"--knots", "centripetal"}));
+  EXPECT_EQ(samples({"--alpha", "1"}), samples({"--knots", "chordal"}));
+  EXPECT_NE(samples({"--alpha", "0.25"}), samples({"--alpha", "0.5"}));
+  const Outcome both = quatviz({"interp", "--in", k, "--scheme", "catmull-rom", "--samples", "9", "--alpha", "0.5",
+                                "--knots", "chordal", "--out", "-"});
+  EXPECT_NE(both.err.find("--alpha and --knots both space the knots"), std::string::npos) << both.err;
+}
+
 // apply, random, mean, align and mrp against the library's functions.
 TEST(DataChain, RotationToolsMatchTheLibrary) {
   const Outcome r = quatviz({"random", "--count", "200", "--seed", "42", "--out", "-"});
