@@ -76,6 +76,29 @@ void check_scheme_options(const InterpOptions& o, SplineScheme scheme) {
     throw Error("--space does not apply to rotation-spline: it is a cubic in rotation vectors from each key");
 }
 
+// Per-key tension, continuity and bias from the keys' columns of those names (any of them; the
+// others 0), for kochanek-bartels: 24 bytes a key held. Other schemes do not read them (a
+// warning says so); --tension, --continuity or --bias beside such columns is an error.
+void read_key_tcb(const InterpOptions& o, SplineOptions<double>& spline, const InputSpool& keys) {
+  CsvReader probe(keys.path(), keys.name(), o.table);
+  const std::string_view names[] = {"tension", "continuity", "bias"};
+  probe.select(names, names, OtherColumns::kIgnore);
+  if (!probe.has(0) && !probe.has(1) && !probe.has(2)) return;
+  if (spline.scheme != SplineScheme::kKochanekBartels) {
+    std::fprintf(stderr, "quatviz: warning: %s has tension/continuity/bias columns, which only kochanek-bartels reads\n",
+                 keys.name().c_str());
+    return;
+  }
+  if (o.tension || o.continuity || o.bias)
+    throw Error("--tension, --continuity and --bias set every key, but " + keys.name() +
+                " gives them per key in its columns: use one or the other");
+  double v[3] = {0, 0, 0};
+  while (probe.next(std::span<double>(v, 3))) {
+    spline.key_tcb.push_back({probe.has(0) ? v[0] : 0, probe.has(1) ? v[1] : 0, probe.has(2) ? v[2] : 0});
+    v[0] = v[1] = v[2] = 0;
+  }
+}
+
 // The whole curve from the keys file, read at once (--at and --unit-speed sample it anywhere).
 QuatCurve<double> whole_curve(const InterpOptions& o, const QuatCurveOptions<double>& curve_options, const InputSpool& keys) {
   QuatInputOptions q;
@@ -346,6 +369,7 @@ int interp(const InterpOptions& o, bool parse_only) {
   if (parse_only) return 0;  // the arguments are valid; no file is touched
   install_cleanup_on_signals();
   const InputSpool spool(in_path);
+  read_key_tcb(o, curve.spline, spool);
   if (!o.at.empty()) {
     interp_at(o, curve, s.order, precision, spool);
     return 0;

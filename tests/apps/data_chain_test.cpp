@@ -307,6 +307,28 @@ TEST(DataChain, UnitSpeedAndKnotExponents) {
   EXPECT_NE(both.err.find("--alpha and --knots both space the knots"), std::string::npos) << both.err;
 }
 
+// Per-key tension/continuity/bias columns in the keys file (the splines package's tcb list):
+// the library's key_tcb; beside --tension they are an error; other schemes warn that they do not
+// read them.
+TEST(DataChain, KochanekBartelsReadsPerKeyColumns) {
+  const fs::path k = write("tcb.csv", "w,x,y,z,tension,bias\n1,0,0,0,0,0\n0.7071067811865476,0.7071067811865476,0,0,0.5,-0.3\n"
+                                      "0,1,0,0,0,0.2\n0.5,0.5,0.5,0.5,1,0\n0.5,-0.5,0.5,0.5,0,0\n");
+  const Outcome r = quatviz({"interp", "--in", k, "--scheme", "kochanek-bartels", "--samples", "17", "--out", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  QuatCurveOptions<double> o;
+  o.spline.scheme = SplineScheme::kKochanekBartels;
+  o.spline.key_tcb = {{0, 0, 0}, {0.5, 0, -0.3}, {0, 0, 0.2}, {1, 0, 0}, {0, 0, 0}};
+  const QuatCurve<double> curve(keys(), o);
+  const Table t = parse(r.out);
+  ASSERT_EQ(t.rows.size(), 17u);
+  for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_LT(geodesic_distance(t.quat(i), curve(t.at(i, "u"))), 1e-15);
+  const Outcome both = quatviz({"interp", "--in", k, "--scheme", "kochanek-bartels", "--tension", "0.2", "--samples", "5", "--out", "-"});
+  EXPECT_NE(both.err.find("gives them per key in its columns: use one or the other"), std::string::npos) << both.err;
+  const Outcome other = quatviz({"interp", "--in", k, "--scheme", "catmull-rom", "--samples", "5", "--out", "-"});
+  EXPECT_EQ(other.status, 0) << other.err;
+  EXPECT_NE(other.err.find("which only kochanek-bartels reads"), std::string::npos) << other.err;
+}
+
 // apply, random, mean, align and mrp against the library's functions.
 TEST(DataChain, RotationToolsMatchTheLibrary) {
   const Outcome r = quatviz({"random", "--count", "200", "--seed", "42", "--out", "-"});

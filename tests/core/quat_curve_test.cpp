@@ -339,6 +339,30 @@ TEST(QuatCurve, RotationSplineIsC2ThroughEveryKey) {
   EXPECT_THROW(QuatCurve<double>(two, closed), Error);
 }
 
+// Per-key tension, continuity and bias: the same triple at every key is the scalar options bit
+// for bit; tension 1 at one key stops the rotation there (both its tangents vanish) and only
+// there; a list of the wrong length is an error.
+TEST(QuatCurve, KochanekBartelsTakesPerKeyParameters) {
+  const auto keys = walk(7, 0.7, 141);
+  for (CurveSpace space : {CurveSpace::kSphere, CurveSpace::kExpMapBase}) {
+    auto scalar = options(SplineScheme::kKochanekBartels, space);
+    scalar.spline.tension = 0.3, scalar.spline.continuity = -0.2, scalar.spline.bias = 0.5;
+    auto listed = options(SplineScheme::kKochanekBartels, space);
+    listed.spline.key_tcb.assign(keys.size(), {0.3, -0.2, 0.5});
+    const QuatCurve<double> a(keys, scalar), b(keys, listed);
+    for (double u = 0; u <= 6; u += 0.25) EXPECT_EQ(a(u), b(u)) << u;
+    auto stop = options(SplineScheme::kKochanekBartels, space);
+    stop.spline.key_tcb.assign(keys.size(), {0, 0, 0});
+    stop.spline.key_tcb[3] = {1, 0, 0};
+    const QuatCurve<double> c(keys, stop);
+    EXPECT_LT(norm(c.evaluate(3, 1).velocity), 1e-6);
+    EXPECT_GT(norm(c.evaluate(2, 1).velocity), 0.1);
+    auto wrong = stop;
+    wrong.spline.key_tcb.pop_back();
+    EXPECT_THROW(QuatCurve<double>(keys, wrong), Error);
+  }
+}
+
 // A loop of rotations whose quaternions come back as −q_0 (three keys a third of a turn apart
 // about z): the closed curve wraps through −q_0, so it is the uniform turn about z everywhere,
 // the closing segment included, and the joint there is continuous.

@@ -20,6 +20,7 @@
 /// L(p_0, p_1, −1) (the great circle on spheres), "clamp" repeats the end point.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -89,6 +90,9 @@ struct SplineOptions {
   /// t_{j+1} − t_j = d(p_j, p_{j+1})^α; when set it takes the place of `spacing`.
   std::optional<T> alpha;
   T tension = 0, continuity = 0, bias = 0;      ///< Kochanek–Bartels only
+  /// Kochanek–Bartels: per-key tension, continuity and bias (the `splines` package's tcb list),
+  /// one triple per key, in place of the three above; empty for the same at every key.
+  std::vector<std::array<T, 3>> key_tcb;
   /// Closed curves built with times: the duration of the whole loop, so the last key's segment
   /// back to the first ends at times[0] + period. Must exceed times.back() − times.front().
   T period = 0;
@@ -442,13 +446,25 @@ void Spline<P, L>::build_segments(const PointAt& point, const TimeAt& time, std:
       if constexpr (L::kHasTangents) {
         using V = typename L::Tangent;
         const bool kb = scheme == SplineScheme::kKochanekBartels;
-        const T te = kb ? options_.tension : T(0), co = kb ? options_.continuity : T(0), bi = kb ? options_.bias : T(0);
+        if (kb && !options_.key_tcb.empty() && options_.key_tcb.size() != n)
+          throw Error(std::to_string(options_.key_tcb.size()) + " tension/continuity/bias triples for " + std::to_string(n) +
+                      " keys: give one per key");
+        // Key i's tension, continuity and bias (i wrapped on closed curves).
+        auto tcb_of = [&](std::ptrdiff_t i) -> std::array<T, 3> {
+          if (!kb) return {T(0), T(0), T(0)};
+          if (options_.key_tcb.empty()) return {options_.tension, options_.continuity, options_.bias};
+          const std::size_t key = ends == SplineEnds::kClosed ? detail::wrap_index(i, n).key
+                                                              : std::size_t(std::clamp<std::ptrdiff_t>(i, 0, sn - 1));
+          return options_.key_tcb[key];
+        };
         struct KeyTangents {
           V out, in, d_out, d_in;
         };
         // The tangents at key q with neighbours `before` and `after` (both chords as vectors at q),
         // by Kochanek and Bartels (SIGGRAPH 1984) with their adjustment for uneven key spacing.
-        auto tangents_at = [&](const P& q, const P& before, const P& after, T h_before, T h_after) {
+        auto tangents_at = [&](const P& q, const P& before, const P& after, T h_before, T h_after,
+                               const std::array<T, 3>& tcb) {
+          const T te = tcb[0], co = tcb[1], bi = tcb[2];
           KeyTangents k{};
           k.d_out = interp_.tangent(q, after);
           k.d_in = interp_.tangent(q, before) * T(-1);
@@ -463,8 +479,8 @@ void Spline<P, L>::build_segments(const PointAt& point, const TimeAt& time, std:
           const auto [x0, x1] = span_of(k, sk, sk + 1);
           // Every point as the extended sequence has it (negated past a negated wrap).
           const P before = ext(sk - 1), a = ext(sk), b = ext(sk + 1), after = ext(sk + 2);
-          const KeyTangents ta = tangents_at(a, before, b, h(sk - 1), h(sk));
-          const KeyTangents tb = tangents_at(b, a, after, h(sk), h(sk + 1));
+          const KeyTangents ta = tangents_at(a, before, b, h(sk - 1), h(sk), tcb_of(sk));
+          const KeyTangents tb = tangents_at(b, a, after, h(sk), h(sk + 1), tcb_of(sk + 1));
           if (kb) {
             // The Hermite segment as a cubic Bezier: handles a third of each tangent away.
             add_segment({a, interp_.offset(a, ta.out * (T(1) / 3)), interp_.offset(b, tb.in * (T(-1) / 3)), b},
