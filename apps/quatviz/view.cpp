@@ -227,19 +227,26 @@ class Viewer {
       double t = keys[sel].time;
       if (ImGui::InputDouble("time", &t, 0.1, 1.0, "%.3f")) session_.set_key_time(sel, t);
       // Axis-angle and Euler angles of the selected key, edited live.
+      // Angles shown in degrees or radians, as the checkbox says; stored in radians.
+      ImGui::Checkbox("degrees", &angles_in_degrees_);
+      help_for("show the key's angles in degrees (off: radians)");
+      const float unit = angles_in_degrees_ ? 180 / std::numbers::pi_v<float> : 1.0f;
+      const char* format = angles_in_degrees_ ? "%.1f deg" : "%.3f rad";
       const AxisAngle<double> aa = to_axis_angle(keys[sel].q);
       float axis[3] = {float(aa.axis[0]), float(aa.axis[1]), float(aa.axis[2])};
-      float angle = float(aa.angle);
+      float angle = float(aa.angle) * unit;
       bool changed = ImGui::SliderFloat3("axis", axis, -1, 1);
-      changed |= ImGui::SliderFloat("angle", &angle, 0, 2 * std::numbers::pi_v<float>);
+      changed |= ImGui::SliderFloat(angles_in_degrees_ ? "angle (deg)" : "angle (rad)", &angle, 0,
+                                    2 * std::numbers::pi_v<float> * unit, format);
       const Vec3<double> a{{axis[0], axis[1], axis[2]}};
-      if (changed && norm(a) > 1e-6) session_.set_key(sel, from_axis_angle(normalized(a), double(angle)));
+      if (changed && norm(a) > 1e-6) session_.set_key(sel, from_axis_angle(normalized(a), double(angle / unit)));
       const EulerSequence zyx = EulerSequence::parse("ZYX");
       const EulerAngles<double> e = to_euler(session_.keys()[sel].q, zyx);
-      float euler[3] = {float(e.angles[0]), float(e.angles[1]), float(e.angles[2])};
-      if (ImGui::SliderFloat3("yaw pitch roll", euler, -std::numbers::pi_v<float>, std::numbers::pi_v<float>))
-        session_.set_key(sel, from_euler(zyx, Vec3<double>{{euler[0], euler[1], euler[2]}}));
-      help_for("ZYX Euler angles of the key (radians)");
+      float euler[3] = {float(e.angles[0]) * unit, float(e.angles[1]) * unit, float(e.angles[2]) * unit};
+      if (ImGui::SliderFloat3(angles_in_degrees_ ? "yaw pitch roll (deg)" : "yaw pitch roll (rad)", euler,
+                              -std::numbers::pi_v<float> * unit, std::numbers::pi_v<float> * unit, format))
+        session_.set_key(sel, from_euler(zyx, Vec3<double>{{euler[0] / unit, euler[1] / unit, euler[2] / unit}}));
+      help_for(angles_in_degrees_ ? "ZYX Euler angles of the key (degrees)" : "ZYX Euler angles of the key (radians)");
       ImGui::Checkbox("drag the object to turn this key", &turn_key_);
       help_for("a virtual trackball: left-drag in the panel with the object turns the selected key");
       ImGui::InputText("file", key_path_, sizeof key_path_);
@@ -321,7 +328,7 @@ class Viewer {
   ViewerSession& session_;
   gl::Renderer renderer_;
   bool show_ui_, capture_widgets_;
-  bool dragging_ = false, turn_key_ = false, capture_requested_ = false;
+  bool dragging_ = false, turn_key_ = false, capture_requested_ = false, angles_in_degrees_ = true;
   std::size_t drag_panel_ = 0, camera_panel_ = 0;
   double last_x_ = 0, last_y_ = 0;
   std::string help_line_, status_;
