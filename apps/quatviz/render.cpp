@@ -12,12 +12,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
 #include "commands.hpp"
 #include "demo_args.hpp"
+#include "viewer_session.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/scene/output_file.hpp"
 #include "quatviz/demos/demo.hpp"
@@ -43,7 +45,7 @@ constexpr const char* kRenderExamples = R"(examples:
 
 struct RenderOptions {
   std::string demo, out, keys, size = "1280x960";
-  std::vector<std::string> sets;
+  std::vector<std::string> sets, cameras;
   std::optional<double> time;
   double fps = 30;
   long samples = 4;
@@ -109,8 +111,8 @@ void check_output_folder(const fs::path& out) {
   if (!fs::is_directory(dir)) throw Error(out.string() + ": the folder " + dir.string() + " does not exist");
 }
 
-void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, gl::Renderer& renderer, Size size,
-                         int samples, int frames, double fps, double span, const fs::path& out) {
+void write_animation_mp4(const demos::Demo& demo, const std::function<Figure(double)>& scene_at, gl::Renderer& renderer,
+                         Size size, int samples, int frames, double fps, double span, const fs::path& out) {
   // ffmpeg writes a temporary of ours (O_EXCL, removed on failure or a signal), renamed on success.
   const fs::path folder = out.has_parent_path() ? out.parent_path() : fs::path(".");
   const TemporaryFile temporary(folder, out.filename().string());
@@ -157,7 +159,7 @@ void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, g
   try {
     for (int i = 0; i < frames && ok; ++i) {
       const double t = frames > 1 ? span * i / frames : demo.gallery_time;
-      const gl::Image image = renderer.render(demos::build_scene(demo, params, t), size.width, size.height, samples);
+      const gl::Image image = renderer.render(scene_at(t), size.width, size.height, samples);
       ok = std::fwrite(image.rgba.data(), 1, image.rgba.size(), pipe) == image.rgba.size();
       progress.update(i + 1);
     }
@@ -175,6 +177,19 @@ void write_animation_mp4(const demos::Demo& demo, const demos::Params& params, g
 int render_command(const RenderOptions& o, bool parse_only) {
   const demos::Demo& demo = demos::find_demo(o.demo);
   const demos::Params params = demo_params(demo, o.sets, o.keys);
+  std::vector<std::pair<std::size_t, Camera>> cameras;
+  for (const std::string& c : o.cameras) cameras.push_back(parse_camera_spec(c));
+  // The demo's figure at time t with the cameras given in place of its own.
+  const auto scene_at = [&](double t) {
+    Figure f = demos::build_scene(demo, params, t);
+    for (const auto& [panel, camera] : cameras) {
+      if (panel >= f.panels.size())
+        throw Error("--camera: panel " + std::to_string(panel + 1) + " does not exist (" + demo.name + " has " +
+                    std::to_string(f.panels.size()) + ")");
+      f.panels[panel].camera = camera;
+    }
+    return f;
+  };
   const double time = o.time.value_or(demo.gallery_time);
   const Size size = parse_size(o.size, 16);
   const int samples = int(o.samples);
@@ -186,19 +201,24 @@ int render_command(const RenderOptions& o, bool parse_only) {
   if (!o.frames && out.extension() != ".png")
     throw Error("--out " + out.string() + ": a still is written as .png (use --frames N for an animation)");
   // Build once before making a context, so a bad parameter is reported without touching GL.
-  (void)demos::build_scene(demo, params, std::min(time, demo.duration));
+  (void)scene_at(std::min(time, demo.duration));
   if (parse_only) return 0;
 
   platform::HeadlessContext context;
   gl::Renderer renderer;
   if (!o.frames) {
-    gl::write_png(out, renderer.render(demos::build_scene(demo, params, time), size.width, size.height, samples));
+    gl::write_png(out, renderer.render(scene_at(time), size.width, size.height, samples));
     std::printf("%s\n", out.c_str());
     return 0;
   }
   const double span = demo.duration > 0 ? demo.duration : frames / fps;
+  if (demo.duration <= 0 && frames > 1)
+    std::fprintf(stderr,
+                 "quatviz render: %s does not move with time (nothing in it is animated): the %d frames are the same "
+                 "picture; vary a parameter with --set instead\n",
+                 demo.name.c_str(), frames);
   if (out.extension() == ".mp4" && has_program("ffmpeg")) {
-    write_animation_mp4(demo, params, renderer, size, samples, frames, fps, span, out);
+    write_animation_mp4(demo, scene_at, renderer, size, samples, frames, fps, span, out);
     std::printf("%s (%d frames at %g fps)\n", out.c_str(), frames, fps);
     return 0;
   }
@@ -207,8 +227,7 @@ int render_command(const RenderOptions& o, bool parse_only) {
   Progress progress(frames, "render " + demo.name);
   for (int i = 0; i < frames; ++i) {
     const double t = span * i / frames;
-    gl::write_png(numbered(out, i + 1),
-                  renderer.render(demos::build_scene(demo, params, t), size.width, size.height, samples));
+    gl::write_png(numbered(out, i + 1), renderer.render(scene_at(t), size.width, size.height, samples));
     progress.update(i + 1);
   }
   std::printf("%s .. %s (%d frames at %g fps)\n", numbered(out, 1).c_str(), numbered(out, frames).c_str(), frames, fps);
@@ -372,6 +391,9 @@ Runner declare_render(CLI::App& app) {
   describe(app, std::string(kRenderHelp) + "\n\n" + kRenderExamples);
   positional_option(app, "demo", o->demo, "the demo ('quatviz demos' lists them)", true);
   repeated_option(app, "--set", o->sets, "NAME=VALUE: a parameter of the demo (repeatable; 'quatviz demos DEMO' lists them)");
+  repeated_option(app, "--camera", o->cameras,
+                  "PANEL=EX,EY,EZ,TX,TY,TZ,UX,UY,UZ,LENS,FOV,HALF: a panel's camera in place of the demo's (repeatable; "
+                  "'quatviz view --print-params' and the viewer's screenshots write them)");
   text_option(app, "--keys", o->keys,
               "keyframes for a demo that takes them: a CSV of t,w,x,y,z, as 'quatviz interp' reads and the viewer saves");
   number_option(app, "--time", o->time, "seconds into the demo's animation (default: the gallery's time)", 0);

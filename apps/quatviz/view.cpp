@@ -24,6 +24,7 @@
 #include "quatviz/gl/renderer.hpp"
 #include "quatviz/platform/window.hpp"
 #include "viewer_session.hpp"
+#include "quatviz/scene/output_file.hpp"
 
 namespace qv::app {
 
@@ -321,7 +322,15 @@ class Viewer {
     // The scene alone, over the whole window, as `render` would draw it.
     renderer_.draw(session_.shown(), window_.framebuffer_width(), window_.framebuffer_height());
     gl::write_png(path, window_.read_back_buffer());
-    status_ = "saved " + fs::absolute(path).string();
+    // Beside it, the command that renders the same picture headless.
+    fs::path command = path;
+    command.replace_extension(".sh");
+    OutputFile file(command.string());
+    const std::string line =
+        session_.render_command(window_.framebuffer_width(), window_.framebuffer_height(), path.string()) + "\n";
+    std::fputs(line.c_str(), file.get());
+    file.commit();
+    status_ = "saved " + fs::absolute(path).string() + " and the render command " + command.string();
   }
 
   platform::Window& window_;

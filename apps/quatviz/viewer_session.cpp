@@ -414,10 +414,92 @@ ScriptAction ViewerSession::run_script_line(std::string_view line, const std::st
   return action;
 }
 
+namespace {
+
+std::string float_text(float v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end);
+}
+
+// A single-quoted word for a POSIX shell.
+std::string shell_quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+std::string camera_spec(std::size_t panel, const Camera& c) {
+  std::string out = std::to_string(panel + 1) + "=";
+  for (const Vec3<float>* v : {&c.eye, &c.target, &c.up})
+    for (int i = 0; i < 3; ++i) out += float_text((*v)[std::size_t(i)]) + ",";
+  out += c.lens == Lens::kPerspective ? "perspective," : "orthographic,";
+  return out + float_text(c.fov_y) + "," + float_text(c.half_height);
+}
+
+std::pair<std::size_t, Camera> parse_camera_spec(const std::string& text) {
+  const std::string what = "--camera " + text;
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos)
+    throw Error(what + ": expected PANEL=EX,EY,EZ,TX,TY,TZ,UX,UY,UZ,LENS,FOV,HALF (as 'view --print-params' writes it)");
+  const double panel = parse_finite_number(std::string_view(text).substr(0, eq), "--camera (the panel)");
+  if (!(panel >= 1) || panel != std::floor(panel) || panel > 64) throw Error(what + ": the panel is a number from 1");
+  std::vector<std::string> fields;
+  std::size_t start = eq + 1;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    fields.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (fields.size() != 12) throw Error(what + ": " + std::to_string(fields.size()) + " fields after '=', 12 are needed");
+  Camera c;
+  float v[11];
+  for (int i = 0, j = 0; i < 12; ++i) {
+    if (i == 9) {
+      if (fields[9] == "perspective") {
+        c.lens = Lens::kPerspective;
+      } else if (fields[9] == "orthographic") {
+        c.lens = Lens::kOrthographic;
+      } else {
+        throw Error(what + ": the lens '" + fields[9] + "' is not perspective or orthographic");
+      }
+      continue;
+    }
+    v[j++] = float(parse_finite_number(fields[std::size_t(i)], "--camera"));
+  }
+  c.eye = {{v[0], v[1], v[2]}}, c.target = {{v[3], v[4], v[5]}}, c.up = {{v[6], v[7], v[8]}};
+  c.fov_y = v[9], c.half_height = v[10];
+  if (!(c.fov_y > 0 && c.fov_y < 3.1f) || !(c.half_height > 0)) throw Error(what + ": the field of view and half-height must be > 0");
+  if (c.eye == c.target) throw Error(what + ": the eye is at the target, so there is no view direction");
+  return {std::size_t(panel) - 1, c};
+}
+
 std::string ViewerSession::params_as_flags() const {
   std::string out;
   for (const auto& s : params_.specs()) out += "--set\n" + s.name + "=" + params_.text(s.name) + "\n";
+  char t[32];
+  const auto [end, ec] = std::to_chars(t, t + sizeof t, time);
+  out += "--time\n" + std::string(t, end) + "\n";
+  for (std::size_t i = 0; i < views_.size(); ++i)
+    if (views_[i].changed)
+      out += "--camera\n" + camera_spec(i, views_[i].flat ? views_[i].plane : views_[i].orbit.to_camera()) + "\n";
   return out;
+}
+
+std::string ViewerSession::render_command(int width, int height, const std::string& out) const {
+  std::string line = "quatviz render " + demo_->name;
+  std::string flags = params_as_flags();
+  std::size_t start = 0;
+  while (start < flags.size()) {
+    const std::size_t nl = flags.find('\n', start);
+    const std::string word = flags.substr(start, nl - start);
+    line += " " + (word.rfind("--", 0) == 0 ? word : shell_quoted(word));
+    start = nl + 1;
+  }
+  return line + " --size " + std::to_string(width) + "x" + std::to_string(height) + " --out " + shell_quoted(out);
 }
 
 }  // namespace qv::app

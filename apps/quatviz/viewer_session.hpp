@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -23,6 +24,15 @@ struct PanelView {
   OrbitCamera orbit;  // 3D panels
   Camera plane;       // flat panels
 };
+
+// A panel's camera as text, what `render --camera` reads and `view --print-params` writes:
+// "PANEL=EX,EY,EZ,TX,TY,TZ,UX,UY,UZ,LENS,FOV,HALF" (PANEL from 1; eye, target, up; LENS
+// perspective or orthographic; the field of view in radians and the orthographic half-height),
+// the floats in the digits that read back exactly.
+std::string camera_spec(std::size_t panel, const Camera& camera);
+// Parses a camera_spec; errors (qv::Error) name the text and what is wrong. Returns the panel
+// index from 0.
+std::pair<std::size_t, Camera> parse_camera_spec(const std::string& text);
 
 // What a script line asks the window loop to do.
 struct ScriptAction {
@@ -95,8 +105,11 @@ class ViewerSession {
   // Runs one script line (see docs/viewer.md); errors name `where` (file:line).
   ScriptAction run_script_line(std::string_view line, const std::string& where);
 
-  // The parameters as --set NAME=VALUE arguments, one per line (what `render` reads back).
+  // The session as `render` arguments, one per line: --set NAME=VALUE for every parameter, --time
+  // T, and --camera SPEC for each panel whose camera was changed (render draws the same picture).
   std::string params_as_flags() const;
+  // The same as one shell command line, `quatviz render DEMO ... --size WxH --out PATH`.
+  std::string render_command(int width, int height, const std::string& out) const;
 
  private:
   PanelView& view_for(const Figure& base, std::size_t panel);

@@ -98,6 +98,14 @@ TEST(RenderCommand, FramesToPngWriteANumberedSequence) {
   EXPECT_GT(
       gl::compare_images(gl::read_png(scratch() / "seq-0001.png"), gl::read_png(scratch() / "seq-0003.png")).max_abs,
       0.2);
+  EXPECT_EQ(r.err.find("does not move with time"), std::string::npos) << r.err;
+  // A demo with nothing animated says its frames are one picture.
+  for (const demos::Demo& d : demos::all_demos()) {
+    if (d.duration > 0) continue;
+    const auto still = quatviz({"render", d.name, "--frames", "2", "--size", "64x48", "--out", (scratch() / "still.png").string()});
+    ASSERT_EQ(still.status, 0) << still.err;
+    EXPECT_NE(still.err.find(d.name + " does not move with time"), std::string::npos) << still.err;
+  }
 }
 
 TEST(RenderCommand, FramesToMp4GoThroughFfmpegWhenItIsInstalled) {

@@ -88,12 +88,33 @@ TEST(View, ScriptErrorsNameTheFileAndLine) {
   EXPECT_NE(r.err.find("bad.txt:2: unknown command 'spin'"), std::string::npos) << r.err;
 }
 
+// The camera follows the script, and the session printed by --print-params (parameters, time
+// and the changed cameras) renders headless to the same picture: an orbited, zoomed view of an
+// animated demo part-way through its loop.
 TEST(View, TheCameraFollowsTheScript) {
   const fs::path script = scratch() / "orbit.txt", still = scratch() / "still.png", turned = scratch() / "turned.png";
-  std::ofstream(script) << "screenshot " << still.string() << "\norbit 1 150 40\nzoom 1 2\nscreenshot "
+  std::ofstream(script) << "screenshot " << still.string() << "\norbit 1 150 40\nzoom 1 2\ntime 2.5\nframes 2\nscreenshot "
                         << turned.string() << "\n";
-  ASSERT_EQ(quatviz({"view", "s3-projection", "--size", "400x300", "--script", script.string()}).status, 0);
+  const auto r = quatviz({"view", "keyframe-animation", "--size", "400x300", "--script", script.string(), "--print-params"});
+  ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(gl::compare_images(gl::read_png(still), gl::read_png(turned), 0.25).fraction_over, 0.01);
+  EXPECT_NE(r.out.find("--time\n2.5\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--camera\n1="), std::string::npos) << r.out;
+  std::vector<std::string> args{"render", "keyframe-animation", "--size", "400x300"};
+  std::istringstream flags(r.out);
+  for (std::string line; std::getline(flags, line);) args.push_back(line);
+  const fs::path headless = scratch() / "turned-headless.png";
+  args.insert(args.end(), {"--out", headless.string()});
+  const auto rendered = quatviz(args);
+  ASSERT_EQ(rendered.status, 0) << rendered.err;
+  expect_alike(turned, headless, "orbited camera at t = 2.5");
+  // Without the camera the headless picture differs: the camera is what made them alike.
+  const fs::path plain = scratch() / "plain-headless.png";
+  ASSERT_EQ(quatviz({"render", "keyframe-animation", "--size", "400x300", "--time", "2.5", "--out", plain.string()}).status, 0);
+  EXPECT_GT(gl::compare_images(gl::read_png(turned), gl::read_png(plain), 0.25).fraction_over, 0.01);
+  const auto bad = quatviz({"render", "keyframe-animation", "--camera", "9=0,-4,0,0,0,0,0,0,1,perspective,0.6,1.3", "--out",
+                            (scratch() / "never.png").string()});
+  EXPECT_NE(bad.err.find("--camera: panel 9 does not exist"), std::string::npos) << bad.err;
 }
 
 }  // namespace
