@@ -7,6 +7,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -78,6 +79,13 @@ Window::Window(const WindowOptions& options) : impl_(std::make_unique<Impl>()) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini files left in the user's folder
+  // The labels' font (DejaVu Sans) for the widgets too, with the notes' characters: Greek, the
+  // combining arrow of q⃗ and the hat of n̂, sub- and superscripts, arrows and operators.
+  // ImGui's own font is ASCII only; it stays where no font file is found.
+  static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0300, 0x036F, 0x0370, 0x03FF, 0x1D00, 0x1DBF, 0x2000, 0x209F,
+                                    0x20D0, 0x20FF, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x27E8, 0x27E9, 0};
+  if (const std::filesystem::path font = gl::default_font_path(); !font.empty())
+    ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), 15.0f, nullptr, kRanges);
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(impl_->window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
