@@ -125,6 +125,9 @@ struct Renderer::Impl {
 
   // Per-panel state.
   float panel_width = 1, panel_height = 1;
+  // layout_scale of the image being drawn: every size in pixels below is multiplied by it, but
+  // line widths only grow (a thinner line than asked would fade at small sizes).
+  float ui = 1, line_scale = 1;
   Mat4f view, projection;
   bool orthographic = false;
   std::vector<float> text_vertices;
@@ -254,7 +257,7 @@ struct Renderer::Impl {
           const std::size_t i = ends[e];
           const Vec4<float>& p = c[i];
           const Rgba& color = l.colors.size() == 1 ? l.colors[0] : l.colors[i];
-          const float half = 0.5f * (l.widths.size() == 1 ? l.widths[0] : l.widths[i]), w = half + 1.0f;
+          const float half = 0.5f * line_scale * (l.widths.size() == 1 ? l.widths[0] : l.widths[i]), w = half + 1.0f;
           const float ex = dx * w * (e == 0 ? -1.0f : 1.0f), ey = dy * w * (e == 0 ? -1.0f : 1.0f);
           const float segment_arc =
               l.closed && e == 1 && ends[1] == 0 ? arc[n - 1] + norm(l.points[0] - l.points[n - 1]) : arc[i];
@@ -305,8 +308,9 @@ struct Renderer::Impl {
   }
 
   // Queues text at a pixel of the panel, placed by the anchor.
-  void add_text(const std::string& utf8, float x, float y, float size, Anchor anchor, const Rgba& color) {
+  void add_text(const std::string& utf8, float x, float y, float unscaled_size, Anchor anchor, const Rgba& color) {
     const std::u32string text = decode_utf8(utf8);
+    const float size = unscaled_size * ui;
     const float scale = size / float(FontAtlas::kFontPixels);
     const float w = text_width(text, size), cap = size * 0.72f, gap = size * 0.35f;
     float pen = x - w / 2, baseline = y + cap / 2;
@@ -442,7 +446,7 @@ struct Renderer::Impl {
 
     for (const Label& l : panel.labels) {
       if (l.screen_space) {
-        add_text(l.text, l.position[0], l.position[1] + label_top, l.size, l.anchor, l.color);
+        add_text(l.text, l.position[0] * ui, l.position[1] * ui + label_top, l.size, l.anchor, l.color);
         continue;
       }
       const ScreenPoint s = project_to_screen(panel.camera, l.position, panel_width, panel_height);
@@ -485,8 +489,9 @@ struct Renderer::Impl {
     if (!(x1 > x0)) x1 = x0 + 1;
     if (!(y1 > y0)) y1 = y0 + 1;
 
-    const float left = 70, right = panel_width - 18,
-                top = (has_title ? 44.0f : 16.0f) + (chart.y_label.empty() ? 0.0f : 22.0f), bottom = panel_height - 52;
+    const float left = 70 * ui, right = panel_width - 18 * ui,
+                top = ((has_title ? 44.0f : 16.0f) + (chart.y_label.empty() ? 0.0f : 22.0f)) * ui,
+                bottom = panel_height - 52 * ui;
     auto px = [&](float x) { return left + (x - x0) / (x1 - x0) * (right - left); };
     auto py = [&](float y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
     auto segment = [](float ax, float ay, float bx, float by, Rgba c, float w) {
@@ -522,8 +527,8 @@ struct Renderer::Impl {
     std::vector<Polyline> data;
     // Markers as pixel-space dashes (5 px on, 5 off).
     for (float m : chart.x_markers)
-      for (float y = top; y < bottom; y += 10)
-        data.push_back(segment(px(m), y, px(m), std::min(bottom, y + 5), palette::kHighlight, 1.5f));
+      for (float y = top; y < bottom; y += 10 * ui)
+        data.push_back(segment(px(m), y, px(m), std::min(bottom, y + 5 * ui), palette::kHighlight, 1.5f));
     for (const auto& s : chart.series) {
       Polyline l;
       for (std::size_t i = 0; i < s.x.size(); ++i) l.points.push_back({{px(s.x[i]), py(s.y[i]), 0}});
@@ -535,19 +540,19 @@ struct Renderer::Impl {
     glScissor(saved[0], saved[1], saved[2], saved[3]);
 
     // Legend, top right, and axis labels.
-    float ly = top + 14;
+    float ly = top + 14 * ui;
     std::vector<Polyline> swatches;
     for (const auto& s : chart.series) {
       if (s.name.empty()) continue;
-      const float w = text_width(decode_utf8(s.name), 15);
-      swatches.push_back(segment(right - w - 40, ly, right - w - 16, ly, s.color, 3));
-      add_text(s.name, right - w - 12, ly, 15, Anchor::kRight, palette::kInk);
-      ly += 20;
+      const float w = text_width(decode_utf8(s.name), 15 * ui);
+      swatches.push_back(segment(right - w - 40 * ui, ly, right - w - 16 * ui, ly, s.color, 3));
+      add_text(s.name, right - w - 12 * ui, ly, 15, Anchor::kRight, palette::kInk);
+      ly += 20 * ui;
     }
     draw_lines(swatches, 0);
     if (!chart.x_label.empty())
-      add_text(chart.x_label, (left + right) / 2, panel_height - 10, 16, Anchor::kAbove, palette::kInk);
-    if (!chart.y_label.empty()) add_text(chart.y_label, left - 40, top - 14, 16, Anchor::kRight, palette::kInk);
+      add_text(chart.x_label, (left + right) / 2, panel_height - 10 * ui, 16, Anchor::kAbove, palette::kInk);
+    if (!chart.y_label.empty()) add_text(chart.y_label, left - 40 * ui, top - 14 * ui, 16, Anchor::kRight, palette::kInk);
     glEnable(GL_DEPTH_TEST);
   }
 
@@ -655,9 +660,15 @@ Renderer::~Renderer() {
   glDeleteProgram(r.mesh_program);
 }
 
+float layout_scale(int width, int height) noexcept {
+  return std::max(kMinLayoutScale, std::min(float(width) / 1280.0f, float(height) / 960.0f));
+}
+
 void Renderer::draw(const Figure& figure, int width, int height) {
   validate(figure);
   Impl& r = *impl_;
+  r.ui = layout_scale(width, height);
+  r.line_scale = std::max(1.0f, r.ui);
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, width, height);
   glClearColor(figure.background[0], figure.background[1], figure.background[2], 1.0f);
@@ -679,8 +690,8 @@ void Renderer::draw(const Figure& figure, int width, int height) {
     if (panel.chart)
       r.draw_chart_panel(*panel.chart, !panel.title.empty());
     else
-      r.draw_scene_panel(panel, panel.title.empty() ? 0.0f : kTitleBand);
-    if (!panel.title.empty()) r.add_text(panel.title, float(w) / 2, 10, 20, Anchor::kBelow, palette::kInk);
+      r.draw_scene_panel(panel, panel.title.empty() ? 0.0f : kTitleBand * r.ui);
+    if (!panel.title.empty()) r.add_text(panel.title, float(w) / 2, 10 * r.ui, 20, Anchor::kBelow, palette::kInk);
     r.flush_text();
   }
   glDisable(GL_SCISSOR_TEST);

@@ -56,6 +56,17 @@ class Renderer {
 /// row first. Precondition: a current context whose read framebuffer is at least that large.
 Image read_framebuffer(int width, int height);
 
+/// The smallest layout_scale: text at a small image stays legible (labels of 18 px at 1280×960
+/// are 10.8 px at 640×480 and below, titles 12 px).
+inline constexpr float kMinLayoutScale = 0.6f;
+
+/// The factor every size the renderer lays out in pixels takes for an image of width × height
+/// (text, labels placed in pixels, the title band, chart margins; line widths where it is above
+/// 1): 1 at the
+/// gallery's 1280×960, in proportion to the image's smaller side relative to it (2.25 at
+/// 3840×2160), at least kMinLayoutScale. So a figure keeps its proportions at every size.
+float layout_scale(int width, int height) noexcept;
+
 /// The default font file: $QUATVIZ_FONT if set, else the first DejaVu Sans found in Debian's
 /// font folders; empty if none.
 std::filesystem::path default_font_path();
