@@ -26,12 +26,17 @@ Figure s1_projection(const Params& p, double time) {
   panel.lines.push_back(segment({{-1.3f, 0, 0}}, {{1.3f, 0, 0}}, palette::kGuide, 1.0f));
   panel.lines.push_back(segment({{0, -1.3f, 0}}, {{0, 1.3f, 0}}, palette::kGuide, 1.0f));
   panel.labels.push_back(label("q1", {{1.3f, 0, 0}}, Anchor::kRight));
-  panel.labels.push_back(label("q0", {{0, 1.3f, 0}}, Anchor::kAbove));
+  // Beside the axis' tip, not above it, where the title band would meet it at small sizes.
+  panel.labels.push_back(label("q0", {{0, 1.27f, 0}}, Anchor::kRight));
   const Rgba c = hemisphere_color(q0);
   panel.lines.push_back(segment(s1_point(q0, q1), s1_point(0, q1), palette::kGuide, 2.0f, true, "drop"));
   panel.spheres.push_back(points({s1_point(q0, q1)}, c, 0.055f, "point"));
   panel.spheres.push_back(points({s1_point(0, q1)}, palette::kHighlight, 0.045f, "projection"));
-  panel.labels.push_back(label("q1 = " + fixed(q1), s1_point(0, q1), Anchor::kBelow, palette::kHighlight));
+  // Below the interval's thick line, beside the drop line on the side toward the centre, clear of
+  // the projected point, the line and the drop.
+  const float side = q1 >= 0 ? -0.06f : 0.06f;
+  panel.labels.push_back(label("q1 = " + fixed(q1), s1_point(0, q1) + Vec3<float>{{side, -0.09f, 0}},
+                               q1 >= 0 ? Anchor::kLeft : Anchor::kRight, palette::kHighlight));
   const std::string sign = q0 >= 0 ? "+" : "\u2212";
   panel.labels.push_back(label("q0 = " + sign + "\u221A(1 \u2212 q1\u00B2) = " + fixed(q0), s1_point(q0, q1) * 1.12f,
                                q1 >= 0 ? Anchor::kRight : Anchor::kLeft, c));
@@ -69,9 +74,14 @@ Figure s2_projection(const Params& p, double time) {
   if (p.toggle("show-mirror")) sphere.spheres.push_back(points({south}, hemisphere_color(-q0), 0.045f, "mirror"));
   sphere.spheres.push_back(points({flat}, palette::kHighlight, 0.04f, "projection"));
   sphere.labels.push_back(label("q0", {{0, 0, 1.25f}}, Anchor::kAbove));
-  sphere.labels.push_back(label(q0 >= 0 ? "north" : "south", north, Anchor::kAbove, hemisphere_color(q0)));
+  // The hemisphere labels sit a point's radius off their points (above the upper, below the lower).
+  const Vec3<float> lift{{0, 0, 0.07f}};
+  const bool up = q0 >= 0;
+  sphere.labels.push_back(label(up ? "north" : "south", up ? north + lift : north - lift, up ? Anchor::kAbove : Anchor::kBelow,
+                                hemisphere_color(q0)));
   if (p.toggle("show-mirror"))
-    sphere.labels.push_back(label(q0 >= 0 ? "south" : "north", south, Anchor::kBelow, hemisphere_color(-q0)));
+    sphere.labels.push_back(label(up ? "south" : "north", up ? south - lift : south + lift, up ? Anchor::kBelow : Anchor::kAbove,
+                                  hemisphere_color(-q0)));
 
   Panel top = plane_panel("The projection: (q1, q2) in the unit disk", {}, 1.35f);
   top.meshes.push_back({disk_mesh({}, {{0, 0, 1}}, 1.0f, Rgba{{0.98f, 0.93f, 0.78f, 1.0f}}), {}, 1.0f, false, "disk"});
@@ -82,7 +92,7 @@ Figure s2_projection(const Params& p, double time) {
   top.labels.push_back(label("q2", {{0, 1.2f, 0}}, Anchor::kAbove));
   top.spheres.push_back(points({{{float(q1), float(q2), 0.02f}}}, palette::kHighlight, 0.05f, "projection"));
   top.labels.push_back(label("q0 = \u00B1\u221A(1 \u2212 q1\u00B2 \u2212 q2\u00B2) = \u00B1" + fixed(std::abs(q0)),
-                             {{float(q1), float(q2), 0}}, Anchor::kBelow, palette::kInk, 16));
+                             {{float(q1), float(q2) - 0.08f, 0}}, Anchor::kBelow, palette::kInk, 16));
   Figure f;
   f.panels = panels_of(std::move(sphere), std::move(top));
   layout_row(f);

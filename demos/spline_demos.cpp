@@ -454,7 +454,10 @@ Figure keyframe_animation(const Params& p, double time) {
     const std::string suffix = tracks.size() > 1 ? " " + tracks[k].first : "";
     std::vector<Quatd> qs;
     Chart::Series speed{"|\u03C9|" + suffix, {}, {}, palette::kSeries[1 + k], 2.5f};
-    Chart::Series accel{"|\u03B1| / 4" + suffix, {}, {}, palette::kSeries[1 + k], 1.2f};
+    // α in a lighter shade of ω's colour (and a thinner line), so the legend tells them apart.
+    Rgba light = palette::kSeries[1 + k];
+    for (std::size_t ch = 0; ch < 3; ++ch) light[ch] = 0.45f * light[ch] + 0.55f;
+    Chart::Series accel{"|\u03B1| / 4" + suffix, {}, {}, light, 1.8f};
     const std::vector<CurveSample<double>> samples = track.samples(n);
     for (int i = 0; i <= n; ++i) {
       const double t = t0 + (t1 - t0) * i / n;

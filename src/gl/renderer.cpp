@@ -545,7 +545,7 @@ struct Renderer::Impl {
     for (const auto& s : chart.series) {
       if (s.name.empty()) continue;
       const float w = text_width(decode_utf8(s.name), 15 * ui);
-      swatches.push_back(segment(right - w - 40 * ui, ly, right - w - 16 * ui, ly, s.color, 3));
+      swatches.push_back(segment(right - w - 40 * ui, ly, right - w - 16 * ui, ly, s.color, std::max(1.5f, s.width)));
       add_text(s.name, right - w - 12 * ui, ly, 15, Anchor::kRight, palette::kInk);
       ly += 20 * ui;
     }
