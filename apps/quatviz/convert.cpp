@@ -107,24 +107,6 @@ std::vector<std::string_view> columns_of(const Rep& r) {
   return {"a1", "a2", "a3"};
 }
 
-// "W,X,Y,Z" as a non-zero quaternion, normalized.
-Quatd parse_quaternion_option(const std::string& text, const char* option) {
-  std::vector<double> v;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    v.push_back(parse_finite_number(std::string_view(text).substr(start, comma == std::string::npos ? std::string::npos : comma - start),
-                                    option));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (v.size() != 4)
-    throw Error(std::string(option) + ": '" + text + "' has " + std::to_string(v.size()) + " numbers; a quaternion is W,X,Y,Z");
-  const Quatd q{v[0], v[1], v[2], v[3]};
-  if (!(norm(q) > 0)) throw Error(std::string(option) + ": the zero quaternion is no rotation");
-  return normalized(q);
-}
-
 int convert(const ConvertOptions& o, bool parse_only) {
   const Rep from = parse_rep(o.from, "--from"), to = parse_rep(o.to, "--to");
   const bool angles_in = from.kind == Rep::kEuler || from.kind == Rep::kAxisAngle || from.kind == Rep::kRotvec;
@@ -137,7 +119,7 @@ int convert(const ConvertOptions& o, bool parse_only) {
   if (o.normalize && o.strict) throw Error("--normalize and --strict contradict each other: give one");
   if (o.nearest_rotation && from.kind != Rep::kMatrix) throw Error("--nearest-rotation applies to --from matrix");
   const std::optional<Quatd> compose =
-      o.compose_with.empty() ? std::nullopt : std::optional<Quatd>(parse_quaternion_option(o.compose_with, "--compose-with"));
+      o.compose_with.empty() ? std::nullopt : std::optional<Quatd>(quaternion_option(o.compose_with, "--compose-with"));
   const int precision = int(o.precision);
   constexpr double kDegree = std::numbers::pi / 180;
   const double in_scale = o.degrees && angles_in ? kDegree : 1, out_scale = o.degrees && angles_out ? 1 / kDegree : 1;

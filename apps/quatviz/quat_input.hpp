@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "csv.hpp"
@@ -21,6 +22,24 @@ namespace qv::app {
 // (with --strict) before it is an error at all.
 inline constexpr double kFarFromUnit = 1e-2;
 inline constexpr double kStrictUnit = 1e-12;
+
+// An option's "W,X,Y,Z" as a non-zero quaternion, normalized; errors name the option and the text.
+inline Quatd quaternion_option(const std::string& text, const char* option) {
+  std::vector<double> v;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    v.push_back(parse_finite_number(
+        std::string_view(text).substr(start, comma == std::string::npos ? std::string::npos : comma - start), option));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (v.size() != 4)
+    throw Error(std::string(option) + ": '" + text + "' has " + std::to_string(v.size()) + " numbers; a quaternion is W,X,Y,Z");
+  const Quatd q{v[0], v[1], v[2], v[3]};
+  if (!(norm(q) > 0)) throw Error(std::string(option) + ": the zero quaternion is no rotation");
+  return normalized(q);
+}
 
 struct QuatRow {
   Quatd q;

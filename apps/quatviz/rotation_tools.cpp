@@ -72,24 +72,6 @@ struct ReduceOptions {
   TableOptions table;
 };
 
-// "W,X,Y,Z" as a non-zero quaternion, normalized.
-Quatd quaternion_option(const std::string& text, const char* option) {
-  std::vector<double> v;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = text.find(',', start);
-    v.push_back(parse_finite_number(
-        std::string_view(text).substr(start, comma == std::string::npos ? std::string::npos : comma - start), option));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  if (v.size() != 4)
-    throw Error(std::string(option) + ": '" + text + "' has " + std::to_string(v.size()) + " numbers; a quaternion is W,X,Y,Z");
-  const Quatd q{v[0], v[1], v[2], v[3]};
-  if (!(norm(q) > 0)) throw Error(std::string(option) + ": the zero quaternion is no rotation");
-  return normalized(q);
-}
-
 int apply(const ApplyOptions& o, bool parse_only) {
   const std::optional<Quatd> fixed =
       o.rotation.empty() ? std::nullopt : std::optional<Quatd>(quaternion_option(o.rotation, "--rotation"));
