@@ -104,8 +104,9 @@ Figure simple_curves(const Params& p, double time) {
       {transformed(aircraft_mesh(0.5f), fixed_curve(s_now), {{xn, -0.6f, 0.75f}}), {}, 0.45f, true, "fixed-object"});
   frames.meshes.push_back(
       {transformed(aircraft_mesh(0.5f), moving_curve(s_now), {{xn, -0.6f, -0.75f}}), {}, 0.45f, true, "moving-object"});
-  frames.labels.push_back(label("fixed axis", {{-3.3f, 0, 0.75f}}, Anchor::kLeft, palette::kSeries[0], 15));
-  frames.labels.push_back(label("moving axis", {{-3.3f, 0, -0.75f}}, Anchor::kLeft, palette::kSeries[1], 15));
+  // Each row's name above it, from its first frame on: left of the rows it would leave the panel.
+  frames.labels.push_back(label("fixed axis", {{-3.2f, 0, 1.3f}}, Anchor::kRight, palette::kSeries[0], 15));
+  frames.labels.push_back(label("moving axis", {{-3.2f, 0, 0.0f}}, Anchor::kRight, palette::kSeries[1], 15));
   Figure f;
   f.panels = panels_of(std::move(ball), std::move(frames));
   f.panels[0].viewport = {0, 0, 0.42f, 1};
@@ -155,6 +156,9 @@ Figure torus_knot_frames(const Params& p, double) {
   Panel b = knot_panel("Parallel-transport frames", transport, "transport");
   b.labels.push_back(screen_label("holonomy " + degrees(transport.holonomy, 1), 12, 12, palette::kInk, 16));
   Panel c = ball_panel("Their quaternion curves, twice around", view);
+  // A wide, short panel: stand back a little so the ball's top (and q3) stays below the title.
+  c.camera.eye = c.camera.target + (c.camera.eye - c.camera.target) * 1.15f;
+  c.camera.half_height *= 1.15f;
   add_quat_curve(c, twice_around(frenet), view, palette::kSeries[0], 2.5f, "frenet-curve", HemisphereStyle::kTint);
   add_quat_curve(c, twice_around(transport), view, palette::kSeries[1], 2.5f, "transport-curve",
                  HemisphereStyle::kTint);

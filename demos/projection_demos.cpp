@@ -285,7 +285,7 @@ Figure s3_display(const Params& p, double time) {
 
   const auto orbits = display_orbits(int(p.integer("orbits")), p.number("tilt"));
   Panel b = ball_panel("(b) orbits through north and south", parallel);
-  Panel c = ball_panel("(c) polar: north pole at 0, south at \u221E", polar);
+  Panel c = ball_panel("(c) polar: north at 0, south at \u221E", polar);
   for (std::size_t k = 0; k < orbits.size(); ++k) {
     add_quat_curve(b, orbits[k], parallel, palette::kSeries[k % 7], 3.0f, "orbit-" + std::to_string(k),
                    HemisphereStyle::kTint);

@@ -307,11 +307,13 @@ struct Renderer::Impl {
     return w;
   }
 
-  // Queues text at a pixel of the panel, placed by the anchor.
-  void add_text(const std::string& utf8, float x, float y, float unscaled_size, Anchor anchor, const Rgba& color) {
-    const std::u32string text = decode_utf8(utf8);
+  // Where text at a pixel of the panel goes, placed by the anchor: its pen start, baseline and
+  // width at the scaled size.
+  struct TextPlace {
+    float pen, baseline, width, size;
+  };
+  TextPlace place_text(const std::u32string& text, float x, float y, float unscaled_size, Anchor anchor) const {
     const float size = unscaled_size * ui;
-    const float scale = size / float(FontAtlas::kFontPixels);
     const float w = text_width(text, size), cap = size * 0.72f, gap = size * 0.35f;
     float pen = x - w / 2, baseline = y + cap / 2;
     switch (anchor) {
@@ -330,6 +332,16 @@ struct Renderer::Impl {
         pen = x + gap;
         break;
     }
+    return {pen, baseline, w, size};
+  }
+
+  // Queues text at a pixel of the panel, placed by the anchor.
+  void add_text(const std::string& utf8, float x, float y, float unscaled_size, Anchor anchor, const Rgba& color) {
+    const std::u32string text = decode_utf8(utf8);
+    const TextPlace place = place_text(text, x, y, unscaled_size, anchor);
+    float pen = place.pen;
+    const float baseline = place.baseline, size = place.size;
+    const float scale = size / float(FontAtlas::kFontPixels);
     float previous_pen = pen, previous_advance = 0;
     for (char32_t c : text) {
       const Glyph& g = font->glyph(c);
@@ -658,6 +670,36 @@ Renderer::~Renderer() {
   glDeleteProgram(r.text_program);
   glDeleteProgram(r.line_program);
   glDeleteProgram(r.mesh_program);
+}
+
+std::vector<TextBox> Renderer::text_boxes(const Figure& figure, int width, int height) {
+  validate(figure);
+  Impl& r = *impl_;
+  r.ui = layout_scale(width, height);
+  std::vector<TextBox> boxes;
+  for (std::size_t i = 0; i < figure.panels.size(); ++i) {
+    const Panel& panel = figure.panels[i];
+    const float x = std::round(panel.viewport.x * float(width)), top = std::round(panel.viewport.y * float(height));
+    const float w = std::max(1.0f, std::round((panel.viewport.x + panel.viewport.width) * float(width)) - x);
+    const float h = std::max(1.0f, std::round((panel.viewport.y + panel.viewport.height) * float(height)) - top);
+    auto add = [&](const std::string& text, float px, float py, float size, Anchor anchor, bool title) {
+      const Impl::TextPlace t = r.place_text(decode_utf8(text), px, py, size, anchor);
+      boxes.push_back({i, text, x + t.pen, top + t.baseline - 0.76f * t.size, x + t.pen + t.width,
+                       top + t.baseline + 0.24f * t.size, {x, top, x + w, top + h}, title});
+    };
+    if (!panel.title.empty()) add(panel.title, w / 2, 10 * r.ui, 20, Anchor::kBelow, true);
+    if (panel.chart) continue;
+    const float label_top = panel.title.empty() ? 0.0f : kTitleBand * r.ui;
+    for (const Label& l : panel.labels) {
+      if (l.screen_space) {
+        add(l.text, l.position[0] * r.ui, l.position[1] * r.ui + label_top, l.size, l.anchor, false);
+        continue;
+      }
+      const ScreenPoint s = project_to_screen(panel.camera, l.position, w, h);
+      if (s.visible) add(l.text, s.pixel[0], s.pixel[1], l.size, l.anchor, false);
+    }
+  }
+  return boxes;
 }
 
 float layout_scale(int width, int height) noexcept {

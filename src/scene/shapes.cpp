@@ -156,7 +156,9 @@ void add_axes(Panel& panel, float length, std::array<const char*, 3> names, floa
     panel.lines.push_back(std::move(l));
     Label t;
     t.text = names[k];
-    t.position = e * 1.08f;
+    // The vertical axis is named beside its tip, not above it, where a panel's title is.
+    t.position = k == 2 ? e : e * 1.08f;
+    t.anchor = k == 2 ? Anchor::kRight : Anchor::kCenter;
     t.color = colors[k];
     t.size = 16;
     panel.labels.push_back(std::move(t));

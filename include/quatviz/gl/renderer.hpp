@@ -7,9 +7,11 @@
 /// back to front with their back halves first, text from a TrueType font, and 2D charts. Offscreen renders
 /// use a multisampled framebuffer (MSAA) resolved before readback.
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "quatviz/gl/image.hpp"
 #include "quatviz/scene/scene.hpp"
@@ -24,6 +26,15 @@ struct RendererOptions {
 };
 
 /// Draws figures with the current OpenGL context.
+/// A title or label as drawn: its panel, text, box and the panel's box (pixels, origin top-left).
+struct TextBox {
+  std::size_t panel = 0;
+  std::string text;
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  std::array<float, 4> panel_box{};  ///< x0, y0, x1, y1
+  bool title = false;
+};
+
 class Renderer {
  public:
   /// Compiles the shaders and loads the font. Preconditions: an OpenGL ≥ 3.3 core context is
@@ -42,6 +53,10 @@ class Renderer {
   /// Renders the figure offscreen at width × height with up to `samples` MSAA samples (clamped
   /// to what the context offers) and returns the picture. Errors: a size outside [1, 16384].
   Image render(const Figure& figure, int width, int height, int samples = 4);
+
+  /// Where draw(figure, width, height) puts each panel title and each visible label: their boxes
+  /// in the image's pixels (origin top-left; the font's ascent and descent), for layout checks.
+  std::vector<TextBox> text_boxes(const Figure& figure, int width, int height);
 
   /// The GL_RENDERER and GL_VERSION strings of the context ("llvmpipe (LLVM 15.0.6, 256 bits),
   /// 4.5 (Core Profile) Mesa 22.3.6").
