@@ -190,12 +190,14 @@ Figure polar_projection(const Params& p, double time) {
   Panel s1 = plane_panel("S^1: x = q1 / (1 + q0), the south pole to \u221E", {{0.0f, 0.0f}}, 1.9f);
   s1.lines.push_back(circle_line({}, {{0, 0, 1}}, 1.0f, palette::kGuide, 2.0f));
   s1.lines.push_back(segment({{-3.2f, 0, 0}}, {{3.2f, 0, 0}}, palette::kInk, 1.5f, false, "line"));
+  s1.lines.back().unbounded = true;  // the image line runs on to ∞ past the view
   const Vec3<float> pole = s1_point(-1, 0);
   s1.spheres.push_back(points({pole}, palette::kInk, 0.05f, "south-pole"));
   s1.labels.push_back(label("south pole \u2192 \u221E", pole, Anchor::kBelow));
   Spheres on_circle, on_line;
   on_circle.tag = "circle-points";
   on_line.tag = "line-points";
+  on_line.unbounded = true;  // images of points near the south pole, far along the line
   on_circle.colors.clear();
   on_line.colors.clear();
   on_circle.radii = on_line.radii = {0.04f};
@@ -208,6 +210,7 @@ Figure polar_projection(const Params& p, double time) {
     const Vec3<float> image{{float(std::clamp(x, -3.2, 3.2)), 0.0f, 0.0f}};
     s1.lines.push_back(segment(pole, std::abs(x) > 3.2 ? image : (q0 >= 0 ? s1_point(q0, q1) : image),
                                Rgba{{c[0], c[1], c[2], 0.55f}}, 1.2f));
+    s1.lines.back().unbounded = true;  // rays near the south pole meet the line far out
     on_circle.centers.push_back(s1_point(q0, q1));
     on_circle.colors.push_back(c);
     if (std::abs(x) <= 3.2) {
@@ -232,6 +235,7 @@ Figure polar_projection(const Params& p, double time) {
     if (image < 2.4f) {
       Polyline flat = circle_line({}, {{0, 0, 1}}, image, c, 2.8f);
       flat.tag = "latitude-image";
+      flat.unbounded = true;  // southern latitudes' images grow toward ∞
       s2.lines.push_back(flat);
     }
   }
@@ -292,6 +296,9 @@ Figure s3_display(const Params& p, double time) {
     add_quat_curve(c, orbits[k], polar, palette::kSeries[k % 7], 3.0f, "orbit-" + std::to_string(k),
                    HemisphereStyle::kTint);
   }
+  // In the polar view the orbits pass through the south pole, at ∞: they leave the panel.
+  for (Polyline& l : c.lines)
+    if (l.tag.rfind("orbit-", 0) == 0) l.unbounded = true;
   c.spheres.push_back(points({{{0, 0, 0}}}, palette::kNorth, 0.05f, "north-pole"));
   c.labels.push_back(label("north pole", {{0, 0, 0}}, Anchor::kBelow, palette::kNorth, 15));
   Figure f;

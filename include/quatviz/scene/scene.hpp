@@ -35,6 +35,9 @@ struct Polyline {
   std::vector<float> widths{2.0f};
   bool closed = false;
   bool dashed = false;
+  /// The figure draws it past its panel's edge by design (the image of a projection's pole,
+  /// running to ∞): layout checks let it leave the panel.
+  bool unbounded = false;
   std::string tag;
 };
 
@@ -43,6 +46,7 @@ struct Spheres {
   std::vector<Vec3<float>> centers;
   std::vector<float> radii{0.04f};
   std::vector<Rgba> colors{palette::kHighlight};
+  bool unbounded = false;  ///< as Polyline::unbounded
   std::string tag;
 };
 
