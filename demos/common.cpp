@@ -52,6 +52,22 @@ Label label(std::string text, Vec3<float> at, Anchor anchor, Rgba color, float s
   return l;
 }
 
+Label point_label(const Panel& panel, std::string text, Vec3<float> at, float radius, Anchor anchor, Rgba color,
+                  float size) {
+  const Camera& c = panel.camera;
+  const Vec3<float> forward = normalized(c.target - c.eye);
+  const Vec3<float> right = normalized(cross(forward, c.up)), up = cross(right, forward);
+  Vec3<float> away{};
+  switch (anchor) {
+    case Anchor::kRight: away = right; break;
+    case Anchor::kLeft: away = right * -1.0f; break;
+    case Anchor::kAbove: away = up; break;
+    case Anchor::kBelow: away = up * -1.0f; break;
+    case Anchor::kCenter: break;
+  }
+  return label(std::move(text), at + away * (radius * 1.2f), anchor, color, size);
+}
+
 Label screen_label(std::string text, float x, float y, Rgba color, float size, std::string tag) {
   Label l = label(std::move(text), {{x, y, 0}}, Anchor::kRight, color, size, std::move(tag));
   l.screen_space = true;

@@ -30,6 +30,11 @@ Panel plane_panel(const std::string& title, Vec2<float> center = {}, float half 
 Polyline segment(Vec3<float> a, Vec3<float> b, Rgba color, float width, bool dashed = false, std::string tag = {});
 Label label(std::string text, Vec3<float> at, Anchor anchor = Anchor::kCenter, Rgba color = palette::kInk,
             float size = 17.0f, std::string tag = {});
+// A label for a point of `radius` drawn at `at`: placed by the anchor as label() places it, but
+// from the point's edge as the panel's camera sees it (right, left, up or down on the screen), so
+// the text starts clear of the point.
+Label point_label(const Panel& panel, std::string text, Vec3<float> at, float radius, Anchor anchor,
+                  Rgba color = palette::kInk, float size = 17.0f);
 // A label at a pixel of the panel's content area (below its title), text starting there.
 Label screen_label(std::string text, float x, float y, Rgba color = palette::kInk, float size = 16.0f,
                    std::string tag = {});

@@ -35,7 +35,7 @@ Figure growing_quaternion(const Params& p, double time) {
   }
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.06f, "quaternion");
   add_quat_points(ball, std::vector<Quatd>{Quatd::identity()}, view, palette::kInk, 0.035f, "identity");
-  ball.labels.push_back(label("identity", {}, Anchor::kBelow, palette::kInk, 15));
+  ball.labels.push_back(point_label(ball, "identity", {}, 0.035f, Anchor::kBelow, palette::kInk, 15));
   // The trail grows out to q's image: the polar view widens to it (the parallel one is the ball).
   fit_polar_view(ball, view, polar_radius(q));
   mark_beyond_clip(ball, q, view);

@@ -150,7 +150,7 @@ Figure ambiguity(const Params& p, double time) {
   vectors.spheres.push_back(points({flat}, palette::kHighlight, 0.045f, "projection"));
   vectors.labels.push_back(label("(h, q\u20D7)", north, Anchor::kAbove, palette::kNorth));
   vectors.labels.push_back(label("(\u2212h, q\u20D7)", south, Anchor::kBelow, palette::kSouth));
-  vectors.labels.push_back(label("q\u20D7", flat, Anchor::kRight, palette::kHighlight));
+  vectors.labels.push_back(point_label(vectors, "q\u20D7", flat, 0.045f, Anchor::kRight, palette::kHighlight));
 
   // A great circle through both poles: its projection runs back and forth along one diameter.
   const S3View view{false, true, true};
@@ -193,7 +193,7 @@ Figure polar_projection(const Params& p, double time) {
   s1.lines.back().unbounded = true;  // the image line runs on to ∞ past the view
   const Vec3<float> pole = s1_point(-1, 0);
   s1.spheres.push_back(points({pole}, palette::kInk, 0.05f, "south-pole"));
-  s1.labels.push_back(label("south pole \u2192 \u221E", pole, Anchor::kBelow));
+  s1.labels.push_back(point_label(s1, "south pole \u2192 \u221E", pole, 0.05f, Anchor::kBelow));
   Spheres on_circle, on_line;
   on_circle.tag = "circle-points";
   on_line.tag = "line-points";
@@ -300,7 +300,7 @@ Figure s3_display(const Params& p, double time) {
   for (Polyline& l : c.lines)
     if (l.tag.rfind("orbit-", 0) == 0) l.unbounded = true;
   c.spheres.push_back(points({{{0, 0, 0}}}, palette::kNorth, 0.05f, "north-pole"));
-  c.labels.push_back(label("north pole", {{0, 0, 0}}, Anchor::kBelow, palette::kNorth, 15));
+  c.labels.push_back(point_label(c, "north pole", {{0, 0, 0}}, 0.05f, Anchor::kBelow, palette::kNorth, 15));
   Figure f;
   f.panels = panels_of(std::move(a), std::move(b), std::move(c));
   layout_row(f);
