@@ -245,7 +245,18 @@ Quat<T> QuatCurve<T>::segment_value(std::size_t k, T x) const {
     // gives the value there, as nlerp falls back to slerp's circle.
     constexpr T kTiny = T(16) * std::numeric_limits<T>::epsilon();
     if (squared_norm(v) > kTiny * kTiny) return normalized(v);
-    return evaluate_pyramid(euclid_->segment(k).pyramid, euclid_->segment_points(k), s, Slerp<Quat<T>>{});
+    // The slerp pyramid needs points of S^3: inner control points (Bezier handles, tangents'
+    // offsets) lie off it in R^4, so they are normalized first; a zero one leaves the segment's
+    // first point as the value.
+    std::vector<Quat<T>> pts(euclid_->segment_points(k).begin(), euclid_->segment_points(k).end());
+    for (Quat<T>& q : pts) {
+      const T n = norm(q);
+      if (!(n > T(0))) return normalized(pts.front());
+      q = q * (T(1) / n);
+    }
+    const Quat<T> r = evaluate_pyramid(euclid_->segment(k).pyramid, std::span<const Quat<T>>(pts), s, Slerp<Quat<T>>{});
+    const T rn = norm(r);
+    return std::isfinite(rn) && rn > T(0) ? r * (T(1) / rn) : pts.front();
   }
   return base_point_ * exp_map(base_->evaluate_segment(k, base_->s_at(k, x)));
 }

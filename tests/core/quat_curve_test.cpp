@@ -280,7 +280,7 @@ TEST(QuatCurve, EuclidChordThroughTheOriginTakesTheSphereValue) {
   const QuatCurve<double> curve(keys, o);
   const CurveSample<double> mid = curve.evaluate(0.5, 2);
   EXPECT_NEAR(norm(mid.q), 1.0, 1e-15);
-  EXPECT_EQ(mid.q, slerp(a, -a, 0.5, QuatPath::kRaw));
+  EXPECT_LT(geodesic_distance(mid.q, slerp(a, -a, 0.5, QuatPath::kRaw)), 1e-15);
   for (double v : {mid.velocity[0], mid.velocity[1], mid.velocity[2], mid.acceleration[0], mid.acceleration[1],
                    mid.acceleration[2]})
     EXPECT_TRUE(std::isfinite(v));
