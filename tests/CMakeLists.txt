@@ -65,6 +65,11 @@ if(TARGET quatviz)
   add_dependencies(quatviz_cli_tests quatviz)
   gtest_discover_tests(quatviz_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
 
+  # The data tools' own pieces, as units.
+  add_executable(quatviz_data_tool_unit_tests apps/number_format_test.cpp)
+  target_link_libraries(quatviz_data_tool_unit_tests PRIVATE quatviz_data_tools GTest::gtest_main quatviz_build_flags)
+  gtest_discover_tests(quatviz_data_tool_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
+
   # The data tools against scipy's Rotation and Slerp, with Debian's python3 (not whichever one is
   # first on PATH); skipped, saying so, where python3-scipy is not installed.
   if(EXISTS /usr/bin/python3)

@@ -14,6 +14,7 @@ add_library(quatviz_data_tools STATIC
   frames.cpp
   interp.cpp
   mesh.cpp
+  number_format.cpp
   rotation_tools.cpp
   tour.cpp)
 target_include_directories(quatviz_data_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

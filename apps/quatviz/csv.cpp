@@ -5,7 +5,10 @@
 #include <cstring>
 #include <system_error>
 
+#include <unistd.h>
+
 #include "cli.hpp"
+#include "number_format.hpp"
 #include "quatviz/core/error.hpp"
 
 namespace qv::app {
@@ -326,6 +329,7 @@ CsvWriter::CsvWriter(const std::string& path, std::span<const std::string> heade
 
 CsvWriter::CsvWriter(const std::string& path, RowLayout layout, int precision)
     : out_(path), file_(out_.get()), layout_(std::move(layout)), precision_(precision) {
+  terminal_ = isatty(fileno(file_)) != 0;
   for (std::size_t i = 0; i < layout_.header.size(); ++i) {
     if (i) std::fputc(',', file_);
     std::fputs(layout_.header[i].c_str(), file_);
@@ -337,9 +341,8 @@ CsvWriter::~CsvWriter() = default;
 
 void CsvWriter::write_number(double v) {
   // +0.0 turns −0.0 into 0, so a value that is zero prints as 0.
-  char buf[40];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v + 0.0, std::chars_format::general, precision_);
-  line_.append(buf, std::size_t(end - buf));
+  char buf[kGeneralNumberMaxChars];
+  line_.append(buf, std::size_t(write_general(buf, v + 0.0, precision_) - buf));
 }
 
 void CsvWriter::row(std::span<const double> values, std::span<const std::string_view> passed) {
@@ -350,7 +353,6 @@ void CsvWriter::row(std::span<const double> values, std::span<const std::string_
     if (!std::isfinite(values[i]))
       throw Error("internal error: output row " + std::to_string(rows_) + ", column " + std::to_string(i + 1) +
                   " is not finite (" + detail::format_number(values[i]) + "): stopped before writing it to " + out_.path());
-  line_.clear();
   for (std::size_t i = 0; i < layout_.source.size(); ++i) {
     if (i) line_.push_back(',');
     const int s = layout_.source[i];
@@ -361,9 +363,17 @@ void CsvWriter::row(std::span<const double> values, std::span<const std::string_
     }
   }
   line_.push_back('\n');
-  std::fwrite(line_.data(), 1, line_.size(), file_);
+  if (terminal_ || line_.size() >= kFlushBytes) flush_rows();
 }
 
-void CsvWriter::finish() { out_.commit(); }
+void CsvWriter::flush_rows() {
+  std::fwrite(line_.data(), 1, line_.size(), file_);
+  line_.clear();
+}
+
+void CsvWriter::finish() {
+  flush_rows();
+  out_.commit();
+}
 
 }  // namespace qv::app

@@ -154,11 +154,14 @@ class CsvWriter {
 
  private:
   void write_number(double v);
+  void flush_rows();
+  static constexpr std::size_t kFlushBytes = std::size_t(1) << 16;
 
   OutputFile out_;
   std::FILE* file_ = nullptr;
   RowLayout layout_;
-  std::string line_;  // the row being written, one fwrite a row
+  std::string line_;  // rows not yet handed to stdio: one fwrite for 64 KiB of rows (each row on a terminal)
+  bool terminal_ = false;
   int precision_;
   std::size_t rows_ = 0;
 };

@@ -278,6 +278,11 @@ CurveSample<T> QuatCurve<T>::cumulative(std::size_t k, T x, int order) const {
   const auto& segment = spline.segment(k);
   const auto pts = spline.segment_points(k);
   const T s = spline.s_at(k, x), ds = segment.s_per_x;
+  // A slerp segment's value alone: its one cumulative weight is its level-1 node's fraction.
+  if (order == 0 && pts.size() == 2 && segment.pyramid.degree() == 1) {
+    const auto n = segment.pyramid.node(1, 0);
+    return CurveSample<T>{pts[0] * exp_map(omegas_[segment.first + 1] * ((s - n.a) / (n.b - n.a))), {}, {}};
+  }
   std::array<Jet<T>, 4> small;
   std::vector<Jet<T>> large;
   std::span<Jet<T>> w;
