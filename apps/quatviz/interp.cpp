@@ -46,7 +46,7 @@ constexpr const char* kExample = R"(example: quatviz interp --in keys.csv --out 
 
 struct InterpOptions {
   std::string in, out, scheme, ends = "open", at;
-  std::optional<std::string> space, knots;
+  std::optional<std::string> space, knots, uneven_tangents;
   std::optional<long> samples;  // this or --at
   long precision = 17, chunk_segments = 4096;
   std::optional<double> tension, continuity, bias, alpha;
@@ -64,6 +64,10 @@ void check_scheme_options(const InterpOptions& o, SplineScheme scheme) {
                                       {"--bias", o.bias.has_value()}})
     if (given && scheme != SplineScheme::kKochanekBartels)
       throw Error(std::string(option) + " shapes kochanek-bartels tangents; " + name + " has no such parameter");
+  if (o.uneven_tangents && scheme != SplineScheme::kKochanekBartels && scheme != SplineScheme::kSquad)
+    throw Error("--uneven-tangents chooses kochanek-bartels' and squad's tangents on uneven times; " + name + " has no such tangents");
+  if (o.uneven_tangents && !o.times)
+    throw Error("--uneven-tangents applies with --times: on evenly spaced keys both rules give the same tangents");
   if (o.knots && scheme != SplineScheme::kCatmullRom)
     throw Error("--knots spaces catmull-rom's knots; " + name + " has none to space");
   if (o.alpha && scheme != SplineScheme::kCatmullRom)
@@ -328,6 +332,11 @@ int interp(const InterpOptions& o, bool parse_only) {
   curve.spline.tension = o.tension.value_or(0);
   curve.spline.continuity = o.continuity.value_or(0);
   curve.spline.bias = o.bias.value_or(0);
+  if (o.uneven_tangents) {
+    if (*o.uneven_tangents == "kochanek-bartels") curve.spline.uneven_tangents = UnevenTangents::kKochanekBartels;
+    else if (*o.uneven_tangents == "catmull-rom") curve.spline.uneven_tangents = UnevenTangents::kCatmullRom;
+    else throw Error("--uneven-tangents: unknown rule '" + *o.uneven_tangents + "' (expected kochanek-bartels or catmull-rom)");
+  }
   curve.space = parse_curve_space(o.space.value_or("sphere"));
   if (o.samples.has_value() == !o.at.empty()) throw Error("give one of --samples N or --at FILE (the parameters to sample at)");
   if (o.unit_speed && !o.samples) throw Error("--unit-speed places --samples N at equal arc length; --at gives its own parameters");
@@ -491,6 +500,10 @@ Runner declare_interp(CLI::App& app) {
   number_option(app, "--tension", o->tension, "kochanek-bartels tension (default 0)");
   number_option(app, "--continuity", o->continuity, "kochanek-bartels continuity (default 0)");
   number_option(app, "--bias", o->bias, "kochanek-bartels bias (default 0)");
+  text_option(app, "--uneven-tangents", o->uneven_tangents,
+              "kochanek-bartels and squad with --times: kochanek-bartels (their paper: even tangents scaled by "
+              "2h_k/(h_k-1 + h_k)) or catmull-rom (the splines package: the non-uniform Catmull-Rom velocity)",
+              "kochanek-bartels");
   text_option(app, "--knots", o->knots, "catmull-rom knot spacing without times: uniform, centripetal, chordal", "uniform");
   number_option(app, "--alpha", o->alpha,
                 "or any catmull-rom knot exponent: intervals d(p_j, p_j+1)^alpha (0 uniform, 0.5 centripetal, 1 chordal)", 0, 1);

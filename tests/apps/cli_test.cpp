@@ -168,6 +168,36 @@ TEST(Cli, InterpOptions) {
   EXPECT_EQ(read_csv(out), read_csv(from_stdin));
 }
 
+// --uneven-tangents catmull-rom is the `splines` package's rule: on uneven times, in the euclid
+// space (R^4, normalized), zero-TCB Kochanek–Bartels is then the timed Catmull-Rom curve; the
+// default rule is not.
+TEST(Cli, UnevenTangentsFollowTheSplinesPackage) {
+  const auto keys = walk(7, 0.6, 12);
+  const std::vector<double> times{0, 0.4, 2, 2.3, 4.5, 7, 7.2};
+  const fs::path in = scratch() / "uneven.csv", cr = scratch() / "cr.csv", kb = scratch() / "kb.csv";
+  write_keys(in, keys, &times);
+  auto run = [&](const fs::path& out, std::vector<std::string> extra) {
+    std::vector<std::string> args{"interp", "--in", in, "--out", out, "--times", "--space", "euclid", "--samples", "141"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    ASSERT_EQ(quatviz(args).status, 0);
+  };
+  run(cr, {"--scheme", "catmull-rom", "--ends", "extrapolate"});
+  run(kb, {"--scheme", "kochanek-bartels", "--uneven-tangents", "catmull-rom"});
+  const auto a = read_csv(cr), b = read_csv(kb);
+  ASSERT_EQ(a.size(), b.size());
+  double splines_gap = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i][0] >= times[1] && a[i][0] <= times[5])  // interior segments: each end has its own phantom key
+      for (std::size_t c = 1; c < 5; ++c) splines_gap = std::max(splines_gap, std::abs(a[i][c] - b[i][c]));
+  EXPECT_LE(splines_gap, 1e-12);
+  run(kb, {"--scheme", "kochanek-bartels"});
+  const auto d = read_csv(kb);
+  double default_gap = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t c = 1; c < 5; ++c) default_gap = std::max(default_gap, std::abs(a[i][c] - d[i][c]));
+  EXPECT_GT(default_gap, 1e-3);
+}
+
 // Every representation round-trips through convert (as a rotation), all 24 Euler conventions.
 TEST(Cli, ConvertRoundTrips) {
   const auto keys = walk(50, 0.9, 9);

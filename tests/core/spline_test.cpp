@@ -237,5 +237,36 @@ TEST(Spline, KochanekBartelsGeneralisesCatmullRom) {
   EXPECT_LE(norm(tight(2.0 + h) - tight(2.0)) / h, 1e-4);  // zero tangent at the key
 }
 
+// On uneven times the `splines` package's tangent rule (UnevenTangents::kCatmullRom) with zero
+// tension, continuity and bias is the timed Catmull-Rom (Barry–Goldman) curve: both are the
+// cubic Hermite segments through the keys with the three-point quadratic's velocity there.
+// Kochanek and Bartels' own rule scales the even tangents instead and gives a different curve.
+TEST(Spline, UnevenTangentsOfTheSplinesPackageGiveTimedCatmullRom) {
+  const auto p = plane_points(8, 96);
+  const std::vector<double> times{0, 0.5, 2, 2.2, 4, 7, 7.5, 9};
+  const auto cr = make<Lerp<V2>>(p, SplineScheme::kCatmullRom, SplineEnds::kExtrapolate, times);
+  SplineOptions<double> o;
+  o.scheme = SplineScheme::kKochanekBartels;
+  o.uneven_tangents = UnevenTangents::kCatmullRom;
+  const Spline<V2, Lerp<V2>> splines_rule(std::span<const V2>(p), o, {}, times);
+  o.uneven_tangents = UnevenTangents::kKochanekBartels;
+  const Spline<V2, Lerp<V2>> kb_rule(std::span<const V2>(p), o, {}, times);
+  double kb_gap = 0;
+  // Interior segments: each end has its own extrapolated phantom key.
+  for (double t = times[1]; t <= times[6]; t += 0.0625) {
+    EXPECT_LE(test::max_abs_diff(cr(t), splines_rule(t)), 1e-12) << t;
+    kb_gap = std::max(kb_gap, test::max_abs_diff(cr(t), kb_rule(t)));
+  }
+  EXPECT_GT(kb_gap, 1e-2);
+  // Even keys: the two rules agree.
+  std::vector<double> even(8);
+  for (std::size_t i = 0; i < 8; ++i) even[i] = 2.0 * double(i);
+  o.uneven_tangents = UnevenTangents::kCatmullRom;
+  const Spline<V2, Lerp<V2>> a(std::span<const V2>(p), o, {}, even);
+  o.uneven_tangents = UnevenTangents::kKochanekBartels;
+  const Spline<V2, Lerp<V2>> b(std::span<const V2>(p), o, {}, even);
+  for (double t = 0; t <= 14; t += 0.25) EXPECT_LE(test::max_abs_diff(a(t), b(t)), 1e-13) << t;
+}
+
 }  // namespace
 }  // namespace qv

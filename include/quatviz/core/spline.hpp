@@ -81,6 +81,9 @@ void check_spline_points(SplineScheme scheme, SplineEnds ends, std::size_t n);
 std::size_t spline_segment_count(SplineScheme scheme, SplineEnds ends, std::size_t n) noexcept;
 
 /// The options of a spline.
+/// How Kochanek–Bartels and squad tangents follow uneven key times (SplineOptions::uneven_tangents).
+enum class UnevenTangents { kKochanekBartels, kCatmullRom };
+
 template <class T>
 struct SplineOptions {
   SplineScheme scheme = SplineScheme::kCatmullRom;
@@ -93,6 +96,14 @@ struct SplineOptions {
   /// Kochanek–Bartels: per-key tension, continuity and bias (the `splines` package's tcb list),
   /// one triple per key, in place of the three above; empty for the same at every key.
   std::vector<std::array<T, 3>> key_tcb;
+  /// Kochanek–Bartels and squad built with times: how a key's tangents follow uneven spacing.
+  /// Both agree on even keys. kKochanekBartels (the default) scales the even-key tangents by
+  /// 2h_k/(h_{k−1}+h_k) out and 2h_{k−1}/(h_{k−1}+h_k) in (their 1984 paper, section 4);
+  /// kCatmullRom weights each chord by the other interval, (h_k² c_in + h_{k−1}² c_out) /
+  /// (h_{k−1} h_k (h_{k−1}+h_k)) per unit time, the non-uniform Catmull-Rom velocity that the
+  /// `splines` package's KochanekBartels uses, so that tension = continuity = bias = 0 gives the
+  /// timed Catmull-Rom curve.
+  UnevenTangents uneven_tangents = UnevenTangents::kKochanekBartels;
   /// Closed curves built with times: the duration of the whole loop, so the last key's segment
   /// back to the first ends at times[0] + period. Must exceed times.back() − times.front().
   T period = 0;
@@ -468,9 +479,17 @@ void Spline<P, L>::build_segments(const PointAt& point, const TimeAt& time, std:
           KeyTangents k{};
           k.d_out = interp_.tangent(q, after);
           k.d_in = interp_.tangent(q, before) * T(-1);
-          const T out_scale = T(2) * h_after / (h_before + h_after), in_scale = T(2) * h_before / (h_before + h_after);
-          k.out = (k.d_in * ((1 - te) * (1 + bi) * (1 + co) / 2) + k.d_out * ((1 - te) * (1 - bi) * (1 - co) / 2)) * out_scale;
-          k.in = (k.d_in * ((1 - te) * (1 + bi) * (1 - co) / 2) + k.d_out * ((1 - te) * (1 - bi) * (1 + co) / 2)) * in_scale;
+          // The four weights of the chords in the out and in tangents (per unit segment parameter).
+          const T a = (1 - te) * (1 + co) * (1 + bi), b = (1 - te) * (1 - co) * (1 - bi);
+          const T c = (1 - te) * (1 - co) * (1 + bi), d = (1 - te) * (1 + co) * (1 - bi);
+          const T sum = h_before + h_after;
+          if (options_.uneven_tangents == UnevenTangents::kCatmullRom) {
+            k.out = k.d_in * (a * h_after * h_after / (h_before * sum)) + k.d_out * (b * h_before / sum);
+            k.in = k.d_in * (c * h_after / sum) + k.d_out * (d * h_before * h_before / (h_after * sum));
+          } else {
+            k.out = (k.d_in * a + k.d_out * b) * (h_after / sum);
+            k.in = (k.d_in * c + k.d_out * d) * (h_before / sum);
+          }
           return k;
         };
         auto h = [&](std::ptrdiff_t i) { return timed_ ? ext_time(i + 1) - ext_time(i) : T(1); };
