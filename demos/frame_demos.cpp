@@ -192,7 +192,7 @@ Figure joint_surface_demo(const Params& p, double time) {
   const Quatd q = joint_quaternion(alpha, beta, order);
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.05f, "joint-now");
 
-  Panel arm = orbit_panel("The joint at \u03B1 = " + degrees(alpha) + ", \u03B2 = " + degrees(beta), 1.3f, 0.6f, 0.35f);
+  Panel arm = orbit_panel("The joint at \u03B1 = " + degrees(alpha) + ", \u03B2 = " + degrees(beta), 1.9f, 0.6f, 0.35f);
   arm.meshes.push_back({sphere_mesh({}, 0.1f, 24, 12, palette::kGuide), {}, 1.0f, true, "socket"});
   const Vec3<float> tip = to_f(rotate(q, Vec3<double>{{0, 0, 1}}));
   arm.meshes.push_back({arrow_mesh({}, tip, 0.04f, Rgba{{0.8f, 0.8f, 0.84f, 1.0f}}), {}, 1.0f, true, "arm"});
@@ -320,7 +320,7 @@ void register_frame_demos(std::vector<Demo>& out) {
        with_s3_view({ParamSpec::number("alpha-range", 0.1, kPi, 1.4, "α runs over ±this, radians"),
                      ParamSpec::number("beta-range", 0.1, kPi, 1.0, "β runs over ±this, radians"),
                      ParamSpec::choice("order", {"x-then-y", "y-then-x"}, "x-then-y", "which rotation comes first"),
-                     ParamSpec::number("phase", 0, 2 * kPi, 0.9, "where the animated pose starts")}),
+                     ParamSpec::number("phase", 0, 2 * kPi, 2.2, "where the animated pose starts")}),
        10.0, 0.0, joint_surface_demo});
   out.push_back(
       {"gimbal-lock", "Gimbal lock",

@@ -113,6 +113,14 @@ Figure s3_projection(const Params& p, double time) {
   add_quat_curve(ball, orbit, view, palette::kGuide, 1.5f, "orbit");
   ball.lines.push_back(segment({}, project(q, view), palette::kGuide, 1.5f, true, "radius"));
   add_quat_points(ball, std::span<const Quatd>(&q, 1), view, palette::kHighlight, 0.06f, "point");
+  // The depth cue: a drop line from the point to the q1q2 plane and its foot there, so a point
+  // inside the ball reads as inside it, not on its front or back.
+  const Vec3<float> at = project(q, view), foot{{at[0], at[1], 0.0f}};
+  if (!view.polar && std::abs(at[2]) > 1e-3f) {
+    ball.lines.push_back(segment(at, foot, palette::kHighlight, 1.5f, true, "drop-line"));
+    ball.lines.push_back(segment({}, foot, palette::kGuide, 1.0f, true, "foot-radius"));
+    ball.spheres.push_back(points({foot}, palette::kGuide, 0.025f, "foot"));
+  }
   // A southern point's polar image lies outside the unit sphere: the view widens to it, and
   // past the clip radius it is drawn at the edge with an arrow and its distance.
   fit_polar_view(ball, view, polar_radius(q));
@@ -123,7 +131,9 @@ Figure s3_projection(const Params& p, double time) {
   ball.labels.push_back(
       screen_label(q.w >= 0 ? "north: q0 \u2265 0" : "south: q0 < 0", 12, 36, hemisphere_color(q.w), 17));
 
-  Panel frame = orbit_panel("The rotation it is: " + degrees(theta) + " about n\u0302", 1.3f);
+  // Seen from nearer the y axis than the other panels, so that the y axis and its name stand
+  // clear of n̂ at the default axis.
+  Panel frame = orbit_panel("The rotation it is: " + degrees(theta) + " about n\u0302", 1.3f, 1.1f);
   add_axes(frame, 1.0f, {"x", "y", "z"}, 1.0f);
   for (auto& m : frame_arrows(q, {}, 0.9f, 0.03f)) frame.meshes.push_back(std::move(m));
   frame.meshes.push_back(

@@ -3,6 +3,7 @@
 // animation with any scheme and space.
 
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <optional>
 
@@ -136,6 +137,12 @@ Panel decasteljau_panel(const std::string& title, std::vector<V3> controls, doub
   }
   panel.spheres.push_back(points({detail::to_f(level[0])}, palette::kHighlight, 0.05f, "curve-point"));
   panel.labels.push_back(screen_label("t = " + fixed(t), 12, 12, palette::kInk, 17));
+  // The legend: each level's colour, as the polygons and points above use them.
+  const char* names[] = {"control points", "level 1", "level 2"};
+  float y = 36;
+  for (std::size_t depth = 0; depth + 1 < controls.size() && depth < std::size(names); ++depth, y += 20)
+    panel.labels.push_back(screen_label(names[depth], 12, y, palette::kSeries[depth % 7], 15));
+  panel.labels.push_back(screen_label("the curve's point at t", 12, y, palette::kHighlight, 15));
   return panel;
 }
 

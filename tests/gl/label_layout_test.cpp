@@ -44,9 +44,7 @@ std::vector<std::string> layout_problems(const std::vector<gl::TextBox>& boxes) 
 }
 
 // The demos whose texts do not yet lay out cleanly at every size, and why.
-const std::set<std::string> kStillToFix{
-    "joint-surface",  // the joint's point at its default angles lies under the q2 axis name
-};
+const std::set<std::string> kStillToFix{};
 
 // The discs the panel's spheres cover, in image pixels (centre x, y and radius).
 std::vector<std::array<float, 4>> sphere_discs(const Figure& f, int width, int height) {
