@@ -44,11 +44,14 @@ Figure growing_quaternion(const Params& p, double time) {
                  : "|q\u20D7| = |sin \u03B8/2| = " + fixed(std::abs(std::sin(theta / 2)));
   ball.labels.push_back(screen_label(length, 12, 12, palette::kInk, 17, "length"));
 
-  Panel frame = orbit_panel("The frame it represents", 1.3f);
+  Panel frame = orbit_panel("The frame it represents", 1.3f, 1.1f);  // from nearer y: its axis clear of n̂
+  // The fixed world axes, dashed and named, that the frame's arrows turn away from.
+  const char* axis_names[] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     Vec3<float> e{};
     e[k] = 1.0f;
     frame.lines.push_back(segment({}, e, palette::kGuide, 1.5f, true));
+    frame.labels.push_back(label(axis_names[k], e * 1.08f, Anchor::kCenter, palette::kGuide, 15));
   }
   for (auto& m : frame_arrows(q, {}, 1.0f, 0.035f)) frame.meshes.push_back(std::move(m));
   frame.meshes.push_back(
@@ -148,7 +151,8 @@ Figure torus_knot_frames(const Params& p, double) {
     const std::size_t step = std::max<std::size_t>(1, family.frames.size() / 160);
     coarse.frames.clear();
     for (std::size_t i = 0; i < family.frames.size(); i += step) coarse.frames.push_back(family.frames[i]);
-    panel.meshes.push_back({sweep_tube(coarse, tube), {}, 1.0f, true, tag + "-tube"});
+    // Half-transparent: each T glyph runs along the centreline, inside the tube.
+    panel.meshes.push_back({sweep_tube(coarse, tube), {}, 0.45f, true, tag + "-tube"});
     panel.meshes.push_back({frame_glyphs(family, glyphs, 0.32f, 0.014f, 6), {}, 1.0f, true, tag + "-frames"});
     return panel;
   };

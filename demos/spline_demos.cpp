@@ -236,6 +236,15 @@ Figure quaternion_splines(const Params& p, double time) {
     return scheme == SplineScheme::kBezier ? bezier_keys : keys;
   };
   Panel ball = ball_panel("The same on S^3, projected", view);
+  // The view turns halfway towards where the keys lie, so curves crowded on one side of the
+  // ball (the default keys sit near its top) face the viewer instead of running along its rim.
+  Vec3<float> centroid{};
+  for (const Quatd& k : keys) centroid = centroid + project(k, view) * (1.0f / float(keys.size()));
+  if (norm(centroid) > 0.25f) {
+    const Vec3<float> from = ball.camera.eye - ball.camera.target;
+    const float distance = norm(from);
+    ball.camera.eye = ball.camera.target + normalized(normalized(from) + normalized(centroid)) * distance;
+  }
   add_quat_points(ball, keys, view, palette::kInk, 0.035f, "keys");
   const double u = advance(p.number("position"), 1.0 / 12.0, time, 0, 1);
   const SchemeStyle* animated = nullptr;
