@@ -128,7 +128,7 @@ std::vector<Quatd> twice_around(const FrameFamily<double>& family) {
   return qs;
 }
 
-Figure torus_knot_frames(const Params& p, double) {
+Figure torus_knot_frames(const Params& p, double time) {
   const S3View view = read_s3_view(p);
   const int pk = int(p.integer("p")), qk = int(p.integer("q"));
   const auto curve = make_torus_knot<double>(pk, qk, 1.0, 0.42);
@@ -140,6 +140,9 @@ Figure torus_knot_frames(const Params& p, double) {
   for (int i = 0; i < glyph_count; ++i)
     glyphs.push_back(std::size_t(i) * samples.position.size() / std::size_t(glyph_count));
 
+  // The animation: one trip around the knot in the demo's loop, from `position` on.
+  const double position = advance(p.number("position"), 1.0 / 12.0, time, 0, 1);
+  const std::size_t now_index = std::min(samples.position.size() - 1, std::size_t(position * double(samples.position.size())));
   TubeStyle tube;
   tube.radius = 0.07f;
   tube.sides = 8;
@@ -154,6 +157,10 @@ Figure torus_knot_frames(const Params& p, double) {
     // Half-transparent: each T glyph runs along the centreline, inside the tube.
     panel.meshes.push_back({sweep_tube(coarse, tube), {}, 0.45f, true, tag + "-tube"});
     panel.meshes.push_back({frame_glyphs(family, glyphs, 0.32f, 0.014f, 6), {}, 1.0f, true, tag + "-frames"});
+    // The frame now: larger, at the knot's point that the animation has reached.
+    const auto& now = family.frames[now_index];
+    for (auto& m : frame_arrows(now.q, to_f(now.position), 0.5f, 0.028f)) panel.meshes.push_back(std::move(m));
+    panel.spheres.push_back(points({to_f(now.position)}, palette::kHighlight, 0.06f, tag + "-now"));
     return panel;
   };
   Panel a = knot_panel("Frenet frames (T, N, B)", frenet, "frenet");
@@ -166,6 +173,10 @@ Figure torus_knot_frames(const Params& p, double) {
   add_quat_curve(c, twice_around(frenet), view, palette::kSeries[0], 2.5f, "frenet-curve", HemisphereStyle::kTint);
   add_quat_curve(c, twice_around(transport), view, palette::kSeries[1], 2.5f, "transport-curve",
                  HemisphereStyle::kTint);
+  // Where each frame now is on its quaternion curve (its first time around).
+  const std::array<Quatd, 2> now_q{frenet.frames[now_index].q, transport.frames[now_index].q};
+  c.spheres.push_back(points({project(now_q[0], view)}, palette::kSeries[0], 0.045f, "frenet-now"));
+  c.spheres.push_back(points({project(now_q[1], view)}, palette::kSeries[1], 0.045f, "transport-now"));
   c.labels.push_back(screen_label("Frenet", 12, 12, palette::kSeries[0], 16));
   c.labels.push_back(screen_label("parallel transport", 12, 34, palette::kSeries[1], 16));
   Figure f;
@@ -309,13 +320,16 @@ void register_frame_demos(std::vector<Demo>& out) {
                  8.0, 0.0, simple_curves});
   out.push_back({"torus-knot-frames", "Frames of a torus knot",
                  "A (p, q) torus knot as a tube with its Frenet frames and its parallel-transport frames (the stripe "
-                 "shows the twist), and both frame families' quaternion curves in the ball, followed twice around.",
+                 "shows the twist), and both frame families' quaternion curves in the ball, followed twice around; the "
+                 "large frame travels along the knot and its quaternion along each curve.",
                  "Quaternion Curves: Frenet and parallel-transport frames (Hanson & Ma 1995)",
                  with_s3_view({ParamSpec::integer("p", 1, 7, 2, "times around the torus's axis"),
                                ParamSpec::integer("q", 1, 9, 3, "times around the torus's tube"),
                                ParamSpec::integer("samples", 64, 4000, 400, "samples along the knot"),
-                               ParamSpec::integer("glyphs", 0, 120, 30, "how many frames to draw as arrows")}),
-                 0.0, 0.0, torus_knot_frames});
+                               ParamSpec::integer("glyphs", 0, 120, 30, "how many frames to draw as arrows"),
+                               ParamSpec::number("position", 0, 1, 0.3,
+                                                 "where along the knot the moving frame starts (a fraction of the loop)")}),
+                 12.0, 0.0, torus_knot_frames});
   out.push_back(
       {"joint-surface", "The surface of a two-degree-of-freedom joint",
        "q(α, β) = exp(α/2 x̂) exp(β/2 ŷ): all the orientations a joint with two rotation axes can take, a "

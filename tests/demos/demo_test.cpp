@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "quatviz/core/error.hpp"
+#include "quatviz/core/space_curve.hpp"
 #include "quatviz/scene/shapes.hpp"
 
 namespace qv::demos {
@@ -292,6 +293,40 @@ TEST(TorusKnotFrames, TheQuaternionCurvesGoTwiceAround) {
     EXPECT_EQ(l->points.size(), std::size_t(2 * samples + 1)) << tag;
     for (const auto& x : l->points) EXPECT_LE(norm(x), 1.0f + 1e-5f);
   }
+}
+
+// The animation: the large frame travels along the knot, and its quaternion along each curve.
+TEST(TorusKnotFrames, TheMovingFrameTravelsAlongTheKnotAndItsCurve) {
+  const Demo& d = find_demo("torus-knot-frames");
+  ASSERT_GT(d.duration, 0.0);
+  auto nearest = [](const std::vector<Vec3<float>>& pts, const Vec3<float>& x) {
+    float best = 1e30f;
+    for (const auto& p : pts) best = std::min(best, norm(p - x));
+    return best;
+  };
+  std::vector<Vec3<float>> at;
+  for (double time : {0.0, 3.0, 6.0}) {
+    const Figure f = build_scene(d, d.default_params(), time);
+    for (const char* tag : {"frenet", "transport"}) {
+      const Spheres* knot_point = find_spheres(f.panels[tag[0] == 'f' ? 0 : 1], std::string(tag) + "-now");
+      ASSERT_NE(knot_point, nullptr) << tag;
+      const auto curve = make_torus_knot<double>(2, 3, 1.0, 0.42);
+      std::vector<Vec3<float>> knot;
+      for (int i = 0; i < 4000; ++i) {
+        const Vec3<double> x = curve->jet(curve->begin() + (curve->end() - curve->begin()) * i / 4000.0).position;
+        knot.push_back(Vec3<float>{{float(x[0]), float(x[1]), float(x[2])}});
+      }
+      EXPECT_LE(nearest(knot, knot_point->centers[0]), 2e-3f) << tag << " at " << time;
+      const Spheres* ball_point = find_spheres(f.panels[2], std::string(tag) + "-now");
+      const Polyline* line = find_line(f.panels[2], std::string(tag) + "-curve");
+      ASSERT_NE(ball_point, nullptr);
+      ASSERT_NE(line, nullptr);
+      EXPECT_LE(nearest(line->points, ball_point->centers[0]), 1e-5f) << tag << " at " << time;
+    }
+    at.push_back(find_spheres(f.panels[0], "frenet-now")->centers[0]);
+  }
+  EXPECT_GT(norm(at[0] - at[1]), 0.1f);
+  EXPECT_GT(norm(at[1] - at[2]), 0.1f);
 }
 
 TEST(JointSurface, TheSurfaceIsTheJointsQuaternions) {
