@@ -236,7 +236,9 @@ class Viewer {
       const AxisAngle<double> aa = to_axis_angle(keys[sel].q);
       float axis[3] = {float(aa.axis[0]), float(aa.axis[1]), float(aa.axis[2])};
       float angle = float(aa.angle) * unit;
-      bool changed = ImGui::SliderFloat3("axis", axis, -1, 1);
+      // Three components share a row: drag fields (no grab handle over the digits), clamped as
+      // the sliders were; Ctrl+click types a value.
+      bool changed = ImGui::DragFloat3("axis", axis, 0.005f, -1, 1, "%.3f", ImGuiSliderFlags_AlwaysClamp);
       changed |= ImGui::SliderFloat(angles_in_degrees_ ? "angle (deg)" : "angle (rad)", &angle, 0,
                                     2 * std::numbers::pi_v<float> * unit, format);
       const Vec3<double> a{{axis[0], axis[1], axis[2]}};
@@ -244,8 +246,10 @@ class Viewer {
       const EulerSequence zyx = EulerSequence::parse("ZYX");
       const EulerAngles<double> e = to_euler(session_.keys()[sel].q, zyx);
       float euler[3] = {float(e.angles[0]) * unit, float(e.angles[1]) * unit, float(e.angles[2]) * unit};
-      if (ImGui::SliderFloat3(angles_in_degrees_ ? "yaw pitch roll (deg)" : "yaw pitch roll (rad)", euler,
-                              -std::numbers::pi_v<float> * unit, std::numbers::pi_v<float> * unit, format))
+      // The unit goes in each field (the name alone fits beside three fields).
+      if (ImGui::DragFloat3("yaw pitch roll", euler, 0.005f * unit, -std::numbers::pi_v<float> * unit,
+                            std::numbers::pi_v<float> * unit, angles_in_degrees_ ? "%.1f\u00B0" : "%.3f rad",
+                            ImGuiSliderFlags_AlwaysClamp))
         session_.set_key(sel, from_euler(zyx, Vec3<double>{{euler[0] / unit, euler[1] / unit, euler[2] / unit}}));
       help_for(angles_in_degrees_ ? "ZYX Euler angles of the key (degrees)" : "ZYX Euler angles of the key (radians)");
       ImGui::Checkbox("drag the object to turn this key", &turn_key_);
@@ -275,7 +279,10 @@ class Viewer {
       ImGui::EndCombo();
     }
     ImGui::TextWrapped("%s", session_.demo().title.c_str());
-    ImGui::TextDisabled("%s", session_.demo().section.c_str());
+    // The section in the dimmed colour, wrapped like the lines around it (TextDisabled does not wrap).
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", session_.demo().section.c_str());
+    ImGui::PopStyleColor();
     ImGui::TextWrapped("%s", session_.demo().caption.c_str());
     if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) param_widgets();
     camera_widgets(base);
