@@ -17,7 +17,9 @@ quatviz_add_library(core
     rotation_spline.cpp
     space_curve.cpp
     frames.cpp
-    quat_surface.cpp)
+    quat_surface.cpp
+    dual_quat.cpp
+    rigid_motion.cpp)
 
 # The batched kernels' plain loops (rotate, multiply) vectorize only when sqrt need not set
 # errno and floating-point operations may be speculated past a select (no code here reads the
