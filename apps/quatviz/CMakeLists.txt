@@ -15,6 +15,7 @@ add_library(quatviz_data_tools STATIC
   interp.cpp
   mesh.cpp
   number_format.cpp
+  pose_interp.cpp
   rotation_tools.cpp
   tour.cpp)
 target_include_directories(quatviz_data_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,6 +22,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "csv.hpp"
+#include "pose_interp.hpp"
 #include "quat_input.hpp"
 #include "quatviz/core/quat_curve.hpp"
 #include "quatviz/core/quat_curve_stream.hpp"
@@ -46,7 +47,7 @@ constexpr const char* kExample = R"(example: quatviz interp --in keys.csv --out 
 
 struct InterpOptions {
   std::string in, out, scheme, ends = "open", at;
-  std::optional<std::string> space, knots, uneven_tangents;
+  std::optional<std::string> space, knots, uneven_tangents, motion, smoothness;
   std::optional<long> samples;  // this or --at
   long precision = 17, chunk_segments = 4096;
   std::optional<double> tension, continuity, bias, alpha;
@@ -321,7 +322,36 @@ constexpr std::size_t kMaxSamplesWithoutForce = 100'000'000;
 // Above this many keys decasteljau (O(n²) a sample) takes seconds per thousand samples.
 constexpr std::size_t kSlowDeCasteljauKeys = 200;
 
+// --motion: the keys are poses, interpolated as rigid motions (pose_interp.hpp); the rotation
+// schemes' options do not apply.
+int interp_motion(const InterpOptions& o, bool parse_only) {
+  const std::pair<const char*, bool> rotation_only[] = {
+      {"--scheme", !o.scheme.empty()},   {"--space", o.space.has_value()},     {"--ends", o.ends != "open"},
+      {"--knots", o.knots.has_value()},  {"--alpha", o.alpha.has_value()},     {"--tension", o.tension.has_value()},
+      {"--continuity", o.continuity.has_value()}, {"--bias", o.bias.has_value()},       {"--period", o.period.has_value()},
+      {"--acceleration", o.acceleration}, {"--unit-speed", o.unit_speed},     {"--keep-signs", o.keep_signs},
+      {"--uneven-tangents", o.uneven_tangents.has_value()}};
+  for (const auto& [option, given] : rotation_only)
+    if (given) throw Error(std::string(option) + " shapes a rotation curve; with --motion the keys are poses and it does not apply");
+  if (o.smoothness && *o.motion != "rational")
+    throw Error("--smoothness chooses the rational motion's; " + *o.motion + " is piecewise between keys");
+  PoseInterpOptions p;
+  p.in = o.in, p.out = o.out, p.at = o.at, p.motion = *o.motion, p.continuity = o.smoothness.value_or("c2");
+  p.samples = o.samples, p.times = o.times, p.velocity = o.velocity, p.scalar_last = o.scalar_last;
+  p.strict = o.strict, p.normalize = o.normalize, p.precision = o.precision, p.table = o.table;
+  if (parse_only) {
+    if (p.motion != "decoupled" && p.motion != "screw" && p.motion != "rational")
+      throw Error("--motion: unknown motion '" + p.motion + "' (expected decoupled, screw or rational)");
+    return 0;
+  }
+  interp_poses(p);
+  return 0;
+}
+
 int interp(const InterpOptions& o, bool parse_only) {
+  if (o.motion) return interp_motion(o, parse_only);
+  if (o.smoothness) throw Error("--smoothness applies with --motion rational");
+  if (o.scheme.empty()) throw Error("give --scheme (the rotation curve) or --motion (for pose keys)");
   CurveStreamOptions<double> s;
   QuatCurveOptions<double>& curve = s.curve;
   curve.spline.scheme = parse_spline_scheme(o.scheme);
@@ -477,9 +507,14 @@ Runner declare_interp(CLI::App& app) {
   describe(app, std::string(kDescription) + "\n\n" + kExample);
   require(text_option(app, "--in", o->in, "the keys: a CSV of w,x,y,z ('-': standard input)"));
   require(text_option(app, "--out", o->out, "the samples' CSV ('-': standard output)"));
-  require(text_option(app, "--scheme", o->scheme,
+  text_option(app, "--scheme", o->scheme,
               "slerp, bezier, catmull-rom, bspline, decasteljau, squad, kochanek-bartels, min-accel, "
-              "rotation-spline (C2, as scipy's RotationSpline)"));
+              "rotation-spline (C2, as scipy's RotationSpline)");
+  text_option(app, "--motion", o->motion,
+              "or the keys are poses (columns px,py,pz besides the quaternion): decoupled (slerp + lerp), screw "
+              "(ScLERP between keys), rational (Juttler's rational spline motion); writes px,py,pz and the "
+              "quaternion, with --velocity wx,wy,wz (space frame) and vx,vy,vz (the origin's)");
+  text_option(app, "--smoothness", o->smoothness, "--motion rational: c2 (a global cubic spline) or c1 (local)", "c2");
   text_option(app, "--space", o->space,
               "sphere (Schlag's construction with slerp), euclid (lerp on R^4, normalized), expmap (the "
               "cumulative exponential form), expmap-base (logs relative to the first point)",

@@ -168,6 +168,63 @@ TEST(Cli, InterpOptions) {
   EXPECT_EQ(read_csv(out), read_csv(from_stdin));
 }
 
+// interp --motion: pose keys (t, px, py, pz, w, x, y, z) through each motion kind; the samples
+// at the key times are the keys, the rational motion's rows are the library's, and options of
+// the rotation schemes are refused.
+TEST(Cli, InterpMotionsThroughPoseKeys) {
+  const auto q = walk(6, 0.8, 31);
+  const std::vector<double> times{0, 0.7, 2, 2.4, 4, 5.5};
+  std::vector<Pose<double>> keys;
+  const fs::path in = scratch() / "poses.csv", at = scratch() / "pose_times.csv", out = scratch() / "motion.csv";
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    f << "t,w,x,y,z,px,py,pz\n";
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Vec3<double> p{{std::sin(1.3 * double(i)), 0.5 * double(i), std::cos(double(i))}};
+      keys.push_back({q[i], p});
+      f << times[i] << ',' << q[i].w << ',' << q[i].x << ',' << q[i].y << ',' << q[i].z << ',' << p[0] << ',' << p[1] << ',' << p[2] << '\n';
+    }
+    std::ofstream a(at);
+    a.precision(17);
+    a << "t\n";
+    for (double t : times) a << t << '\n';
+  }
+  for (const char* motion : {"decoupled", "screw", "rational"}) {
+    ASSERT_EQ(quatviz({"interp", "--in", in, "--out", out, "--times", "--motion", motion, "--at", at}).status, 0) << motion;
+    std::vector<std::string> header;
+    const auto rows = read_csv(out, &header);
+    EXPECT_EQ(header, (std::vector<std::string>{"t", "px", "py", "pz", "w", "x", "y", "z"}));
+    ASSERT_EQ(rows.size(), keys.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Quatd r{rows[i][4], rows[i][5], rows[i][6], rows[i][7]};
+      EXPECT_LE(std::min(norm(r - keys[i].rotation), norm(r + keys[i].rotation)), 1e-12) << motion << " " << i;
+      for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(rows[i][1 + c], keys[i].translation[c], 1e-12) << motion << " " << i;
+    }
+  }
+  ASSERT_EQ(quatviz({"interp", "--in", in, "--out", out, "--times", "--motion", "rational", "--smoothness", "c1", "--samples", "37",
+                     "--velocity"}).status,
+            0);
+  const RationalMotion<double> lib(keys, times, MotionContinuity::kC1);
+  for (const auto& row : read_csv(out)) {
+    const Pose<double> p = lib.pose(row[0]);
+    const MotionVelocity<double> v = lib.velocity(row[0]);
+    EXPECT_LE(std::abs(row[1] - p.translation[0]) + std::abs(row[3] - p.translation[2]), 1e-13);
+    EXPECT_LE(std::abs(row[4] - p.rotation.w) + std::abs(row[7] - p.rotation.z), 1e-13);
+    EXPECT_LE(std::abs(row[10] - v.angular[2]) + std::abs(row[13] - v.origin[2]), 1e-12);
+  }
+  const Outcome scheme = quatviz({"interp", "--in", in, "--out", out, "--times", "--motion", "screw", "--scheme", "slerp", "--samples", "3"});
+  EXPECT_NE(scheme.status, 0);
+  EXPECT_NE(scheme.err.find("--scheme shapes a rotation curve"), std::string::npos) << scheme.err;
+  const Outcome smooth = quatviz({"interp", "--in", in, "--out", out, "--times", "--motion", "decoupled", "--smoothness", "c1", "--samples", "3"});
+  EXPECT_NE(smooth.err.find("--smoothness chooses the rational motion's"), std::string::npos) << smooth.err;
+  const Outcome unknown = quatviz({"interp", "--in", in, "--out", out, "--motion", "twirl", "--samples", "3"});
+  EXPECT_NE(unknown.err.find("unknown motion 'twirl'"), std::string::npos) << unknown.err;
+  write_keys(in, q);
+  const Outcome no_position = quatviz({"interp", "--in", in, "--out", out, "--motion", "rational", "--samples", "3"});
+  EXPECT_NE(no_position.err.find("no column 'px'"), std::string::npos) << no_position.err;
+}
+
 // --uneven-tangents catmull-rom is the `splines` package's rule: on uneven times, in the euclid
 // space (R^4, normalized), zero-TCB Kochanek–Bartels is then the timed Catmull-Rom curve; the
 // default rule is not.
