@@ -124,6 +124,9 @@ int run_command_line(std::span<const std::string> args, std::span<const CommandS
   const std::string command = line.command();
   try {
     return line.runner()(false);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s: %s (see '%s --help')\n", prefixed(command).c_str(), e.what(), prefixed(command).c_str());
+    return 2;
   } catch (const Error& e) {
     std::fprintf(stderr, "%s: %s\n", prefixed(command).c_str(), e.what());
     return 1;

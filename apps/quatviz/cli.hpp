@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "quatviz/core/error.hpp"
+
 // CLI11's types, named here only: cli.cpp alone includes CLI11 (a large header library), so the
 // commands compile without it.
 namespace CLI {
@@ -21,6 +23,14 @@ class Option;
 }  // namespace CLI
 
 namespace qv::app {
+
+// A command line that parses but asks for something the command cannot do as given (a missing
+// choice between options): reported as CLI11's own errors are, with exit status 2.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 
 // What runs a subcommand once its command line is parsed; with parse_only it checks what the
 // options say together and returns 0 before touching any file (the seam the fuzzers use).

@@ -351,7 +351,7 @@ int interp_motion(const InterpOptions& o, bool parse_only) {
 int interp(const InterpOptions& o, bool parse_only) {
   if (o.motion) return interp_motion(o, parse_only);
   if (o.smoothness) throw Error("--smoothness applies with --motion rational");
-  if (o.scheme.empty()) throw Error("give --scheme (the rotation curve) or --motion (for pose keys)");
+  if (o.scheme.empty()) throw UsageError("--scheme (or --motion, for pose keys) is required");
   CurveStreamOptions<double> s;
   QuatCurveOptions<double>& curve = s.curve;
   curve.spline.scheme = parse_spline_scheme(o.scheme);

@@ -452,7 +452,7 @@ TEST(Cli, CommandLineRules) {
       {{"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "3", "--strict", "--strict"}, "--strict"},
       {{"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "3", "--sample", "4"},
        "unknown argument '--sample'"},
-      {{"interp", "--in", in, "--out", out, "--samples", "3"}, "--scheme is required"},
+      {{"interp", "--in", in, "--out", out, "--samples", "3"}, "--scheme (or --motion, for pose keys) is required"},
       {{"project", "--in", in, "--out", out}, "--mode is required"},
       {{"spin"}, "unknown command 'spin'"},
   };
