@@ -123,6 +123,45 @@ TEST(DataChain, FramesThenConvertToMatrix) {
   }
 }
 
+// interp --motion | convert --to matrix (docs/cli.md, "Poses"): the ScLERP poses become matrices,
+// the position and velocity columns pass through; and frames | interp --motion, the frames'
+// poses (px, py, pz and the frame) as keys.
+TEST(DataChain, PoseMotionsChain) {
+  const fs::path k = write("poses.csv", "t,px,py,pz,w,x,y,z\n0,0,0,0,1,0,0,0\n1,1,0,0,0.7071067811865476,0,0,0.7071067811865476\n"
+                                        "2.5,1,1,0.5,0,0,0,1\n");
+  const Outcome r = shell("Q interp --in " + k.string() +
+                          " --out - --times --motion screw --samples 11 --velocity | Q convert --from quat --to matrix --in - --out -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Table t = parse(r.out);
+  ASSERT_EQ(t.header, (std::vector<std::string>{"t", "px", "py", "pz", "m00", "m01", "m02", "m10", "m11", "m12", "m20", "m21", "m22",
+                                                "wx", "wy", "wz", "vx", "vy", "vz"}));
+  const std::vector<Pose<double>> keys{{Quatd{1, 0, 0, 0}, {{0, 0, 0}}},
+                                       {Quatd{0.7071067811865476, 0, 0, 0.7071067811865476}, {{1, 0, 0}}},
+                                       {Quatd{0, 0, 0, 1}, {{1, 1, 0.5}}}};
+  const std::vector<double> times{0, 1, 2.5};
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const double at = t.at(i, "t");
+    const std::size_t seg = at < 1 ? 0 : 1;
+    const Pose<double> p = sclerp(keys[seg], keys[seg + 1], (at - times[seg]) / (times[seg + 1] - times[seg]));
+    const Mat3<double> m = to_matrix(p.rotation);
+    EXPECT_NEAR(t.at(i, "m01"), m(0, 1), 1e-14) << at;
+    EXPECT_NEAR(t.at(i, "m22"), m(2, 2), 1e-14) << at;
+    EXPECT_NEAR(t.at(i, "px"), p.translation[0], 1e-14) << at;
+    EXPECT_NEAR(t.at(i, "pz"), p.translation[2], 1e-14) << at;
+  }
+  // frames writes i, px, py, pz and the frame: a pose track that interp --motion reads as keys.
+  const Outcome f = shell("Q frames --curve trefoil --frame parallel --samples 40 --out - 2>/dev/null | Q interp --in - --out - --motion rational --samples 40");
+  ASSERT_EQ(f.status, 0) << f.err;
+  const Table poses = parse(f.out);
+  const Table frames = parse(quatviz({"frames", "--curve", "trefoil", "--frame", "parallel", "--samples", "40", "--out", "-"}).out);
+  ASSERT_EQ(poses.rows.size(), frames.rows.size());
+  for (std::size_t i = 0; i < poses.rows.size(); ++i) {
+    EXPECT_NEAR(poses.at(i, "px"), frames.at(i, "px"), 1e-12) << i;
+    EXPECT_NEAR(poses.at(i, "pz"), frames.at(i, "pz"), 1e-12) << i;
+    EXPECT_NEAR(std::abs(dot(poses.quat(i), frames.quat(i))), 1.0, 1e-12) << i;
+  }
+}
+
 // convert | interp: Euler angles in degrees to quaternions, interpolated; and back.
 TEST(DataChain, ConvertThenInterpAndDegreesRoundTrip) {
   const fs::path angles = write("angles.csv", "a1,a2,a3\n0,0,0\n90,0,0\n90,45,0\n180,45,30\n");
