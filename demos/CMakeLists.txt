@@ -4,6 +4,7 @@ quatviz_add_library(demos
   SOURCES
     common.cpp
     frame_demos.cpp
+    motion_demos.cpp
     params.cpp
     projection_demos.cpp
     registry.cpp

@@ -12,10 +12,11 @@ namespace {
 // The notes' order (the numbering): projections, frames, curves, surfaces, splines.
 const std::vector<Demo>& registry() {
   static const std::vector<Demo> demos = [] {
-    std::vector<Demo> all, projection, frames, splines;
+    std::vector<Demo> all, projection, frames, splines, motions;
     detail::register_projection_demos(projection);
     detail::register_frame_demos(frames);
     detail::register_spline_demos(splines);
+    detail::register_motion_demos(motions);
     auto take = [&](std::vector<Demo>& from, const char* name) {
       auto it = std::find_if(from.begin(), from.end(), [&](const Demo& d) { return d.name == name; });
       all.push_back(std::move(*it));
@@ -29,6 +30,8 @@ const std::vector<Demo>& registry() {
                           "keyframe-animation"})
       take(splines, n);
     take(frames, "gimbal-lock");
+    // The notes close with motions beyond Schlag's: rigid ones (Jüttler's, dual quaternions).
+    for (const char* n : {"rigid-motions", "dual-quaternion-skinning"}) take(motions, n);
     return all;
   }();
   return demos;

@@ -22,7 +22,7 @@ TEST(Demos, TheNotesDemosAreAllThereInOrder) {
       "s1-projection",      "s2-projection", "s3-projection",  "growing-quaternion", "ambiguity",
       "polar-projection",   "s3-display",    "simple-curves",  "torus-knot-frames",  "joint-surface",
       "de-casteljau",       "plane-splines", "sphere-splines", "quaternion-splines", "expmap-catmull-rom",
-      "keyframe-animation", "gimbal-lock"};
+      "keyframe-animation", "gimbal-lock",   "rigid-motions",  "dual-quaternion-skinning"};
   std::vector<std::string> names;
   for (const Demo& d : all_demos()) names.push_back(d.name);
   EXPECT_EQ(names, expected);
@@ -327,6 +327,61 @@ TEST(TorusKnotFrames, TheMovingFrameTravelsAlongTheKnotAndItsCurve) {
   }
   EXPECT_GT(norm(at[0] - at[1]), 0.1f);
   EXPECT_GT(norm(at[1] - at[2]), 0.1f);
+}
+
+// rigid-motions: each motion's aircraft is at a key pose at a key's parameter, and the rational
+// panel's paths (its exact rational curves) pass through the tracked points of every key.
+TEST(RigidMotions, TheAircraftMeetTheKeysAndThePathsPassThemToo) {
+  const Demo& d = find_demo("rigid-motions");
+  Params p = d.default_params();
+  p.set("position", 2.0);  // the third key, at time 0
+  const Figure f = build_scene(d, p, 0);
+  ASSERT_EQ(f.panels.size(), 4u);
+  const MeshItem* key = find_mesh(f.panels[0], "key-3");
+  ASSERT_NE(key, nullptr);
+  for (std::size_t panel = 0; panel < 3; ++panel) {
+    const MeshItem* now = find_mesh(f.panels[panel], "aircraft");
+    ASSERT_NE(now, nullptr) << panel;
+    ASSERT_EQ(now->mesh.positions.size(), key->mesh.positions.size());
+    float gap = 0;
+    for (std::size_t i = 0; i < key->mesh.positions.size(); ++i) gap = std::max(gap, norm(now->mesh.positions[i] - key->mesh.positions[i]));
+    EXPECT_LE(gap, 1e-5f) << panel;
+  }
+  const Polyline* nose = find_line(f.panels[2], "path-n");
+  ASSERT_NE(nose, nullptr);
+  // The key's nose (the mesh's tip, its farthest point along the body) lies on the path.
+  Vec3<float> tip = key->mesh.positions[0];
+  const Vec3<float> centre = [&] {
+    Vec3<float> c{};
+    for (const auto& x : key->mesh.positions) c = c + x * (1.0f / float(key->mesh.positions.size()));
+    return c;
+  }();
+  for (const auto& x : key->mesh.positions)
+    if (norm(x - centre) > norm(tip - centre)) tip = x;
+  float nearest = 1e30f;
+  for (const auto& x : nose->points) nearest = std::min(nearest, norm(x - tip));
+  EXPECT_LE(nearest, 0.02f);
+}
+
+// dual-quaternion-skinning: at the default twist the linear blend pinches the joint (the candy
+// wrapper) and dual quaternion blending keeps its radius; unbent and untwisted, both keep it.
+TEST(DualQuaternionSkinning, TheLinearBlendCollapsesAndTheDualQuaternionOneDoesNot) {
+  const Demo& d = find_demo("dual-quaternion-skinning");
+  auto radius = [](const Panel& panel) {
+    for (const Label& l : panel.labels)
+      if (l.tag == "joint-radius") return std::stod(l.text.substr(std::string("radius at the joint ").size()));
+    ADD_FAILURE() << "no joint-radius label";
+    return 0.0;
+  };
+  const Figure f = build_scene(d, d.default_params(), 0);
+  EXPECT_LT(radius(f.panels[0]), 0.32 * 0.3);
+  EXPECT_GT(radius(f.panels[1]), 0.32 * 0.9);
+  Params rest = d.default_params();
+  rest.set("twist", 0.0);
+  rest.set("bend", 0.0);
+  const Figure g = build_scene(d, rest, 0);
+  EXPECT_NEAR(radius(g.panels[0]), 0.32, 0.005);
+  EXPECT_NEAR(radius(g.panels[1]), 0.32, 0.005);
 }
 
 TEST(JointSurface, TheSurfaceIsTheJointsQuaternions) {
