@@ -79,6 +79,16 @@ std::vector<ParamSpec> with_s3_view(std::vector<ParamSpec> own) {
   return own;
 }
 
+Polyline polyline(std::vector<Vec3<float>> pts, Rgba color, float width, std::string tag, bool dashed) {
+  Polyline l;
+  l.points = std::move(pts);
+  l.colors = {color};
+  l.widths = {width};
+  l.tag = std::move(tag);
+  l.dashed = dashed;
+  return l;
+}
+
 Spheres points(std::vector<Vec3<float>> centers, Rgba color, float radius, std::string tag) {
   Spheres s;
   s.centers = std::move(centers);

@@ -28,6 +28,8 @@ S3View read_s3_view(const Params& params);
 Panel plane_panel(const std::string& title, Vec2<float> center = {}, float half = 1.35f);
 
 Polyline segment(Vec3<float> a, Vec3<float> b, Rgba color, float width, bool dashed = false, std::string tag = {});
+// A polyline through `pts` in one colour and width.
+Polyline polyline(std::vector<Vec3<float>> pts, Rgba color, float width, std::string tag = {}, bool dashed = false);
 Label label(std::string text, Vec3<float> at, Anchor anchor = Anchor::kCenter, Rgba color = palette::kInk,
             float size = 17.0f, std::string tag = {});
 // A label for a point of `radius` drawn at `at`: placed by the anchor as label() places it, but

@@ -21,15 +21,6 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kKeys = 5;
 constexpr float kAircraftSize = 1.1f;
 
-Polyline path_line(std::vector<Vec3<float>> pts, Rgba color, float width, std::string tag) {
-  Polyline l;
-  l.points = std::move(pts);
-  l.colors = {color};
-  l.widths = {width};
-  l.tag = std::move(tag);
-  return l;
-}
-
 // Five key poses on a rising loop, each heading along it, rolled by ±turn and pitched a little.
 std::vector<Pose<double>> flight_keys(double turn) {
   const EulerSequence zyx = EulerSequence::parse("ZYX");
@@ -75,7 +66,7 @@ Panel motion_panel(const std::string& title, const std::vector<Pose<double>>& ke
       } else {
         for (int j = 0; j <= 40 * (kKeys - 1); ++j) pts.push_back(to_f(transform_point(pose_at(j / 40.0), kTracked[b])));
       }
-      panel.lines.push_back(path_line(std::move(pts), kTrackedColors[b], 2.0f, std::string("path-") + "nlr"[b]));
+      panel.lines.push_back(polyline(std::move(pts), kTrackedColors[b], 2.0f, std::string("path-") + "nlr"[b]));
     }
   }
   const Pose<double> now = pose_at(u_now);

@@ -79,16 +79,6 @@ std::vector<Vec3<float>> sample_spline(std::span<const V3> controls, SplineSchem
   return out;
 }
 
-Polyline polyline(std::vector<Vec3<float>> pts, Rgba color, float width, std::string tag, bool dashed = false) {
-  Polyline l;
-  l.points = std::move(pts);
-  l.colors = {color};
-  l.widths = {width};
-  l.tag = std::move(tag);
-  l.dashed = dashed;
-  return l;
-}
-
 std::vector<Vec3<float>> to_f(std::span<const V3> pts) {
   std::vector<Vec3<float>> out;
   for (const V3& p : pts) out.push_back(detail::to_f(p));
