@@ -61,7 +61,8 @@ if(TARGET quatviz)
 
   add_executable(quatviz_cli_tests apps/cli_test.cpp apps/data_chain_test.cpp apps/hardening_test.cpp)
   target_link_libraries(quatviz_cli_tests PRIVATE quatviz::core GTest::gtest_main quatviz_build_flags)
-  target_compile_definitions(quatviz_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
+  target_compile_definitions(quatviz_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>"
+    QUATVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(quatviz_cli_tests quatviz)
   gtest_discover_tests(quatviz_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
 

@@ -11,6 +11,7 @@ add_library(quatviz_data_tools STATIC
   convert.cpp
   csv.cpp
   data_tool_commands.cpp
+  export_gltf.cpp
   frames.cpp
   interp.cpp
   mesh.cpp

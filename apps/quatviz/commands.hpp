@@ -18,6 +18,7 @@ Runner declare_random(CLI::App& app);
 Runner declare_mean(CLI::App& app);
 Runner declare_align(CLI::App& app);
 Runner declare_mesh(CLI::App& app);
+Runner declare_export_gltf(CLI::App& app);
 // The demos of the notes: the interactive viewer (a window; without a display it says so and
 // returns 2), rendered headless to PNG or video, as a gallery, and listed.
 Runner declare_view(CLI::App& app);

@@ -16,6 +16,8 @@ std::span<const CommandSpec> data_tool_commands() {
       {"random", "write uniformly distributed random rotations from a seed", declare_random},
       {"mean", "the chordal mean of rotations, with weights", declare_mean},
       {"align", "the rotation that best aligns two sets of vectors, with its residual", declare_align},
+      {"export-gltf", "write key poses as a glTF 2.0 animation of the aircraft (and its paths as polylines)",
+       declare_export_gltf},
   };
   return kDataTools;
 }

@@ -16,66 +16,6 @@
 namespace qv::app {
 namespace {
 
-enum class Motion { kDecoupled, kScrew, kRational };
-
-Motion parse_motion(const std::string& name) {
-  if (name == "decoupled") return Motion::kDecoupled;
-  if (name == "screw") return Motion::kScrew;
-  if (name == "rational") return Motion::kRational;
-  throw Error("--motion: unknown motion '" + name + "' (expected decoupled, screw or rational)");
-}
-
-struct PoseSample {
-  Pose<double> pose;
-  Vec3<double> angular{}, origin{};  // space-frame ω and the origin's velocity, per unit u (or t)
-};
-
-// The piecewise motions between consecutive keys (decoupled, screw) and the rational spline.
-class PoseCurve {
- public:
-  PoseCurve(Motion motion, MotionContinuity continuity, std::vector<Pose<double>> keys, std::vector<double> times)
-      : motion_(motion), keys_(std::move(keys)), times_(std::move(times)) {
-    if (motion_ == Motion::kRational) rational_.emplace(keys_, times_, continuity);
-  }
-  double begin() const { return times_.front(); }
-  double end() const { return times_.back(); }
-
-  PoseSample at(double t) const {
-    if (rational_) {
-      const MotionVelocity<double> v = rational_->velocity(t);
-      return PoseSample{rational_->pose(t), v.angular, v.origin};
-    }
-    const double tc = std::clamp(t, begin(), end());
-    std::size_t k = std::size_t(std::upper_bound(times_.begin(), times_.end(), tc) - times_.begin());
-    k = k == 0 ? 0 : std::min(k - 1, times_.size() - 2);
-    const double h = times_[k + 1] - times_[k], u = (tc - times_[k]) / h;
-    const Pose<double>& a = keys_[k];
-    Pose<double> b = keys_[k + 1];
-    if (dot(a.rotation, b.rotation) < 0) b.rotation = -b.rotation;
-    PoseSample s;
-    if (motion_ == Motion::kDecoupled) {
-      s.pose = decoupled_interpolate(a, b, u);
-      s.angular = rotate(s.pose.rotation, log_map(conjugate(a.rotation) * b.rotation)) * (2.0 / h);
-      s.origin = (b.translation - a.translation) * (1.0 / h);
-      return s;
-    }
-    // ScLERP a Δ^u: its body twist log(Δ)/h is constant, so ω = 2 R W and ṫ = 2 R V.
-    const DualQuat<double> qa = to_dual_quat(a), qb = to_dual_quat(b);
-    const DualQuat<double> q = sclerp(qa, qb, u);
-    const Twist<double> xi = log_map(quaternion_conjugate(qa) * qb);
-    s.pose = to_pose(q);
-    s.angular = rotate(q.real, xi.rotation) * (2.0 / h);
-    s.origin = rotate(q.real, xi.translation) * (2.0 / h);
-    return s;
-  }
-
- private:
-  Motion motion_;
-  std::vector<Pose<double>> keys_;
-  std::vector<double> times_;
-  std::optional<RationalMotion<double>> rational_;
-};
-
 std::vector<std::string> pose_header(const PoseInterpOptions& o) {
   std::vector<std::string> h{o.times ? "t" : "u", "px", "py", "pz"};
   if (o.scalar_last) h.insert(h.end(), {"x", "y", "z", "w"});
@@ -102,11 +42,76 @@ void fill_pose_row(const PoseInterpOptions& o, double x, const PoseSample& s, st
 
 }  // namespace
 
+PoseMotion parse_pose_motion(const std::string& name) {
+  if (name == "decoupled") return PoseMotion::kDecoupled;
+  if (name == "screw") return PoseMotion::kScrew;
+  if (name == "rational") return PoseMotion::kRational;
+  throw Error("--motion: unknown motion '" + name + "' (expected decoupled, screw or rational)");
+}
+
+MotionContinuity parse_smoothness(const std::string& name) {
+  if (name == "c1") return MotionContinuity::kC1;
+  if (name == "c2") return MotionContinuity::kC2;
+  throw Error("--smoothness: unknown '" + name + "' (expected c1 or c2)");
+}
+
+PoseCurve::PoseCurve(PoseMotion motion, MotionContinuity continuity, std::vector<Pose<double>> keys, std::vector<double> times)
+    : motion_(motion), keys_(std::move(keys)), times_(std::move(times)) {
+  if (motion_ == PoseMotion::kRational) rational_.emplace(keys_, times_, continuity);
+}
+
+PoseSample PoseCurve::at(double t) const {
+  if (rational_) {
+    const MotionVelocity<double> v = rational_->velocity(t);
+    return PoseSample{rational_->pose(t), v.angular, v.origin};
+  }
+  const double tc = std::clamp(t, begin(), end());
+  std::size_t k = std::size_t(std::upper_bound(times_.begin(), times_.end(), tc) - times_.begin());
+  k = k == 0 ? 0 : std::min(k - 1, times_.size() - 2);
+  const double h = times_[k + 1] - times_[k], u = (tc - times_[k]) / h;
+  const Pose<double>& a = keys_[k];
+  Pose<double> b = keys_[k + 1];
+  if (dot(a.rotation, b.rotation) < 0) b.rotation = -b.rotation;
+  PoseSample s;
+  if (motion_ == PoseMotion::kDecoupled) {
+    s.pose = decoupled_interpolate(a, b, u);
+    s.angular = rotate(s.pose.rotation, log_map(conjugate(a.rotation) * b.rotation)) * (2.0 / h);
+    s.origin = (b.translation - a.translation) * (1.0 / h);
+    return s;
+  }
+  // ScLERP a Δ^u: its body twist log(Δ)/h is constant, so ω = 2 R W and ṫ = 2 R V.
+  const DualQuat<double> qa = to_dual_quat(a), qb = to_dual_quat(b);
+  const DualQuat<double> q = sclerp(qa, qb, u);
+  const Twist<double> xi = log_map(quaternion_conjugate(qa) * qb);
+  s.pose = to_pose(q);
+  s.angular = rotate(q.real, xi.rotation) * (2.0 / h);
+  s.origin = rotate(q.real, xi.translation) * (2.0 / h);
+  return s;
+}
+
+PoseKeys read_pose_keys(const PoseKeyOptions& o) {
+  QuatInputOptions q;
+  q.times = o.times, q.strict = o.strict, q.normalize = o.normalize, q.scalar_last = o.scalar_last;
+  q.table = o.table, q.others = OtherColumns::kIgnore;
+  q.extra = {"px", "py", "pz"};
+  const InputSpool spool(o.path);
+  QuatInput input(spool.path(), spool.name(), q);
+  PoseKeys k;
+  k.name = spool.name();
+  while (const auto r = input.next()) {
+    k.keys.push_back(Pose<double>{r->q, Vec3<double>{{r->extra[0], r->extra[1], r->extra[2]}}});
+    k.times.push_back(o.times ? r->t : double(k.times.size()));
+  }
+  input.report_normalized();
+  if (k.keys.size() < 2)
+    throw Error(k.name + ": " + std::to_string(k.keys.size()) + " key pose" + (k.keys.size() == 1 ? "" : "s") +
+                ": a motion needs at least 2");
+  return k;
+}
+
 void interp_poses(const PoseInterpOptions& o) {
-  const Motion motion = parse_motion(o.motion);
-  MotionContinuity continuity = MotionContinuity::kC2;
-  if (o.continuity == "c1") continuity = MotionContinuity::kC1;
-  else if (o.continuity != "c2") throw Error("--smoothness: unknown '" + o.continuity + "' (expected c1 or c2)");
+  const PoseMotion motion = parse_pose_motion(o.motion);
+  const MotionContinuity continuity = parse_smoothness(o.continuity);
   if (o.samples.has_value() == !o.at.empty()) throw Error("give one of --samples N or --at FILE (the parameters to sample at)");
   if (o.normalize && o.strict) throw Error("--normalize and --strict contradict each other: give one");
   require_distinct_files(o.in, o.out);
@@ -115,28 +120,12 @@ void interp_poses(const PoseInterpOptions& o) {
     require_distinct_files(o.at, o.out);
   }
   install_cleanup_on_signals();
-
-  QuatInputOptions q;
-  q.times = o.times, q.strict = o.strict, q.normalize = o.normalize, q.scalar_last = o.scalar_last;
-  q.table = o.table, q.others = OtherColumns::kIgnore;
-  q.extra = {"px", "py", "pz"};
-  const InputSpool spool(o.in);
-  QuatInput input(spool.path(), spool.name(), q);
-  std::vector<Pose<double>> keys;
-  std::vector<double> times;
-  while (const auto r = input.next()) {
-    keys.push_back(Pose<double>{r->q, Vec3<double>{{r->extra[0], r->extra[1], r->extra[2]}}});
-    times.push_back(o.times ? r->t : double(times.size()));
-  }
-  input.report_normalized();
-  if (keys.size() < 2)
-    throw Error(spool.name() + ": " + std::to_string(keys.size()) + " key pose" + (keys.size() == 1 ? "" : "s") +
-                ": a motion needs at least 2");
+  PoseKeys k = read_pose_keys(PoseKeyOptions{o.in, o.times, o.strict, o.normalize, o.scalar_last, o.table});
   std::optional<PoseCurve> curve;
   try {
-    curve.emplace(motion, continuity, std::move(keys), std::move(times));
+    curve.emplace(motion, continuity, std::move(k.keys), std::move(k.times));
   } catch (const Error& e) {
-    throw Error(spool.name() + ": " + e.what());
+    throw Error(k.name + ": " + e.what());
   }
   const std::vector<std::string> header = pose_header(o);
   std::vector<double> row(header.size());

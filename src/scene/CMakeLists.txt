@@ -4,6 +4,7 @@ quatviz_add_library(scene
   SOURCES
     camera.cpp
     colormap.cpp
+    gltf.cpp
     mesh.cpp
     mesh_io.cpp
     output_file.cpp

@@ -49,6 +49,49 @@ void write_obj(const Mesh& mesh, const std::filesystem::path& path) {
   file.commit();
 }
 
+void write_polylines(const std::vector<std::vector<Vec3<float>>>& lines, const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext != ".obj" && ext != ".ply") throw Error(path.string() + ": polylines are written as .obj or .ply");
+  if (lines.empty()) throw Error("write_polylines: no polyline to write");
+  std::size_t points = 0, edges = 0;
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    if (lines[l].size() < 2)
+      throw Error("write_polylines: polyline " + std::to_string(l + 1) + " has " + std::to_string(lines[l].size()) +
+                  " point" + (lines[l].size() == 1 ? "" : "s") + ", fewer than 2");
+    for (const auto& p : lines[l])
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+        throw Error("write_polylines: polyline " + std::to_string(l + 1) + " has a point that is not finite");
+    points += lines[l].size();
+    edges += lines[l].size() - 1;
+  }
+  OutputFile file(path.string());
+  std::FILE* f = file.get();
+  if (ext == ".obj") {
+    std::fprintf(f, "# QuatViz polylines: %zu, %zu points\n", lines.size(), points);
+    for (const auto& line : lines)
+      for (const auto& p : line) std::fprintf(f, "v %.9g %.9g %.9g\n", p[0], p[1], p[2]);
+    std::size_t first = 1;
+    for (const auto& line : lines) {
+      std::fprintf(f, "l");
+      for (std::size_t i = 0; i < line.size(); ++i) std::fprintf(f, " %zu", first + i);
+      std::fprintf(f, "\n");
+      first += line.size();
+    }
+  } else {
+    std::fprintf(f, "ply\nformat ascii 1.0\ncomment QuatViz polylines\nelement vertex %zu\n", points);
+    std::fprintf(f, "property float x\nproperty float y\nproperty float z\nelement edge %zu\n", edges);
+    std::fprintf(f, "property int vertex1\nproperty int vertex2\nend_header\n");
+    for (const auto& line : lines)
+      for (const auto& p : line) std::fprintf(f, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
+    std::size_t first = 0;
+    for (const auto& line : lines) {
+      for (std::size_t i = 0; i + 1 < line.size(); ++i) std::fprintf(f, "%zu %zu\n", first + i, first + i + 1);
+      first += line.size();
+    }
+  }
+  file.commit();
+}
+
 void write_ply(const Mesh& mesh, const std::filesystem::path& path, PlyEncoding encoding) {
   validate(mesh);
   const bool binary = encoding == PlyEncoding::kBinaryLittleEndian;

@@ -225,6 +225,86 @@ TEST(Cli, InterpMotionsThroughPoseKeys) {
   EXPECT_NE(no_position.err.find("no column 'px'"), std::string::npos) << no_position.err;
 }
 
+// export-gltf: the files pass Khronos's glTF validator with no errors, and the animation read
+// back from them (by the validator's side, tools/gltf/check.mjs) is the motion's poses to float
+// rounding; the paths come out as polylines. Skips the validation, saying so, without node and
+// the validator (scripts/setup installs them from the lock file).
+TEST(Cli, ExportGltfValidatesAndReadsBack) {
+  const fs::path in = scratch() / "flight.csv", glb = scratch() / "flight.glb", gltf = scratch() / "flight.gltf";
+  const fs::path obj = scratch() / "paths.obj", ply = scratch() / "paths.ply", at = scratch() / "gltf_times.csv";
+  const auto q = walk(5, 1.1, 41);
+  {
+    std::ofstream f(in);
+    f.precision(17);
+    f << "t,px,py,pz,w,x,y,z\n";
+    for (std::size_t i = 0; i < q.size(); ++i)
+      f << 0.8 * double(i) << ',' << std::cos(double(i)) << ',' << std::sin(double(i)) << ',' << 0.3 * double(i) << ',' << q[i].w << ','
+        << q[i].x << ',' << q[i].y << ',' << q[i].z << '\n';
+  }
+  ASSERT_EQ(quatviz({"export-gltf", "--in", in, "--times", "--motion", "rational", "--fps", "20", "--out", glb, "--paths", obj}).status, 0);
+  ASSERT_EQ(quatviz({"export-gltf", "--in", in, "--times", "--out", gltf, "--paths", ply}).status, 0);
+  {
+    std::ifstream f(glb, std::ios::binary);
+    char magic[4] = {};
+    f.read(magic, 4);
+    EXPECT_EQ(std::string(magic, 4), "glTF");
+    std::ifstream paths(obj);
+    std::string line;
+    int polylines = 0;
+    while (std::getline(paths, line)) polylines += line.rfind("l ", 0) == 0;
+    EXPECT_EQ(polylines, 3);  // the nose and two wingtips
+    std::ifstream edges(ply);
+    std::stringstream text;
+    text << edges.rdbuf();
+    EXPECT_NE(text.str().find("element edge " + std::to_string(3 * 64 * 4)), std::string::npos);
+  }
+  const Outcome bad = quatviz({"export-gltf", "--in", in, "--out", scratch() / "flight.txt"});
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("must end in .gltf or .glb"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(scratch() / "flight.txt"));
+  const Outcome rate = quatviz({"export-gltf", "--in", in, "--out", glb, "--motion", "screw", "--fps", "0"});
+  EXPECT_NE(rate.err.find("--fps: 0 is not a positive rate"), std::string::npos) << rate.err;
+
+  const fs::path checker = fs::path(QUATVIZ_SOURCE_DIR) / "tools/gltf/check.mjs";
+  if (::access("/usr/bin/node", X_OK) != 0 && ::access("/usr/local/bin/node", X_OK) != 0)
+    GTEST_SKIP() << "node is not installed: the glTF files were not validated (scripts/setup installs it)";
+  if (!fs::exists(fs::path(QUATVIZ_SOURCE_DIR) / "tools/gltf/node_modules/gltf-validator"))
+    GTEST_SKIP() << "Khronos's gltf-validator is not installed in tools/gltf (scripts/setup: npm ci): not validated";
+  for (const fs::path& file : {glb, gltf}) {
+    const Outcome v = test::run_program("/bin/sh", {"-c", "node '" + checker.string() + "' '" + file.string() + "'"});
+    ASSERT_EQ(v.status, 0) << file << ": " << v.out << v.err;
+    std::stringstream lines(v.out);
+    std::string report;
+    std::getline(lines, report);
+    EXPECT_NE(report.find("\"errors\":0"), std::string::npos) << report;
+    EXPECT_NE(report.find("\"warnings\":0"), std::string::npos) << report;
+    // The keyframes read back, against interp --motion at the same times.
+    std::vector<std::vector<double>> frames;
+    for (std::string row; std::getline(lines, row);) {
+      std::vector<double> r;
+      std::stringstream fields(row);
+      for (std::string x; std::getline(fields, x, ',');) r.push_back(std::stod(x));
+      frames.push_back(r);
+    }
+    ASSERT_EQ(frames.size(), file == glb ? std::size_t(3.2 * 20 + 1) : q.size()) << file;
+    {
+      std::ofstream a(at);
+      a.precision(17);
+      a << "t\n";
+      for (const auto& r : frames) a << r[0] << '\n';
+    }
+    const fs::path expect = scratch() / "gltf_expect.csv";
+    ASSERT_EQ(quatviz({"interp", "--in", in, "--out", expect, "--times", "--motion", file == glb ? "rational" : "decoupled", "--at", at}).status, 0);
+    const auto rows = read_csv(expect);
+    ASSERT_EQ(rows.size(), frames.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      for (std::size_t c = 1; c < 4; ++c) EXPECT_NEAR(frames[i][c], rows[i][c], 2e-6 * (1 + std::abs(rows[i][c]))) << file << " " << i;
+      const Quatd a{frames[i][4], frames[i][5], frames[i][6], frames[i][7]}, b{rows[i][4], rows[i][5], rows[i][6], rows[i][7]};
+      EXPECT_NEAR(std::abs(dot(a, b)), 1.0, 1e-6) << file << " " << i;
+    }
+  }
+}
+
 // --uneven-tangents catmull-rom is the `splines` package's rule: on uneven times, in the euclid
 // space (R^4, normalized), zero-TCB Kochanek–Bartels is then the timed Catmull-Rom curve; the
 // default rule is not.

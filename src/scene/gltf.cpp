@@ -1,0 +1,208 @@
+#include "quatviz/scene/gltf.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+#include "quatviz/core/error.hpp"
+#include "quatviz/scene/output_file.hpp"
+
+namespace qv {
+namespace {
+
+// glTF's component types and buffer view targets.
+constexpr int kFloat = 5126, kUnsignedInt = 5125;
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+std::string json_number(double v) {
+  if (v == 0) return "0";
+  return detail::format_number(v);
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string base64(const std::vector<std::uint8_t>& data) {
+  static constexpr char kTable[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((data.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < data.size(); i += 3) {
+    const std::uint32_t b0 = data[i], b1 = i + 1 < data.size() ? data[i + 1] : 0, b2 = i + 2 < data.size() ? data[i + 2] : 0;
+    const std::uint32_t v = (b0 << 16) | (b1 << 8) | b2;
+    out += kTable[(v >> 18) & 63];
+    out += kTable[(v >> 12) & 63];
+    out += i + 1 < data.size() ? kTable[(v >> 6) & 63] : '=';
+    out += i + 2 < data.size() ? kTable[v & 63] : '=';
+  }
+  return out;
+}
+
+// The one buffer, its views and accessors, as they are appended.
+struct Builder {
+  std::vector<std::uint8_t> bin;
+  std::vector<std::string> views, accessors;
+
+  // Appends raw floats or uints as a new view (4-byte aligned) and returns the view's index.
+  template <class T>
+  int view(const std::vector<T>& values, int target) {
+    while (bin.size() % 4) bin.push_back(0);
+    const std::size_t offset = bin.size(), bytes = values.size() * sizeof(T);
+    bin.resize(offset + bytes);
+    std::memcpy(bin.data() + offset, values.data(), bytes);
+    std::string v = "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(bytes);
+    if (target) v += ",\"target\":" + std::to_string(target);
+    views.push_back(v + "}");
+    return int(views.size() - 1);
+  }
+  // An accessor of `count` elements of `type` over a view, with min and max when given.
+  int accessor(int view_index, int component, std::size_t count, const char* type, const std::vector<float>& lo = {},
+               const std::vector<float>& hi = {}) {
+    std::string a = "{\"bufferView\":" + std::to_string(view_index) + ",\"componentType\":" + std::to_string(component) +
+                    ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"";
+    auto list = [](const std::vector<float>& v) {
+      std::string s = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + json_number(double(v[i]));
+      return s + "]";
+    };
+    if (!lo.empty()) a += ",\"min\":" + list(lo) + ",\"max\":" + list(hi);
+    accessors.push_back(a + "}");
+    return int(accessors.size() - 1);
+  }
+};
+
+template <std::size_t N>
+void bounds(const std::vector<float>& flat, std::vector<float>& lo, std::vector<float>& hi) {
+  lo.assign(N, std::numeric_limits<float>::max());
+  hi.assign(N, std::numeric_limits<float>::lowest());
+  for (std::size_t i = 0; i < flat.size(); ++i) {
+    lo[i % N] = std::min(lo[i % N], flat[i]);
+    hi[i % N] = std::max(hi[i % N], flat[i]);
+  }
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? "," : "") + items[i];
+  return s + "]";
+}
+
+void write_bytes(std::FILE* f, const void* data, std::size_t n, const std::string& path) {
+  if (n && std::fwrite(data, 1, n, f) != n) throw Error("cannot write " + path + ": " + std::strerror(errno));
+}
+
+void write_u32(std::FILE* f, std::uint32_t v, const std::string& path) {
+  const unsigned char b[4] = {static_cast<unsigned char>(v & 0xff), static_cast<unsigned char>((v >> 8) & 0xff),
+                              static_cast<unsigned char>((v >> 16) & 0xff), static_cast<unsigned char>((v >> 24) & 0xff)};
+  write_bytes(f, b, 4, path);
+}
+
+}  // namespace
+
+void write_gltf(const std::string& path, const GltfAnimation& a) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const bool binary = ext == ".glb";
+  if (!binary && ext != ".gltf") throw Error("write_gltf: " + path + ": the file must end in .gltf or .glb");
+  validate(a.mesh);
+  if (a.mesh.triangles.empty()) throw Error("write_gltf: the mesh has no triangles");
+  if (a.poses.empty()) throw Error("write_gltf: no poses to animate");
+  if (a.times.size() != a.poses.size())
+    throw Error("write_gltf: " + std::to_string(a.times.size()) + " times for " + std::to_string(a.poses.size()) + " poses");
+
+  std::vector<float> times, translations, rotations;
+  Quat<double> previous{};
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    const float t = float(a.times[i]);
+    if (!std::isfinite(t)) throw Error("write_gltf: time " + std::to_string(i + 1) + " is not finite in float");
+    if (i > 0 && !(t > times.back()))
+      throw Error("write_gltf: time " + std::to_string(i + 1) + " (" + detail::format_number(a.times[i]) +
+                  ") is not after the one before once rounded to float seconds, as glTF needs");
+    times.push_back(t);
+    const Pose<double>& p = a.poses[i];
+    Quat<double> q = p.rotation;
+    if (i > 0 && dot(q, previous) < 0) q = -q;
+    previous = q;
+    const double n = norm(q);
+    if (!std::isfinite(n) || !(n > 0)) throw Error("write_gltf: pose " + std::to_string(i + 1) + "'s rotation is not a rotation");
+    for (double v : p.translation)
+      if (!std::isfinite(float(v))) throw Error("write_gltf: pose " + std::to_string(i + 1) + "'s translation is not finite in float");
+    for (double v : p.translation) translations.push_back(float(v));
+    // Normalized in float: the validator checks unit length to float rounding.
+    const Quat<float> qf = normalized(Quat<float>{float(q.w / n), float(q.x / n), float(q.y / n), float(q.z / n)});
+    rotations.insert(rotations.end(), {qf.x, qf.y, qf.z, qf.w});
+  }
+
+  Builder b;
+  std::vector<float> positions, normals, colors;
+  for (const auto& v : a.mesh.positions) positions.insert(positions.end(), v.begin(), v.end());
+  for (const auto& v : a.mesh.normals) normals.insert(normals.end(), v.begin(), v.end());
+  for (const auto& c : a.mesh.colors) colors.insert(colors.end(), c.begin(), c.end());
+  std::vector<std::uint32_t> indices;
+  for (const auto& t : a.mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+  std::vector<float> lo, hi;
+  bounds<3>(positions, lo, hi);
+  const std::size_t nv = a.mesh.positions.size();
+  const int pos = b.accessor(b.view(positions, kArrayBuffer), kFloat, nv, "VEC3", lo, hi);
+  const int nor = b.accessor(b.view(normals, kArrayBuffer), kFloat, nv, "VEC3");
+  const int col = colors.empty() ? -1 : b.accessor(b.view(colors, kArrayBuffer), kFloat, nv, "VEC4");
+  std::uint32_t largest = 0;
+  for (std::uint32_t i : indices) largest = std::max(largest, i);
+  const int idx = b.accessor(b.view(indices, kElementArrayBuffer), kUnsignedInt, indices.size(), "SCALAR", {0.0f}, {float(largest)});
+  const int input = b.accessor(b.view(times, 0), kFloat, times.size(), "SCALAR", {times.front()}, {times.back()});
+  const int trans = b.accessor(b.view(translations, 0), kFloat, times.size(), "VEC3");
+  const int rot = b.accessor(b.view(rotations, 0), kFloat, times.size(), "VEC4");
+  while (b.bin.size() % 4) b.bin.push_back(0);
+
+  const char* interp = a.interpolation == GltfInterpolation::kStep ? "STEP" : "LINEAR";
+  std::string attributes = "\"POSITION\":" + std::to_string(pos) + ",\"NORMAL\":" + std::to_string(nor);
+  if (col >= 0) attributes += ",\"COLOR_0\":" + std::to_string(col);
+  const Pose<double>& first = a.poses.front();
+  const std::string buffer =
+      "{\"byteLength\":" + std::to_string(b.bin.size()) +
+      (binary ? std::string("}") : ",\"uri\":\"data:application/octet-stream;base64," + base64(b.bin) + "\"}");
+  std::string json =
+      "{\"asset\":{\"version\":\"2.0\",\"generator\":\"QuatViz\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+      "\"nodes\":[{\"name\":" + json_string(a.name) + ",\"mesh\":0,\"translation\":[" + json_number(float(first.translation[0])) + "," +
+      json_number(float(first.translation[1])) + "," + json_number(float(first.translation[2])) + "],\"rotation\":[" +
+      json_number(rotations[0]) + "," + json_number(rotations[1]) + "," + json_number(rotations[2]) + "," + json_number(rotations[3]) +
+      "]}],"
+      "\"meshes\":[{\"name\":" + json_string(a.name) + ",\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" +
+      std::to_string(idx) + ",\"material\":0}]}],"
+      "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorFactor\":[1,1,1,1],\"metallicFactor\":0,\"roughnessFactor\":0.8}}],"
+      "\"animations\":[{\"name\":\"motion\",\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"translation\"}},"
+      "{\"sampler\":1,\"target\":{\"node\":0,\"path\":\"rotation\"}}],\"samplers\":[{\"input\":" + std::to_string(input) +
+      ",\"output\":" + std::to_string(trans) + ",\"interpolation\":\"" + interp + "\"},{\"input\":" + std::to_string(input) +
+      ",\"output\":" + std::to_string(rot) + ",\"interpolation\":\"" + interp + "\"}]}],"
+      "\"buffers\":[" + buffer + "],\"bufferViews\":" + join(b.views) + ",\"accessors\":" + join(b.accessors) + "}";
+
+  OutputFile out(path);
+  std::FILE* f = out.get();
+  if (binary) {
+    while (json.size() % 4) json += ' ';
+    const auto total = std::uint32_t(12 + 8 + json.size() + 8 + b.bin.size());
+    write_bytes(f, "glTF", 4, path);
+    write_u32(f, 2, path);
+    write_u32(f, total, path);
+    write_u32(f, std::uint32_t(json.size()), path);
+    write_bytes(f, "JSON", 4, path);
+    write_bytes(f, json.data(), json.size(), path);
+    write_u32(f, std::uint32_t(b.bin.size()), path);
+    write_bytes(f, "BIN\0", 4, path);
+    write_bytes(f, b.bin.data(), b.bin.size(), path);
+  } else {
+    json += '\n';
+    write_bytes(f, json.data(), json.size(), path);
+  }
+  out.commit();
+}
+
+}  // namespace qv
