@@ -8,6 +8,10 @@ find_package(glm REQUIRED)
 add_executable(quatviz_kernels_bench kernels_bench.cpp)
 target_link_libraries(quatviz_kernels_bench PRIVATE quatviz::core benchmark::benchmark Eigen3::Eigen glm::glm quatviz_build_flags)
 
+# Pose sampling: the motions of rigid_motion.hpp against decoupled Eigen (slerp + lerp).
+add_executable(quatviz_motions_bench motions_bench.cpp)
+target_link_libraries(quatviz_motions_bench PRIVATE quatviz::core benchmark::benchmark Eigen3::Eigen quatviz_build_flags)
+
 # The table of Eberly's last-term scales used by the batched slerp kernels (eberly_mu).
 add_executable(quatviz_eberly_mu eberly_mu.cpp)
 target_link_libraries(quatviz_eberly_mu PRIVATE quatviz_build_flags)

@@ -58,12 +58,17 @@ MotionContinuity parse_smoothness(const std::string& name) {
 PoseCurve::PoseCurve(PoseMotion motion, MotionContinuity continuity, std::vector<Pose<double>> keys, std::vector<double> times)
     : motion_(motion), keys_(std::move(keys)), times_(std::move(times)) {
   if (motion_ == PoseMotion::kRational) rational_.emplace(keys_, times_, continuity);
+  if (motion_ == PoseMotion::kScrew) screw_.emplace(keys_, times_);
 }
 
 PoseSample PoseCurve::at(double t) const {
   if (rational_) {
     const MotionVelocity<double> v = rational_->velocity(t);
     return PoseSample{rational_->pose(t), v.angular, v.origin};
+  }
+  if (screw_) {
+    const MotionVelocity<double> v = screw_->velocity(t);
+    return PoseSample{screw_->pose(t), v.angular, v.origin};
   }
   const double tc = std::clamp(t, begin(), end());
   std::size_t k = std::size_t(std::upper_bound(times_.begin(), times_.end(), tc) - times_.begin());
@@ -73,19 +78,9 @@ PoseSample PoseCurve::at(double t) const {
   Pose<double> b = keys_[k + 1];
   if (dot(a.rotation, b.rotation) < 0) b.rotation = -b.rotation;
   PoseSample s;
-  if (motion_ == PoseMotion::kDecoupled) {
-    s.pose = decoupled_interpolate(a, b, u);
-    s.angular = rotate(s.pose.rotation, log_map(conjugate(a.rotation) * b.rotation)) * (2.0 / h);
-    s.origin = (b.translation - a.translation) * (1.0 / h);
-    return s;
-  }
-  // ScLERP a Δ^u: its body twist log(Δ)/h is constant, so ω = 2 R W and ṫ = 2 R V.
-  const DualQuat<double> qa = to_dual_quat(a), qb = to_dual_quat(b);
-  const DualQuat<double> q = sclerp(qa, qb, u);
-  const Twist<double> xi = log_map(quaternion_conjugate(qa) * qb);
-  s.pose = to_pose(q);
-  s.angular = rotate(q.real, xi.rotation) * (2.0 / h);
-  s.origin = rotate(q.real, xi.translation) * (2.0 / h);
+  s.pose = decoupled_interpolate(a, b, u);
+  s.angular = rotate(s.pose.rotation, log_map(conjugate(a.rotation) * b.rotation)) * (2.0 / h);
+  s.origin = (b.translation - a.translation) * (1.0 / h);
   return s;
 }
 

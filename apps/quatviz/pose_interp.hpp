@@ -45,6 +45,7 @@ class PoseCurve {
   std::vector<Pose<double>> keys_;
   std::vector<double> times_;
   std::optional<RationalMotion<double>> rational_;
+  std::optional<ScrewMotion<double>> screw_;
 };
 
 // Key poses from CSV: columns px, py, pz and the quaternion by name (t first with times; the

@@ -102,24 +102,27 @@ Twist<T> log_map(const DualQuat<T>& a) noexcept {
 
 template <class T>
 DualQuat<T> exp_map(const Twist<T>& xi) noexcept {
-  const Quat<T> r = exp_map(xi.rotation);
   const Vec3<T>& w = xi.rotation;
   const Vec3<T>& v = xi.translation;
   const T phi = norm(w);
+  // One sine and one cosine serve the rotation and the translation: r = (cos φ, ω sin φ/φ) and
   // t = c1 v + c2 (v·ω) ω + c3 ω × v with c1 = sin 2φ/φ, c2 = (2 − c1)/φ², c3 = 2 (sin φ/φ)².
-  T c1, c2, c3;
+  T cs, sinc, c1, c2;
   if (phi < series_below<T>()) {
     const T p2 = phi * phi;
+    cs = T(1) - p2 * (T(1) / 2 - p2 * (T(1) / 24 - p2 * (T(1) / 720)));
+    sinc = T(1) - p2 * (T(1) / 6 - p2 * (T(1) / 120 - p2 * (T(1) / 5040)));
     c1 = T(2) - p2 * (T(4) / 3 - p2 * (T(4) / 15 - p2 * (T(8) / 315)));
     c2 = T(4) / 3 - p2 * (T(4) / 15 - p2 * (T(8) / 315 - p2 * (T(4) / 2835)));
-    const T sinc = T(1) - p2 * (T(1) / 6 - p2 * (T(1) / 120 - p2 * (T(1) / 5040)));
-    c3 = T(2) * sinc * sinc;
   } else {
-    c1 = std::sin(T(2) * phi) / phi;
+    const T sn = std::sin(phi);
+    cs = std::cos(phi);
+    sinc = sn / phi;
+    c1 = T(2) * sinc * cs;
     c2 = (T(2) - c1) / (phi * phi);
-    const T sinc = std::sin(phi) / phi;
-    c3 = T(2) * sinc * sinc;
   }
+  const T c3 = T(2) * sinc * sinc;
+  const Quat<T> r{cs, w[0] * sinc, w[1] * sinc, w[2] * sinc};
   const Vec3<T> t = v * c1 + w * (c2 * dot(v, w)) + cross(w, v) * c3;
   return DualQuat<T>{r, Quat<T>::pure(t) * r * T(0.5)};
 }

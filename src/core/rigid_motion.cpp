@@ -140,36 +140,59 @@ Vec3<T> RationalBezier<T>::evaluate(T t) const noexcept {
   return Vec3<T>{{h[0][0] / h[0][3], h[0][1] / h[0][3], h[0][2] / h[0][3]}};
 }
 
+// The keys' unit dual quaternions, each sign-aligned to the one before, and the times (0, 1, …
+// without them), checked; `who` names the class in messages.
 template <class T>
-RationalMotion<T>::RationalMotion(std::span<const Pose<T>> keys, std::span<const T> times, MotionContinuity continuity) {
+std::vector<DualQuat<T>> checked_keys(const char* who, std::span<const Pose<T>> keys, std::span<const T> times,
+                                      std::vector<T>& times_out) {
   const std::size_t n = keys.size();
-  if (n < 2) throw Error("RationalMotion: " + std::to_string(n) + " key pose" + (n == 1 ? "" : "s") + ": a motion needs at least 2");
+  const std::string name(who);
+  if (n < 2) throw Error(name + ": " + std::to_string(n) + " key pose" + (n == 1 ? "" : "s") + ": a motion needs at least 2");
   if (!times.empty() && times.size() != n)
-    throw Error("RationalMotion: " + std::to_string(times.size()) + " times for " + std::to_string(n) + " keys: give one time a key");
-  times_.resize(n);
+    throw Error(name + ": " + std::to_string(times.size()) + " times for " + std::to_string(n) + " keys: give one time a key");
+  times_out.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    times_[i] = times.empty() ? T(i) : times[i];
-    if (!std::isfinite(times_[i])) throw Error("RationalMotion: key " + std::to_string(i + 1) + "'s time is not finite");
-    if (i > 0 && !(times_[i] > times_[i - 1]))
-      throw Error("RationalMotion: key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(times_[i])) +
-                  " is not after the one before (" + detail::format_number(double(times_[i - 1])) + ")");
+    times_out[i] = times.empty() ? T(i) : times[i];
+    if (!std::isfinite(times_out[i])) throw Error(name + ": key " + std::to_string(i + 1) + "'s time is not finite");
+    if (i > 0 && !(times_out[i] > times_out[i - 1]))
+      throw Error(name + ": key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(times_out[i])) +
+                  " is not after the one before (" + detail::format_number(double(times_out[i - 1])) + ")");
   }
-  std::vector<V8<T>> y(n);
+  std::vector<DualQuat<T>> y(n);
   Quat<T> previous{};
   for (std::size_t i = 0; i < n; ++i) {
     const Pose<T>& k = keys[i];
     const T len = norm(k.rotation);
     if (!(std::abs(len - T(1)) <= T(1e-6)))
-      throw Error("RationalMotion: key " + std::to_string(i + 1) + "'s rotation has length " + detail::format_number(double(len)) +
+      throw Error(name + ": key " + std::to_string(i + 1) + "'s rotation has length " + detail::format_number(double(len)) +
                   ", not 1 (within 1e-06)");
     for (std::size_t c = 0; c < 3; ++c)
-      if (!std::isfinite(k.translation[c]))
-        throw Error("RationalMotion: key " + std::to_string(i + 1) + "'s translation is not finite");
+      if (!std::isfinite(k.translation[c])) throw Error(name + ": key " + std::to_string(i + 1) + "'s translation is not finite");
     Pose<T> aligned{k.rotation * (T(1) / len), k.translation};
     if (i > 0 && dot(aligned.rotation, previous) < T(0)) aligned.rotation = -aligned.rotation;
     previous = aligned.rotation;
-    y[i] = to_v8(to_dual_quat(aligned));
+    y[i] = to_dual_quat(aligned);
   }
+  return y;
+}
+
+// The segment of t in sorted times (clamped) and its local parameter u ∈ [0, 1].
+template <class T>
+std::size_t locate_in(const std::vector<T>& times, T t, T& u) noexcept {
+  const T tc = std::clamp(t, times.front(), times.back());
+  const auto it = std::upper_bound(times.begin(), times.end(), tc);
+  std::size_t k = it == times.begin() ? 0 : std::size_t(it - times.begin()) - 1;
+  if (k + 1 >= times.size()) k = times.size() - 2;
+  u = (tc - times[k]) / (times[k + 1] - times[k]);
+  return k;
+}
+
+template <class T>
+RationalMotion<T>::RationalMotion(std::span<const Pose<T>> keys, std::span<const T> times, MotionContinuity continuity) {
+  const std::vector<DualQuat<T>> dq = checked_keys("RationalMotion", keys, times, times_);
+  const std::size_t n = dq.size();
+  std::vector<V8<T>> y(n);
+  for (std::size_t i = 0; i < n; ++i) y[i] = to_v8(dq[i]);
   const std::vector<V8<T>> m = continuity == MotionContinuity::kC2 ? spline_tangents(y, times_) : bessel_tangents(y, times_);
   controls_.reserve(4 * (n - 1));
   for (std::size_t k = 0; k + 1 < n; ++k) {
@@ -190,12 +213,39 @@ RationalMotion<T>::RationalMotion(std::span<const Pose<T>> keys, std::span<const
 
 template <class T>
 std::size_t RationalMotion<T>::locate(T t, T& u) const noexcept {
-  const T tc = std::clamp(t, times_.front(), times_.back());
-  const auto it = std::upper_bound(times_.begin(), times_.end(), tc);
-  std::size_t k = it == times_.begin() ? 0 : std::size_t(it - times_.begin()) - 1;
-  if (k >= segment_count()) k = segment_count() - 1;
-  u = (tc - times_[k]) / (times_[k + 1] - times_[k]);
-  return k;
+  return locate_in(times_, t, u);
+}
+
+template <class T>
+ScrewMotion<T>::ScrewMotion(std::span<const Pose<T>> keys, std::span<const T> times) {
+  const std::vector<DualQuat<T>> dq = checked_keys("ScrewMotion", keys, times, times_);
+  for (std::size_t k = 0; k + 1 < dq.size(); ++k) {
+    starts_.push_back(dq[k]);
+    twists_.push_back(log_map(quaternion_conjugate(dq[k]) * dq[k + 1]));
+  }
+}
+
+template <class T>
+std::size_t ScrewMotion<T>::locate(T t, T& u) const noexcept {
+  return locate_in(times_, t, u);
+}
+
+template <class T>
+Pose<T> ScrewMotion<T>::pose(T t) const noexcept {
+  T u;
+  const std::size_t k = locate(t, u);
+  const Twist<T>& xi = twists_[k];
+  return to_pose(starts_[k] * exp_map(Twist<T>{xi.rotation * u, xi.translation * u}));
+}
+
+template <class T>
+MotionVelocity<T> ScrewMotion<T>::velocity(T t) const noexcept {
+  T u;
+  const std::size_t k = locate(t, u);
+  const Twist<T>& xi = twists_[k];
+  const Quat<T> r = (starts_[k] * exp_map(Twist<T>{xi.rotation * u, xi.translation * u})).real;
+  const T s = T(2) / (times_[k + 1] - times_[k]);
+  return MotionVelocity<T>{rotate(r, xi.rotation) * s, rotate(r, xi.translation) * s};
 }
 
 template <class T>
@@ -291,6 +341,8 @@ template struct RationalBezier<float>;
 template struct RationalBezier<double>;
 template class RationalMotion<float>;
 template class RationalMotion<double>;
+template class ScrewMotion<float>;
+template class ScrewMotion<double>;
 template std::vector<Pose<float>> pose_track(const FrameFamily<float>&);
 template std::vector<Pose<double>> pose_track(const FrameFamily<double>&);
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -198,6 +199,30 @@ TEST(RationalMotion, BadKeysAreNamed) {
   auto lost = keys;
   lost[3].translation[1] = NAN;
   EXPECT_NE(test::error_of([&] { RationalMotion<double> m(lost); }).find("key 4's translation is not finite"), std::string::npos);
+}
+
+// ScrewMotion is ScLERP between consecutive keys, with its constant body twist as velocity.
+TEST(ScrewMotion, IsScrewInterpolationBetweenKeys) {
+  const auto keys = walk(7, 1.3, 1.0, 51);
+  const auto times = uneven_times(7, 52);
+  const ScrewMotion<double> m(keys, times);
+  for (double t = times.front(); t <= times.back(); t += 0.0731) {
+    const std::size_t k = std::min<std::size_t>(std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1, 5);
+    const Pose<double> want = sclerp(keys[k], keys[k + 1], (t - times[k]) / (times[k + 1] - times[k]));
+    const Pose<double> got = m.pose(t);
+    EXPECT_LE(std::min(norm(got.rotation - want.rotation), norm(got.rotation + want.rotation)), 1e-13) << t;
+    EXPECT_LE(norm(got.translation - want.translation), 1e-12) << t;
+    if (std::abs(t - times[k]) > 1e-4 && std::abs(t - times[k + 1]) > 1e-4) {
+      const double h = 1e-6;
+      const V3 x{{0.3, -0.2, 0.5}};
+      const V3 fd = (transform_point(m.pose(t + h), x) - transform_point(m.pose(t - h), x)) * (0.5 / h);
+      const MotionVelocity<double> v = m.velocity(t);
+      const V3 analytic = cross(v.angular, rotate(got.rotation, x)) + v.origin;
+      EXPECT_LE(norm(analytic - fd), 1e-6 * (1 + norm(fd))) << t;
+    }
+  }
+  EXPECT_NE(test::error_of([&] { ScrewMotion<double> s(std::span<const Pose<double>>(keys.data(), 1)); }).find("ScrewMotion: 1 key pose"),
+            std::string::npos);
 }
 
 TEST(PoseTrack, FramesBecomePoses) {

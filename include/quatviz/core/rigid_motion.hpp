@@ -96,6 +96,28 @@ class RationalMotion {
   std::vector<DualQuat<T>> controls_;  // 4 a segment
 };
 
+/// The piecewise screw motion through key poses: ScLERP between consecutive keys at key times,
+/// each segment's relative twist ξₖ = log(q̂ₖ* q̂ₖ₊₁) (the shorter way) found once, so a sample is
+/// q̂ₖ exp(u ξₖ): one sine and one cosine. C0 at the keys (the velocity jumps there).
+template <class T>
+class ScrewMotion {
+ public:
+  /// Errors (qv::Error) as RationalMotion's for the keys and times.
+  ScrewMotion(std::span<const Pose<T>> keys, std::span<const T> times = {});
+  T domain_begin() const noexcept { return times_.front(); }
+  T domain_end() const noexcept { return times_.back(); }
+  /// The pose at t (clamped to the domain).
+  Pose<T> pose(T t) const noexcept;
+  /// ω and the origin's velocity at t: the segment's constant body twist, 2 R W/h and 2 R V/h.
+  MotionVelocity<T> velocity(T t) const noexcept;
+
+ private:
+  std::size_t locate(T t, T& u) const noexcept;
+  std::vector<T> times_;
+  std::vector<DualQuat<T>> starts_;
+  std::vector<Twist<T>> twists_;
+};
+
 /// The frames of a space curve (frames.hpp: Frenet, parallel transport, rotation-minimizing) as
 /// poses: the frame's rotation and the curve's point, one a sample (a camera flying along the
 /// curve looks along the frame's first axis, the tangent).
@@ -106,6 +128,8 @@ extern template struct RationalBezier<float>;
 extern template struct RationalBezier<double>;
 extern template class RationalMotion<float>;
 extern template class RationalMotion<double>;
+extern template class ScrewMotion<float>;
+extern template class ScrewMotion<double>;
 extern template std::vector<Pose<float>> pose_track(const FrameFamily<float>&);
 extern template std::vector<Pose<double>> pose_track(const FrameFamily<double>&);
 
