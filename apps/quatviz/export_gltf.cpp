@@ -23,8 +23,10 @@ constexpr const char* kDescription = R"(Writes key poses (columns px,py,pz besid
 --times, in seconds) as a glTF 2.0 file (.gltf, JSON with the data embedded, or .glb): the aircraft
 mesh on a node animated by a translation and a rotation channel. With --motion decoupled (the
 default) the keys themselves are the keyframes, interpolated LINEAR, which is the decoupled motion
-exactly (glTF lerps translations and slerps rotations); with --motion screw or rational the motion
-is sampled at --fps frames a second, LINEAR between them. --paths writes the paths of the nose and
+exactly (glTF lerps translations and slerps rotations); with --motion screw the motion is sampled at
+--fps frames a second, LINEAR between them; with --motion rational the rotation is glTF's
+CUBICSPLINE exactly (the keys with the spline's tangents: the rational motion's rotation is its
+cubic normalized, as glTF's is) and the translation is sampled at --fps, LINEAR. --paths writes the paths of the nose and
 the wingtips as polylines (OBJ or PLY; for the rational motion from its exact rational curves).
 In Blender: File > Import > glTF 2.0, then play the timeline.)";
 constexpr const char* kExample = R"(example: quatviz export-gltf --in poses.csv --times --motion rational --fps 60 --out flight.glb --paths paths.obj)";
@@ -54,25 +56,44 @@ int export_gltf(const ExportOptions& o, bool parse_only) {
   } catch (const Error& e) {
     throw Error(k.name + ": " + e.what());
   }
-  GltfAnimation a;
-  a.name = "aircraft";
-  a.mesh = aircraft_mesh(float(o.size));
+  std::vector<double> times;
+  std::vector<Pose<double>> poses;
   if (motion == PoseMotion::kDecoupled) {
-    a.times = k.times;
-    a.poses = k.keys;
+    times = k.times;
+    poses = k.keys;
   } else {
     const double span = curve->end() - curve->begin();
     const auto frames = std::size_t(std::ceil(span * o.fps));
     if (frames > 10'000'000) throw Error("--fps " + detail::format_number(o.fps) + " over " + detail::format_number(span) + " s is more than 10^7 frames");
     for (std::size_t i = 0; i <= frames; ++i) {
       const double t = i == frames ? curve->end() : curve->begin() + double(i) / o.fps;
-      a.times.push_back(t);
-      a.poses.push_back(curve->at(t).pose);
+      times.push_back(t);
+      poses.push_back(curve->at(t).pose);
+    }
+  }
+  GltfAnimation a = GltfAnimation::from_poses("aircraft", aircraft_mesh(float(o.size)), times, poses);
+  if (const RationalMotion<double>* r = curve->rational()) {
+    // The rational motion's rotation is its cubic spline A(t) normalized: glTF's CUBICSPLINE
+    // rotation exactly, with the keys as keyframes and the spline's derivatives as tangents.
+    GltfRotationTrack& rt = a.rotation;
+    rt = GltfRotationTrack{};
+    rt.interpolation = GltfInterpolation::kCubicSpline;
+    const std::size_t segments = r->segment_count();
+    for (std::size_t j = 0; j <= segments; ++j) {
+      rt.times.push_back(r->times()[j]);
+      const std::size_t after = std::min(j, segments - 1), before = j == 0 ? 0 : j - 1;
+      const auto ca = r->controls(after), cb = r->controls(before);
+      const double ha = r->times()[after + 1] - r->times()[after], hb = r->times()[before + 1] - r->times()[before];
+      rt.values.push_back(j < segments ? ca[0].real : cb[3].real);
+      const Quatd out = (ca[1].real - ca[0].real) * (3.0 / ha), in = (cb[3].real - cb[2].real) * (3.0 / hb);
+      rt.out_tangents.push_back(j < segments ? out : in);
+      rt.in_tangents.push_back(j > 0 ? in : out);
     }
   }
   // glTF's time starts where the keys do; an animation from a negative time is shifted to 0.
-  const double shift = a.times.front() < 0 ? -a.times.front() : 0.0;
-  for (double& t : a.times) t += shift;
+  const double shift = a.translation.times.front() < 0 ? -a.translation.times.front() : 0.0;
+  for (double& t : a.translation.times) t += shift;
+  for (double& t : a.rotation.times) t += shift;
   if (!o.paths.empty()) {
     const double s = o.size / 2;
     const Vec3<double> points[] = {{{s, 0, 0}}, {{0, 0.95 * s, 0}}, {{0, -0.95 * s, 0}}};

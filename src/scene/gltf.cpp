@@ -106,7 +106,39 @@ void write_u32(std::FILE* f, std::uint32_t v, const std::string& path) {
   write_bytes(f, b, 4, path);
 }
 
+const char* interpolation_name(GltfInterpolation i) {
+  return i == GltfInterpolation::kStep ? "STEP" : i == GltfInterpolation::kCubicSpline ? "CUBICSPLINE" : "LINEAR";
+}
+
+// The keyframe times in float seconds, checked.
+std::vector<float> float_times(const std::vector<double>& times, const char* track) {
+  std::vector<float> out;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const float t = float(times[i]);
+    if (!std::isfinite(t)) throw Error(std::string("write_gltf: ") + track + " time " + std::to_string(i + 1) + " is not finite in float");
+    if (i > 0 && !(t > out.back()))
+      throw Error(std::string("write_gltf: ") + track + " time " + std::to_string(i + 1) + " (" + detail::format_number(times[i]) +
+                  ") is not after the one before once rounded to float seconds, as glTF needs");
+    out.push_back(t);
+  }
+  return out;
+}
+
 }  // namespace
+
+GltfAnimation GltfAnimation::from_poses(std::string name, Mesh mesh, const std::vector<double>& times,
+                                        const std::vector<Pose<double>>& poses, GltfInterpolation interpolation) {
+  GltfAnimation a;
+  a.name = std::move(name);
+  a.mesh = std::move(mesh);
+  a.translation.times = a.rotation.times = times;
+  a.translation.interpolation = a.rotation.interpolation = interpolation;
+  for (const Pose<double>& p : poses) {
+    a.translation.values.push_back(p.translation);
+    a.rotation.values.push_back(p.rotation);
+  }
+  return a;
+}
 
 void write_gltf(const std::string& path, const GltfAnimation& a) {
   const std::string ext = std::filesystem::path(path).extension().string();
@@ -114,31 +146,42 @@ void write_gltf(const std::string& path, const GltfAnimation& a) {
   if (!binary && ext != ".gltf") throw Error("write_gltf: " + path + ": the file must end in .gltf or .glb");
   validate(a.mesh);
   if (a.mesh.triangles.empty()) throw Error("write_gltf: the mesh has no triangles");
-  if (a.poses.empty()) throw Error("write_gltf: no poses to animate");
-  if (a.times.size() != a.poses.size())
-    throw Error("write_gltf: " + std::to_string(a.times.size()) + " times for " + std::to_string(a.poses.size()) + " poses");
+  const GltfTranslationTrack& tt = a.translation;
+  const GltfRotationTrack& rt = a.rotation;
+  if (tt.values.empty() || rt.values.empty()) throw Error("write_gltf: no poses to animate");
+  if (tt.times.size() != tt.values.size())
+    throw Error("write_gltf: " + std::to_string(tt.times.size()) + " times for " + std::to_string(tt.values.size()) + " translations");
+  if (rt.times.size() != rt.values.size())
+    throw Error("write_gltf: " + std::to_string(rt.times.size()) + " times for " + std::to_string(rt.values.size()) + " rotations");
+  if (tt.interpolation == GltfInterpolation::kCubicSpline)
+    throw Error("write_gltf: cubic-spline translations are not written (sample them LINEAR)");
+  const bool cubic = rt.interpolation == GltfInterpolation::kCubicSpline;
+  if (cubic != !rt.in_tangents.empty() || cubic != !rt.out_tangents.empty() ||
+      (cubic && (rt.in_tangents.size() != rt.values.size() || rt.out_tangents.size() != rt.values.size())))
+    throw Error("write_gltf: a cubic-spline rotation track needs an in and an out tangent a keyframe, and only it takes them");
 
-  std::vector<float> times, translations, rotations;
+  const std::vector<float> t_times = float_times(tt.times, "translation"), r_times = float_times(rt.times, "rotation");
+  std::vector<float> translations, rotations;
+  for (std::size_t i = 0; i < tt.values.size(); ++i)
+    for (double v : tt.values[i]) {
+      if (!std::isfinite(float(v))) throw Error("write_gltf: translation " + std::to_string(i + 1) + " is not finite in float");
+      translations.push_back(float(v));
+    }
+  auto push = [&rotations](const Quat<double>& q) { rotations.insert(rotations.end(), {float(q.x), float(q.y), float(q.z), float(q.w)}); };
   Quat<double> previous{};
-  for (std::size_t i = 0; i < a.poses.size(); ++i) {
-    const float t = float(a.times[i]);
-    if (!std::isfinite(t)) throw Error("write_gltf: time " + std::to_string(i + 1) + " is not finite in float");
-    if (i > 0 && !(t > times.back()))
-      throw Error("write_gltf: time " + std::to_string(i + 1) + " (" + detail::format_number(a.times[i]) +
-                  ") is not after the one before once rounded to float seconds, as glTF needs");
-    times.push_back(t);
-    const Pose<double>& p = a.poses[i];
-    Quat<double> q = p.rotation;
-    if (i > 0 && dot(q, previous) < 0) q = -q;
+  for (std::size_t i = 0; i < rt.values.size(); ++i) {
+    Quat<double> q = rt.values[i];
+    const double sign = i > 0 && dot(q, previous) < 0 ? -1.0 : 1.0;
+    q = q * sign;
     previous = q;
     const double n = norm(q);
-    if (!std::isfinite(n) || !(n > 0)) throw Error("write_gltf: pose " + std::to_string(i + 1) + "'s rotation is not a rotation");
-    for (double v : p.translation)
-      if (!std::isfinite(float(v))) throw Error("write_gltf: pose " + std::to_string(i + 1) + "'s translation is not finite in float");
-    for (double v : p.translation) translations.push_back(float(v));
-    // Normalized in float: the validator checks unit length to float rounding.
+    if (!std::isfinite(n) || !(n > 0)) throw Error("write_gltf: rotation " + std::to_string(i + 1) + " is not a rotation");
+    // Values normalized in float (the validator checks unit length to float rounding); in
+    // CUBICSPLINE each keyframe is (in-tangent, value, out-tangent).
     const Quat<float> qf = normalized(Quat<float>{float(q.w / n), float(q.x / n), float(q.y / n), float(q.z / n)});
+    if (cubic) push(rt.in_tangents[i] * sign);
     rotations.insert(rotations.end(), {qf.x, qf.y, qf.z, qf.w});
+    if (cubic) push(rt.out_tangents[i] * sign);
   }
 
   Builder b;
@@ -157,31 +200,32 @@ void write_gltf(const std::string& path, const GltfAnimation& a) {
   std::uint32_t largest = 0;
   for (std::uint32_t i : indices) largest = std::max(largest, i);
   const int idx = b.accessor(b.view(indices, kElementArrayBuffer), kUnsignedInt, indices.size(), "SCALAR", {0.0f}, {float(largest)});
-  const int input = b.accessor(b.view(times, 0), kFloat, times.size(), "SCALAR", {times.front()}, {times.back()});
-  const int trans = b.accessor(b.view(translations, 0), kFloat, times.size(), "VEC3");
-  const int rot = b.accessor(b.view(rotations, 0), kFloat, times.size(), "VEC4");
+  const int t_input = b.accessor(b.view(t_times, 0), kFloat, t_times.size(), "SCALAR", {t_times.front()}, {t_times.back()});
+  const int trans = b.accessor(b.view(translations, 0), kFloat, t_times.size(), "VEC3");
+  const int r_input = b.accessor(b.view(r_times, 0), kFloat, r_times.size(), "SCALAR", {r_times.front()}, {r_times.back()});
+  const int rot = b.accessor(b.view(rotations, 0), kFloat, rotations.size() / 4, "VEC4");
   while (b.bin.size() % 4) b.bin.push_back(0);
 
-  const char* interp = a.interpolation == GltfInterpolation::kStep ? "STEP" : "LINEAR";
   std::string attributes = "\"POSITION\":" + std::to_string(pos) + ",\"NORMAL\":" + std::to_string(nor);
   if (col >= 0) attributes += ",\"COLOR_0\":" + std::to_string(col);
-  const Pose<double>& first = a.poses.front();
+  const std::size_t first_value = cubic ? 4 : 0;
   const std::string buffer =
       "{\"byteLength\":" + std::to_string(b.bin.size()) +
       (binary ? std::string("}") : ",\"uri\":\"data:application/octet-stream;base64," + base64(b.bin) + "\"}");
   std::string json =
       "{\"asset\":{\"version\":\"2.0\",\"generator\":\"QuatViz\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
-      "\"nodes\":[{\"name\":" + json_string(a.name) + ",\"mesh\":0,\"translation\":[" + json_number(float(first.translation[0])) + "," +
-      json_number(float(first.translation[1])) + "," + json_number(float(first.translation[2])) + "],\"rotation\":[" +
-      json_number(rotations[0]) + "," + json_number(rotations[1]) + "," + json_number(rotations[2]) + "," + json_number(rotations[3]) +
-      "]}],"
+      "\"nodes\":[{\"name\":" + json_string(a.name) + ",\"mesh\":0,\"translation\":[" + json_number(translations[0]) + "," +
+      json_number(translations[1]) + "," + json_number(translations[2]) + "],\"rotation\":[" + json_number(rotations[first_value]) + "," +
+      json_number(rotations[first_value + 1]) + "," + json_number(rotations[first_value + 2]) + "," +
+      json_number(rotations[first_value + 3]) + "]}],"
       "\"meshes\":[{\"name\":" + json_string(a.name) + ",\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" +
       std::to_string(idx) + ",\"material\":0}]}],"
       "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorFactor\":[1,1,1,1],\"metallicFactor\":0,\"roughnessFactor\":0.8}}],"
       "\"animations\":[{\"name\":\"motion\",\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"translation\"}},"
-      "{\"sampler\":1,\"target\":{\"node\":0,\"path\":\"rotation\"}}],\"samplers\":[{\"input\":" + std::to_string(input) +
-      ",\"output\":" + std::to_string(trans) + ",\"interpolation\":\"" + interp + "\"},{\"input\":" + std::to_string(input) +
-      ",\"output\":" + std::to_string(rot) + ",\"interpolation\":\"" + interp + "\"}]}],"
+      "{\"sampler\":1,\"target\":{\"node\":0,\"path\":\"rotation\"}}],\"samplers\":[{\"input\":" + std::to_string(t_input) +
+      ",\"output\":" + std::to_string(trans) + ",\"interpolation\":\"" + interpolation_name(tt.interpolation) + "\"},{\"input\":" +
+      std::to_string(r_input) + ",\"output\":" + std::to_string(rot) + ",\"interpolation\":\"" + interpolation_name(rt.interpolation) +
+      "\"}]}],"
       "\"buffers\":[" + buffer + "],\"bufferViews\":" + join(b.views) + ",\"accessors\":" + join(b.accessors) + "}";
 
   OutputFile out(path);

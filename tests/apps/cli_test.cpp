@@ -278,29 +278,53 @@ TEST(Cli, ExportGltfValidatesAndReadsBack) {
     std::getline(lines, report);
     EXPECT_NE(report.find("\"errors\":0"), std::string::npos) << report;
     EXPECT_NE(report.find("\"warnings\":0"), std::string::npos) << report;
-    // The keyframes read back, against interp --motion at the same times.
-    std::vector<std::vector<double>> frames;
+    // The channels read back and evaluated by the spec (keyframes and midpoints), against interp
+    // --motion at the same times: the decoupled motion is glTF's LINEAR exactly, the rational
+    // motion's rotation its CUBICSPLINE exactly; the rational translation, sampled at 20 fps, is
+    // exact at its keyframes only.
+    const bool rational = file == glb;
+    struct Row {
+      bool rotation, key;
+      double t;
+      std::vector<double> v;
+    };
+    std::vector<Row> rows_back;
     for (std::string row; std::getline(lines, row);) {
-      std::vector<double> r;
+      std::vector<std::string> f;
       std::stringstream fields(row);
-      for (std::string x; std::getline(fields, x, ',');) r.push_back(std::stod(x));
-      frames.push_back(r);
+      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+      ASSERT_GE(f.size(), 6u) << row;
+      Row r{f[0] == "R", f[1] == "key", 0, {}};
+      try {
+        r.t = std::stod(f[2]);
+        for (std::size_t c = 3; c < f.size(); ++c) r.v.push_back(std::stod(f[c]));
+      } catch (const std::exception&) {
+        FAIL() << file << ": not a row of numbers: " << row;
+      }
+      rows_back.push_back(r);
     }
-    ASSERT_EQ(frames.size(), file == glb ? std::size_t(3.2 * 20 + 1) : q.size()) << file;
+    std::size_t rotation_keys = 0, translation_keys = 0;
+    for (const Row& r : rows_back) (r.rotation ? rotation_keys : translation_keys) += r.key;
+    EXPECT_EQ(rotation_keys, q.size()) << file;  // the keys themselves, for both motions
+    EXPECT_EQ(translation_keys, rational ? std::size_t(3.2 * 20 + 1) : q.size()) << file;
     {
       std::ofstream a(at);
       a.precision(17);
       a << "t\n";
-      for (const auto& r : frames) a << r[0] << '\n';
+      for (const Row& r : rows_back) a << r.t << '\n';
     }
     const fs::path expect = scratch() / "gltf_expect.csv";
-    ASSERT_EQ(quatviz({"interp", "--in", in, "--out", expect, "--times", "--motion", file == glb ? "rational" : "decoupled", "--at", at}).status, 0);
+    ASSERT_EQ(quatviz({"interp", "--in", in, "--out", expect, "--times", "--motion", rational ? "rational" : "decoupled", "--at", at}).status, 0);
     const auto rows = read_csv(expect);
-    ASSERT_EQ(rows.size(), frames.size());
+    ASSERT_EQ(rows.size(), rows_back.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      for (std::size_t c = 1; c < 4; ++c) EXPECT_NEAR(frames[i][c], rows[i][c], 2e-6 * (1 + std::abs(rows[i][c]))) << file << " " << i;
-      const Quatd a{frames[i][4], frames[i][5], frames[i][6], frames[i][7]}, b{rows[i][4], rows[i][5], rows[i][6], rows[i][7]};
-      EXPECT_NEAR(std::abs(dot(a, b)), 1.0, 1e-6) << file << " " << i;
+      const Row& r = rows_back[i];
+      if (r.rotation) {
+        const Quatd a{r.v[0], r.v[1], r.v[2], r.v[3]}, b{rows[i][4], rows[i][5], rows[i][6], rows[i][7]};
+        EXPECT_NEAR(std::abs(dot(a, b)), 1.0, 1e-6) << file << " rotation at t=" << r.t;
+      } else if (r.key || !rational) {
+        for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(r.v[c], rows[i][1 + c], 2e-6 * (1 + std::abs(rows[i][1 + c]))) << file << " t=" << r.t;
+      }
     }
   }
 }

@@ -39,13 +39,13 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 GltfAnimation flight() {
-  GltfAnimation a;
-  a.mesh = aircraft_mesh(1.0f);
+  std::vector<double> times;
+  std::vector<Pose<double>> poses;
   for (int i = 0; i < 4; ++i) {
-    a.times.push_back(0.5 * i);
-    a.poses.push_back({normalized(Quatd{1, 0.1 * i, 0, 0.2 * i}), Vec3<double>{{double(i), 0, 0}}});
+    times.push_back(0.5 * i);
+    poses.push_back({normalized(Quatd{1, 0.1 * i, 0, 0.2 * i}), Vec3<double>{{double(i), 0, 0}}});
   }
-  return a;
+  return GltfAnimation::from_poses("flight", aircraft_mesh(1.0f), times, poses);
 }
 
 TEST(Gltf, TheBinaryContainerIsFramedAsTheSpecSays) {
@@ -73,15 +73,18 @@ TEST(Gltf, TheBinaryContainerIsFramedAsTheSpecSays) {
 TEST(Gltf, RefusalsAreNamedAndLeaveNoFile) {
   GltfAnimation a = flight();
   EXPECT_NE(error_of([&] { write_gltf(scratch("x.fbx").string(), a); }).find("must end in .gltf or .glb"), std::string::npos);
-  a.times.pop_back();
-  EXPECT_NE(error_of([&] { write_gltf(scratch("counts.gltf").string(), a); }).find("3 times for 4 poses"), std::string::npos);
+  a.rotation.times.pop_back();
+  EXPECT_NE(error_of([&] { write_gltf(scratch("counts.gltf").string(), a); }).find("3 times for 4 rotations"), std::string::npos);
   a = flight();
-  a.times[2] = a.times[1] + 1e-12;  // distinct in double, one float
-  EXPECT_NE(error_of([&] { write_gltf(scratch("float.gltf").string(), a); }).find("not after the one before once rounded to float"),
+  a.rotation.interpolation = GltfInterpolation::kCubicSpline;  // without tangents
+  EXPECT_NE(error_of([&] { write_gltf(scratch("tangents.gltf").string(), a); }).find("needs an in and an out tangent"), std::string::npos);
+  a = flight();
+  a.translation.times[2] = a.translation.times[1] + 1e-12;  // distinct in double, one float
+  EXPECT_NE(error_of([&] { write_gltf(scratch("float.gltf").string(), a); }).find("translation time 3 (0.500000000001) is not after"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(scratch("float.gltf")));
   a = flight();
-  a.poses.clear(), a.times.clear();
+  a.rotation.values.clear(), a.rotation.times.clear();
   EXPECT_NE(error_of([&] { write_gltf(scratch("none.gltf").string(), a); }).find("no poses"), std::string::npos);
   EXPECT_NE(error_of([] { write_polylines({{Vec3<float>{}}}, scratch("one.obj")); }).find("polyline 1 has 1 point, fewer than 2"),
             std::string::npos);

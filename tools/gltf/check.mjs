@@ -3,8 +3,8 @@
 //   node tools/gltf/check.mjs FILE
 //
 // Prints one JSON line: {"errors": N, "warnings": N, "messages": [...first errors...]}, then, when
-// there are no errors, one CSV line a keyframe: t,px,py,pz,w,x,y,z, read from the file by the
-// spec (accessors, buffer views, the buffer) independently of the writer. Exit status 0 when the
+// there are no errors, the animation read from the file by the spec (accessors, buffer views, the
+// buffer) independently of the writer, each channel at its keyframes and halfway between. Exit status 0 when the
 // validator finds no errors, 1 when it finds some, 2 on a usage or reading error.
 import { readFileSync } from "node:fs";
 import validator from "gltf-validator";
@@ -45,9 +45,43 @@ function read(accessorIndex) {
   return out;
 }
 const anim = json.animations[0];
-const samplerOf = (path) => anim.samplers[anim.channels.find((c) => c.target.path === path).sampler];
-const t = read(samplerOf("translation").input), p = read(samplerOf("translation").output), q = read(samplerOf("rotation").output);
-for (let i = 0; i < t.length; ++i) {
-  const [x, y, z, w] = q[i];
-  console.log([t[i][0], ...p[i], w, x, y, z].join(","));
+// Each channel evaluated as the spec says (LINEAR: lerp, or slerp for rotations; STEP; CUBICSPLINE:
+// the cubic Hermite on the keyframes' in and out tangents, rotations normalized after), at its
+// keyframes and halfway between them: "T,kind,t,px,py,pz" and "R,kind,t,w,x,y,z", kind key or mid.
+function channel(path) {
+  const s = anim.samplers[anim.channels.find((c) => c.target.path === path).sampler];
+  const t = read(s.input).map((v) => v[0]), out = read(s.output);
+  const cubic = s.interpolation === "CUBICSPLINE";
+  const value = (k) => (cubic ? out[3 * k + 1] : out[k]);
+  const inTangent = (k) => out[3 * k], outTangent = (k) => out[3 * k + 2];
+  const rotation = path === "rotation";
+  const normalize = (v) => { const n = Math.hypot(...v); return v.map((x) => x / n); };
+  function at(k, u) {
+    const a = value(k), b = value(k + 1);
+    if (s.interpolation === "STEP") return a;
+    if (cubic) {
+      const td = t[k + 1] - t[k], u2 = u * u, u3 = u2 * u;
+      const r = a.map((_, c) => (2 * u3 - 3 * u2 + 1) * a[c] + td * (u3 - 2 * u2 + u) * outTangent(k)[c] +
+                               (-2 * u3 + 3 * u2) * b[c] + td * (u3 - u2) * inTangent(k + 1)[c]);
+      return rotation ? normalize(r) : r;
+    }
+    if (!rotation) return a.map((x, c) => x + (b[c] - x) * u);
+    let d = a.reduce((acc, x, c) => acc + x * b[c], 0);
+    const bb = d < 0 ? b.map((x) => -x) : b;
+    d = Math.abs(d);
+    if (d > 0.9999999) return normalize(a.map((x, c) => x + (bb[c] - x) * u));
+    const w = Math.acos(d), sa = Math.sin((1 - u) * w) / Math.sin(w), sb = Math.sin(u * w) / Math.sin(w);
+    return a.map((x, c) => sa * x + sb * bb[c]);
+  }
+  const tag = rotation ? "R" : "T";
+  const line = (kind, time, v) => {
+    const shown = rotation ? [v[3], v[0], v[1], v[2]] : v;  // w, x, y, z
+    console.log([tag, kind, time, ...shown].join(","));
+  };
+  for (let k = 0; k < t.length; ++k) {
+    line("key", t[k], value(k));
+    if (k + 1 < t.length) line("mid", (t[k] + t[k + 1]) / 2, at(k, 0.5));
+  }
 }
+channel("translation");
+channel("rotation");
