@@ -162,6 +162,18 @@ TEST(DataChain, PoseMotionsChain) {
   }
 }
 
+// frames | export-gltf: a camera flying along a curve, its frames as the keys of a glTF animation.
+TEST(DataChain, FramesThenExportGltf) {
+  const fs::path out = scratch() / "camera.glb";
+  const Outcome r = shell("Q frames --curve trefoil --frame rmf --samples 48 --out - 2>/dev/null | Q export-gltf --in - --out " +
+                          out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream f(out, std::ios::binary);
+  char magic[4] = {};
+  f.read(magic, 4);
+  EXPECT_EQ(std::string(magic, 4), "glTF");
+}
+
 // convert | interp: Euler angles in degrees to quaternions, interpolated; and back.
 TEST(DataChain, ConvertThenInterpAndDegreesRoundTrip) {
   const fs::path angles = write("angles.csv", "a1,a2,a3\n0,0,0\n90,0,0\n90,45,0\n180,45,30\n");
