@@ -9,6 +9,7 @@ option(QUATVIZ_BUILD_APPS "Build the quatviz executable" ${PROJECT_IS_TOP_LEVEL}
 option(QUATVIZ_BUILD_GL "Build quatviz::gl, quatviz::platform and quatviz::demos (OpenGL, EGL, FreeType, libpng)" ON)
 option(QUATVIZ_BUILD_FUZZERS "Build the libFuzzer targets of the quatviz data tools (clang)" OFF)
 option(QUATVIZ_BUILD_BENCH "Build the Google Benchmark suites in bench/" OFF)
+option(QUATVIZ_PYTHON "Build the Python extension (pybind11, Debian's python3 and numpy) into build/<preset>/python" OFF)
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(QUATVIZ_SANITIZERS "" CACHE STRING "Comma-separated -fsanitize= list for every target (e.g. address,undefined)")
 set(QUATVIZ_KERNEL_SANITIZERS "${QUATVIZ_SANITIZERS}" CACHE STRING
@@ -16,6 +17,12 @@ set(QUATVIZ_KERNEL_SANITIZERS "${QUATVIZ_SANITIZERS}" CACHE STRING
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(QuatvizTargets)
+
+# The Python extension is a shared object that links the static libraries: they are built
+# position-independent then.
+if(QUATVIZ_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
@@ -28,6 +35,10 @@ endif()
 # Without QUATVIZ_BUILD_GL the executable has the data tools alone.
 if(QUATVIZ_BUILD_APPS OR QUATVIZ_BUILD_FUZZERS)
   add_subdirectory(apps/quatviz)
+endif()
+
+if(QUATVIZ_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(QUATVIZ_BUILD_TESTS)

@@ -126,3 +126,11 @@ if(TARGET quatviz::demos)
   target_link_libraries(quatviz_platform_tests PRIVATE quatviz::platform GTest::gtest_main quatviz_build_flags)
   gtest_discover_tests(quatviz_platform_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 endif()
+
+# The Python module's tests (pytest, Debian's python3), on the extension as built.
+if(TARGET quatviz_python)
+  add_test(NAME python_tests
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_tests PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+endif()
