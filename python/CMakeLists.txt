@@ -17,7 +17,7 @@ if(TARGET quatviz::demos)
 endif()
 
 # The pure-Python half beside the extension, copied at build time.
-set(python_sources quatviz/__init__.py quatviz/__init__.pyi quatviz/py.typed)
+set(python_sources quatviz/__init__.py quatviz/_quatviz.pyi quatviz/py.typed)
 foreach(f IN LISTS python_sources)
   add_custom_command(TARGET quatviz_python POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${CMAKE_BINARY_DIR}/python/${f})

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <span>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -133,6 +135,80 @@ void require_unit(std::vector<Quat<T>>& q, const char* name) {
   }
 }
 
+// A read-only view of an (..., 4) array's quaternions, in either order, checked finite once.
+// Scalar-first float arrays have Quat<T>'s layout, so the batched kernels read them in place.
+template <class T>
+struct QuatIn {
+  const T* p = nullptr;
+  std::size_t n = 0;
+  bool last = false;
+  bool unit = true;  // every length within 16 eps of 1: usable as it is
+  Quat<T> operator[](std::size_t i) const noexcept {
+    const T* c = p + 4 * i;
+    return last ? Quat<T>{c[3], c[0], c[1], c[2]} : Quat<T>{c[0], c[1], c[2], c[3]};
+  }
+  // The i-th, normalized where it was not unit to rounding (require_unit_in checked the bound).
+  Quat<T> unit_at(std::size_t i) const noexcept {
+    const Quat<T> q = (*this)[i];
+    return unit ? q : q * (T(1) / norm(q));
+  }
+  std::span<const Quat<T>> span() const noexcept { return {reinterpret_cast<const Quat<T>*>(p), n}; }
+  bool in_place() const noexcept { return !last && unit; }
+};
+
+template <class T>
+QuatIn<T> quat_in(const Array<T>& a, bool scalar_last, const char* name) {
+  const auto lead = leading_shape(a, 4, name);
+  QuatIn<T> q{a.data(), count_of(lead), scalar_last, true};
+  for (std::size_t i = 0; i < 4 * q.n; ++i)
+    if (!std::isfinite(q.p[i])) throw Error(std::string(name) + ": quaternion " + std::to_string(i / 4) + " is not finite");
+  return q;
+}
+
+// Checks the view's lengths against the bound of require_unit (naming the first beyond it) and
+// records whether all are unit to rounding.
+template <class T>
+void require_unit_in(QuatIn<T>& q, const char* name) {
+  constexpr T kRounding = T(16) * std::numeric_limits<T>::epsilon();
+  const T bound = sizeof(T) == 4 ? T(1e-3) : T(1e-4);
+  for (std::size_t i = 0; i < q.n; ++i) {
+    const T n2 = squared_norm(q[i]);
+    if (std::abs(n2 - T(1)) <= kRounding) continue;
+    q.unit = false;
+    const T n = std::sqrt(n2);
+    if (!(std::abs(n - T(1)) <= bound))
+      throw Error(std::string(name) + ": quaternion " + std::to_string(i) + " has length " + detail::format_number(double(n)) +
+                  ", not 1 (normalize it first)");
+  }
+}
+
+// The quaternions as a span the kernels take: in place where the layout and lengths allow, else
+// a normalized scalar-first copy in `store`.
+template <class T>
+std::span<const Quat<T>> kernel_span(const QuatIn<T>& q, std::vector<Quat<T>>& store) {
+  if (q.in_place()) return q.span();
+  store.resize(q.n);
+  for (std::size_t i = 0; i < q.n; ++i) store[i] = q.unit_at(i);
+  return store;
+}
+
+// Writes quaternions into an output array's buffer, in either order.
+template <class T>
+struct QuatOut {
+  T* p;
+  bool last;
+  void set(std::size_t i, const Quat<T>& q) const noexcept { put(p + 4 * i, q, last); }
+};
+
+template <class T>
+T* vec_out(Array<T>& a) { return a.mutable_data(); }
+
+template <class T>
+Vec3<T> vec_at(const T* p, std::size_t i) noexcept { return Vec3<T>{{p[3 * i], p[3 * i + 1], p[3 * i + 2]}}; }
+
+template <class T>
+void set_vec(T* p, std::size_t i, const Vec3<T>& v) noexcept { p[3 * i] = v[0], p[3 * i + 1] = v[1], p[3 * i + 2] = v[2]; }
+
 bool is_float32(const py::array& a) { return a.dtype().is(py::dtype::of<float>()); }
 
 // Runs f<float> on float32 input, f<double> otherwise.
@@ -144,17 +220,17 @@ double angle_scale(bool degrees) { return degrees ? std::numbers::pi / 180.0 : 1
 
 template <class T>
 py::object as_matrix_t(const py::array& a, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "as_matrix");
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "as_matrix");
   Array<T> out = make<T>(leading_shape(a, 4, "as_matrix"), {3, 3});
   T* o = out.mutable_data();
-  {
-    py::gil_scoped_release release;
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      const T n = norm(q[i]);
-      if (!(n > T(0))) throw Error("as_matrix: quaternion " + std::to_string(i) + " is zero: no rotation");
-      const Mat3<T> m = to_matrix(q[i] * (T(1) / n));
-      std::copy(m.e.begin(), m.e.end(), o + 9 * i);
-    }
+  for (std::size_t i = 0; i < q.n; ++i)
+    if (!(squared_norm(q[i]) > T(0))) throw Error("as_matrix: quaternion " + std::to_string(i) + " is zero: no rotation");
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) {
+    const Quat<T> x = q[i];
+    const Mat3<T> m = to_matrix(x * (T(1) / norm(x)));
+    std::copy(m.e.begin(), m.e.end(), o + 9 * i);
   }
   return out;
 }
@@ -165,20 +241,20 @@ py::object from_matrix_t(const py::array& a, bool nearest, bool scalar_last) {
     throw Error("from_matrix: expected an array of shape (..., 3, 3)");
   const Array<T> m(a);
   std::vector<py::ssize_t> lead(a.shape(), a.shape() + a.ndim() - 2);
-  std::vector<Quat<T>> q(count_of(lead));
-  {
-    py::gil_scoped_release release;
-    for (std::size_t i = 0; i < q.size(); ++i) {
-      Mat3<T> r;
-      std::copy(m.data() + 9 * i, m.data() + 9 * i + 9, r.e.begin());
-      try {
-        q[i] = from_matrix(r, nearest ? MatrixRepair::kNearestRotation : MatrixRepair::kReject);
-      } catch (const Error& e) {
-        throw Error("from_matrix: matrix " + std::to_string(i) + ": " + e.what() + (nearest ? "" : " (nearest=True repairs it)"));
-      }
+  const std::size_t n = count_of(lead);
+  Array<T> out = make<T>(lead, {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < n; ++i) {
+    Mat3<T> r;
+    std::copy(m.data() + 9 * i, m.data() + 9 * i + 9, r.e.begin());
+    try {
+      o.set(i, from_matrix(r, nearest ? MatrixRepair::kNearestRotation : MatrixRepair::kReject));
+    } catch (const Error& e) {
+      throw Error("from_matrix: matrix " + std::to_string(i) + ": " + e.what() + (nearest ? "" : " (nearest=True repairs it)"));
     }
   }
-  return quat_array(q, lead, scalar_last);
+  return out;
 }
 
 template <class T>
@@ -192,11 +268,14 @@ py::object from_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
 
 template <class T>
 py::object as_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "as_rotvec");
-  std::vector<Vec3<T>> v(q.size());
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "as_rotvec");
+  Array<T> out = make<T>(leading_shape(a, 4, "as_rotvec"), {3});
+  T* o = vec_out(out);
   const T s = T(1 / angle_scale(degrees));
-  for (std::size_t i = 0; i < q.size(); ++i) v[i] = to_rotation_vector(q[i]) * s;
-  return vec_array(v, leading_shape(a, 4, "as_rotvec"));
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, to_rotation_vector(q[i]) * s);
+  return out;
 }
 
 template <class T>
@@ -228,66 +307,84 @@ py::object from_euler_t(const std::string& seq, const py::array& a, bool degrees
 template <class T>
 py::object as_euler_t(const py::array& a, const std::string& seq, bool degrees, bool scalar_last) {
   const EulerSequence s = EulerSequence::parse(seq);
-  auto q = quats<T>(Array<T>(a), scalar_last, "as_euler");
-  std::vector<Vec3<T>> v(q.size());
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "as_euler");
+  Array<T> out = make<T>(leading_shape(a, 4, "as_euler"), {3});
+  T* o = vec_out(out);
   const T k = T(1 / angle_scale(degrees));
-  for (std::size_t i = 0; i < q.size(); ++i) v[i] = to_euler(q[i], s).angles * k;
-  return vec_array(v, leading_shape(a, 4, "as_euler"));
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, to_euler(q[i], s).angles * k);
+  return out;
 }
 
 // --- algebra and kernels -----------------------------------------------------------------
 
 template <class T>
 py::object multiply_t(const py::array& a, const py::array& b, bool scalar_last) {
-  auto qa = quats<T>(Array<T>(a), scalar_last, "multiply"), qb = quats<T>(Array<T>(b), scalar_last, "multiply");
-  if (qa.size() != qb.size() && qa.size() != 1 && qb.size() != 1)
-    throw Error("multiply: " + std::to_string(qa.size()) + " and " + std::to_string(qb.size()) + " quaternions: give as many, or one");
-  const std::size_t n = std::max(qa.size(), qb.size());
-  std::vector<Quat<T>> out(n);
-  {
-    py::gil_scoped_release release;
-    if (qa.size() == qb.size()) {
-      multiply(std::span<const Quat<T>>(qa), std::span<const Quat<T>>(qb), std::span<Quat<T>>(out));
-    } else {
-      for (std::size_t i = 0; i < n; ++i) out[i] = qa[qa.size() == 1 ? 0 : i] * qb[qb.size() == 1 ? 0 : i];
-    }
+  const Array<T> aa(a), bb(b);
+  const QuatIn<T> qa = quat_in(aa, scalar_last, "multiply"), qb = quat_in(bb, scalar_last, "multiply");
+  if (qa.n != qb.n && qa.n != 1 && qb.n != 1)
+    throw Error("multiply: " + std::to_string(qa.n) + " and " + std::to_string(qb.n) + " quaternions: give as many, or one");
+  const std::size_t n = qa.n == 0 || qb.n == 0 ? 0 : std::max(qa.n, qb.n);
+  Array<T> out = make<T>(leading_shape(qa.n >= qb.n ? a : b, 4, "multiply"), {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  if (qa.n == qb.n && !scalar_last) {
+    multiply(qa.span(), qb.span(), std::span<Quat<T>>(reinterpret_cast<Quat<T>*>(out.mutable_data()), n));
+  } else {
+    for (std::size_t i = 0; i < n; ++i) o.set(i, qa[qa.n == 1 ? 0 : i] * qb[qb.n == 1 ? 0 : i]);
   }
-  return quat_array(out, leading_shape(qa.size() >= qb.size() ? a : b, 4, "multiply"), scalar_last);
+  return out;
 }
 
 template <class T>
 py::object inverse_t(const py::array& a, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "inverse");
-  for (std::size_t i = 0; i < q.size(); ++i) q[i] = inverse(q[i]);
-  return quat_array(q, leading_shape(a, 4, "inverse"), scalar_last);
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "inverse");
+  for (std::size_t i = 0; i < q.n; ++i)
+    if (!(squared_norm(q[i]) > T(0))) throw Error("inverse: quaternion " + std::to_string(i) + " is zero: it has no inverse");
+  Array<T> out = make<T>(leading_shape(a, 4, "inverse"), {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) o.set(i, inverse(q[i]));
+  return out;
 }
 
 template <class T>
 py::object rotate_t(const py::array& a, const py::array& v, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "rotate");
-  require_unit(q, "rotate");
-  auto x = vecs<T>(Array<T>(v), "rotate");
-  if (q.size() != x.size() && q.size() != 1)
-    throw Error("rotate: " + std::to_string(q.size()) + " rotations for " + std::to_string(x.size()) + " vectors: give as many, or one");
-  std::vector<Vec3<T>> out(x.size());
-  {
-    py::gil_scoped_release release;
-    if (q.size() == x.size()) {
-      rotate(std::span<const Quat<T>>(q), std::span<const Vec3<T>>(x), std::span<Vec3<T>>(out));
-    } else {
-      for (std::size_t i = 0; i < x.size(); ++i) out[i] = qv::rotate(q[0], x[i]);
-    }
+  const Array<T> arr(a), varr(v);
+  QuatIn<T> q = quat_in(arr, scalar_last, "rotate");
+  require_unit_in(q, "rotate");
+  const auto lead = leading_shape(v, 3, "rotate");
+  const std::size_t nv = count_of(lead);
+  for (std::size_t i = 0; i < 3 * nv; ++i)
+    if (!std::isfinite(varr.data()[i])) throw Error("rotate: vector " + std::to_string(i / 3) + " is not finite");
+  if (q.n != nv && q.n != 1)
+    throw Error("rotate: " + std::to_string(q.n) + " rotations for " + std::to_string(nv) + " vectors: give as many, or one");
+  Array<T> out = make<T>(lead, {3});
+  T* o = vec_out(out);
+  std::vector<Quat<T>> store;
+  py::gil_scoped_release release;
+  if (q.n == nv) {
+    const auto x = std::span<const Vec3<T>>(reinterpret_cast<const Vec3<T>*>(varr.data()), nv);
+    rotate(kernel_span(q, store), x, std::span<Vec3<T>>(reinterpret_cast<Vec3<T>*>(o), nv));
+  } else {
+    const Quat<T> r = q.unit_at(0);
+    for (std::size_t i = 0; i < nv; ++i) set_vec(o, i, qv::rotate(r, vec_at(varr.data(), i)));
   }
-  return vec_array(out, leading_shape(v, 3, "rotate"));
+  return out;
 }
 
 template <class T>
 py::object log_t(const py::array& a, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "log");
-  require_unit(q, "log");
-  std::vector<Vec3<T>> v(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) v[i] = log_map(q[i]);
-  return vec_array(v, leading_shape(a, 4, "log"));
+  const Array<T> arr(a);
+  QuatIn<T> q = quat_in(arr, scalar_last, "log");
+  require_unit_in(q, "log");
+  Array<T> out = make<T>(leading_shape(a, 4, "log"), {3});
+  T* o = vec_out(out);
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, log_map(q.unit_at(i)));
+  return out;
 }
 
 template <class T>
@@ -301,32 +398,44 @@ py::object exp_t(const py::array& a, bool scalar_last) {
 template <class T>
 py::object slerp_t(const py::array& a, const py::array& b, const py::array& t, const std::string& path, const std::string& mode,
                    bool scalar_last) {
-  auto qa = quats<T>(Array<T>(a), scalar_last, "slerp"), qb = quats<T>(Array<T>(b), scalar_last, "slerp");
-  require_unit(qa, "slerp");
-  require_unit(qb, "slerp");
-  const Array<T> tt(t);
+  const Array<T> aa(a), bb(b), tt(t);
+  QuatIn<T> qa = quat_in(aa, scalar_last, "slerp"), qb = quat_in(bb, scalar_last, "slerp");
+  require_unit_in(qa, "slerp");
+  require_unit_in(qb, "slerp");
   const std::size_t nt = std::size_t(tt.size());
   if (path != "shortest" && path != "raw") throw Error("slerp: path '" + path + "' (expected 'shortest' or 'raw')");
   if (mode != "exact" && mode != "fast") throw Error("slerp: mode '" + mode + "' (expected 'exact' or 'fast')");
-  const std::size_t n = std::max({qa.size(), qb.size(), nt});
-  for (std::size_t size : {qa.size(), qb.size(), nt})
-    if (size != n && size != 1) throw Error("slerp: a, b and t have " + std::to_string(qa.size()) + ", " + std::to_string(qb.size()) +
-                                            " and " + std::to_string(nt) + " elements: give as many, or one");
-  std::vector<Quat<T>> A(n), B(n), out(n);
-  std::vector<T> ts(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    A[i] = qa[qa.size() == 1 ? 0 : i], B[i] = qb[qb.size() == 1 ? 0 : i], ts[i] = tt.data()[nt == 1 ? 0 : i];
-    if (!std::isfinite(ts[i])) throw Error("slerp: t[" + std::to_string(i) + "] is not finite");
-  }
-  {
-    py::gil_scoped_release release;
-    slerp(std::span<const Quat<T>>(A), std::span<const Quat<T>>(B), std::span<const T>(ts), std::span<Quat<T>>(out),
-          path == "raw" ? QuatPath::kRaw : QuatPath::kShortest, mode == "fast" ? SlerpMode::kFast : SlerpMode::kExact);
-  }
+  const std::size_t n = std::max({qa.n, qb.n, nt});
+  for (std::size_t size : {qa.n, qb.n, nt})
+    if (size != n && size != 1)
+      throw Error("slerp: a, b and t have " + std::to_string(qa.n) + ", " + std::to_string(qb.n) + " and " + std::to_string(nt) +
+                  " elements: give as many, or one");
+  for (std::size_t i = 0; i < nt; ++i)
+    if (!std::isfinite(tt.data()[i])) throw Error("slerp: t[" + std::to_string(i) + "] is not finite");
   std::vector<py::ssize_t> lead;
   if (nt == n && nt > 1) lead.assign(tt.shape(), tt.shape() + tt.ndim());
-  else lead = leading_shape(qa.size() == n ? a : b, 4, "slerp");
-  return quat_array(out, lead, scalar_last);
+  else lead = leading_shape(qa.n == n ? a : b, 4, "slerp");
+  Array<T> out = make<T>(lead, {4});
+  py::gil_scoped_release release;
+  // Broadcast operands are expanded; full ones are read in place where their layout allows.
+  std::vector<Quat<T>> sa, sb, so;
+  std::vector<T> st;
+  auto full = [n](const QuatIn<T>& q, std::vector<Quat<T>>& store) {
+    if (q.n == n) return kernel_span(q, store);
+    store.assign(n, q.unit_at(0));
+    return std::span<const Quat<T>>(store);
+  };
+  const auto A = full(qa, sa), B = full(qb, sb);
+  std::span<const T> ts(tt.data(), nt);
+  if (nt != n) st.assign(n, nt ? tt.data()[0] : T(0)), ts = st;
+  std::span<Quat<T>> dst(reinterpret_cast<Quat<T>*>(out.mutable_data()), n);
+  if (scalar_last) so.resize(n), dst = so;
+  slerp(A, B, ts, dst, path == "raw" ? QuatPath::kRaw : QuatPath::kShortest, mode == "fast" ? SlerpMode::kFast : SlerpMode::kExact);
+  if (scalar_last) {
+    const QuatOut<T> o{out.mutable_data(), true};
+    for (std::size_t i = 0; i < n; ++i) o.set(i, so[i]);
+  }
+  return out;
 }
 
 template <class T>
@@ -349,9 +458,13 @@ py::object distance_t(const py::array& a, const py::array& b, bool sign_blind, b
 
 template <class T>
 py::object canonicalize_t(const py::array& a, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "canonicalize");
-  for (auto& x : q) x = canonicalize(x);
-  return quat_array(q, leading_shape(a, 4, "canonicalize"), scalar_last);
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "canonicalize");
+  Array<T> out = make<T>(leading_shape(a, 4, "canonicalize"), {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) o.set(i, canonicalize(q[i]));
+  return out;
 }
 
 template <class T>
@@ -440,12 +553,12 @@ class Curve {
 
   py::object call(const py::array& u) const {
     const Array<double> x(u);
-    std::vector<Quatd> out(std::size_t(x.size()));
-    {
-      py::gil_scoped_release release;
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = (*curve_)(x.data()[i]);
-    }
-    return quat_array(out, std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()), scalar_last_);
+    Array<double> out = make<double>(std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()), {4});
+    const QuatOut<double> o{out.mutable_data(), scalar_last_};
+    const std::size_t n = std::size_t(x.size());
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < n; ++i) o.set(i, (*curve_)(x.data()[i]));
+    return out;
   }
 
   py::object evaluate(const py::array& u, int order) const {
@@ -468,12 +581,18 @@ class Curve {
   py::object sample_fast(const py::array& u) {
     if (!track_) track_.emplace(*curve_);
     const Array<double> x(u);
-    std::vector<Quatd> out(std::size_t(x.size()));
-    {
-      py::gil_scoped_release release;
-      track_->sample(std::span<const double>(x.data(), out.size()), std::span<Quatd>(out));
+    const std::size_t n = std::size_t(x.size());
+    Array<double> out = make<double>(std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()), {4});
+    py::gil_scoped_release release;
+    std::vector<Quatd> reordered(scalar_last_ ? n : 0);
+    const std::span<Quatd> dst = scalar_last_ ? std::span<Quatd>(reordered)
+                                              : std::span<Quatd>(reinterpret_cast<Quatd*>(out.mutable_data()), n);
+    track_->sample(std::span<const double>(x.data(), n), dst, scratch_);
+    if (scalar_last_) {
+      const QuatOut<double> o{out.mutable_data(), true};
+      for (std::size_t i = 0; i < n; ++i) o.set(i, reordered[i]);
     }
-    return quat_array(out, std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()), scalar_last_);
+    return out;
   }
 
   py::dict continuity(int samples_per_segment) const {
@@ -491,6 +610,7 @@ class Curve {
  private:
   std::optional<QuatCurve<double>> curve_;
   std::optional<CompiledCurve<double>> track_;
+  CurveSampleScratch<double> scratch_;
   bool scalar_last_ = false;
 };
 
