@@ -17,6 +17,26 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
+# The tests' flags: the same warnings; their own sources compiled with QUATVIZ_TEST_SANITIZERS
+# (the asan preset: AddressSanitizer alone, as UndefinedBehaviorSanitizer triples the compile time
+# of a test file), linked with every sanitizer the libraries and the executable are built with.
+set(QUATVIZ_TEST_SANITIZERS "${QUATVIZ_SANITIZERS}" CACHE STRING
+  "Comma-separated -fsanitize= list for the test sources (the code under test takes QUATVIZ_SANITIZERS)")
+add_library(quatviz_test_flags INTERFACE)
+target_compile_features(quatviz_test_flags INTERFACE cxx_std_20)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(quatviz_test_flags INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
+    $<$<BOOL:${QUATVIZ_WARNINGS_AS_ERRORS}>:-Werror>)
+  if(QUATVIZ_TEST_SANITIZERS)
+    target_compile_options(quatviz_test_flags INTERFACE
+      -fsanitize=${QUATVIZ_TEST_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  endif()
+  if(QUATVIZ_SANITIZERS)
+    target_link_options(quatviz_test_flags INTERFACE -fsanitize=${QUATVIZ_SANITIZERS})
+  endif()
+endif()
+
 # quatviz_add_library(<module> SOURCES ... [DEPENDS quatviz::<lower> ...] [PUBLIC_LINK ...] [PRIVATE_LINK ...])
 # Makes target quatviz_<module>, alias quatviz::<module>, exported as quatviz::<module>.
 function(quatviz_add_library module)

@@ -10,7 +10,7 @@ if(NOT Eigen3_FOUND)
   list(FILTER core_test_sources EXCLUDE REGEX "eigen_peer_test\\.cpp$")
 endif()
 add_executable(quatviz_core_tests ${core_test_sources})
-target_link_libraries(quatviz_core_tests PRIVATE quatviz::core GTest::gtest_main quatviz_build_flags)
+target_link_libraries(quatviz_core_tests PRIVATE quatviz::core GTest::gtest_main quatviz_test_flags)
 if(Eigen3_FOUND)
   target_link_libraries(quatviz_core_tests PRIVATE Eigen3::Eigen)
 endif()
@@ -18,7 +18,7 @@ gtest_discover_tests(quatviz_core_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABEL
 
 file(GLOB scene_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*_test.cpp)
 add_executable(quatviz_scene_tests ${scene_test_sources})
-target_link_libraries(quatviz_scene_tests PRIVATE quatviz::scene GTest::gtest_main quatviz_build_flags)
+target_link_libraries(quatviz_scene_tests PRIVATE quatviz::scene GTest::gtest_main quatviz_test_flags)
 gtest_discover_tests(quatviz_scene_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS scene)
 
 # Each public header compiles on its own (rtm's check): one translation unit per header, built
@@ -60,7 +60,7 @@ if(TARGET quatviz)
   set_tests_properties(quatviz_cli PROPERTIES LABELS apps)
 
   add_executable(quatviz_cli_tests apps/cli_test.cpp apps/data_chain_test.cpp apps/hardening_test.cpp)
-  target_link_libraries(quatviz_cli_tests PRIVATE quatviz::core GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_cli_tests PRIVATE quatviz::core GTest::gtest_main quatviz_test_flags)
   target_compile_definitions(quatviz_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>"
     QUATVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(quatviz_cli_tests quatviz)
@@ -68,7 +68,7 @@ if(TARGET quatviz)
 
   # The data tools' own pieces, as units.
   add_executable(quatviz_data_tool_unit_tests apps/number_format_test.cpp)
-  target_link_libraries(quatviz_data_tool_unit_tests PRIVATE quatviz_data_tools GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_data_tool_unit_tests PRIVATE quatviz_data_tools GTest::gtest_main quatviz_test_flags)
   gtest_discover_tests(quatviz_data_tool_unit_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS apps)
 
   # The data tools against scipy's Rotation and Slerp, with Debian's python3 (not whichever one is
@@ -82,19 +82,19 @@ endif()
 if(TARGET quatviz AND TARGET quatviz_app)
   # The rendering commands, headless: labelled gl with the renderer's own tests.
   add_executable(quatviz_render_cli_tests apps/render_cli_test.cpp)
-  target_link_libraries(quatviz_render_cli_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_render_cli_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_test_flags)
   target_compile_definitions(quatviz_render_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
   add_dependencies(quatviz_render_cli_tests quatviz)
   gtest_discover_tests(quatviz_render_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 
   # The viewer's state without a window.
   add_executable(quatviz_viewer_session_tests apps/viewer_session_test.cpp)
-  target_link_libraries(quatviz_viewer_session_tests PRIVATE quatviz_app GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_viewer_session_tests PRIVATE quatviz_app GTest::gtest_main quatviz_test_flags)
   gtest_discover_tests(quatviz_viewer_session_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS viewer)
 
   # The viewer in real windows, on a virtual display (Debian's xvfb).
   add_executable(quatviz_view_tests apps/view_test.cpp)
-  target_link_libraries(quatviz_view_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_view_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_test_flags)
   target_compile_definitions(quatviz_view_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>")
   add_dependencies(quatviz_view_tests quatviz)
   find_program(XVFB_RUN xvfb-run)
@@ -111,19 +111,19 @@ endif()
 if(TARGET quatviz::demos)
   file(GLOB demos_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/*_test.cpp)
   add_executable(quatviz_demos_tests ${demos_test_sources})
-  target_link_libraries(quatviz_demos_tests PRIVATE quatviz::demos GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_demos_tests PRIVATE quatviz::demos GTest::gtest_main quatviz_test_flags)
   gtest_discover_tests(quatviz_demos_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS demos)
 
   file(GLOB gl_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
   add_executable(quatviz_gl_tests ${gl_test_sources})
-  target_link_libraries(quatviz_gl_tests PRIVATE quatviz::platform quatviz::demos GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_gl_tests PRIVATE quatviz::platform quatviz::demos GTest::gtest_main quatviz_test_flags)
   target_compile_definitions(quatviz_gl_tests PRIVATE QUATVIZ_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
   gtest_discover_tests(quatviz_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 
   # The platform layer: the headless context, and windows where a display is (labelled gl: EGL).
   file(GLOB platform_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/platform/*_test.cpp)
   add_executable(quatviz_platform_tests ${platform_test_sources})
-  target_link_libraries(quatviz_platform_tests PRIVATE quatviz::platform GTest::gtest_main quatviz_build_flags)
+  target_link_libraries(quatviz_platform_tests PRIVATE quatviz::platform GTest::gtest_main quatviz_test_flags)
   gtest_discover_tests(quatviz_platform_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 endif()
 
