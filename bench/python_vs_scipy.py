@@ -67,7 +67,44 @@ row("RotationSpline at times", slerp_data, lambda k, t: qv.Curve(k, np.arange(ke
     lambda k, t: RotationSpline(np.arange(keys), Rotation.from_quat(k))(t).as_quat())
 row("mean", lambda: (quats(n),), lambda q: qv.mean(q), lambda q: Rotation.from_quat(q).mean().as_quat())
 
+
+def pairs():
+    return quats(n), quats(n), rng.uniform(0, 1, n)
+
+
+def scipy_pair_slerp(a, b, t):
+    # scipy's fastest equivalent for independent pairs: r0 * exp(t * log(r0⁻¹ r1)).
+    r0, r1 = Rotation.from_quat(a), Rotation.from_quat(b)
+    return (r0 * Rotation.from_rotvec(t[:, None] * (r0.inv() * r1).as_rotvec())).as_quat()
+
+
+row("slerp of pairs", pairs, lambda a, b, t: qv.slerp(a, b, t), scipy_pair_slerp)
+row("slerp of pairs, fast mode", pairs, lambda a, b, t: qv.slerp(a, b, t, mode="fast"), scipy_pair_slerp)
+
+# The overhead of one call on one quaternion (microseconds, the median of 2000 calls each).
+one = quats(1)[0]
+one_r = Rotation.from_quat(one)
+v = np.array([0.3, -0.2, 0.9])
+
+
+def per_call_us(f, calls=2000):
+    times = []
+    for _ in range(calls):
+        t = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times) * 1e6
+
+
+overhead = [
+    ("as_matrix of one", per_call_us(lambda: qv.as_matrix(one)), per_call_us(lambda: Rotation.from_quat(one).as_matrix())),
+    ("rotate one vector", per_call_us(lambda: qv.rotate(one, v)), per_call_us(lambda: one_r.apply(v))),
+]
+
 print(f"N = {n}, float64, medians of 5 passes on fresh data; quatviz's kernels: {qv.batch_isa()}")
 print(f"{'operation':30s} {'quatviz ms':>11s} {'scipy ms':>10s} {'ratio':>7s}")
 for name, a, b in rows:
     print(f"{name:30s} {a:11.1f} {b:10.1f} {b / a:6.1f}x")
+print(f"{'one call':30s} {'quatviz us':>11s} {'scipy us':>10s}")
+for name, a, b in overhead:
+    print(f"{name:30s} {a:11.2f} {b:10.2f} {b / a:6.1f}x")

@@ -37,8 +37,13 @@ Mat3<T> scaled_to_unit_range(const Mat3<T>& m) noexcept {
 template <class T>
 void require_proper(const Mat3<T>& m, const char* function) {
   if (!all_finite(m)) throw Error(std::string(function) + ": the matrix has a NaN or infinite entry");
-  // The sign of the determinant is that of the scaled matrix's (a positive scale).
-  const T det = determinant(scaled_to_unit_range(m));
+  // The sign of the determinant is that of the scaled matrix's (a positive scale). Entries of
+  // magnitude 2^-32 to 2^32 (every rotation, and what is near one) need no scaling: the
+  // determinant's products neither overflow nor lose its sign to underflow there.
+  T largest = T(0);
+  for (T v : m.e) largest = std::max(largest, std::abs(v));
+  constexpr T kLow = T(1) / T(4294967296.0), kHigh = T(4294967296.0);
+  const T det = largest >= kLow && largest <= kHigh ? determinant(m) : determinant(scaled_to_unit_range(m));
   if (!(det > T(0)))
     throw Error(std::string(function) + ": the matrix has determinant " + detail::format_number(double(det)) +
                 (det < T(0) ? " < 0 (a reflection, not a rotation)" : " (singular, not a rotation)"));

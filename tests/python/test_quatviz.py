@@ -192,3 +192,25 @@ def test_demos_render_to_arrays_and_notebook_figures():
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
     with pytest.raises(ValueError, match="wobble"):
         qv.render("s1-projection", size=(64, 48), wobble=1)
+
+
+def test_dtypes_and_strides_are_handled():
+    q = random_quats(20, 21)
+    wide = np.zeros((20, 8))
+    wide[:, ::2] = q
+    strided = wide[:, ::2]                  # not contiguous: read through a copy
+    assert not strided.flags["C_CONTIGUOUS"]
+    np.testing.assert_array_equal(qv.as_matrix(strided), qv.as_matrix(q))
+    np.testing.assert_array_equal(qv.multiply(strided, q[::-1]), qv.multiply(q, q[::-1].copy()))
+    ints = qv.as_matrix(np.array([[1, 0, 0, 0]]))   # integers are computed in float64
+    assert ints.dtype == np.float64
+    np.testing.assert_array_equal(ints[0], np.eye(3))
+    f32 = q.astype(np.float32)
+    assert qv.rotate(f32, np.ones((20, 3), np.float32)).dtype == np.float32
+    assert qv.slerp(f32, f32[::-1], np.float32(0.25)).dtype == np.float32
+    scalar_last = qv.multiply(q[:, [1, 2, 3, 0]], q[:, [1, 2, 3, 0]], scalar_last=True)
+    np.testing.assert_allclose(scalar_last[:, [3, 0, 1, 2]], qv.multiply(q, q), atol=1e-15)
+    with pytest.raises(ValueError, match=r"shape \(\.\.\., 3\)"):
+        qv.rotate(q, np.zeros((20, 4)))
+    with pytest.raises(ValueError, match="20 rotations for 3 vectors"):
+        qv.rotate(q, np.zeros((3, 3)))
