@@ -259,11 +259,18 @@ py::object from_matrix_t(const py::array& a, bool nearest, bool scalar_last) {
 
 template <class T>
 py::object from_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
-  auto v = vecs<T>(Array<T>(a), "from_rotvec");
-  std::vector<Quat<T>> q(v.size());
   const T s = T(angle_scale(degrees));
-  for (std::size_t i = 0; i < v.size(); ++i) q[i] = from_rotation_vector(v[i] * s);
-  return quat_array(q, leading_shape(a, 3, "from_rotvec"), scalar_last);
+  const Array<T> arr(a);
+  const auto lead = leading_shape(a, 3, "from_rotvec");
+  const std::size_t n = count_of(lead);
+  const T* v = arr.data();
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    if (!std::isfinite(v[i])) throw Error("from_rotvec: vector " + std::to_string(i / 3) + " is not finite");
+  Array<T> out = make<T>(lead, {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < n; ++i) o.set(i, from_rotation_vector(vec_at(v, i) * s));
+  return out;
 }
 
 template <class T>
@@ -280,28 +287,44 @@ py::object as_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
 
 template <class T>
 py::object from_mrp_t(const py::array& a, bool scalar_last) {
-  auto v = vecs<T>(Array<T>(a), "from_mrp");
-  std::vector<Quat<T>> q(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) q[i] = from_mrp(v[i]);
-  return quat_array(q, leading_shape(a, 3, "from_mrp"), scalar_last);
+  const Array<T> arr(a);
+  const auto lead = leading_shape(a, 3, "from_mrp");
+  const std::size_t n = count_of(lead);
+  const T* v = arr.data();
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    if (!std::isfinite(v[i])) throw Error("from_mrp: vector " + std::to_string(i / 3) + " is not finite");
+  Array<T> out = make<T>(lead, {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  for (std::size_t i = 0; i < n; ++i) o.set(i, from_mrp(vec_at(v, i)));
+  return out;
 }
 
 template <class T>
 py::object as_mrp_t(const py::array& a, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "as_mrp");
-  std::vector<Vec3<T>> v(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) v[i] = to_mrp(q[i]);
-  return vec_array(v, leading_shape(a, 4, "as_mrp"));
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "as_mrp");
+  Array<T> out = make<T>(leading_shape(a, 4, "as_mrp"), {3});
+  T* o = vec_out(out);
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, to_mrp(q[i]));
+  return out;
 }
 
 template <class T>
 py::object from_euler_t(const std::string& seq, const py::array& a, bool degrees, bool scalar_last) {
-  const EulerSequence s = EulerSequence::parse(seq);
-  auto v = vecs<T>(Array<T>(a), "from_euler");
-  std::vector<Quat<T>> q(v.size());
+  const EulerSequence e = EulerSequence::parse(seq);
   const T k = T(angle_scale(degrees));
-  for (std::size_t i = 0; i < v.size(); ++i) q[i] = from_euler(s, v[i] * k);
-  return quat_array(q, leading_shape(a, 3, "from_euler"), scalar_last);
+  const Array<T> arr(a);
+  const auto lead = leading_shape(a, 3, "from_euler");
+  const std::size_t n = count_of(lead);
+  const T* v = arr.data();
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    if (!std::isfinite(v[i])) throw Error("from_euler: angles " + std::to_string(i / 3) + " are not finite");
+  Array<T> out = make<T>(lead, {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < n; ++i) o.set(i, from_euler(e, vec_at(v, i) * k));
+  return out;
 }
 
 template <class T>
@@ -389,10 +412,17 @@ py::object log_t(const py::array& a, bool scalar_last) {
 
 template <class T>
 py::object exp_t(const py::array& a, bool scalar_last) {
-  auto v = vecs<T>(Array<T>(a), "exp");
-  std::vector<Quat<T>> q(v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) q[i] = exp_map(v[i]);
-  return quat_array(q, leading_shape(a, 3, "exp"), scalar_last);
+  const Array<T> arr(a);
+  const auto lead = leading_shape(a, 3, "exp");
+  const std::size_t n = count_of(lead);
+  const T* v = arr.data();
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    if (!std::isfinite(v[i])) throw Error("exp: vector " + std::to_string(i / 3) + " is not finite");
+  Array<T> out = make<T>(lead, {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < n; ++i) o.set(i, exp_map(vec_at(v, i)));
+  return out;
 }
 
 template <class T>
@@ -440,17 +470,18 @@ py::object slerp_t(const py::array& a, const py::array& b, const py::array& t, c
 
 template <class T>
 py::object distance_t(const py::array& a, const py::array& b, bool sign_blind, bool scalar_last) {
-  auto qa = quats<T>(Array<T>(a), scalar_last, "distance"), qb = quats<T>(Array<T>(b), scalar_last, "distance");
-  require_unit(qa, "distance");
-  require_unit(qb, "distance");
-  if (qa.size() != qb.size() && qa.size() != 1 && qb.size() != 1)
-    throw Error("distance: " + std::to_string(qa.size()) + " and " + std::to_string(qb.size()) + " quaternions: give as many, or one");
-  const std::size_t n = std::max(qa.size(), qb.size());
-  Array<T> out(leading_shape(qa.size() >= qb.size() ? a : b, 4, "distance"));
+  const Array<T> aa(a), bb(b);
+  QuatIn<T> qa = quat_in(aa, scalar_last, "distance"), qb = quat_in(bb, scalar_last, "distance");
+  require_unit_in(qa, "distance");
+  require_unit_in(qb, "distance");
+  if (qa.n != qb.n && qa.n != 1 && qb.n != 1)
+    throw Error("distance: " + std::to_string(qa.n) + " and " + std::to_string(qb.n) + " quaternions: give as many, or one");
+  const std::size_t n = qa.n == 0 || qb.n == 0 ? 0 : std::max(qa.n, qb.n);
+  Array<T> out(leading_shape(qa.n >= qb.n ? a : b, 4, "distance"));
   T* o = out.mutable_data();
+  py::gil_scoped_release release;
   for (std::size_t i = 0; i < n; ++i) {
-    const Quat<T>& x = qa[qa.size() == 1 ? 0 : i];
-    const Quat<T>& y = qb[qb.size() == 1 ? 0 : i];
+    const Quat<T> x = qa.unit_at(qa.n == 1 ? 0 : i), y = qb.unit_at(qb.n == 1 ? 0 : i);
     o[i] = sign_blind ? rotation_angle(x, y) : geodesic_distance(x, y);
   }
   return out;
@@ -507,20 +538,23 @@ py::object random_rotations(std::size_t n, std::uint64_t seed, bool scalar_last)
 
 template <class T>
 py::object project_t(const py::array& a, const std::string& mode, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "project");
-  require_unit(q, "project");
   if (mode != "parallel" && mode != "polar") throw Error("project: mode '" + mode + "' (expected 'parallel' or 'polar')");
-  std::vector<Vec3<T>> v(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) {
+  const Array<T> arr(a);
+  QuatIn<T> q = quat_in(arr, scalar_last, "project");
+  require_unit_in(q, "project");
+  Array<T> out = make<T>(leading_shape(a, 4, "project"), {3});
+  T* o = vec_out(out);
+  for (std::size_t i = 0; i < q.n; ++i) {
+    const Quat<T> x = q.unit_at(i);
     if (mode == "parallel") {
-      v[i] = parallel_project(q[i]).vector;
+      set_vec(o, i, parallel_project(x).vector);
     } else {
-      const auto p = stereographic_project(q[i]);
+      const auto p = stereographic_project(x);
       if (p.at_infinity) throw Error("project: quaternion " + std::to_string(i) + " is the south pole (q0 = -1): its polar image is at infinity");
-      v[i] = p.point;
+      set_vec(o, i, p.point);
     }
   }
-  return vec_array(v, leading_shape(a, 4, "project"));
+  return out;
 }
 
 // --- curves ------------------------------------------------------------------------------

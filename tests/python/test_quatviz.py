@@ -214,3 +214,21 @@ def test_dtypes_and_strides_are_handled():
         qv.rotate(q, np.zeros((20, 4)))
     with pytest.raises(ValueError, match="20 rotations for 3 vectors"):
         qv.rotate(q, np.zeros((3, 3)))
+
+
+@pytest.mark.skipif(not qv.has_renderer, reason="built without the renderer")
+def test_the_projected_point_takes_its_hemispheres_colour():
+    # s3-projection's point (and its "north"/"south" line) is drawn in the hemisphere's colour:
+    # orange (0.93, 0.45, 0.13) for q0 >= 0, blue (0.16, 0.42, 0.86) for q0 < 0. theta = 1 has
+    # q0 = cos(0.5) > 0, theta = 5 has q0 = cos(2.5) < 0. Pixels are sorted by hue (shading
+    # changes their brightness); the rest of the figure (axes, ball, orbit) is the same in both.
+    def counts(image):
+        r, g, b = (image[..., c].astype(int) for c in range(3))
+        orange = np.sum((r > b + 80) & (g > 60) & (g < r - 40))
+        blue = np.sum((b > r + 80) & (b > 120))
+        return orange, blue
+
+    north_orange, north_blue = counts(qv.render("s3-projection", size=(640, 480), theta=1.0))
+    south_orange, south_blue = counts(qv.render("s3-projection", size=(640, 480), theta=5.0))
+    assert north_orange > south_orange + 100
+    assert south_blue > north_blue + 100
