@@ -216,6 +216,21 @@ bool is_float32(const py::array& a) { return a.dtype().is(py::dtype::of<float>()
 
 double angle_scale(bool degrees) { return degrees ? std::numbers::pi / 180.0 : 1.0; }
 
+// Quaternions (..., 4) from vectors (..., 3), one f(v) each, written in place.
+template <class T, class F>
+py::object vec_to_quat(const py::array& a, const char* label, bool scalar_last, const F& f) {
+  const Array<T> arr(a);
+  const auto lead = leading_shape(a, 3, label);
+  const std::size_t n = count_of(lead);
+  const T* v = arr.data();
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    if (!std::isfinite(v[i])) throw Error(std::string(label) + ": vector " + std::to_string(i / 3) + " is not finite");
+  Array<T> out = make<T>(lead, {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  for (std::size_t i = 0; i < n; ++i) o.set(i, f(vec_at(v, i)));
+  return out;
+}
+
 // --- conversions -------------------------------------------------------------------------
 
 template <class T>
@@ -260,17 +275,7 @@ py::object from_matrix_t(const py::array& a, bool nearest, bool scalar_last) {
 template <class T>
 py::object from_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
   const T s = T(angle_scale(degrees));
-  const Array<T> arr(a);
-  const auto lead = leading_shape(a, 3, "from_rotvec");
-  const std::size_t n = count_of(lead);
-  const T* v = arr.data();
-  for (std::size_t i = 0; i < 3 * n; ++i)
-    if (!std::isfinite(v[i])) throw Error("from_rotvec: vector " + std::to_string(i / 3) + " is not finite");
-  Array<T> out = make<T>(lead, {4});
-  const QuatOut<T> o{out.mutable_data(), scalar_last};
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < n; ++i) o.set(i, from_rotation_vector(vec_at(v, i) * s));
-  return out;
+  return vec_to_quat<T>(a, "from_rotvec", scalar_last, [s](const Vec3<T>& x) { return from_rotation_vector(x * s); });
 }
 
 template <class T>
@@ -287,16 +292,7 @@ py::object as_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
 
 template <class T>
 py::object from_mrp_t(const py::array& a, bool scalar_last) {
-  const Array<T> arr(a);
-  const auto lead = leading_shape(a, 3, "from_mrp");
-  const std::size_t n = count_of(lead);
-  const T* v = arr.data();
-  for (std::size_t i = 0; i < 3 * n; ++i)
-    if (!std::isfinite(v[i])) throw Error("from_mrp: vector " + std::to_string(i / 3) + " is not finite");
-  Array<T> out = make<T>(lead, {4});
-  const QuatOut<T> o{out.mutable_data(), scalar_last};
-  for (std::size_t i = 0; i < n; ++i) o.set(i, from_mrp(vec_at(v, i)));
-  return out;
+  return vec_to_quat<T>(a, "from_mrp", scalar_last, [](const Vec3<T>& x) { return from_mrp(x); });
 }
 
 template <class T>
@@ -314,17 +310,7 @@ template <class T>
 py::object from_euler_t(const std::string& seq, const py::array& a, bool degrees, bool scalar_last) {
   const EulerSequence e = EulerSequence::parse(seq);
   const T k = T(angle_scale(degrees));
-  const Array<T> arr(a);
-  const auto lead = leading_shape(a, 3, "from_euler");
-  const std::size_t n = count_of(lead);
-  const T* v = arr.data();
-  for (std::size_t i = 0; i < 3 * n; ++i)
-    if (!std::isfinite(v[i])) throw Error("from_euler: angles " + std::to_string(i / 3) + " are not finite");
-  Array<T> out = make<T>(lead, {4});
-  const QuatOut<T> o{out.mutable_data(), scalar_last};
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < n; ++i) o.set(i, from_euler(e, vec_at(v, i) * k));
-  return out;
+  return vec_to_quat<T>(a, "from_euler", scalar_last, [&e, k](const Vec3<T>& x) { return from_euler(e, x * k); });
 }
 
 template <class T>
@@ -412,17 +398,7 @@ py::object log_t(const py::array& a, bool scalar_last) {
 
 template <class T>
 py::object exp_t(const py::array& a, bool scalar_last) {
-  const Array<T> arr(a);
-  const auto lead = leading_shape(a, 3, "exp");
-  const std::size_t n = count_of(lead);
-  const T* v = arr.data();
-  for (std::size_t i = 0; i < 3 * n; ++i)
-    if (!std::isfinite(v[i])) throw Error("exp: vector " + std::to_string(i / 3) + " is not finite");
-  Array<T> out = make<T>(lead, {4});
-  const QuatOut<T> o{out.mutable_data(), scalar_last};
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < n; ++i) o.set(i, exp_map(vec_at(v, i)));
-  return out;
+  return vec_to_quat<T>(a, "exp", scalar_last, [](const Vec3<T>& x) { return exp_map(x); });
 }
 
 template <class T>
