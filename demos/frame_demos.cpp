@@ -94,22 +94,24 @@ Figure simple_curves(const Params& p, double time) {
   frames.title = "The frames they carry";
   frames.camera = camera_along_axis(1, 8.0f, 3.6f, true);
   frames.camera.eye = {{0.0f, -8.0f, 0.6f}};
+  // Each row of frames has a lane below it where its object moves, clear of the frames' arrows.
+  constexpr float kFixedZ = 1.35f, kMovingZ = -0.45f, kLane = 0.8f;
   const int count = 6;
   for (int i = 0; i < count; ++i) {
     const double s = double(i) / (count - 1);
     const float x = -2.75f + 5.5f * float(i) / float(count - 1);
-    for (auto& m : frame_arrows(fixed_curve(s), {{x, 0, 0.75f}}, 0.42f, 0.02f)) frames.meshes.push_back(std::move(m));
-    for (auto& m : frame_arrows(moving_curve(s), {{x, 0, -0.75f}}, 0.42f, 0.02f)) frames.meshes.push_back(std::move(m));
-    frames.labels.push_back(label("s = " + fixed(s, 1), {{x, 0, -1.45f}}, Anchor::kCenter, palette::kInk, 14));
+    for (auto& m : frame_arrows(fixed_curve(s), {{x, 0, kFixedZ}}, 0.42f, 0.02f)) frames.meshes.push_back(std::move(m));
+    for (auto& m : frame_arrows(moving_curve(s), {{x, 0, kMovingZ}}, 0.42f, 0.02f)) frames.meshes.push_back(std::move(m));
+    frames.labels.push_back(label("s = " + fixed(s, 1), {{x, 0, kMovingZ - kLane - 0.55f}}, Anchor::kCenter, palette::kInk, 14));
   }
   const float xn = -2.75f + 5.5f * float(s_now);
-  frames.meshes.push_back(
-      {transformed(aircraft_mesh(0.5f), fixed_curve(s_now), {{xn, -0.6f, 0.75f}}), {}, 0.45f, true, "fixed-object"});
-  frames.meshes.push_back(
-      {transformed(aircraft_mesh(0.5f), moving_curve(s_now), {{xn, -0.6f, -0.75f}}), {}, 0.45f, true, "moving-object"});
+  frames.meshes.push_back({transformed(aircraft_mesh(0.5f), fixed_curve(s_now), {{xn, 0, kFixedZ - kLane}}), {}, 0.45f, true,
+                          "fixed-object"});
+  frames.meshes.push_back({transformed(aircraft_mesh(0.5f), moving_curve(s_now), {{xn, 0, kMovingZ - kLane}}), {}, 0.45f, true,
+                          "moving-object"});
   // Each row's name above it, from its first frame on: left of the rows it would leave the panel.
-  frames.labels.push_back(label("fixed axis", {{-3.2f, 0, 1.3f}}, Anchor::kRight, palette::kSeries[0], 15));
-  frames.labels.push_back(label("moving axis", {{-3.2f, 0, 0.0f}}, Anchor::kRight, palette::kSeries[1], 15));
+  frames.labels.push_back(label("fixed axis", {{-3.2f, 0, kFixedZ + 0.55f}}, Anchor::kRight, palette::kSeries[0], 15));
+  frames.labels.push_back(label("moving axis", {{-3.2f, 0, kMovingZ + 0.55f}}, Anchor::kRight, palette::kSeries[1], 15));
   Figure f;
   f.panels = panels_of(std::move(ball), std::move(frames));
   f.panels[0].viewport = {0, 0, 0.42f, 1};
