@@ -4,12 +4,13 @@
 
 include(GNUInstallDirs)
 
+set(quatviz_warning_flags -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
+  $<$<BOOL:${QUATVIZ_WARNINGS_AS_ERRORS}>:-Werror>)
+
 add_library(quatviz_build_flags INTERFACE)
 target_compile_features(quatviz_build_flags INTERFACE cxx_std_20)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(quatviz_build_flags INTERFACE
-    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-    $<$<BOOL:${QUATVIZ_WARNINGS_AS_ERRORS}>:-Werror>)
+  target_compile_options(quatviz_build_flags INTERFACE ${quatviz_warning_flags})
   if(QUATVIZ_SANITIZERS)
     target_compile_options(quatviz_build_flags INTERFACE
       -fsanitize=${QUATVIZ_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -25,9 +26,7 @@ set(QUATVIZ_TEST_SANITIZERS "${QUATVIZ_SANITIZERS}" CACHE STRING
 add_library(quatviz_test_flags INTERFACE)
 target_compile_features(quatviz_test_flags INTERFACE cxx_std_20)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(quatviz_test_flags INTERFACE
-    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-    $<$<BOOL:${QUATVIZ_WARNINGS_AS_ERRORS}>:-Werror>)
+  target_compile_options(quatviz_test_flags INTERFACE ${quatviz_warning_flags})
   if(QUATVIZ_TEST_SANITIZERS)
     target_compile_options(quatviz_test_flags INTERFACE
       -fsanitize=${QUATVIZ_TEST_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)

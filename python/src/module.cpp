@@ -231,6 +231,29 @@ py::object vec_to_quat(const py::array& a, const char* label, bool scalar_last, 
   return out;
 }
 
+// Quaternions (..., 4) or vectors (..., 3) from quaternions, one f(q) each, written in place.
+template <class T, class F>
+py::object quat_to_quat(const py::array& a, const char* label, bool scalar_last, const F& f) {
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, label);
+  Array<T> out = make<T>(leading_shape(a, 4, label), {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) o.set(i, f(q[i]));
+  return out;
+}
+
+template <class T, class F>
+py::object quat_to_vec(const py::array& a, const char* label, bool scalar_last, const F& f) {
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, label);
+  Array<T> out = make<T>(leading_shape(a, 4, label), {3});
+  T* o = vec_out(out);
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, f(q[i]));
+  return out;
+}
+
 // --- conversions -------------------------------------------------------------------------
 
 template <class T>
@@ -280,14 +303,8 @@ py::object from_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
 
 template <class T>
 py::object as_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
-  const Array<T> arr(a);
-  const QuatIn<T> q = quat_in(arr, scalar_last, "as_rotvec");
-  Array<T> out = make<T>(leading_shape(a, 4, "as_rotvec"), {3});
-  T* o = vec_out(out);
   const T s = T(1 / angle_scale(degrees));
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, to_rotation_vector(q[i]) * s);
-  return out;
+  return quat_to_vec<T>(a, "as_rotvec", scalar_last, [s](const Quat<T>& q) { return to_rotation_vector(q) * s; });
 }
 
 template <class T>
@@ -297,13 +314,7 @@ py::object from_mrp_t(const py::array& a, bool scalar_last) {
 
 template <class T>
 py::object as_mrp_t(const py::array& a, bool scalar_last) {
-  const Array<T> arr(a);
-  const QuatIn<T> q = quat_in(arr, scalar_last, "as_mrp");
-  Array<T> out = make<T>(leading_shape(a, 4, "as_mrp"), {3});
-  T* o = vec_out(out);
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, to_mrp(q[i]));
-  return out;
+  return quat_to_vec<T>(a, "as_mrp", scalar_last, [](const Quat<T>& q) { return to_mrp(q); });
 }
 
 template <class T>
@@ -315,15 +326,9 @@ py::object from_euler_t(const std::string& seq, const py::array& a, bool degrees
 
 template <class T>
 py::object as_euler_t(const py::array& a, const std::string& seq, bool degrees, bool scalar_last) {
-  const EulerSequence s = EulerSequence::parse(seq);
-  const Array<T> arr(a);
-  const QuatIn<T> q = quat_in(arr, scalar_last, "as_euler");
-  Array<T> out = make<T>(leading_shape(a, 4, "as_euler"), {3});
-  T* o = vec_out(out);
+  const EulerSequence e = EulerSequence::parse(seq);
   const T k = T(1 / angle_scale(degrees));
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < q.n; ++i) set_vec(o, i, to_euler(q[i], s).angles * k);
-  return out;
+  return quat_to_vec<T>(a, "as_euler", scalar_last, [&e, k](const Quat<T>& q) { return to_euler(q, e).angles * k; });
 }
 
 // --- algebra and kernels -----------------------------------------------------------------
@@ -348,15 +353,13 @@ py::object multiply_t(const py::array& a, const py::array& b, bool scalar_last) 
 
 template <class T>
 py::object inverse_t(const py::array& a, bool scalar_last) {
-  const Array<T> arr(a);
-  const QuatIn<T> q = quat_in(arr, scalar_last, "inverse");
-  for (std::size_t i = 0; i < q.n; ++i)
-    if (!(squared_norm(q[i]) > T(0))) throw Error("inverse: quaternion " + std::to_string(i) + " is zero: it has no inverse");
-  Array<T> out = make<T>(leading_shape(a, 4, "inverse"), {4});
-  const QuatOut<T> o{out.mutable_data(), scalar_last};
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < q.n; ++i) o.set(i, inverse(q[i]));
-  return out;
+  {
+    const Array<T> arr(a);
+    const QuatIn<T> q = quat_in(arr, scalar_last, "inverse");
+    for (std::size_t i = 0; i < q.n; ++i)
+      if (!(squared_norm(q[i]) > T(0))) throw Error("inverse: quaternion " + std::to_string(i) + " is zero: it has no inverse");
+  }
+  return quat_to_quat<T>(a, "inverse", scalar_last, [](const Quat<T>& q) { return inverse(q); });
 }
 
 template <class T>
@@ -465,13 +468,7 @@ py::object distance_t(const py::array& a, const py::array& b, bool sign_blind, b
 
 template <class T>
 py::object canonicalize_t(const py::array& a, bool scalar_last) {
-  const Array<T> arr(a);
-  const QuatIn<T> q = quat_in(arr, scalar_last, "canonicalize");
-  Array<T> out = make<T>(leading_shape(a, 4, "canonicalize"), {4});
-  const QuatOut<T> o{out.mutable_data(), scalar_last};
-  py::gil_scoped_release release;
-  for (std::size_t i = 0; i < q.n; ++i) o.set(i, canonicalize(q[i]));
-  return out;
+  return quat_to_quat<T>(a, "canonicalize", scalar_last, [](const Quat<T>& q) { return canonicalize(q); });
 }
 
 template <class T>
