@@ -6,7 +6,8 @@ set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the extension
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
-pybind11_add_module(quatviz_python MODULE src/module.cpp)
+pybind11_add_module(quatviz_python MODULE
+  src/module.cpp src/conversions.cpp src/kernels.cpp src/curves.cpp src/pictures.cpp)
 set_target_properties(quatviz_python PROPERTIES
   OUTPUT_NAME _quatviz
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/quatviz)

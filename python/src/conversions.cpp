@@ -1,0 +1,101 @@
+// The quatviz Python extension: conversions between quaternions and matrices, rotation vectors,
+// MRPs and Euler angles.
+
+#include "arrays.hpp"
+
+#include <algorithm>
+
+#include "quatviz/core/rotation.hpp"
+
+namespace qv::python {
+namespace {
+
+template <class T>
+py::object as_matrix_t(const py::array& a, bool scalar_last) {
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "as_matrix");
+  Array<T> out = make<T>(leading_shape(a, 4, "as_matrix"), {3, 3});
+  T* o = out.mutable_data();
+  for (std::size_t i = 0; i < q.n; ++i)
+    if (!(squared_norm(q[i]) > T(0))) throw Error("as_matrix: quaternion " + std::to_string(i) + " is zero: no rotation");
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < q.n; ++i) {
+    const Quat<T> x = q[i];
+    const Mat3<T> m = to_matrix(x * (T(1) / norm(x)));
+    std::copy(m.e.begin(), m.e.end(), o + 9 * i);
+  }
+  return out;
+}
+
+template <class T>
+py::object from_matrix_t(const py::array& a, bool nearest, bool scalar_last) {
+  if (a.ndim() < 2 || a.shape(a.ndim() - 1) != 3 || a.shape(a.ndim() - 2) != 3)
+    throw Error("from_matrix: expected an array of shape (..., 3, 3)");
+  const Array<T> m(a);
+  std::vector<py::ssize_t> lead(a.shape(), a.shape() + a.ndim() - 2);
+  const std::size_t n = count_of(lead);
+  Array<T> out = make<T>(lead, {4});
+  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  py::gil_scoped_release release;
+  for (std::size_t i = 0; i < n; ++i) {
+    Mat3<T> r;
+    std::copy(m.data() + 9 * i, m.data() + 9 * i + 9, r.e.begin());
+    try {
+      o.set(i, from_matrix(r, nearest ? MatrixRepair::kNearestRotation : MatrixRepair::kReject));
+    } catch (const Error& e) {
+      throw Error("from_matrix: matrix " + std::to_string(i) + ": " + e.what() + (nearest ? "" : " (nearest=True repairs it)"));
+    }
+  }
+  return out;
+}
+
+template <class T>
+py::object from_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
+  const T s = T(angle_scale(degrees));
+  return vec_to_quat<T>(a, "from_rotvec", scalar_last, [s](const Vec3<T>& x) { return from_rotation_vector(x * s); });
+}
+
+template <class T>
+py::object as_rotvec_t(const py::array& a, bool degrees, bool scalar_last) {
+  const T s = T(1 / angle_scale(degrees));
+  return quat_to_vec<T>(a, "as_rotvec", scalar_last, [s](const Quat<T>& q) { return to_rotation_vector(q) * s; });
+}
+
+template <class T>
+py::object from_mrp_t(const py::array& a, bool scalar_last) {
+  return vec_to_quat<T>(a, "from_mrp", scalar_last, [](const Vec3<T>& x) { return from_mrp(x); });
+}
+
+template <class T>
+py::object as_mrp_t(const py::array& a, bool scalar_last) {
+  return quat_to_vec<T>(a, "as_mrp", scalar_last, [](const Quat<T>& q) { return to_mrp(q); });
+}
+
+template <class T>
+py::object from_euler_t(const std::string& seq, const py::array& a, bool degrees, bool scalar_last) {
+  const EulerSequence e = EulerSequence::parse(seq);
+  const T k = T(angle_scale(degrees));
+  return vec_to_quat<T>(a, "from_euler", scalar_last, [&e, k](const Vec3<T>& x) { return from_euler(e, x * k); });
+}
+
+template <class T>
+py::object as_euler_t(const py::array& a, const std::string& seq, bool degrees, bool scalar_last) {
+  const EulerSequence e = EulerSequence::parse(seq);
+  const T k = T(1 / angle_scale(degrees));
+  return quat_to_vec<T>(a, "as_euler", scalar_last, [&e, k](const Quat<T>& q) { return to_euler(q, e).angles * k; });
+}
+
+}  // namespace
+
+void bind_conversions(py::module_& m) {
+  m.def("as_matrix", [](py::array q, bool sl) { return QV_DISPATCH(q, as_matrix_t, q, sl); }, py::arg("q"), py::arg("scalar_last"));
+  m.def("from_matrix", [](py::array a, bool nearest, bool sl) { return QV_DISPATCH(a, from_matrix_t, a, nearest, sl); });
+  m.def("from_rotvec", [](py::array a, bool deg, bool sl) { return QV_DISPATCH(a, from_rotvec_t, a, deg, sl); });
+  m.def("as_rotvec", [](py::array a, bool deg, bool sl) { return QV_DISPATCH(a, as_rotvec_t, a, deg, sl); });
+  m.def("from_mrp", [](py::array a, bool sl) { return QV_DISPATCH(a, from_mrp_t, a, sl); });
+  m.def("as_mrp", [](py::array a, bool sl) { return QV_DISPATCH(a, as_mrp_t, a, sl); });
+  m.def("from_euler", [](const std::string& seq, py::array a, bool deg, bool sl) { return QV_DISPATCH(a, from_euler_t, seq, a, deg, sl); });
+  m.def("as_euler", [](py::array a, const std::string& seq, bool deg, bool sl) { return QV_DISPATCH(a, as_euler_t, a, seq, deg, sl); });
+}
+
+}  // namespace qv::python
