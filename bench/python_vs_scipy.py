@@ -46,6 +46,9 @@ def row(name, make, ours, theirs):
 row("as_matrix", lambda: (quats(n),), lambda q: qv.as_matrix(q), lambda q: Rotation.from_quat(q).as_matrix())
 row("from_matrix", lambda: (qv.as_matrix(quats(n)),), lambda m: qv.from_matrix(m), lambda m: Rotation.from_matrix(m).as_quat())
 row("as_euler ZYX", lambda: (quats(n),), lambda q: qv.as_euler(q, "ZYX"), lambda q: Rotation.from_quat(q).as_euler("ZYX"))
+row("from_euler ZYX", lambda: (rng.uniform(-3, 3, (n, 3)),), lambda e: qv.from_euler("ZYX", e),
+    lambda e: Rotation.from_euler("ZYX", e).as_quat())
+row("from_rotvec", lambda: (rng.normal(size=(n, 3)),), lambda v: qv.from_rotvec(v), lambda v: Rotation.from_rotvec(v).as_quat())
 row("as_rotvec", lambda: (quats(n),), lambda q: qv.as_rotvec(q), lambda q: Rotation.from_quat(q).as_rotvec())
 row("rotate (apply)", lambda: (quats(n), rng.normal(size=(n, 3))), lambda q, v: qv.rotate(q, v),
     lambda q, v: Rotation.from_quat(q).apply(v))

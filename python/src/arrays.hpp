@@ -28,7 +28,10 @@ using Array = py::array_t<T, py::array::c_style | py::array::forcecast>;
 inline std::vector<py::ssize_t> leading_shape(const py::array& a, py::ssize_t k, const char* name) {
   if (a.ndim() < 1 || a.shape(a.ndim() - 1) != k) {
     std::string shape = "(";
-    for (py::ssize_t i = 0; i < a.ndim(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape(i));
+    for (py::ssize_t i = 0; i < a.ndim(); ++i) {
+      if (i) shape += ", ";
+      shape += std::to_string(a.shape(i));
+    }
     shape += a.ndim() == 1 ? ",)" : ")";
     throw Error(std::string(name) + ": expected an array of shape (..., " + std::to_string(k) + "), got " + shape);
   }
@@ -92,14 +95,6 @@ std::vector<Vec3<T>> vecs(const Array<T>& a, const char* name) {
       throw Error(std::string(name) + ": vector " + std::to_string(i) + " is not finite");
   }
   return v;
-}
-
-template <class T>
-Array<T> vec_array(const std::vector<Vec3<T>>& v, std::vector<py::ssize_t> lead) {
-  Array<T> out = make<T>(std::move(lead), {3});
-  T* o = out.mutable_data();
-  for (std::size_t i = 0; i < v.size(); ++i) o[3 * i] = v[i][0], o[3 * i + 1] = v[i][1], o[3 * i + 2] = v[i][2];
-  return out;
 }
 
 // Unit quaternions as the algebra needs them: within 1e-4 of unit length (1e-3 in float32; the

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "quatviz/core/batch.hpp"
 #include "quatviz/core/rotation.hpp"
 
 namespace qv::python {
@@ -35,16 +36,20 @@ py::object from_matrix_t(const py::array& a, bool nearest, bool scalar_last) {
   std::vector<py::ssize_t> lead(a.shape(), a.shape() + a.ndim() - 2);
   const std::size_t n = count_of(lead);
   Array<T> out = make<T>(lead, {4});
-  const QuatOut<T> o{out.mutable_data(), scalar_last};
+  static_assert(sizeof(Mat3<T>) == 9 * sizeof(T));
+  const auto in = std::span<const Mat3<T>>(reinterpret_cast<const Mat3<T>*>(m.data()), n);
+  const auto repair = nearest ? MatrixRepair::kNearestRotation : MatrixRepair::kReject;
   py::gil_scoped_release release;
-  for (std::size_t i = 0; i < n; ++i) {
-    Mat3<T> r;
-    std::copy(m.data() + 9 * i, m.data() + 9 * i + 9, r.e.begin());
-    try {
-      o.set(i, from_matrix(r, nearest ? MatrixRepair::kNearestRotation : MatrixRepair::kReject));
-    } catch (const Error& e) {
-      throw Error("from_matrix: matrix " + std::to_string(i) + ": " + e.what() + (nearest ? "" : " (nearest=True repairs it)"));
-    }
+  try {
+    from_matrix(in, std::span<Quat<T>>(reinterpret_cast<Quat<T>*>(out.mutable_data()), n), repair);
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    if (nearest || what.find("not orthonormal") == std::string::npos) throw;
+    throw Error(what + " (nearest=True repairs it)");
+  }
+  if (scalar_last) {
+    T* o = out.mutable_data();
+    for (std::size_t i = 0; i < n; ++i) std::rotate(o + 4 * i, o + 4 * i + 1, o + 4 * i + 4);
   }
   return out;
 }

@@ -54,17 +54,18 @@ class Curve {
     if (order < 0 || order > 2) throw Error("Curve.evaluate: order " + std::to_string(order) + " (expected 0, 1 or 2)");
     const Array<double> x(u);
     const std::size_t n = std::size_t(x.size());
-    std::vector<Quatd> q(n);
-    std::vector<Vec3<double>> w(n), a(n);
+    const std::vector<py::ssize_t> lead(x.shape(), x.shape() + x.ndim());
+    Array<double> q = make<double>(lead, {4}), w = make<double>(lead, {3}), a = make<double>(lead, {3});
+    const QuatOut<double> qo{q.mutable_data(), scalar_last_};
+    double *wo = w.mutable_data(), *ao = a.mutable_data();
     {
       py::gil_scoped_release release;
       for (std::size_t i = 0; i < n; ++i) {
         const CurveSample<double> s = curve_->evaluate(x.data()[i], order);
-        q[i] = s.q, w[i] = s.velocity, a[i] = s.acceleration;
+        qo.set(i, s.q), set_vec(wo, i, s.velocity), set_vec(ao, i, s.acceleration);
       }
     }
-    const std::vector<py::ssize_t> lead(x.shape(), x.shape() + x.ndim());
-    return py::make_tuple(quat_array(q, lead, scalar_last_), vec_array(w, lead), vec_array(a, lead));
+    return py::make_tuple(q, w, a);
   }
 
   py::object sample_fast(const py::array& u) {

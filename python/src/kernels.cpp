@@ -157,9 +157,15 @@ py::object canonicalize_t(const py::array& a, bool scalar_last) {
 
 template <class T>
 py::object unflip_t(const py::array& a, bool scalar_last) {
-  auto q = quats<T>(Array<T>(a), scalar_last, "unflip");
-  unflip(std::span<Quat<T>>(q));
-  return quat_array(q, leading_shape(a, 4, "unflip"), scalar_last);
+  const Array<T> arr(a);
+  const QuatIn<T> q = quat_in(arr, scalar_last, "unflip");
+  Array<T> out = make<T>(leading_shape(a, 4, "unflip"), {4});
+  T* o = out.mutable_data();
+  py::gil_scoped_release release;
+  // The dot and the negation ignore the components' order, so either order is unflipped as it is.
+  std::copy(q.p, q.p + 4 * q.n, o);
+  unflip(std::span<Quat<T>>(reinterpret_cast<Quat<T>*>(o), q.n));
+  return out;
 }
 
 template <class T>

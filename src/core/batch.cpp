@@ -168,6 +168,70 @@ QV_DISPATCHED(multiply_f, (const Quatf* a, const Quatf* b, Quatf* out, std::size
 QV_DISPATCHED(multiply_d, (const Quatd* a, const Quatd* b, Quatd* out, std::size_t n), (a, b, out, n),
               multiply_loop(a, b, out, n);)
 
+// Shepperd's method (rotation.cpp's shepperd) with every branch a select, for matrices that pass
+// from_matrix's checks without scaling: ok[i] = 0 sends the element to the scalar path.
+template <class T>
+[[gnu::always_inline]] inline void from_matrix_loop(const Mat3<T>* m, Quat<T>* out, unsigned char* ok, std::size_t n, T tolerance) {
+  constexpr T kLow = T(1) / T(4294967296.0), kHigh = T(4294967296.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T* e = m[i].e.data();
+    const T m00 = e[0], m01 = e[1], m02 = e[2], m10 = e[3], m11 = e[4], m12 = e[5], m20 = e[6], m21 = e[7], m22 = e[8];
+    T largest = T(0);
+    for (int k = 0; k < 9; ++k) largest = std::max(largest, std::abs(e[k]));
+    // A NaN entry makes det NaN (each entry is in it), an infinite one makes largest > kHigh.
+    const T det = m00 * (m11 * m22 - m12 * m21) - m01 * (m10 * m22 - m12 * m20) + m02 * (m10 * m21 - m11 * m20);
+    // MᵀM − I: the three diagonal and three off-diagonal entries.
+    const T g00 = m00 * m00 + m10 * m10 + m20 * m20 - T(1), g11 = m01 * m01 + m11 * m11 + m21 * m21 - T(1),
+            g22 = m02 * m02 + m12 * m12 + m22 * m22 - T(1);
+    const T g01 = m00 * m01 + m10 * m11 + m20 * m21, g02 = m00 * m02 + m10 * m12 + m20 * m22,
+            g12 = m01 * m02 + m11 * m12 + m21 * m22;
+    const T error = std::max({std::abs(g00), std::abs(g11), std::abs(g22), std::abs(g01), std::abs(g02), std::abs(g12)});
+    const T trace = m00 + m11 + m22;
+    const bool c0 = trace >= m00 && trace >= m11 && trace >= m22;
+    const bool c1 = !c0 && m00 >= m11 && m00 >= m22;
+    const bool c2 = !c0 && !c1 && m11 >= m22;
+    const T d = c0 ? T(1) + trace : c1 ? T(1) + m00 - m11 - m22 : c2 ? T(1) - m00 + m11 - m22 : T(1) - m00 - m11 + m22;
+    const T r = std::sqrt(std::max(d, T(0.25)));
+    const T f = T(0.5) / r, h = T(0.5) * r;
+    const T s0 = (m21 - m12) * f, s1 = (m02 - m20) * f, s2 = (m10 - m01) * f;
+    const T p01 = (m01 + m10) * f, p02 = (m02 + m20) * f, p12 = (m12 + m21) * f;
+    Quat<T> q = c0 ? Quat<T>{h, s0, s1, s2} : c1 ? Quat<T>{s0, h, p01, p02} : c2 ? Quat<T>{s1, p01, h, p12} : Quat<T>{s2, p02, p12, h};
+    const T inv = T(1) / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    const T sign = q.w < T(0) ? -inv : inv;
+    out[i] = Quat<T>{q.w * sign + T(0), q.x * sign + T(0), q.y * sign + T(0), q.z * sign + T(0)};
+    ok[i] = (largest >= kLow) & (largest <= kHigh) & (det > T(0)) & (error <= tolerance) & (q.w != T(0));
+  }
+}
+QV_DISPATCHED(from_matrix_f, (const Mat3<float>* m, Quatf* out, unsigned char* ok, std::size_t n, float tolerance),
+              (m, out, ok, n, tolerance), from_matrix_loop(m, out, ok, n, tolerance);)
+QV_DISPATCHED(from_matrix_d, (const Mat3<double>* m, Quatd* out, unsigned char* ok, std::size_t n, double tolerance),
+              (m, out, ok, n, tolerance), from_matrix_loop(m, out, ok, n, tolerance);)
+
+// Blocks of the branch-free loop, then the scalar from_matrix on the elements it set aside (which
+// throws the scalar's error, renamed with the element's index).
+template <class T, class Loop>
+void from_matrix_batch(std::span<const Mat3<T>> m, std::span<Quat<T>> out, MatrixRepair repair, T tolerance, Loop loop) {
+  if (m.size() != out.size())
+    throw Error("from_matrix: " + std::to_string(m.size()) + " matrices for " + std::to_string(out.size()) + " outputs");
+  constexpr std::size_t kBlock = 512;
+  unsigned char ok[kBlock];
+  for (std::size_t start = 0; start < m.size(); start += kBlock) {
+    const std::size_t n = std::min(kBlock, m.size() - start);
+    loop(m.data() + start, out.data() + start, ok, n, tolerance);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ok[i]) continue;
+      try {
+        out[start + i] = qv::from_matrix(m[start + i], repair, tolerance);
+      } catch (const Error& e) {
+        std::string what = e.what();
+        const std::string prefix = "from_matrix: ";
+        if (what.starts_with(prefix)) what.erase(0, prefix.size());
+        throw Error(prefix + "matrix " + std::to_string(start + i) + ": " + what);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool kernels::sample_cubic_segment(const CubicSegmentConstants<float>& seg, const float* x, float* out, std::size_t n,
@@ -273,6 +337,14 @@ void multiply(std::span<const Quatf> a, std::span<const Quatf> b, std::span<Quat
 void multiply(std::span<const Quatd> a, std::span<const Quatd> b, std::span<Quatd> out) {
   check_sizes("multiply", a.size(), b.size(), out.size(), out.size());
   multiply_d(a.data(), b.data(), out.data(), a.size());
+}
+
+void from_matrix(std::span<const Mat3<float>> m, std::span<Quatf> out, MatrixRepair repair, float tolerance) {
+  from_matrix_batch<float>(m, out, repair, tolerance, from_matrix_f);
+}
+
+void from_matrix(std::span<const Mat3<double>> m, std::span<Quatd> out, MatrixRepair repair, double tolerance) {
+  from_matrix_batch<double>(m, out, repair, tolerance, from_matrix_d);
 }
 
 }  // namespace qv

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "../support/generators.hpp"
 #include "../support/typed.hpp"
 #include "quatviz/core/double_cover.hpp"
+#include "quatviz/core/rotation.hpp"
 
 namespace qv {
 namespace {
@@ -189,6 +191,76 @@ TYPED_TEST(BatchTest, RotateAndMultiplyAreTheScalarOnes) {
   });
   std::vector<Quat<T>> short_out(999);
   EXPECT_THROW(multiply(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<Quat<T>>(short_out)), Error);
+}
+
+// Matrices for every branch of Shepperd's method: random rotations, half turns about each axis
+// and about diagonals (w = 0 exactly, where the scalar path decides the sign), turns near π and
+// near 0, and rotations perturbed within the tolerance.
+template <class T>
+std::vector<Mat3<T>> shepperd_matrices() {
+  std::mt19937_64 rng(123);
+  std::vector<Mat3<T>> m;
+  for (int i = 0; i < 1500; ++i) m.push_back(to_matrix(test::random_unit<T>(rng)));
+  for (const Vec3<T>& axis : {Vec3<T>{{1, 0, 0}}, Vec3<T>{{0, 1, 0}}, Vec3<T>{{0, 0, 1}}, Vec3<T>{{1, -1, 1}}, Vec3<T>{{0, 1, -1}}})
+    for (double angle : {std::numbers::pi, std::numbers::pi - 1e-7, 1e-9, 0.0, -2.5})
+      m.push_back(to_matrix(test::rotation_about(normalized(axis), angle)));
+  std::uniform_real_distribution<double> jitter(-1e-7, 1e-7);
+  for (int i = 0; i < 200; ++i) {
+    Mat3<T> r = to_matrix(test::random_unit<T>(rng));
+    if constexpr (sizeof(T) == 8)
+      for (T& e : r.e) e += T(jitter(rng));
+    m.push_back(r);
+  }
+  return m;
+}
+
+// The batched from_matrix is the scalar one to rounding on every branch and instruction set,
+// including the canonical sign (w ≥ 0, and the first nonzero component positive at w = 0).
+TYPED_TEST(BatchTest, FromMatrixIsTheScalarOne) {
+  using T = TypeParam;
+  const std::vector<Mat3<T>> m = shepperd_matrices<T>();
+  std::vector<Quat<T>> out(m.size());
+  for_each_batch_isa([&] {
+    from_matrix(std::span<const Mat3<T>>(m), std::span<Quat<T>>(out));
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const Quat<T> want = from_matrix(m[i]);
+      EXPECT_LE(test::max_abs_diff(out[i], want), 8 * test::kEps<T>) << i;
+      EXPECT_TRUE(out[i].w > T(0) || (out[i].w == T(0) && !std::signbit(out[i].w))) << i;
+    }
+  });
+}
+
+// A bad matrix anywhere in a batch (past the first block too) raises the scalar error with its
+// index; kNearestRotation repairs what the default rejects, as the scalar call does; scaled
+// rotations outside 2^-32..2^32 take the scalar path and are rejected as non-orthonormal.
+TYPED_TEST(BatchTest, FromMatrixNamesTheBadMatrix) {
+  using T = TypeParam;
+  std::vector<Mat3<T>> m = shepperd_matrices<T>();
+  std::vector<Quat<T>> out(m.size());
+  auto message = [&](const std::vector<Mat3<T>>& in, MatrixRepair repair) -> std::string {
+    try {
+      from_matrix(std::span<const Mat3<T>>(in), std::span<Quat<T>>(out), repair);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::vector<Mat3<T>> bad = m;
+  for (T& e : bad[700].e) e = -e;
+  EXPECT_NE(message(bad, MatrixRepair::kReject).find("from_matrix: matrix 700: the matrix has determinant"), std::string::npos);
+  bad = m;
+  for (T& e : bad[3].e) e *= T(1.01);
+  EXPECT_NE(message(bad, MatrixRepair::kReject).find("matrix 3: the matrix is not orthonormal"), std::string::npos);
+  EXPECT_EQ(message(bad, MatrixRepair::kNearestRotation), "");
+  EXPECT_LE(test::max_abs_diff(out[3], from_matrix(bad[3], MatrixRepair::kNearestRotation)), 8 * test::kEps<T>);
+  bad = m;
+  bad[1200].e[2] = std::numeric_limits<T>::quiet_NaN();
+  EXPECT_NE(message(bad, MatrixRepair::kReject).find("matrix 1200: the matrix has a NaN or infinite entry"), std::string::npos);
+  bad = m;
+  for (T& e : bad[5].e) e *= T(1e-12);
+  EXPECT_NE(message(bad, MatrixRepair::kReject).find("matrix 5: the matrix is not orthonormal"), std::string::npos);
+  std::vector<Quat<T>> short_out(m.size() - 1);
+  EXPECT_THROW(from_matrix(std::span<const Mat3<T>>(m), std::span<Quat<T>>(short_out)), Error);
 }
 
 }  // namespace

@@ -57,6 +57,9 @@ def test_scalar_last_is_scipys_order():
     xyzw = q[:, [1, 2, 3, 0]]
     np.testing.assert_allclose(qv.as_matrix(xyzw, scalar_last=True), qv.as_matrix(q), atol=1e-15)
     np.testing.assert_allclose(qv.multiply(xyzw, xyzw, scalar_last=True), qv.multiply(q, q)[:, [1, 2, 3, 0]], atol=1e-15)
+    m = qv.as_matrix(q)
+    np.testing.assert_allclose(qv.from_matrix(m, scalar_last=True), qv.from_matrix(m)[:, [1, 2, 3, 0]], atol=0)
+    np.testing.assert_allclose(np.abs(qv.from_matrix(m, scalar_last=True)), np.abs(xyzw), atol=1e-15)
 
 
 def test_algebra_follows_the_conventions():
@@ -169,6 +172,11 @@ def test_errors_are_value_errors_that_name_the_problem():
         qv.from_euler("XYW", np.zeros((1, 3)))
     with pytest.raises(ValueError, match="nearest=True"):
         qv.from_matrix(np.diag([1.0, 1.0, 2.0]))
+    batch = qv.as_matrix(random_quats(3000))
+    batch[2500] = -batch[2500]
+    with pytest.raises(ValueError, match=r"matrix 2500: .*reflection") as caught:
+        qv.from_matrix(batch, nearest=True)
+    assert "nearest=True" not in str(caught.value)
     with pytest.raises(ValueError, match="unknown|scheme"):
         qv.Curve(random_quats(4), scheme="wobbly")
     with pytest.raises(ValueError, match="not finite"):

@@ -29,7 +29,9 @@
 #include <span>
 #include <string_view>
 
+#include "quatviz/core/mat3.hpp"
 #include "quatviz/core/quat.hpp"
+#include "quatviz/core/rotation.hpp"
 #include "quatviz/core/sphere.hpp"
 #include "quatviz/core/vec.hpp"
 
@@ -67,5 +69,17 @@ void rotate(std::span<const Quatd> q, std::span<const Vec3<double>> v, std::span
 void multiply(std::span<const Quatf> a, std::span<const Quatf> b, std::span<Quatf> out);
 /// The double overload.
 void multiply(std::span<const Quatd> a, std::span<const Quatd> b, std::span<Quatd> out);
+
+/// out[i] = from_matrix(m[i], repair, tolerance) for every i, to rounding (the fused
+/// multiply-adds of the wide sets may change the last bit). Matrices whose entries all lie in
+/// 2^-32..2^32, with det > 0, within the tolerance and not a half turn with w = 0 exactly are
+/// converted by a branch-free Shepperd loop compiled for each instruction set; the others (and
+/// every repair) go through the scalar from_matrix. Spans of one size. Errors (qv::Error): the
+/// scalar's, for the first matrix that fails, as "from_matrix: matrix i: …".
+void from_matrix(std::span<const Mat3<float>> m, std::span<Quatf> out, MatrixRepair repair = MatrixRepair::kReject,
+                 float tolerance = default_orthonormality_tolerance<float>());
+/// The double overload.
+void from_matrix(std::span<const Mat3<double>> m, std::span<Quatd> out, MatrixRepair repair = MatrixRepair::kReject,
+                 double tolerance = default_orthonormality_tolerance<double>());
 
 }  // namespace qv
