@@ -8,5 +8,6 @@ quatviz_add_library(demos
     params.cpp
     projection_demos.cpp
     registry.cpp
+    session.cpp
     spline_demos.cpp
   DEPENDS quatviz::scene)

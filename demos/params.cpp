@@ -64,6 +64,12 @@ std::string choices_text(const ParamSpec& s) {
 
 std::string_view to_string(ParamKind kind) noexcept { return kKindNames[std::size_t(kind)]; }
 
+std::string keyframe_param(const Params& params) {
+  for (const auto& s : params.specs())
+    if (s.kind == ParamKind::kKeys) return s.name;
+  return {};
+}
+
 ParamSpec ParamSpec::number(std::string name, double min, double max, double fallback, std::string help) {
   return ParamSpec{std::move(name), ParamKind::kNumber, std::move(help), min, max, {}, fallback};
 }

@@ -87,11 +87,6 @@ if(TARGET quatviz AND TARGET quatviz_app)
   add_dependencies(quatviz_render_cli_tests quatviz)
   gtest_discover_tests(quatviz_render_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 
-  # The viewer's state without a window.
-  add_executable(quatviz_viewer_session_tests apps/viewer_session_test.cpp)
-  target_link_libraries(quatviz_viewer_session_tests PRIVATE quatviz_app GTest::gtest_main quatviz_test_flags)
-  gtest_discover_tests(quatviz_viewer_session_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS viewer)
-
   # The viewer in real windows, on a virtual display (Debian's xvfb).
   add_executable(quatviz_view_tests apps/view_test.cpp)
   target_link_libraries(quatviz_view_tests PRIVATE quatviz::gl quatviz::demos GTest::gtest_main quatviz_test_flags)

@@ -28,8 +28,7 @@ if(QUATVIZ_BUILD_APPS)
     add_library(quatviz_app STATIC
       keyframes.cpp
       render.cpp
-      view.cpp
-      viewer_session.cpp)
+      view.cpp)
     target_include_directories(quatviz_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(quatviz_app PUBLIC quatviz_data_tools quatviz::demos quatviz::gl quatviz::platform
       PRIVATE glfw quatviz_build_flags)

@@ -8,14 +8,8 @@
 
 namespace qv::app {
 
-std::string keyframe_param(const demos::Params& params) {
-  for (const auto& s : params.specs())
-    if (s.kind == demos::ParamKind::kKeys) return s.name;
-  return {};
-}
-
 void load_keyframes(demos::Params& params, std::string_view path) {
-  const std::string name = keyframe_param(params);
+  const std::string name = demos::keyframe_param(params);
   if (name.empty()) throw Error("--keys: this demo takes no keyframes");
   QuatInput input{std::string(path), /*times=*/true, /*strict=*/false, /*scalar_last=*/false, /*unflip=*/true};
   demos::KeyList keys;

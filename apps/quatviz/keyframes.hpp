@@ -9,9 +9,6 @@
 
 namespace qv::app {
 
-// The name of the demo's keyframe parameter; empty if it has none.
-std::string keyframe_param(const demos::Params& params);
-
 // Reads FILE (t,w,x,y,z; times increasing; quaternions normalized, signs unflipped) into the
 // demo's keys parameter. Errors name the file, line and value, or say the demo takes no keys.
 void load_keyframes(demos::Params& params, std::string_view path);

@@ -19,7 +19,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "demo_args.hpp"
-#include "viewer_session.hpp"
+#include "quatviz/demos/session.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/scene/output_file.hpp"
 #include "quatviz/demos/demo.hpp"
@@ -178,7 +178,7 @@ int render_command(const RenderOptions& o, bool parse_only) {
   const demos::Demo& demo = demos::find_demo(o.demo);
   const demos::Params params = demo_params(demo, o.sets, o.keys);
   std::vector<std::pair<std::size_t, Camera>> cameras;
-  for (const std::string& c : o.cameras) cameras.push_back(parse_camera_spec(c));
+  for (const std::string& c : o.cameras) cameras.push_back(demos::parse_camera_spec(c));
   // The demo's figure at time t with the cameras given in place of its own.
   const auto scene_at = [&](double t) {
     Figure f = demos::build_scene(demo, params, t);

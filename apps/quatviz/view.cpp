@@ -23,7 +23,7 @@
 #include "quatviz/demos/demo.hpp"
 #include "quatviz/gl/renderer.hpp"
 #include "quatviz/platform/window.hpp"
-#include "viewer_session.hpp"
+#include "quatviz/demos/session.hpp"
 #include "quatviz/scene/output_file.hpp"
 
 namespace qv::app {
@@ -65,7 +65,7 @@ std::optional<std::size_t> panel_at(const Figure& f, Rect area, float x, float y
 
 class Viewer {
  public:
-  Viewer(platform::Window& window, ViewerSession& session, bool show_ui, bool capture_widgets = false)
+  Viewer(platform::Window& window, demos::DemoSession& session, bool show_ui, bool capture_widgets = false)
       : window_(window), session_(session), show_ui_(show_ui), capture_widgets_(capture_widgets) {}
 
   // One frame: input, timeline, scene, widgets. With `capture`, the scene alone is drawn over the
@@ -341,7 +341,7 @@ class Viewer {
   }
 
   platform::Window& window_;
-  ViewerSession& session_;
+  demos::DemoSession& session_;
   gl::Renderer renderer_;
   bool show_ui_, capture_widgets_;
   bool dragging_ = false, turn_key_ = false, capture_requested_ = false, angles_in_degrees_ = true;
@@ -378,7 +378,7 @@ void benchmark(const std::vector<const demos::Demo*>& which, const demos::Params
     window_ptr = std::make_unique<platform::Window>(options);
   }
   platform::Window& window = *window_ptr;
-  ViewerSession session(*which.front());
+  demos::DemoSession session(*which.front());
   Viewer viewer(window, session, true);
   std::printf("%-20s %9s %9s  (%dx%d, %d MSAA samples, widgets shown, no vsync, %d frames)\n", "demo", "fps",
               "ms/frame", size.width, size.height, samples, frames);
@@ -451,7 +451,7 @@ int view(const ViewOptions& o, bool parse_only) {
     window_ptr = std::make_unique<platform::Window>(options);
   }
   platform::Window& window = *window_ptr;
-  ViewerSession session(demo);
+  demos::DemoSession session(demo);
   session.params() = params;
   if (o.time) session.set_time(*o.time);
   Viewer viewer(window, session, o.screenshot.empty() || o.widgets, o.widgets);
@@ -460,9 +460,9 @@ int view(const ViewOptions& o, bool parse_only) {
   if (!script.empty()) {
     const std::string& file = o.script;
     for (std::size_t i = 0; i < script.size(); ++i) {
-      const ScriptAction a = session.run_script_line(script[i], file + ":" + std::to_string(i + 1));
-      if (a.kind == ScriptAction::kFrames) run_frames(window, viewer, a.frames, false);
-      if (a.kind == ScriptAction::kScreenshot) {
+      const demos::ScriptAction a = session.run_script_line(script[i], file + ":" + std::to_string(i + 1));
+      if (a.kind == demos::ScriptAction::kFrames) run_frames(window, viewer, a.frames, false);
+      if (a.kind == demos::ScriptAction::kScreenshot) {
         const auto image = run_frames(window, viewer, 1, true);
         if (image) gl::write_png(a.path, *image);
       }

@@ -104,4 +104,7 @@ class Params {
 /// "number", "integer", "toggle", "choice", "colour", "keys".
 std::string_view to_string(ParamKind kind) noexcept;
 
+/// The name of the parameters' keyframe list (the first of kind kKeys); empty if there is none.
+std::string keyframe_param(const Params& params);
+
 }  // namespace qv::demos

@@ -1,6 +1,6 @@
 // The viewer's state without a window: the keyframe editor, the cameras, the timeline, scripts.
 
-#include "viewer_session.hpp"
+#include "quatviz/demos/session.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,13 +11,13 @@
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/rotation.hpp"
 
-namespace qv::app {
+namespace qv::demos {
 namespace {
 
 using test::error_of;
 
-TEST(ViewerSession, TheKeyframeEditorAddsDeletesMovesAndSets) {
-  ViewerSession s(demos::find_demo("keyframe-animation"));
+TEST(DemoSession, TheKeyframeEditorAddsDeletesMovesAndSets) {
+  DemoSession s(demos::find_demo("keyframe-animation"));
   ASSERT_TRUE(s.has_keys());
   const demos::KeyList before = s.keys();
   s.selected_key = 1;
@@ -41,8 +41,8 @@ TEST(ViewerSession, TheKeyframeEditorAddsDeletesMovesAndSets) {
   EXPECT_NE(error_of([&] { s.set_key_time(1, -100); }).find("does not follow"), std::string::npos);
 }
 
-TEST(ViewerSession, DraggingAKeyTurnsItAboutTheViewAxes) {
-  ViewerSession s(demos::find_demo("keyframe-animation"));
+TEST(DemoSession, DraggingAKeyTurnsItAboutTheViewAxes) {
+  DemoSession s(demos::find_demo("keyframe-animation"));
   const Figure base = s.scene();
   const Quatd q0 = s.keys()[2].q;
   s.drag_key(base, 0, 2, 120, 0, 480);  // right: about the view's up direction
@@ -55,8 +55,8 @@ TEST(ViewerSession, DraggingAKeyTurnsItAboutTheViewAxes) {
   EXPECT_NEAR(std::abs(aa.axis[0] * up[0] + aa.axis[1] * up[1] + aa.axis[2] * up[2]), 1.0, 1e-5);
 }
 
-TEST(ViewerSession, CamerasOrbitPanZoomAndLookAlongAxes) {
-  ViewerSession s(demos::find_demo("s3-projection"));
+TEST(DemoSession, CamerasOrbitPanZoomAndLookAlongAxes) {
+  DemoSession s(demos::find_demo("s3-projection"));
   const Figure base = s.scene();
   const Camera before = base.panels[0].camera;
   s.orbit(base, 0, 100, 0, 400);
@@ -76,14 +76,14 @@ TEST(ViewerSession, CamerasOrbitPanZoomAndLookAlongAxes) {
   s.reset_view(0);
   EXPECT_EQ(s.figure().panels[0].camera.eye, before.eye);
   // A plane figure pans and zooms but does not turn.
-  ViewerSession flat(demos::find_demo("s1-projection"));
+  DemoSession flat(demos::find_demo("s1-projection"));
   const Figure fb = flat.scene();
   flat.orbit(fb, 0, 100, 50, 400);
   EXPECT_EQ(flat.figure().panels[0].camera.eye, fb.panels[0].camera.eye);
 }
 
-TEST(ViewerSession, TheTimelineLoopsOrStops) {
-  ViewerSession s(demos::find_demo("growing-quaternion"));
+TEST(DemoSession, TheTimelineLoopsOrStops) {
+  DemoSession s(demos::find_demo("growing-quaternion"));
   const double d = s.demo().duration;
   s.playing = true;
   s.advance(d * 1.25);
@@ -96,8 +96,8 @@ TEST(ViewerSession, TheTimelineLoopsOrStops) {
   EXPECT_EQ(s.time, 0);
 }
 
-TEST(ViewerSession, ScriptsDriveEverythingAndNameTheirErrors) {
-  ViewerSession s(demos::find_demo("keyframe-animation"));
+TEST(DemoSession, ScriptsDriveEverythingAndNameTheirErrors) {
+  DemoSession s(demos::find_demo("keyframe-animation"));
   EXPECT_EQ(s.run_script_line("set scheme squad  # a comment", "t:1").kind, ScriptAction::kNone);
   EXPECT_EQ(s.params().choice("scheme"), "squad");
   // The --set form is the same parser (Params::assign), with the same messages.
@@ -132,8 +132,8 @@ TEST(ViewerSession, ScriptsDriveEverythingAndNameTheirErrors) {
   EXPECT_FALSE(s.has_keys());
 }
 
-TEST(ViewerSession, TheSceneIsBuiltOnlyWhenSomethingChanges) {
-  ViewerSession s(demos::find_demo("torus-knot-frames"));
+TEST(DemoSession, TheSceneIsBuiltOnlyWhenSomethingChanges) {
+  DemoSession s(demos::find_demo("torus-knot-frames"));
   const Figure* first = &s.scene();
   const auto first_tube = first->panels[0].meshes[0].mesh.positions[5];
   EXPECT_EQ(&s.scene(), first);
@@ -153,4 +153,4 @@ TEST(ViewerSession, TheSceneIsBuiltOnlyWhenSomethingChanges) {
 }
 
 }  // namespace
-}  // namespace qv::app
+}  // namespace qv::demos

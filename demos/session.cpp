@@ -1,4 +1,4 @@
-#include "viewer_session.hpp"
+#include "quatviz/demos/session.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -6,12 +6,11 @@
 #include <numbers>
 #include <sstream>
 
-#include "keyframes.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/rotation.hpp"
 #include "quatviz/core/sphere.hpp"
 
-namespace qv::app {
+namespace qv::demos {
 
 namespace {
 
@@ -48,11 +47,11 @@ std::size_t parse_index(std::string_view s, std::size_t count, const std::string
 
 }  // namespace
 
-ViewerSession::ViewerSession(const demos::Demo& demo) : demo_(&demo), params_(demo.default_params()) {
+DemoSession::DemoSession(const demos::Demo& demo) : demo_(&demo), params_(demo.default_params()) {
   select_demo(demo);
 }
 
-void ViewerSession::select_demo(const demos::Demo& demo) {
+void DemoSession::select_demo(const demos::Demo& demo) {
   demo_ = &demo;
   params_ = demo.default_params();
   time = demo.gallery_time;
@@ -62,7 +61,7 @@ void ViewerSession::select_demo(const demos::Demo& demo) {
   selected_key = 0;
 }
 
-void ViewerSession::advance(double seconds) {
+void DemoSession::advance(double seconds) {
   if (!playing || demo_->duration <= 0) return;
   double t = time + seconds * speed;
   if (loop) {
@@ -75,9 +74,9 @@ void ViewerSession::advance(double seconds) {
   time = t;
 }
 
-void ViewerSession::set_time(double t) { time = demo_->duration > 0 ? std::clamp(t, 0.0, demo_->duration) : 0.0; }
+void DemoSession::set_time(double t) { time = demo_->duration > 0 ? std::clamp(t, 0.0, demo_->duration) : 0.0; }
 
-const Figure& ViewerSession::scene() {
+const Figure& DemoSession::scene() {
   if (!scene_ || scene_demo_ != demo_ || scene_time_ != time || !scene_params_ || !(*scene_params_ == params_)) {
     try {
       Figure built = demos::build_scene(*demo_, params_, time);
@@ -96,7 +95,7 @@ const Figure& ViewerSession::scene() {
   return *scene_;
 }
 
-const Figure& ViewerSession::shown(Rect area) {
+const Figure& DemoSession::shown(Rect area) {
   const Figure& base = scene();
   if (shown_stale_ || !shown_ || shown_->panels.size() != base.panels.size()) {
     shown_ = base;
@@ -114,7 +113,7 @@ const Figure& ViewerSession::shown(Rect area) {
   return *shown_;
 }
 
-Figure ViewerSession::figure() const {
+Figure DemoSession::figure() const {
   Figure f = demos::build_scene(*demo_, params_, time);
   for (std::size_t i = 0; i < f.panels.size() && i < views_.size(); ++i) {
     if (!views_[i].changed) continue;
@@ -123,7 +122,7 @@ Figure ViewerSession::figure() const {
   return f;
 }
 
-PanelView& ViewerSession::view_for(const Figure& base, std::size_t panel) {
+PanelView& DemoSession::view_for(const Figure& base, std::size_t panel) {
   if (panel >= base.panels.size()) throw Error("panel " + std::to_string(panel + 1) + " does not exist");
   if (views_.size() < base.panels.size()) views_.resize(base.panels.size());
   PanelView& v = views_[panel];
@@ -137,7 +136,7 @@ PanelView& ViewerSession::view_for(const Figure& base, std::size_t panel) {
   return v;
 }
 
-void ViewerSession::orbit(const Figure& base, std::size_t panel, float dx, float dy, float height) {
+void DemoSession::orbit(const Figure& base, std::size_t panel, float dx, float dy, float height) {
   PanelView& v = view_for(base, panel);
   if (v.flat) return;  // a plane figure does not turn
   const float per_pixel = kPi / std::max(1.0f, height);
@@ -145,7 +144,7 @@ void ViewerSession::orbit(const Figure& base, std::size_t panel, float dx, float
   v.orbit.elevation = std::clamp(v.orbit.elevation + dy * per_pixel, -kPi / 2 + 1e-3f, kPi / 2 - 1e-3f);
 }
 
-void ViewerSession::pan(const Figure& base, std::size_t panel, float dx, float dy, float width, float height) {
+void DemoSession::pan(const Figure& base, std::size_t panel, float dx, float dy, float width, float height) {
   PanelView& v = view_for(base, panel);
   const Camera c = v.flat ? v.plane : v.orbit.to_camera();
   const float half = c.lens == Lens::kOrthographic ? c.half_height : norm(c.eye - c.target) * std::tan(c.fov_y / 2);
@@ -163,7 +162,7 @@ void ViewerSession::pan(const Figure& base, std::size_t panel, float dx, float d
   }
 }
 
-void ViewerSession::zoom(const Figure& base, std::size_t panel, float steps) {
+void DemoSession::zoom(const Figure& base, std::size_t panel, float steps) {
   PanelView& v = view_for(base, panel);
   const float factor = std::pow(0.9f, steps);
   if (v.flat)
@@ -172,12 +171,12 @@ void ViewerSession::zoom(const Figure& base, std::size_t panel, float steps) {
     v.orbit.distance = std::clamp(v.orbit.distance * factor, 1e-2f, 1e3f);
 }
 
-void ViewerSession::set_lens(const Figure& base, std::size_t panel, Lens lens) {
+void DemoSession::set_lens(const Figure& base, std::size_t panel, Lens lens) {
   PanelView& v = view_for(base, panel);
   if (!v.flat) v.orbit.lens = lens;
 }
 
-void ViewerSession::look_along(const Figure& base, std::size_t panel, int axis, bool negative) {
+void DemoSession::look_along(const Figure& base, std::size_t panel, int axis, bool negative) {
   PanelView& v = view_for(base, panel);
   if (v.flat) return;
   const float limit = kPi / 2 - 1e-3f;
@@ -195,7 +194,7 @@ void ViewerSession::look_along(const Figure& base, std::size_t panel, int axis, 
   }
 }
 
-void ViewerSession::reset_view(std::optional<std::size_t> panel) {
+void DemoSession::reset_view(std::optional<std::size_t> panel) {
   if (!panel) {
     views_.clear();
   } else if (*panel < views_.size()) {
@@ -203,17 +202,17 @@ void ViewerSession::reset_view(std::optional<std::size_t> panel) {
   }
 }
 
-const demos::KeyList& ViewerSession::keys() const {
+const demos::KeyList& DemoSession::keys() const {
   if (!has_keys()) throw Error("demo " + demo_->name + " has no keyframes");
   return params_.keys(keys_name_);
 }
 
-void ViewerSession::set_keys(demos::KeyList keys) {
+void DemoSession::set_keys(demos::KeyList keys) {
   params_.set(keys_name_, std::move(keys));
   selected_key = std::min(selected_key, this->keys().size() - 1);
 }
 
-void ViewerSession::add_key() {
+void DemoSession::add_key() {
   demos::KeyList k = keys();
   const std::size_t i = std::min(selected_key, k.size() - 1);
   demos::TimedKey added;
@@ -229,14 +228,14 @@ void ViewerSession::add_key() {
   selected_key = i + 1;
 }
 
-void ViewerSession::delete_key(std::size_t index) {
+void DemoSession::delete_key(std::size_t index) {
   demos::KeyList k = keys();
   if (index >= k.size()) throw Error("key " + std::to_string(index + 1) + " does not exist");
   k.erase(k.begin() + std::ptrdiff_t(index));
   set_keys(std::move(k));  // the parameter's minimum count refuses too few, naming it
 }
 
-void ViewerSession::move_key(std::size_t from, std::size_t to) {
+void DemoSession::move_key(std::size_t from, std::size_t to) {
   demos::KeyList k = keys();
   if (from >= k.size() || to >= k.size())
     throw Error("key " + std::to_string(std::max(from, to) + 1) + " does not exist");
@@ -250,21 +249,21 @@ void ViewerSession::move_key(std::size_t from, std::size_t to) {
   selected_key = to;
 }
 
-void ViewerSession::set_key(std::size_t index, const Quat<double>& q) {
+void DemoSession::set_key(std::size_t index, const Quat<double>& q) {
   demos::KeyList k = keys();
   if (index >= k.size()) throw Error("key " + std::to_string(index + 1) + " does not exist");
   k[index].q = q;
   set_keys(std::move(k));
 }
 
-void ViewerSession::set_key_time(std::size_t index, double t) {
+void DemoSession::set_key_time(std::size_t index, double t) {
   demos::KeyList k = keys();
   if (index >= k.size()) throw Error("key " + std::to_string(index + 1) + " does not exist");
   k[index].time = t;
   set_keys(std::move(k));
 }
 
-void ViewerSession::drag_key(const Figure& base, std::size_t panel, std::size_t index, float dx, float dy,
+void DemoSession::drag_key(const Figure& base, std::size_t panel, std::size_t index, float dx, float dy,
                              float height) {
   if (panel >= base.panels.size()) throw Error("panel " + std::to_string(panel + 1) + " does not exist");
   const Camera& c = base.panels[panel].camera;
@@ -280,7 +279,7 @@ void ViewerSession::drag_key(const Figure& base, std::size_t panel, std::size_t 
   set_key(index, from_axis_angle(a, angle) * keys().at(index).q);
 }
 
-ScriptAction ViewerSession::run_script_line(std::string_view line, const std::string& where) {
+ScriptAction DemoSession::run_script_line(std::string_view line, const std::string& where) {
   std::vector<std::string> w;
   {
     std::istringstream in{std::string(line)};
@@ -477,7 +476,7 @@ std::pair<std::size_t, Camera> parse_camera_spec(const std::string& text) {
   return {std::size_t(panel) - 1, c};
 }
 
-std::string ViewerSession::params_as_flags() const {
+std::string DemoSession::params_as_flags() const {
   std::string out;
   for (const auto& s : params_.specs()) out += "--set\n" + s.name + "=" + params_.text(s.name) + "\n";
   char t[32];
@@ -489,7 +488,7 @@ std::string ViewerSession::params_as_flags() const {
   return out;
 }
 
-std::string ViewerSession::render_command(int width, int height, const std::string& out) const {
+std::string DemoSession::render_command(int width, int height, const std::string& out) const {
   std::string line = "quatviz render " + demo_->name;
   std::string flags = params_as_flags();
   std::size_t start = 0;
@@ -502,4 +501,4 @@ std::string ViewerSession::render_command(int width, int height, const std::stri
   return line + " --size " + std::to_string(width) + "x" + std::to_string(height) + " --out " + shell_quoted(out);
 }
 
-}  // namespace qv::app
+}  // namespace qv::demos
