@@ -26,6 +26,15 @@ endif()
 
 add_subdirectory(src/core)
 add_subdirectory(src/scene)
+
+# The web build (emcmake, Debian's emscripten; scripts/web): the core, the scenes, the demos and
+# the renderer on WebGL 2, compiled to WebAssembly for the page in web/; nothing else.
+if(EMSCRIPTEN)
+  add_subdirectory(src/gl)
+  add_subdirectory(demos)
+  add_subdirectory(web)
+  return()
+endif()
 if(QUATVIZ_BUILD_GL)
   add_subdirectory(src/gl)
   add_subdirectory(src/platform)

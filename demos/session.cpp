@@ -136,6 +136,12 @@ PanelView& DemoSession::view_for(const Figure& base, std::size_t panel) {
   return v;
 }
 
+void DemoSession::set_camera(const Figure& base, std::size_t panel, const Camera& camera) {
+  PanelView& v = view_for(base, panel);
+  if (v.flat) v.plane = camera;
+  else v.orbit = orbit_from(camera);
+}
+
 void DemoSession::orbit(const Figure& base, std::size_t panel, float dx, float dy, float height) {
   PanelView& v = view_for(base, panel);
   if (v.flat) return;  // a plane figure does not turn
@@ -415,11 +421,7 @@ ScriptAction DemoSession::run_script_line(std::string_view line, const std::stri
 
 namespace {
 
-std::string float_text(float v) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
+std::string float_text(float v) { return detail::format_float(v); }
 
 // A single-quoted word for a POSIX shell.
 std::string shell_quoted(const std::string& s) {
@@ -479,9 +481,7 @@ std::pair<std::size_t, Camera> parse_camera_spec(const std::string& text) {
 std::string DemoSession::params_as_flags() const {
   std::string out;
   for (const auto& s : params_.specs()) out += "--set\n" + s.name + "=" + params_.text(s.name) + "\n";
-  char t[32];
-  const auto [end, ec] = std::to_chars(t, t + sizeof t, time);
-  out += "--time\n" + std::string(t, end) + "\n";
+  out += "--time\n" + detail::format_number(time) + "\n";
   for (std::size_t i = 0; i < views_.size(); ++i)
     if (views_[i].changed)
       out += "--camera\n" + camera_spec(i, views_[i].flat ? views_[i].plane : views_[i].orbit.to_camera()) + "\n";

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cctype>
+#include <limits>
 #include <string>
 #include <system_error>
 
@@ -23,12 +25,33 @@ std::string to_string(const Quat<double>& q) {
 
 namespace detail {
 
-std::string format_number(double v) {
-  // The shortest digits that read back as v (1e-06, not 9.9999999999999995e-07).
-  char buf[40];
+// libc++ before LLVM 17 (emscripten's) has no floating-point to_chars or from_chars: there the
+// shortest digits are searched with snprintf and strtod, which give the same text.
+#if defined(__cpp_lib_to_chars) && __cpp_lib_to_chars >= 201611L
+#define QV_FLOAT_CHARCONV 1
+#endif
+
+template <class T>
+std::string shortest_text(T v) {
+  char buf[48];
+#ifdef QV_FLOAT_CHARCONV
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, ec == std::errc() ? end : buf);
+#else
+  for (int digits = 1; digits <= std::numeric_limits<T>::max_digits10; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, double(v));
+    if (T(std::strtod(buf, nullptr)) == v || !std::isfinite(v)) break;
+  }
+  return buf;
+#endif
 }
+
+std::string format_number(double v) {
+  // The shortest digits that read back as v (1e-06, not 9.9999999999999995e-07).
+  return shortest_text(v);
+}
+
+std::string format_float(float v) { return shortest_text(v); }
 
 std::size_t parse_name(std::span<const std::string_view> names, std::string_view name, const char* what) {
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -67,7 +90,27 @@ NumberText parse_number(std::string_view text, double& out) noexcept {
   }
   if (t.empty()) return NumberText::kNotANumber;
   double v = 0;
+#ifdef QV_FLOAT_CHARCONV
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+#else
+  // strtod, held to from_chars' grammar: no leading space, no hexadecimal, the whole text.
+  std::errc ec{};
+  const char* end = t.data();
+  {
+    char buf[512];
+    if (t.size() >= sizeof buf || std::isspace(static_cast<unsigned char>(t.front())) ||
+        t.find_first_of("xX") != std::string_view::npos)
+      return NumberText::kNotANumber;
+    t.copy(buf, t.size());
+    buf[t.size()] = '\0';
+    char* stop = nullptr;
+    errno = 0;
+    v = std::strtod(buf, &stop);
+    end = t.data() + (stop - buf);
+    if (stop == buf) ec = std::errc::invalid_argument;
+    else if (errno == ERANGE) ec = std::errc::result_out_of_range;
+  }
+#endif
   if (end != t.data() + t.size()) return NumberText::kNotANumber;
   if (ec == std::errc::invalid_argument) return NumberText::kNotANumber;
   if (ec == std::errc::result_out_of_range) {

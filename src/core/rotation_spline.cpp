@@ -23,7 +23,7 @@ M multiply(const M& a, const M& b) {
   return c;
 }
 
-V apply(const M& a, const V& v) {
+V matrix_times(const M& a, const V& v) {
   V r{};
   for (int i = 0; i < 3; ++i) r[i] = a[i][0] * v[0] + a[i][1] * v[1] + a[i][2] * v[2];
   return r;
@@ -105,35 +105,35 @@ std::vector<std::array<Vec3<T>, 3>> rotation_spline_cubics(std::span<const Quat<
     const std::size_t blocks = n - 2;
     std::vector<V> y0(blocks);
     for (std::size_t b = 0; b < blocks; ++b) y0[b] = r[b] * (6 / (dt[b] * dt[b])) + r[b + 1] * (6 / (dt[b + 1] * dt[b + 1]));
-    y0[0] = y0[0] - apply(a_inv[0], first) * (2 / dt[0]);
-    y0[blocks - 1] = y0[blocks - 1] - apply(a[m - 1], w[m - 1]) * (2 / dt[m - 1]);
+    y0[0] = y0[0] - matrix_times(a_inv[0], first) * (2 / dt[0]);
+    y0[blocks - 1] = y0[blocks - 1] - matrix_times(a[m - 1], w[m - 1]) * (2 / dt[m - 1]);
     std::vector<M> c(blocks);
     std::vector<V> d(blocks);
     for (int iteration = 0; iteration < 10; ++iteration) {
       // Block Thomas elimination on the right side with this iterate's nonlinear term.
       for (std::size_t b = 0; b < blocks; ++b) {
-        const V y = y0[b] - nonlinear_term(r[b], apply(a[b], w[b]));
+        const V y = y0[b] - nonlinear_term(r[b], matrix_times(a[b], w[b]));
         M diag = combine(4 * (1 / dt[b] + 1 / dt[b + 1]), identity(), 0, identity());
         V rhs = y;
         if (b > 0) {
           const M lower = combine(2 / dt[b], a_inv[b], 0, identity());
           diag = combine(1, diag, -1, multiply(lower, c[b - 1]));
-          rhs = rhs - apply(lower, d[b - 1]);
+          rhs = rhs - matrix_times(lower, d[b - 1]);
         }
         const M inv = inverse(diag);
         if (b + 1 < blocks) c[b] = multiply(inv, combine(2 / dt[b + 1], a[b + 1], 0, identity()));
-        d[b] = apply(inv, rhs);
+        d[b] = matrix_times(inv, rhs);
       }
       bool converged = true;
       V next = d[blocks - 1];
       for (std::size_t b = blocks; b-- > 0;) {
-        if (b + 1 < blocks) next = d[b] - apply(c[b], next);
+        if (b + 1 < blocks) next = d[b] - matrix_times(c[b], next);
         for (int i = 0; i < 3; ++i) converged = converged && std::abs(next[i] - w[b][i]) < 1e-9 * (1 + std::abs(next[i]));
         w[b] = next;
       }
       if (converged) break;
     }
-    for (std::size_t k = 0; k < m; ++k) end_dot[k] = apply(a[k], w[k]);
+    for (std::size_t k = 0; k < m; ++k) end_dot[k] = matrix_times(a[k], w[k]);
     start[0] = first;
     for (std::size_t k = 1; k < m; ++k) start[k] = w[k - 1];
   }

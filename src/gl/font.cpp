@@ -1,15 +1,21 @@
 #include "font.hpp"
 
+#ifdef QUATVIZ_HAVE_FREETYPE
 #include <ft2build.h>
 #include FT_FREETYPE_H
+#endif
 
 #include <algorithm>
+#include <cstdint>
+#include <fstream>
 #include <string>
+#include <string_view>
 
 #include "quatviz/core/error.hpp"
 
 namespace qv::gl {
 
+#ifdef QUATVIZ_HAVE_FREETYPE
 namespace {
 
 std::vector<char32_t> atlas_code_points() {
@@ -28,6 +34,7 @@ std::vector<char32_t> atlas_code_points() {
 bool is_combining(char32_t c) { return (c >= 0x300 && c <= 0x36f) || (c >= 0x20d0 && c <= 0x20ff); }
 
 }  // namespace
+#endif
 
 std::u32string decode_utf8(std::string_view s) {
   std::u32string out;
@@ -55,6 +62,10 @@ std::u32string decode_utf8(std::string_view s) {
 FontAtlas::FontAtlas(const std::filesystem::path& font) {
   if (font.empty())
     throw Error("no font for labels: install Debian's fonts-dejavu-core or set QUATVIZ_FONT to a .ttf file");
+  if (read_baked(font)) return;
+#ifndef QUATVIZ_HAVE_FREETYPE
+  throw Error(font.string() + ": not a baked glyph atlas (this build has no FreeType; quatviz_bake_font makes one)");
+#else
   FT_Library lib = nullptr;
   if (FT_Init_FreeType(&lib)) throw Error("FreeType failed to start");
   FT_Face face = nullptr;
@@ -122,9 +133,57 @@ FontAtlas::FontAtlas(const std::filesystem::path& font) {
     r.g.v1 = float(at[i].second + r.h) / float(height_);
     glyphs_[r.c] = r.g;
   }
+  set_missing();
+#endif
+}
+
+void FontAtlas::set_missing() {
   auto it = glyphs_.find(0xFFFD);
   if (it == glyphs_.end()) it = glyphs_.find(U'?');
   if (it != glyphs_.end()) missing_ = it->second;
+}
+
+// The baked file: the magic, width, height, ascender, the glyph count, each glyph (code point,
+// u0 v0 u1 v1 left top width height advance, combining), then width × height coverage bytes.
+void FontAtlas::save(const std::filesystem::path& path) const {
+  std::ofstream out(path, std::ios::binary);
+  auto put = [&](const auto& v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); };
+  out.write(kBakedMagic, 8);
+  put(std::int32_t(width_)), put(std::int32_t(height_)), put(ascender_), put(std::uint32_t(glyphs_.size()));
+  for (const auto& [c, g] : glyphs_) {
+    put(std::uint32_t(c));
+    for (float f : {g.u0, g.v0, g.u1, g.v1, g.left, g.top, g.width, g.height, g.advance}) put(f);
+    put(std::uint8_t(g.combining));
+  }
+  out.write(reinterpret_cast<const char*>(pixels_.data()), std::streamsize(pixels_.size()));
+  if (!out) throw Error(path.string() + ": cannot write the glyph atlas");
+}
+
+bool FontAtlas::read_baked(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char magic[8] = {};
+  if (!in.read(magic, 8) || std::string_view(magic, 8) != std::string_view(kBakedMagic, 8)) return false;
+  auto get = [&](auto& v) { in.read(reinterpret_cast<char*>(&v), sizeof v); };
+  std::int32_t w = 0, h = 0;
+  std::uint32_t count = 0;
+  get(w), get(h), get(ascender_), get(count);
+  if (!in || w <= 0 || h <= 0 || w > 8192 || h > 8192 || count > 65536)
+    throw Error(path.string() + ": a damaged glyph atlas (its header)");
+  width_ = w, height_ = h;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    std::uint32_t c = 0;
+    Glyph g;
+    std::uint8_t combining = 0;
+    get(c), get(g.u0), get(g.v0), get(g.u1), get(g.v1), get(g.left), get(g.top), get(g.width), get(g.height), get(g.advance);
+    get(combining);
+    g.combining = combining != 0;
+    glyphs_[char32_t(c)] = g;
+  }
+  pixels_.resize(std::size_t(w) * std::size_t(h));
+  in.read(reinterpret_cast<char*>(pixels_.data()), std::streamsize(pixels_.size()));
+  if (!in) throw Error(path.string() + ": a damaged glyph atlas (truncated)");
+  set_missing();
+  return true;
 }
 
 const Glyph& FontAtlas::glyph(char32_t c) const noexcept {

@@ -21,7 +21,12 @@ struct Glyph {
 class FontAtlas {
  public:
   static constexpr int kFontPixels = 48;
+  // Rasterises a TrueType font with FreeType, or reads an atlas that save() wrote (a file that
+  // starts with kBakedMagic); builds without FreeType (the web build) read baked atlases only.
   explicit FontAtlas(const std::filesystem::path& font);
+  // Writes the atlas (metrics, glyphs and pixels) for the builds that have no FreeType.
+  void save(const std::filesystem::path& path) const;
+  static constexpr char kBakedMagic[9] = "QVATLAS1";
   const Glyph& glyph(char32_t c) const noexcept;
   int width() const noexcept { return width_; }
   int height() const noexcept { return height_; }
@@ -29,6 +34,8 @@ class FontAtlas {
   float ascender() const noexcept { return ascender_; }
 
  private:
+  bool read_baked(const std::filesystem::path& path);
+  void set_missing();
   std::unordered_map<char32_t, Glyph> glyphs_;
   Glyph missing_;
   int width_ = 0, height_ = 0;

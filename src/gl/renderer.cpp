@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "font.hpp"
@@ -21,8 +22,23 @@ namespace qv::gl {
 
 namespace {
 
-GLuint compile(GLenum kind, const char* source, const char* name) {
+// OpenGL ES 3.0 (WebGL 2) takes the same shaders with GLSL ES 3.00's version line and default
+// precisions in place of "#version 330 core".
+#ifdef QUATVIZ_GLES
+std::string shader_source(const char* source) {
+  constexpr std::string_view kCore = "#version 330 core\n";
+  std::string s = source;
+  if (s.starts_with(kCore)) s.replace(0, kCore.size(), "#version 300 es\nprecision highp float;\nprecision highp int;\n");
+  return s;
+}
+#else
+std::string shader_source(const char* source) { return source; }
+#endif
+
+GLuint compile(GLenum kind, const char* glsl, const char* name) {
   const GLuint s = glCreateShader(kind);
+  const std::string text = shader_source(glsl);
+  const char* source = text.c_str();
   glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
   GLint ok = 0;
@@ -614,7 +630,12 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   GLint major = 0, minor = 0;
   glGetIntegerv(GL_MAJOR_VERSION, &major);
   glGetIntegerv(GL_MINOR_VERSION, &minor);
-  if (major * 10 + minor < 33)
+#ifdef QUATVIZ_GLES
+  constexpr int kNeeded = 30;
+#else
+  constexpr int kNeeded = 33;
+#endif
+  if (major * 10 + minor < kNeeded)
     throw Error(std::string("renderer: needs OpenGL 3.3 core, the context is ") +
                 reinterpret_cast<const char*>(version));
   Impl& r = *impl_;

@@ -22,6 +22,8 @@ namespace detail {
 /// `v` in the shortest digits that read back as it (1e-06, 0.1), the form error messages quote
 /// values in.
 std::string format_number(double v);
+/// The shortest digits that read back as the float v.
+std::string format_float(float v);
 /// The index of `name` in `names`; otherwise throws qv::Error "unknown WHAT 'NAME' (use one of …)".
 std::size_t parse_name(std::span<const std::string_view> names, std::string_view name, const char* what);
 }  // namespace detail

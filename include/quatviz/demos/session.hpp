@@ -84,6 +84,10 @@ class DemoSession {
   void set_lens(const Figure& base, std::size_t panel, Lens lens);
   /// Looks at the panel's target along −axis (axis 0, 1, 2; negative: from the other side).
   void look_along(const Figure& base, std::size_t panel, int axis, bool negative);
+  /// Sets panel `panel`'s camera to `camera` (what parse_camera_spec reads back from
+  /// params_as_flags): a plane figure's as it is, a 3D panel's as the orbit about its target
+  /// that gives it (up is +z, as orbiting keeps it).
+  void set_camera(const Figure& base, std::size_t panel, const Camera& camera);
   /// Undoes the changes to one panel, or to all.
   void reset_view(std::optional<std::size_t> panel = std::nullopt);
   const std::vector<PanelView>& views() const noexcept { return views_; }

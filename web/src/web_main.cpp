@@ -1,0 +1,293 @@
+// The web page's module: every demo of quatviz::demos driven through a DemoSession (parameters,
+// timeline, cameras) and drawn by quatviz::gl's renderer on the page's WebGL 2 canvas. The page
+// (site/app.js) calls these C entry points through emscripten's ccall; text comes back as JSON
+// or plain UTF-8 in one buffer that stays valid until the next call. Every entry point that can
+// fail returns 0 and leaves the reason in qv_error(), so a bad URL parameter reaches the page as
+// a message, never as an abort.
+
+#include <emscripten/emscripten.h>
+#include <emscripten/html5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "quatviz/demos/demo.hpp"
+#include "quatviz/demos/session.hpp"
+#include "quatviz/gl/renderer.hpp"
+
+namespace {
+
+struct App {
+  std::optional<qv::demos::DemoSession> session;
+  std::optional<qv::gl::Renderer> renderer;
+  EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
+  std::string text;   // the last text returned
+  std::string error;  // the last failure's message
+};
+
+App& app() {
+  static App a;
+  return a;
+}
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+const char* give(std::string s) {
+  app().text = std::move(s);
+  return app().text.c_str();
+}
+
+// Runs f, turning an exception into a 0 return with its message kept for qv_error().
+template <class F>
+int guarded(F&& f) {
+  try {
+    f();
+    app().error.clear();
+    return 1;
+  } catch (const std::exception& e) {
+    app().error = e.what();
+    return 0;
+  }
+}
+
+qv::demos::DemoSession& session() {
+  if (!app().session) throw qv::Error("no demo is selected");
+  return *app().session;
+}
+
+// The panel of the shown figure under pixel (x, y) of a width × height canvas.
+std::size_t panel_at(const qv::Figure& shown, float x, float y, float width, float height) {
+  for (std::size_t i = 0; i < shown.panels.size(); ++i) {
+    const qv::Rect& r = shown.panels[i].viewport;
+    if (x >= r.x * width && x < (r.x + r.width) * width && y >= r.y * height && y < (r.y + r.height) * height) return i;
+  }
+  return 0;
+}
+
+}  // namespace
+
+extern "C" {
+
+/// Every demo as JSON: name, title, caption, section, duration, gallery time and its parameters
+/// (name, kind, help, range, choices, the default as text).
+EMSCRIPTEN_KEEPALIVE const char* qv_demos() {
+  std::string out = "[";
+  bool first_demo = true;
+  for (const qv::demos::Demo& d : qv::demos::all_demos()) {
+    if (!first_demo) out += ",";
+    first_demo = false;
+    out += "{\"name\":" + json_string(d.name) + ",\"title\":" + json_string(d.title) + ",\"caption\":" +
+           json_string(d.caption) + ",\"section\":" + json_string(d.section) + ",\"duration\":" + json_number(d.duration) +
+           ",\"gallery_time\":" + json_number(d.gallery_time) + ",\"params\":[";
+    const qv::demos::Params defaults = d.default_params();
+    bool first = true;
+    for (const qv::demos::ParamSpec& s : d.params) {
+      if (!first) out += ",";
+      first = false;
+      out += "{\"name\":" + json_string(s.name) + ",\"kind\":" + json_string(qv::demos::to_string(s.kind)) +
+             ",\"help\":" + json_string(s.help) + ",\"min\":" + json_number(s.min) + ",\"max\":" + json_number(s.max) +
+             ",\"default\":" + json_string(defaults.text(s.name)) + ",\"choices\":[";
+      for (std::size_t i = 0; i < s.choices.size(); ++i) out += (i ? "," : "") + json_string(s.choices[i]);
+      out += "]}";
+    }
+    out += "]}";
+  }
+  return give(out + "]");
+}
+
+/// The reason the last call that returned 0 failed.
+EMSCRIPTEN_KEEPALIVE const char* qv_error() { return app().error.c_str(); }
+
+/// Makes the WebGL 2 context on the canvas `selector` and the renderer, with the baked glyph
+/// atlas at `font` in the module's file system.
+EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font) {
+  return guarded([&] {
+    EmscriptenWebGLContextAttributes attributes;
+    emscripten_webgl_init_context_attributes(&attributes);
+    attributes.majorVersion = 2;
+    attributes.minorVersion = 0;
+    attributes.antialias = true;
+    attributes.preserveDrawingBuffer = true;  // the screenshot button and the tests read the canvas
+    attributes.alpha = false;
+    app().context = emscripten_webgl_create_context(selector, &attributes);
+    if (app().context <= 0) throw qv::Error("this browser gives no WebGL 2 context");
+    emscripten_webgl_make_context_current(app().context);
+    qv::gl::RendererOptions options;
+    options.font = font;
+    app().renderer.emplace(options);
+  });
+}
+
+/// Selects a demo at its defaults, its gallery time and its own cameras.
+EMSCRIPTEN_KEEPALIVE int qv_select(const char* name) {
+  return guarded([&] {
+    const qv::demos::Demo& d = qv::demos::find_demo(name);
+    if (app().session) app().session->select_demo(d);
+    else app().session.emplace(d);
+  });
+}
+
+/// Sets one parameter from text (as `--set NAME=VALUE` reads it).
+EMSCRIPTEN_KEEPALIVE int qv_set(const char* name, const char* value) {
+  return guarded([&] {
+    session().params().set_text(name, value);
+    // A scene the demo refuses keeps the last good one; the page reports the refusal.
+    session().scene();
+    if (!session().scene_error().empty()) throw qv::Error(session().scene_error());
+  });
+}
+
+/// The current parameter values as a JSON object of texts.
+EMSCRIPTEN_KEEPALIVE const char* qv_values() {
+  std::string out = "{";
+  if (app().session) {
+    bool first = true;
+    for (const auto& s : session().params().specs()) {
+      out += (first ? "" : ",") + json_string(s.name) + ":" + json_string(session().params().text(s.name));
+      first = false;
+    }
+  }
+  return give(out + "}");
+}
+
+/// Sets the time (clamped to the demo's loop); returns it.
+EMSCRIPTEN_KEEPALIVE double qv_set_time(double t) {
+  if (!app().session || !std::isfinite(t)) return 0;
+  session().set_time(t);
+  return session().time;
+}
+
+EMSCRIPTEN_KEEPALIVE double qv_time() { return app().session ? session().time : 0; }
+
+/// A camera from `render --camera` text ("PANEL=EX,EY,EZ,...").
+EMSCRIPTEN_KEEPALIVE int qv_set_camera(const char* spec) {
+  return guarded([&] {
+    const auto [panel, camera] = qv::demos::parse_camera_spec(spec);
+    session().set_camera(session().scene(), panel, camera);
+  });
+}
+
+/// The changed panels' cameras, one `render --camera` text a line.
+EMSCRIPTEN_KEEPALIVE const char* qv_cameras() {
+  std::string out;
+  if (app().session) {
+    const std::string flags = session().params_as_flags();
+    std::size_t start = 0;
+    bool camera_next = false;
+    while (start < flags.size()) {
+      const std::size_t nl = flags.find('\n', start);
+      const std::string word = flags.substr(start, nl - start);
+      if (camera_next) out += word + "\n";
+      camera_next = word == "--camera";
+      start = nl + 1;
+    }
+  }
+  return give(out);
+}
+
+/// A drag or a wheel step at canvas pixel (x, y) of a width × height canvas: kind 0 orbits, 1
+/// pans, 2 zooms by dy steps; 3 resets every panel's camera.
+EMSCRIPTEN_KEEPALIVE int qv_pointer(int kind, float x, float y, float dx, float dy, float width, float height) {
+  return guarded([&] {
+    qv::demos::DemoSession& s = session();
+    if (kind == 3) return s.reset_view();
+    const qv::Figure& base = s.scene();
+    const std::size_t panel = panel_at(s.shown(), x, y, width, height);
+    const qv::Rect& r = base.panels[panel].viewport;
+    const float pw = r.width * width, ph = r.height * height;
+    if (kind == 0) s.orbit(base, panel, dx, dy, ph);
+    else if (kind == 1) s.pan(base, panel, dx, dy, pw, ph);
+    else if (kind == 2) s.zoom(base, panel, dy);
+  });
+}
+
+/// The keyframe list of a demo that has one, as JSON: {"selected": i, "keys": [[t, w, x, y, z], ...]};
+/// null for a demo without keys.
+EMSCRIPTEN_KEEPALIVE const char* qv_keys() {
+  if (!app().session || !session().has_keys()) return give("null");
+  std::string out = "{\"selected\":" + std::to_string(session().selected_key) + ",\"keys\":[";
+  const qv::demos::KeyList& keys = session().keys();
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const auto& k = keys[i];
+    out += (i ? ",[" : "[") + json_number(k.time) + "," + json_number(k.q.w) + "," + json_number(k.q.x) + "," +
+           json_number(k.q.y) + "," + json_number(k.q.z) + "]";
+  }
+  return give(out + "]}");
+}
+
+/// Edits the keyframe list: op 0 selects key `index`, 1 adds a key after the selected one, 2
+/// deletes key `index`, 3 moves key `index`'s orientation to place `to`.
+EMSCRIPTEN_KEEPALIVE int qv_key(int op, int index, int to) {
+  return guarded([&] {
+    qv::demos::DemoSession& s = session();
+    if (!s.has_keys()) throw qv::Error(s.demo().name + " has no keyframes");
+    const std::size_t n = s.keys().size();
+    if (op != 1 && (index < 0 || std::size_t(index) >= n))
+      throw qv::Error("key " + std::to_string(index + 1) + " does not exist (there are " + std::to_string(n) + ")");
+    if (op == 0) s.selected_key = std::size_t(index);
+    else if (op == 1) s.add_key();
+    else if (op == 2) s.delete_key(std::size_t(index));
+    else if (op == 3) {
+      if (to < 0 || std::size_t(to) >= n) throw qv::Error("no place " + std::to_string(to + 1) + " to move the key to");
+      s.move_key(std::size_t(index), std::size_t(to));
+    }
+  });
+}
+
+/// Turns key `index` by a virtual-trackball drag of (dx, dy) pixels at canvas pixel (x, y).
+EMSCRIPTEN_KEEPALIVE int qv_drag_key(int index, float x, float y, float dx, float dy, float width, float height) {
+  return guarded([&] {
+    qv::demos::DemoSession& s = session();
+    const qv::Figure& base = s.scene();
+    const std::size_t panel = panel_at(s.shown(), x, y, width, height);
+    s.drag_key(base, panel, std::size_t(std::max(index, 0)), dx, dy, base.panels[panel].viewport.height * height);
+  });
+}
+
+/// Draws the demo now into the canvas' width × height drawing buffer.
+EMSCRIPTEN_KEEPALIVE int qv_draw(int width, int height) {
+  return guarded([&] {
+    if (!app().renderer) throw qv::Error("the renderer has not started");
+    emscripten_webgl_make_context_current(app().context);
+    app().renderer->draw(session().shown(), width, height);
+  });
+}
+
+/// The `quatviz render` command line that draws the same picture at width × height.
+EMSCRIPTEN_KEEPALIVE const char* qv_render_command(int width, int height) {
+  if (!app().session) return give("");
+  return give(session().render_command(width, height, session().demo().name + ".png"));
+}
+
+}  // extern "C"
