@@ -1,0 +1,39 @@
+// A static file server on 127.0.0.1 for the page's tests and benchmark: the site's folder at /,
+// and extra folders at their own prefixes (the native renders at /native/).
+import fs from "node:fs";
+import http from "node:http";
+import path from "node:path";
+
+const types = {
+  ".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript", ".wasm": "application/wasm",
+  ".css": "text/css", ".png": "image/png", ".json": "application/json",
+};
+
+/// Serves `root` (and each {prefix: folder} of `mounts`) on a free port; resolves to {url, close}.
+export async function serve(root, mounts = {}) {
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, "http://localhost");
+    let base = root, rel = decodeURIComponent(url.pathname);
+    for (const [prefix, folder] of Object.entries(mounts)) {
+      if (rel.startsWith(prefix)) { base = folder; rel = rel.slice(prefix.length - 1); }
+    }
+    let file = path.join(base, path.normalize(rel));
+    if (!file.startsWith(path.resolve(base))) { res.writeHead(403); res.end(); return; }
+    if (file.endsWith(path.sep)) file = path.join(file, "index.html");
+    fs.readFile(file, (err, data) => {
+      if (err) { res.writeHead(404); res.end(); return; }
+      res.writeHead(200, { "content-type": types[path.extname(file)] ?? "application/octet-stream" });
+      res.end(data);
+    });
+  });
+  await new Promise((resolve) => server.listen(0, "127.0.0.1", resolve));
+  return { url: `http://127.0.0.1:${server.address().port}/`, close: () => new Promise((r) => server.close(r)) };
+}
+
+/// Debian's chromium, headless, with software WebGL (SwiftShader) where there is no GPU.
+export async function launchChromium(chromium) {
+  return chromium.launch({
+    executablePath: process.env.QUATVIZ_CHROMIUM ?? "/usr/bin/chromium",
+    args: ["--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--no-sandbox", "--disable-gpu-sandbox"],
+  });
+}

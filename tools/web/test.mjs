@@ -1,0 +1,191 @@
+// The web page's tests in Debian's headless chromium (software WebGL), for every demo:
+//  - the page loads with no console error and draws a picture that is not blank;
+//  - the picture matches the native headless render of the same demo at the same size (both
+//    averaged over 4×4 blocks, as their antialiasing differs): mean difference and the share of
+//    blocks that differ by more than 0.2 within the bounds below;
+//  - changing one control through its widget changes the picture;
+//  - reloading the page's URL (which now holds the change) draws the same picture again;
+//  - a bad URL parameter shows a message naming it, over a picture that is not blank.
+// And once: an unknown demo lists the demos, and the index shows every demo with its thumbnail.
+//
+//   node tools/web/test.mjs --site build/web --quatviz build/dev/apps/quatviz/quatviz [--only NAME,...]
+import { execFileSync } from "node:child_process";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import { chromium } from "playwright-core";
+import { launchChromium, serve } from "./serve.mjs";
+
+const args = process.argv.slice(2);
+const option = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : fallback; };
+const site = path.resolve(option("--site", "build/web"));
+const quatviz = path.resolve(option("--quatviz", "build/dev/apps/quatviz/quatviz"));
+const only = option("--only", "");
+const [width, height] = [640, 400];
+// Tolerances, from the differences measured between the two renderers (docs/web.md): the same
+// geometry and shaders, different rasterizers and antialiasing.
+const kMeanBound = 0.02, kBlockBound = 0.03, kBlockDiff = 0.2;
+
+for (const [what, p] of [["the site (scripts/web builds it)", path.join(site, "quatviz.wasm")], ["the native quatviz", quatviz]])
+  if (!fs.existsSync(p)) { console.error(`web tests: ${what} is missing: ${p}`); process.exit(1); }
+
+const natives = fs.mkdtempSync(path.join(os.tmpdir(), "quatviz-web-"));
+const server = await serve(site, { "/native/": natives });
+const browser = await launchChromium(chromium);
+// The demos as the module lists them; the native build renders the same ones.
+const listing = await browser.newPage();
+await listing.goto(server.url);
+await listing.evaluate(() => window.quatviz.ready);
+const demos = await listing.evaluate(() => window.quatviz.page.demos);
+await listing.close();
+const names = demos.map((d) => d.name).filter((n) => !only || only.split(",").includes(n));
+execFileSync(quatviz, ["gallery", "--out", natives, "--size", `${width}x${height}`, "--only", names.join(",")]);
+let failures = 0;
+const fail = (demo, what) => { failures++; console.log(`FAIL ${demo}: ${what}`); };
+
+// The canvas (and optionally a native PNG) averaged over 4×4 blocks, in [0, 1].
+async function blocks(page, nativeUrl) {
+  return page.evaluate(async (url) => {
+    const canvas = document.getElementById("canvas");
+    const w = canvas.width, h = canvas.height, k = 4;
+    const pixels = (source) => {
+      const c = document.createElement("canvas");
+      c.width = w, c.height = h;
+      const g = c.getContext("2d");
+      g.drawImage(source, 0, 0, w, h);
+      return g.getImageData(0, 0, w, h).data;
+    };
+    const average = (data) => {
+      const out = new Float32Array((w / k) * (h / k) * 3);
+      for (let y = 0; y < h; y++)
+        for (let x = 0; x < w; x++)
+          for (let c = 0; c < 3; c++) out[(Math.floor(y / k) * (w / k) + Math.floor(x / k)) * 3 + c] += data[(y * w + x) * 4 + c] / (255 * k * k);
+      return Array.from(out);
+    };
+    const result = { page: average(pixels(canvas)) };
+    if (url) {
+      const img = new Image();
+      img.src = url;
+      await img.decode();
+      result.native = average(pixels(img));
+    }
+    return result;
+  }, nativeUrl ?? null);
+}
+
+function difference(a, b) {
+  let sum = 0, over = 0;
+  for (let i = 0; i < a.length; i += 3) {
+    const d = Math.max(Math.abs(a[i] - b[i]), Math.abs(a[i + 1] - b[i + 1]), Math.abs(a[i + 2] - b[i + 2]));
+    sum += d;
+    if (d > kBlockDiff) over++;
+  }
+  return { mean: sum / (a.length / 3), share: over / (a.length / 3) };
+}
+
+// The share of blocks that are not the background (the top-left block's colour).
+function coverage(a) {
+  let n = 0;
+  for (let i = 0; i < a.length; i += 3) if (Math.abs(a[i] - a[0]) + Math.abs(a[i + 1] - a[1]) + Math.abs(a[i + 2] - a[2]) > 0.05) n++;
+  return n / (a.length / 3);
+}
+
+async function open(url) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.evaluate(() => window.quatviz.ready);
+  return { page, errors };
+}
+
+const message = (page) => page.evaluate(() => { const m = document.getElementById("message"); return m.hidden ? "" : m.textContent; });
+
+for (const name of names) {
+  const base = `${server.url}?demo=${name}&size=${width}x${height}`;
+  const { page, errors } = await open(base);
+  const first = await blocks(page, `/native/${name}.png`);
+  if (errors.length) fail(name, `console errors: ${errors.join(" | ")}`);
+  if ((await message(page)) !== "") fail(name, `a message on a good URL: ${await message(page)}`);
+  const cover = coverage(first.page);
+  if (!(cover > 0.01)) fail(name, `the canvas is blank (${(cover * 100).toFixed(2)}% drawn)`);
+  const native = difference(first.page, first.native);
+  if (!(native.mean <= kMeanBound && native.share <= kBlockBound))
+    fail(name, `differs from the native render: mean ${native.mean.toFixed(4)}, ${(native.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}`);
+
+  // One control changed through its widget: a choice to another choice, a toggle flipped, or a
+  // number moved a quarter of its range.
+  const changed = await page.evaluate(() => {
+    for (const p of window.quatviz.page.demo.params) {
+      const box = document.querySelector(`.control[data-param="${p.name}"]`);
+      if (p.kind === "choice" && p.choices.length > 1) {
+        const s = box.querySelector("select");
+        s.value = p.choices.find((c) => c !== s.value);
+        s.dispatchEvent(new Event("change"));
+        return p.name;
+      }
+      if (p.kind === "toggle") {
+        const c = box.querySelector("input[type=checkbox]");
+        c.checked = !c.checked;
+        c.dispatchEvent(new Event("change"));
+        return p.name;
+      }
+      if (p.kind === "number") {
+        const r = box.querySelector("input[type=range]");
+        const v = Number(r.value), span = p.max - p.min;
+        r.value = String(v + span / 4 <= p.max ? v + span / 4 : v - span / 4);
+        r.dispatchEvent(new Event("input"));
+        return p.name;
+      }
+    }
+    return null;
+  });
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const after = (await blocks(page)).page;
+  if (changed === null) fail(name, "no control to change");
+  else if (!(difference(after, first.page).mean > 1e-4)) fail(name, `changing ${changed} left the picture as it was`);
+  if ((await message(page)) !== "") fail(name, `changing ${changed}: ${await message(page)}`);
+
+  // The URL now holds the change: a fresh page at it draws the same picture.
+  const url = page.url();
+  if (changed && !decodeURIComponent(url).includes(`set=${changed}=`)) fail(name, `the URL does not hold ${changed}: ${url}`);
+  const again = await open(url);
+  const reloaded = (await blocks(again.page)).page;
+  const same = difference(reloaded, after);
+  if (!(same.mean < 1e-3)) fail(name, `the URL ${url} draws another picture (mean difference ${same.mean.toFixed(4)})`);
+  const command = await again.page.evaluate(() => document.getElementById("command").textContent);
+  if (changed && !command.includes(`--set ${changed}=`) && !command.includes(`--set '${changed}=`)) fail(name, `the render command does not hold ${changed}: ${command}`);
+  await again.page.close();
+  await page.close();
+
+  // A bad parameter: the message names it, and the picture is still drawn.
+  const bad = await open(`${base}&set=no-such-param=1&time=soon`);
+  const said = await message(bad.page);
+  if (!said.includes("no-such-param") || !said.includes("time=soon")) fail(name, `a bad URL parameter shows no clear message: '${said}'`);
+  if (!(coverage((await blocks(bad.page)).page) > 0.01)) fail(name, "a bad URL parameter leaves the canvas blank");
+  await bad.page.close();
+  console.log(`ok ${name}: native mean ${native.mean.toFixed(4)}, ${(native.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}; ${changed} changes it; the URL reproduces it`);
+}
+
+if (!only) {
+  const { page } = await open(`${server.url}?demo=no-such-demo`);
+  const said = await message(page);
+  if (!said.includes("no such demo") || !said.includes("s1-projection")) fail("index", `an unknown demo shows '${said}'`);
+  const cards = await page.evaluate(async () => {
+    const imgs = [...document.querySelectorAll(".card img")];
+    for (const i of imgs) i.loading = "eager";  // the page loads them as they scroll into view
+    await Promise.all(imgs.map((i) => i.decode().catch(() => null)));
+    return imgs.map((i) => ({ demo: i.closest(".card").dataset.demo, loaded: i.naturalWidth > 0 }));
+  });
+  if (cards.length !== demos.length) fail("index", `${cards.length} cards for ${demos.length} demos`);
+  for (const c of cards) if (!c.loaded) fail("index", `the thumbnail of ${c.demo} does not load`);
+  await page.close();
+  console.log(`ok index: ${cards.length} demos with thumbnails; an unknown demo is named`);
+}
+
+await browser.close();
+await server.close();
+fs.rmSync(natives, { recursive: true, force: true });
+console.log(failures ? `web tests: ${failures} failed` : `web tests: ${names.length} demos passed`);
+process.exit(failures ? 1 : 0);
