@@ -149,6 +149,15 @@ struct Renderer::Impl {
   std::vector<float> text_vertices;
   std::vector<GLuint> text_indices;
 
+  // The depth mask and the panel's scissor box as last set here: kept rather than read back,
+  // since a glGet is a round trip that waits for the GPU in WebGL.
+  bool depth_mask = true;
+  std::array<GLint, 4> scissor_box{};
+  void set_depth_mask(bool on) {
+    glDepthMask(on ? GL_TRUE : GL_FALSE);
+    depth_mask = on;
+  }
+
   void set_camera_uniforms(GLuint program) {
     glUniformMatrix4fv(glGetUniformLocation(program, "u_view"), 1, GL_FALSE, view.m.data());
     glUniformMatrix4fv(glGetUniformLocation(program, "u_projection"), 1, GL_FALSE, projection.m.data());
@@ -300,17 +309,16 @@ struct Renderer::Impl {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), GL_STREAM_DRAW);
     // Two passes: the lines' full pixels with depth, then their faded edges without it, so the
     // edges blend without keeping translucent things behind them from drawing.
-    GLboolean depth_writes = GL_TRUE;
-    glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_writes);
+    const bool depth_writes = depth_mask;
     const GLint part = glGetUniformLocation(line_program, "u_part");
     glUniform1i(part, 1);
     glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
     glUniform1i(part, 2);
-    glDepthMask(GL_FALSE);
+    set_depth_mask(false);
     glDepthFunc(GL_LEQUAL);
     glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
     glDepthFunc(GL_LESS);
-    glDepthMask(depth_writes);
+    set_depth_mask(depth_writes);
   }
 
   float text_width(const std::u32string& text, float size) const {
@@ -410,7 +418,7 @@ struct Renderer::Impl {
     projection = panel.camera.projection_matrix(panel_width / panel_height);
     orthographic = panel.camera.lens == Lens::kOrthographic;
     glEnable(GL_DEPTH_TEST);
-    glDepthMask(GL_TRUE);
+    set_depth_mask(true);
     glDisable(GL_CULL_FACE);
 
     // Opaque: meshes, spheres, then lines (slightly toward the eye, so lines on surfaces show).
@@ -455,7 +463,7 @@ struct Renderer::Impl {
     }
     for (const ReferenceSphere& r : panel.references) items.push_back({eye_depth(r.center), nullptr, &r});
     std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
-    glDepthMask(GL_FALSE);
+    set_depth_mask(false);
     for (const Item& it : items)
       for (GLenum cull : {GL_FRONT, GL_BACK}) {
         if (it.mesh) {
@@ -470,7 +478,7 @@ struct Renderer::Impl {
                        std::span<const Rgba>(&c, 1), /*back=*/cull == GL_FRONT);
         }
       }
-    glDepthMask(GL_TRUE);
+    set_depth_mask(true);
 
     for (const Label& l : panel.labels) {
       if (l.screen_space) {
@@ -547,8 +555,7 @@ struct Renderer::Impl {
     draw_lines(frame, 0);
 
     // Series and markers, clipped to the plot rectangle.
-    GLint saved[4];
-    glGetIntegerv(GL_SCISSOR_BOX, saved);
+    const std::array<GLint, 4> saved = scissor_box;
     // A panel too small for its margins gets an empty plot area, not a negative one.
     glScissor(saved[0] + GLint(left), saved[1] + GLint(std::max(0.0f, panel_height - bottom)),
               GLsizei(std::max(0.0f, right - left)), GLsizei(std::max(0.0f, bottom - top)));
@@ -733,6 +740,7 @@ void Renderer::draw(const Figure& figure, int width, int height) {
   r.ui = layout_scale(width, height);
   r.line_scale = std::max(1.0f, r.ui);
   glDisable(GL_SCISSOR_TEST);
+  r.set_depth_mask(true);
   glViewport(0, 0, width, height);
   glClearColor(figure.background[0], figure.background[1], figure.background[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -747,6 +755,7 @@ void Renderer::draw(const Figure& figure, int width, int height) {
     const int y = height - top - h;
     glViewport(x, y, w, h);
     glScissor(x, y, w, h);
+    r.scissor_box = {x, y, w, h};
     glClear(GL_DEPTH_BUFFER_BIT);
     r.panel_width = float(w);
     r.panel_height = float(h);

@@ -330,10 +330,23 @@ function measureFps(seconds) {
   });
 }
 
+// The WebGL 2 implementation's name: a software one (SwiftShader, llvmpipe) draws without
+// multisampling, which would cost it a third to a half of its frame rate.
+function webglRenderer() {
+  const gl = document.createElement("canvas").getContext("webgl2");
+  if (!gl) return "";
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
+  gl.getExtension("WEBGL_lose_context")?.loseContext();
+  return String(name);
+}
+
 function showDemo(q) {
   const canvas = document.getElementById("canvas");
   document.getElementById("demo").hidden = false;
-  if (!call("qv_start", "number", ["string", "string"], ["#canvas", "/font.qvatlas"])) throw new Error(qv.error());
+  page.renderer = webglRenderer();
+  page.antialias = !/swiftshader|llvmpipe|software/i.test(page.renderer);
+  if (!call("qv_start", "number", ["string", "string", "number"], ["#canvas", "/font.qvatlas", page.antialias ? 1 : 0])) throw new Error(qv.error());
   call("qv_select", "number", ["string"], [page.demo.name]);
   applyUrl(q);
   canvas.width = page.width;

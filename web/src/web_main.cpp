@@ -129,15 +129,15 @@ EMSCRIPTEN_KEEPALIVE const char* qv_demos() {
 /// The reason the last call that returned 0 failed.
 EMSCRIPTEN_KEEPALIVE const char* qv_error() { return app().error.c_str(); }
 
-/// Makes the WebGL 2 context on the canvas `selector` and the renderer, with the baked glyph
-/// atlas at `font` in the module's file system.
-EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font) {
+/// Makes the WebGL 2 context on the canvas `selector` (multisampled when `antialias` is nonzero)
+/// and the renderer, with the baked glyph atlas at `font` in the module's file system.
+EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font, int antialias) {
   return guarded([&] {
     EmscriptenWebGLContextAttributes attributes;
     emscripten_webgl_init_context_attributes(&attributes);
     attributes.majorVersion = 2;
     attributes.minorVersion = 0;
-    attributes.antialias = true;
+    attributes.antialias = antialias != 0;
     attributes.preserveDrawingBuffer = true;  // the screenshot button and the tests read the canvas
     attributes.alpha = false;
     app().context = emscripten_webgl_create_context(selector, &attributes);
