@@ -4,9 +4,11 @@
 //    averaged over 4×4 blocks, as their antialiasing differs): mean difference and the share of
 //    blocks that differ by more than 0.2 within the bounds below;
 //  - changing one control through its widget changes the picture;
-//  - reloading the page's URL (which now holds the change) draws the same picture again;
-//  - a bad URL parameter shows a message naming it, over a picture that is not blank.
-// And once: an unknown demo lists the demos, and the index shows every demo with its thumbnail.
+//  - a fresh page at the page's URL (which now holds the change), with an unknown parameter and
+//    a bad camera added, draws the same picture and names the two bad parameters;
+//  - the render command shown holds the change.
+// And once: a demo's keyframe list edited (add, ctrl-drag on the trackball, delete); a bad time;
+// an unknown demo lists the demos; the index shows every demo with its thumbnail.
 //
 //   node tools/web/test.mjs --site build/web --quatviz build/dev/apps/quatviz/quatviz [--only NAME,...]
 import { execFileSync } from "node:child_process";
@@ -103,6 +105,7 @@ async function open(url) {
 const message = (page) => page.evaluate(() => { const m = document.getElementById("message"); return m.hidden ? "" : m.textContent; });
 
 for (const name of names) {
+  const failuresBefore = failures;
   const base = `${server.url}?demo=${name}&size=${width}x${height}`;
   const { page, errors } = await open(base);
   const first = await blocks(page, `/native/${name}.png`);
@@ -147,25 +150,68 @@ for (const name of names) {
   else if (!(difference(after, first.page).mean > 1e-4)) fail(name, `changing ${changed} left the picture as it was`);
   if ((await message(page)) !== "") fail(name, `changing ${changed}: ${await message(page)}`);
 
-  // The URL now holds the change: a fresh page at it draws the same picture.
+  // The URL now holds the change: a fresh page at it draws the same picture, and the unknown
+  // parameter and the bad camera added to it are named above that picture.
   const url = page.url();
   if (changed && !decodeURIComponent(url).includes(`set=${changed}=`)) fail(name, `the URL does not hold ${changed}: ${url}`);
-  const again = await open(url);
+  await page.close();
+  const again = await open(`${url}&set=no-such-param=1&camera=9=oops`);
   const reloaded = (await blocks(again.page)).page;
   const same = difference(reloaded, after);
   if (!(same.mean < 1e-3)) fail(name, `the URL ${url} draws another picture (mean difference ${same.mean.toFixed(4)})`);
+  if (!(coverage(reloaded) > 0.01)) fail(name, "bad URL parameters leave the canvas blank");
+  const said = await message(again.page);
+  if (!said.includes("no-such-param") || !said.includes("camera=9=oops")) fail(name, `bad URL parameters show no clear message: '${said}'`);
   const command = await again.page.evaluate(() => document.getElementById("command").textContent);
-  if (changed && !command.includes(`--set ${changed}=`) && !command.includes(`--set '${changed}=`)) fail(name, `the render command does not hold ${changed}: ${command}`);
+  if (changed && !command.includes(`--set ${changed}=`) && !command.includes(`--set '${changed}=`))
+    fail(name, `the render command does not hold ${changed}: ${command}`);
   await again.page.close();
-  await page.close();
+  if (failures === failuresBefore) console.log(`ok ${name}: native mean ${native.mean.toFixed(4)}, ${(native.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}; ${changed} changes it; the URL reproduces it`);
+}
 
-  // A bad parameter: the message names it, and the picture is still drawn.
-  const bad = await open(`${base}&set=no-such-param=1&time=soon`);
-  const said = await message(bad.page);
-  if (!said.includes("no-such-param") || !said.includes("time=soon")) fail(name, `a bad URL parameter shows no clear message: '${said}'`);
-  if (!(coverage((await blocks(bad.page)).page) > 0.01)) fail(name, "a bad URL parameter leaves the canvas blank");
-  await bad.page.close();
-  console.log(`ok ${name}: native mean ${native.mean.toFixed(4)}, ${(native.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}; ${changed} changes it; the URL reproduces it`);
+// The keyframe list of a demo that has one: add a key, turn it by ctrl-dragging on the picture
+// (the virtual trackball), delete it; the list, the picture and the URL follow.
+const keyed = demos.find((d) => names.includes(d.name) && d.params.some((p) => p.kind === "keys"));
+if (keyed) {
+  const { page, errors } = await open(`${server.url}?demo=${keyed.name}&size=${width}x${height}`);
+  const keys = () => page.evaluate(() => JSON.parse(window.quatviz.page.module.ccall("qv_keys", "string", [], [])));
+  const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const before = await keys();
+  await page.click(".keys button:text('add a key after the selected one')");
+  const added = await keys();
+  const rows = await page.locator(".keys table tr").count() - 1;
+  if (added.keys.length !== before.keys.length + 1 || rows !== added.keys.length)
+    fail(keyed.name, `adding a key: ${before.keys.length} keys became ${added.keys.length} (${rows} rows shown)`);
+  await frame();
+  const picture = (await blocks(page)).page;
+  const box = await page.locator("#canvas").boundingBox();
+  await page.keyboard.down("Control");
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 + 30, { steps: 6 });
+  await page.mouse.up();
+  await page.keyboard.up("Control");
+  await frame();
+  const turned = await keys();
+  const k = turned.selected;
+  const moved = Math.hypot(...turned.keys[k].slice(1).map((v, j) => v - added.keys[k][j + 1]));
+  if (!(moved > 1e-3)) fail(keyed.name, `ctrl-dragging left the selected key ${k + 1} where it was`);
+  if (!(difference((await blocks(page)).page, picture).mean > 1e-4)) fail(keyed.name, "turning a key left the picture as it was");
+  const keyName = keyed.params.find((p) => p.kind === "keys").name;
+  if (!decodeURIComponent(page.url()).includes(`set=${keyName}=`)) fail(keyed.name, `the URL does not hold the keys: ${page.url()}`);
+  await page.locator(".keys table tr").last().locator("button[title=delete]").click();
+  if ((await keys()).keys.length !== added.keys.length - 1) fail(keyed.name, "deleting a key did not remove it");
+  if (errors.length) fail(keyed.name, `console errors while editing keys: ${errors.join(" | ")}`);
+  await page.close();
+  console.log(`ok ${keyed.name} keys: added (${added.keys.length}), turned by ${moved.toFixed(3)}, deleted`);
+}
+
+{
+  const { page } = await open(`${server.url}?demo=${names[0]}&time=soon&size=12x5000`);
+  const said = await message(page);
+  if (!said.includes("time=soon") || !said.includes("size=12x5000")) fail(names[0], `a bad time and size show '${said}'`);
+  if (!(coverage((await blocks(page)).page) > 0.01)) fail(names[0], "bad URL parameters leave the canvas blank");
+  await page.close();
 }
 
 if (!only) {
