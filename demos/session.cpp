@@ -482,9 +482,14 @@ std::string DemoSession::params_as_flags() const {
   std::string out;
   for (const auto& s : params_.specs()) out += "--set\n" + s.name + "=" + params_.text(s.name) + "\n";
   out += "--time\n" + detail::format_number(time) + "\n";
+  for (const std::string& c : camera_specs()) out += "--camera\n" + c + "\n";
+  return out;
+}
+
+std::vector<std::string> DemoSession::camera_specs() const {
+  std::vector<std::string> out;
   for (std::size_t i = 0; i < views_.size(); ++i)
-    if (views_[i].changed)
-      out += "--camera\n" + camera_spec(i, views_[i].flat ? views_[i].plane : views_[i].orbit.to_camera()) + "\n";
+    if (views_[i].changed) out.push_back(camera_spec(i, views_[i].flat ? views_[i].plane : views_[i].orbit.to_camera()));
   return out;
 }
 

@@ -82,6 +82,32 @@ TEST(DemoSession, CamerasOrbitPanZoomAndLookAlongAxes) {
   EXPECT_EQ(flat.figure().panels[0].camera.eye, fb.panels[0].camera.eye);
 }
 
+// A moved camera written as camera_specs() and set on a fresh session (what the web page's URL
+// does) gives the same camera: an orbited 3D panel to float rounding, a panned plane exactly;
+// untouched panels write nothing.
+TEST(DemoSession, CameraSpecsSetOnAnotherSessionGiveTheSameCameras) {
+  for (const char* name : {"s3-projection", "s1-projection"}) {
+    DemoSession s(demos::find_demo(name));
+    EXPECT_TRUE(s.camera_specs().empty()) << name;
+    const Figure base = s.scene();
+    s.orbit(base, 0, 120, -40, 400);
+    s.pan(base, 0, 30, 20, 400, 400);
+    s.zoom(base, 0, 2);
+    const std::vector<std::string> specs = s.camera_specs();
+    ASSERT_EQ(specs.size(), 1u) << name;
+    DemoSession fresh(demos::find_demo(name));
+    const auto [panel, camera] = parse_camera_spec(specs[0]);
+    EXPECT_EQ(panel, 0u);
+    fresh.set_camera(fresh.scene(), panel, camera);
+    const Camera want = s.figure().panels[0].camera, got = fresh.figure().panels[0].camera;
+    EXPECT_LE(norm(got.eye - want.eye), 1e-4f * norm(want.eye - want.target)) << name;
+    EXPECT_LE(norm(got.target - want.target), 1e-4f * norm(want.eye - want.target)) << name;
+    EXPECT_NEAR(got.half_height, want.half_height, 1e-5f * want.half_height) << name;
+    EXPECT_EQ(got.lens, want.lens) << name;
+    EXPECT_EQ(fresh.camera_specs().size(), 1u) << name;
+  }
+}
+
 TEST(DemoSession, TheTimelineLoopsOrStops) {
   DemoSession s(demos::find_demo("growing-quaternion"));
   const double d = s.demo().duration;

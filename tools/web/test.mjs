@@ -7,7 +7,8 @@
 //  - a fresh page at the page's URL (which now holds the change), with an unknown parameter and
 //    a bad camera added, draws the same picture and names the two bad parameters;
 //  - the render command shown holds the change.
-// And once: a demo's keyframe list edited (add, ctrl-drag on the trackball, delete); a bad time;
+// And once: a demo's keyframe list edited (add, ctrl-drag on the trackball, delete); a 3D panel
+// orbited by a drag, reproduced from its URL's camera and reset; a bad time and size;
 // an unknown demo lists the demos; the index shows every demo with its thumbnail.
 //
 //   node tools/web/test.mjs --site build/web --quatviz build/dev/apps/quatviz/quatviz [--only NAME,...]
@@ -204,6 +205,35 @@ if (keyed) {
   if (errors.length) fail(keyed.name, `console errors while editing keys: ${errors.join(" | ")}`);
   await page.close();
   console.log(`ok ${keyed.name} keys: added (${added.keys.length}), turned by ${moved.toFixed(3)}, deleted`);
+}
+
+// The camera: a drag orbits a 3D panel, the URL holds the camera, and a fresh page at it draws
+// the same picture; "reset view" gives back the demo's own.
+const turnable = names.find((n) => n === "s3-projection") ?? names[0];
+{
+  const { page, errors } = await open(`${server.url}?demo=${turnable}&size=${width}x${height}`);
+  const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const start = (await blocks(page)).page;
+  const box = await page.locator("#canvas").boundingBox();
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.5 + 60, box.y + box.height * 0.5 + 25, { steps: 6 });
+  await page.mouse.up();
+  await frame();
+  const orbited = (await blocks(page)).page;
+  const url = page.url();
+  if (!(difference(orbited, start).mean > 1e-4)) fail(turnable, "dragging on the canvas left the picture as it was");
+  if (!/camera=\d+=/.test(decodeURIComponent(url))) fail(turnable, `the URL does not hold the camera: ${url}`);
+  const again = await open(url);
+  const same = difference((await blocks(again.page)).page, orbited);
+  if (!(same.mean < 1e-3)) fail(turnable, `the camera in ${url} draws another picture (mean difference ${same.mean.toFixed(4)})`);
+  await again.page.close();
+  await page.click("#reset-view");
+  await frame();
+  if (!(difference((await blocks(page)).page, start).mean < 1e-3)) fail(turnable, "reset view does not give back the demo's camera");
+  if (errors.length) fail(turnable, `console errors while orbiting: ${errors.join(" | ")}`);
+  await page.close();
+  console.log(`ok ${turnable} camera: orbited, held by the URL (mean difference ${same.mean.toFixed(5)} on reload), reset`);
 }
 
 {

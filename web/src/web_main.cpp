@@ -201,18 +201,8 @@ EMSCRIPTEN_KEEPALIVE int qv_set_camera(const char* spec) {
 /// The changed panels' cameras, one `render --camera` text a line.
 EMSCRIPTEN_KEEPALIVE const char* qv_cameras() {
   std::string out;
-  if (app().session) {
-    const std::string flags = session().params_as_flags();
-    std::size_t start = 0;
-    bool camera_next = false;
-    while (start < flags.size()) {
-      const std::size_t nl = flags.find('\n', start);
-      const std::string word = flags.substr(start, nl - start);
-      if (camera_next) out += word + "\n";
-      camera_next = word == "--camera";
-      start = nl + 1;
-    }
-  }
+  if (app().session)
+    for (const std::string& c : session().camera_specs()) out += c + "\n";
   return give(out);
 }
 

@@ -111,6 +111,8 @@ class DemoSession {
   /// Runs one script line (see docs/viewer.md); errors name `where` (file:line).
   ScriptAction run_script_line(std::string_view line, const std::string& where);
 
+  /// The changed panels' cameras as `render --camera` texts (camera_spec), in panel order.
+  std::vector<std::string> camera_specs() const;
   /// The session as `render` arguments, one per line: --set NAME=VALUE for every parameter, --time
   /// T, and --camera SPEC for each panel whose camera was changed (render draws the same picture).
   std::string params_as_flags() const;
