@@ -421,8 +421,6 @@ ScriptAction DemoSession::run_script_line(std::string_view line, const std::stri
 
 namespace {
 
-std::string float_text(float v) { return detail::format_float(v); }
-
 // A single-quoted word for a POSIX shell.
 std::string shell_quoted(const std::string& s) {
   std::string out = "'";
@@ -435,9 +433,9 @@ std::string shell_quoted(const std::string& s) {
 std::string camera_spec(std::size_t panel, const Camera& c) {
   std::string out = std::to_string(panel + 1) + "=";
   for (const Vec3<float>* v : {&c.eye, &c.target, &c.up})
-    for (int i = 0; i < 3; ++i) out += float_text((*v)[std::size_t(i)]) + ",";
+    for (int i = 0; i < 3; ++i) out += detail::format_float((*v)[std::size_t(i)]) + ",";
   out += c.lens == Lens::kPerspective ? "perspective," : "orthographic,";
-  return out + float_text(c.fov_y) + "," + float_text(c.half_height);
+  return out + detail::format_float(c.fov_y) + "," + detail::format_float(c.half_height);
 }
 
 std::pair<std::size_t, Camera> parse_camera_spec(const std::string& text) {

@@ -3,8 +3,9 @@
 # glyphs, libpng the images.
 # The web build draws with WebGL 2 (OpenGL ES 3.0, QUATVIZ_GLES) and reads a baked glyph atlas:
 # no FreeType and no libpng there (the page saves PNGs from the canvas).
+set(gl_sources font.cpp image.cpp renderer.cpp)
 if(EMSCRIPTEN)
-  quatviz_add_library(gl SOURCES font.cpp image.cpp renderer.cpp DEPENDS quatviz::scene)
+  quatviz_add_library(gl SOURCES ${gl_sources} DEPENDS quatviz::scene)
   target_compile_definitions(quatviz_gl PRIVATE QUATVIZ_GLES=1)
   return()
 endif()
@@ -13,11 +14,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(Freetype REQUIRED)
 find_package(PNG REQUIRED)
 quatviz_add_library(gl
-  SOURCES
-    font.cpp
-    image.cpp
-    png_io.cpp
-    renderer.cpp
+  SOURCES ${gl_sources} png_io.cpp
   DEPENDS quatviz::scene
   PRIVATE_LINK OpenGL::OpenGL Freetype::Freetype PNG::PNG)
 target_compile_definitions(quatviz_gl PRIVATE QUATVIZ_HAVE_FREETYPE=1)

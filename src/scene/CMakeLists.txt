@@ -5,6 +5,7 @@ quatviz_add_library(scene
     camera.cpp
     colormap.cpp
     gltf.cpp
+    json.cpp
     mesh.cpp
     mesh_io.cpp
     output_file.cpp

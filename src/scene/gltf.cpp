@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "quatviz/core/error.hpp"
+#include "quatviz/scene/json.hpp"
 #include "quatviz/scene/output_file.hpp"
 
 namespace qv {
@@ -16,21 +17,6 @@ namespace {
 // glTF's component types and buffer view targets.
 constexpr int kFloat = 5126, kUnsignedInt = 5125;
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-
-std::string json_number(double v) {
-  if (v == 0) return "0";
-  return detail::format_number(v);
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) continue;
-    out += c;
-  }
-  return out + "\"";
-}
 
 std::string base64(const std::vector<std::uint8_t>& data) {
   static constexpr char kTable[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -71,7 +57,7 @@ struct Builder {
                     ",\"count\":" + std::to_string(count) + ",\"type\":\"" + type + "\"";
     auto list = [](const std::vector<float>& v) {
       std::string s = "[";
-      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + json_number(double(v[i]));
+      for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + json::number(double(v[i]));
       return s + "]";
     };
     if (!lo.empty()) a += ",\"min\":" + list(lo) + ",\"max\":" + list(hi);
@@ -214,11 +200,11 @@ void write_gltf(const std::string& path, const GltfAnimation& a) {
       (binary ? std::string("}") : ",\"uri\":\"data:application/octet-stream;base64," + base64(b.bin) + "\"}");
   std::string json =
       "{\"asset\":{\"version\":\"2.0\",\"generator\":\"QuatViz\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
-      "\"nodes\":[{\"name\":" + json_string(a.name) + ",\"mesh\":0,\"translation\":[" + json_number(translations[0]) + "," +
-      json_number(translations[1]) + "," + json_number(translations[2]) + "],\"rotation\":[" + json_number(rotations[first_value]) + "," +
-      json_number(rotations[first_value + 1]) + "," + json_number(rotations[first_value + 2]) + "," +
-      json_number(rotations[first_value + 3]) + "]}],"
-      "\"meshes\":[{\"name\":" + json_string(a.name) + ",\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" +
+      "\"nodes\":[{\"name\":" + json::quoted(a.name) + ",\"mesh\":0,\"translation\":[" + json::number(translations[0]) + "," +
+      json::number(translations[1]) + "," + json::number(translations[2]) + "],\"rotation\":[" + json::number(rotations[first_value]) + "," +
+      json::number(rotations[first_value + 1]) + "," + json::number(rotations[first_value + 2]) + "," +
+      json::number(rotations[first_value + 3]) + "]}],"
+      "\"meshes\":[{\"name\":" + json::quoted(a.name) + ",\"primitives\":[{\"attributes\":{" + attributes + "},\"indices\":" +
       std::to_string(idx) + ",\"material\":0}]}],"
       "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorFactor\":[1,1,1,1],\"metallicFactor\":0,\"roughnessFactor\":0.8}}],"
       "\"animations\":[{\"name\":\"motion\",\"channels\":[{\"sampler\":0,\"target\":{\"node\":0,\"path\":\"translation\"}},"

@@ -225,11 +225,14 @@ function canvasPoint(canvas, e) {
 
 function wireCanvas(canvas) {
   const pointers = new Map();
-  let pinch = 0;
+  let pinch = 0, keyDrag = null;
   canvas.addEventListener("contextmenu", (e) => e.preventDefault());
   canvas.addEventListener("pointerdown", (e) => {
     canvas.setPointerCapture(e.pointerId);
     pointers.set(e.pointerId, canvasPoint(canvas, e));
+    // A ctrl-drag turns the selected key: read once here, the table refreshed when it ends.
+    const keys = e.ctrlKey ? qv.keys() : null;
+    keyDrag = keys ? keys.selected : null;
     if (pointers.size === 2) { const [a, b] = [...pointers.values()]; pinch = Math.hypot(a[0] - b[0], a[1] - b[1]); }
   });
   canvas.addEventListener("pointermove", (e) => {
@@ -243,15 +246,20 @@ function wireCanvas(canvas) {
       const d = Math.hypot(a[0] - b[0], a[1] - b[1]);
       if (pinch > 0) qv.pointer(2, now[0], now[1], 0, Math.log(d / pinch) * 4);
       pinch = d;
-    } else if (e.ctrlKey && qv.keys()) {
-      qv.dragKey(qv.keys().selected, now[0], now[1], dx, dy);
-      refreshControls();
+    } else if (e.ctrlKey && keyDrag !== null) {
+      qv.dragKey(keyDrag, now[0], now[1], dx, dy);
     } else {
       qv.pointer(e.shiftKey || e.buttons === 2 ? 1 : 0, now[0], now[1], dx, dy);
     }
     page.dirty = true;
   });
-  const up = (e) => { pointers.delete(e.pointerId); pinch = 0; writeUrl(); };
+  const up = (e) => {
+    pointers.delete(e.pointerId);
+    pinch = 0;
+    if (keyDrag !== null) refreshControls();
+    keyDrag = null;
+    writeUrl();
+  };
   canvas.addEventListener("pointerup", up);
   canvas.addEventListener("pointercancel", up);
   canvas.addEventListener("wheel", (e) => {

@@ -19,6 +19,7 @@
 #include "quatviz/demos/demo.hpp"
 #include "quatviz/demos/session.hpp"
 #include "quatviz/gl/renderer.hpp"
+#include "quatviz/scene/json.hpp"
 
 namespace {
 
@@ -33,34 +34,6 @@ struct App {
 App& app() {
   static App a;
   return a;
-}
-
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 const char* give(std::string s) {
@@ -107,18 +80,18 @@ EMSCRIPTEN_KEEPALIVE const char* qv_demos() {
   for (const qv::demos::Demo& d : qv::demos::all_demos()) {
     if (!first_demo) out += ",";
     first_demo = false;
-    out += "{\"name\":" + json_string(d.name) + ",\"title\":" + json_string(d.title) + ",\"caption\":" +
-           json_string(d.caption) + ",\"section\":" + json_string(d.section) + ",\"duration\":" + json_number(d.duration) +
-           ",\"gallery_time\":" + json_number(d.gallery_time) + ",\"params\":[";
+    out += "{\"name\":" + qv::json::quoted(d.name) + ",\"title\":" + qv::json::quoted(d.title) + ",\"caption\":" +
+           qv::json::quoted(d.caption) + ",\"section\":" + qv::json::quoted(d.section) + ",\"duration\":" + qv::json::number(d.duration) +
+           ",\"gallery_time\":" + qv::json::number(d.gallery_time) + ",\"params\":[";
     const qv::demos::Params defaults = d.default_params();
     bool first = true;
     for (const qv::demos::ParamSpec& s : d.params) {
       if (!first) out += ",";
       first = false;
-      out += "{\"name\":" + json_string(s.name) + ",\"kind\":" + json_string(qv::demos::to_string(s.kind)) +
-             ",\"help\":" + json_string(s.help) + ",\"min\":" + json_number(s.min) + ",\"max\":" + json_number(s.max) +
-             ",\"default\":" + json_string(defaults.text(s.name)) + ",\"choices\":[";
-      for (std::size_t i = 0; i < s.choices.size(); ++i) out += (i ? "," : "") + json_string(s.choices[i]);
+      out += "{\"name\":" + qv::json::quoted(s.name) + ",\"kind\":" + qv::json::quoted(qv::demos::to_string(s.kind)) +
+             ",\"help\":" + qv::json::quoted(s.help) + ",\"min\":" + qv::json::number(s.min) + ",\"max\":" + qv::json::number(s.max) +
+             ",\"default\":" + qv::json::quoted(defaults.text(s.name)) + ",\"choices\":[";
+      for (std::size_t i = 0; i < s.choices.size(); ++i) out += (i ? "," : "") + qv::json::quoted(s.choices[i]);
       out += "]}";
     }
     out += "]}";
@@ -174,7 +147,7 @@ EMSCRIPTEN_KEEPALIVE const char* qv_values() {
   if (app().session) {
     bool first = true;
     for (const auto& s : session().params().specs()) {
-      out += (first ? "" : ",") + json_string(s.name) + ":" + json_string(session().params().text(s.name));
+      out += (first ? "" : ",") + qv::json::quoted(s.name) + ":" + qv::json::quoted(session().params().text(s.name));
       first = false;
     }
   }
@@ -230,8 +203,8 @@ EMSCRIPTEN_KEEPALIVE const char* qv_keys() {
   const qv::demos::KeyList& keys = session().keys();
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const auto& k = keys[i];
-    out += (i ? ",[" : "[") + json_number(k.time) + "," + json_number(k.q.w) + "," + json_number(k.q.x) + "," +
-           json_number(k.q.y) + "," + json_number(k.q.z) + "]";
+    out += (i ? ",[" : "[") + qv::json::number(k.time) + "," + qv::json::number(k.q.w) + "," + qv::json::number(k.q.x) + "," +
+           qv::json::number(k.q.y) + "," + qv::json::number(k.q.z) + "]";
   }
   return give(out + "]}");
 }
