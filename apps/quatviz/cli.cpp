@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <charconv>
 #include <cstdio>
 #include <exception>
@@ -235,13 +237,27 @@ CLI::Option* integer_option(CLI::App& app, const std::string& name, std::optiona
 }
 
 CLI::Option* flag_option(CLI::App& app, const std::string& name, bool& into, const std::string& help) {
-  return app.add_flag_function(
-      name,
-      [&into, name](std::int64_t count) {
-        if (count > 1) throw CLI::ArgumentMismatch(name + ": given " + std::to_string(count) + " times");
-        into = count > 0;
+  // CLI11 2.1 converts a flag's value ("--times=x") with std::stoll and lets its exception escape;
+  // the validator runs first and refuses every value but the words CLI11 reads as on or off.
+  const CLI::Validator flag_value(
+      [](std::string& value) -> std::string {
+        static constexpr std::array<std::string_view, 12> kWords{"true", "false", "on",  "off", "yes", "no",
+                                                                 "1",    "0",     "enable", "disable", "t", "f"};
+        std::string lower = value;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (std::find(kWords.begin(), kWords.end(), lower) != kWords.end()) return "";
+        return "'" + value + "' is not a flag's value (give the flag alone, or =true / =false)";
       },
-      help);
+      "", "flag value");
+  return app
+      .add_flag_function(
+          name,
+          [&into, name](std::int64_t count) {
+            if (count > 1) throw CLI::ArgumentMismatch(name + ": given " + std::to_string(count) + " times");
+            into = count > 0;
+          },
+          help)
+      ->check(flag_value);
 }
 
 CLI::Option* repeated_option(CLI::App& app, const std::string& name, std::vector<std::string>& into,

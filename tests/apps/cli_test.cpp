@@ -559,6 +559,11 @@ TEST(Cli, CommandLineRules) {
       {{"interp", "--in", in, "--out", out, "--samples", "3"}, "--scheme (or --motion, for pose keys) is required"},
       {{"project", "--in", in, "--out", out}, "--mode is required"},
       {{"spin"}, "unknown command 'spin'"},
+      // A flag given a value that is not on or off (CLI11 2.1 would throw std::invalid_argument).
+      {{"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "3", "--times=--ends"},
+       "--times: '--ends' is not a flag's value"},
+      {{"interp", "--in", in, "--out", out, "--scheme", "slerp", "--samples", "3", "--strict=x"},
+       "--strict: 'x' is not a flag's value"},
   };
   for (const Refused& c : refused) {
     r = quatviz(c.args);
