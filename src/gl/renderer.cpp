@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,41 +36,57 @@ std::string shader_source(const char* source) {
 std::string shader_source(const char* source) { return source; }
 #endif
 
-GLuint compile(GLenum kind, const char* glsl, const char* name) {
+GLuint start_shader(GLenum kind, const char* glsl) {
   const GLuint s = glCreateShader(kind);
   const std::string text = shader_source(glsl);
   const char* source = text.c_str();
   glShaderSource(s, 1, &source, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw Error(std::string("renderer: the ") + name + " shader does not compile: " + log);
-  }
   return s;
 }
 
-GLuint link(const char* name, const char* vertex, const char* fragment) {
-  const GLuint p = glCreateProgram();
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name), fs = compile(GL_FRAGMENT_SHADER, fragment, name);
-  glAttachShader(p, vs);
-  glAttachShader(p, fs);
-  glLinkProgram(p);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    throw Error(std::string("renderer: the ") + name + " program does not link: " + log);
+// A program handed to the driver to compile and link. Whether that worked is asked only in
+// check(): in WebGL each such question is a round trip that waits for the GPU process, so the
+// renderer asks once, for every program, when it first needs them.
+struct Program {
+  const char* name = "";
+  GLuint id = 0, vertex = 0, fragment = 0;
+
+  static Program start(const char* name, const char* vertex, const char* fragment) {
+    Program p{name, glCreateProgram(), start_shader(GL_VERTEX_SHADER, vertex),
+              start_shader(GL_FRAGMENT_SHADER, fragment)};
+    glAttachShader(p.id, p.vertex);
+    glAttachShader(p.id, p.fragment);
+    glLinkProgram(p.id);
+    return p;
   }
-  return p;
-}
+  // Throws naming the shader that does not compile or the program that does not link, with the
+  // driver's log; then the shaders are no longer needed.
+  void check() {
+    GLint ok = 0;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    char log[2048] = {};
+    if (!ok) {
+      for (const GLuint shader : {vertex, fragment}) {
+        GLint compiled = 0;
+        glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
+        if (!compiled) {
+          glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+          throw Error(std::string("renderer: the ") + name + (shader == vertex ? " vertex" : " fragment") +
+                      " shader does not compile: " + log);
+        }
+      }
+      glGetProgramInfoLog(id, sizeof log, nullptr, log);
+      throw Error(std::string("renderer: the ") + name + " program does not link: " + log);
+    }
+    release_shaders();
+  }
+  void release_shaders() {
+    if (vertex) glDeleteShader(vertex);
+    if (fragment) glDeleteShader(fragment);
+    vertex = fragment = 0;
+  }
+};
 
 // A vertex array with one vertex buffer and one index buffer, refilled for each draw.
 struct Stream {
@@ -129,6 +146,14 @@ std::filesystem::path default_font_path() {
 }
 
 struct Renderer::Impl {
+  std::array<Program, 4> programs;  // mesh, line, text, sphere
+  bool programs_checked = false;
+  // Whether every program compiled and linked (asked once; RendererOptions::defer_shader_checks).
+  void check_programs() {
+    if (programs_checked) return;
+    for (Program& p : programs) p.check();
+    programs_checked = true;
+  }
   GLuint mesh_program = 0, line_program = 0, text_program = 0;
   Stream mesh_stream, line_stream, text_stream;
   // Sphere impostors: one square's corners, and the per-sphere instance data.
@@ -138,6 +163,7 @@ struct Renderer::Impl {
   // The offscreen targets, kept between renders of one size.
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
   int target_width = 0, target_height = 0, target_samples = 0;
+  int max_samples = 1;  // GL_MAX_SAMPLES, read once
 
   // Per-panel state.
   float panel_width = 1, panel_height = 1;
@@ -212,7 +238,7 @@ struct Renderer::Impl {
     glBindVertexArray(sphere_vao);
     glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(inst.size() * sizeof(float)), inst.data(), GL_STREAM_DRAW);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(centers.size()));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, shaders::kSphereCorners, GLsizei(centers.size()));
   }
 
   // Lines in the current camera (3D) or, with pixel_space, in the panel's pixels (y down).
@@ -315,9 +341,7 @@ struct Renderer::Impl {
     glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
     glUniform1i(part, 2);
     set_depth_mask(false);
-    glDepthFunc(GL_LEQUAL);
     glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
-    glDepthFunc(GL_LESS);
     set_depth_mask(depth_writes);
   }
 
@@ -498,7 +522,9 @@ struct Renderer::Impl {
     projection(0, 3) = -1;
     projection(1, 1) = -2 / panel_height;
     projection(1, 3) = 1;
-    glDisable(GL_DEPTH_TEST);
+    // The depth test stays on: everything here lies at depth 0.5, which GL_LEQUAL always passes
+    // in a panel whose depth was cleared, and one depth state fewer is one shader variant fewer
+    // for a software rasterizer to compile.
 
     float x0 = 0, x1 = 1, y0 = 0, y1 = 1;
     bool any = false;
@@ -588,7 +614,6 @@ struct Renderer::Impl {
     if (!chart.x_label.empty())
       add_text(chart.x_label, (left + right) / 2, panel_height - 10 * ui, 16, Anchor::kAbove, palette::kInk);
     if (!chart.y_label.empty()) add_text(chart.y_label, left - 40 * ui, top - 14 * ui, 16, Anchor::kRight, palette::kInk);
-    glEnable(GL_DEPTH_TEST);
   }
 
   void ensure_target(int w, int h, int samples) {
@@ -646,24 +671,42 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
     throw Error(std::string("renderer: needs OpenGL 3.3 core, the context is ") +
                 reinterpret_cast<const char*>(version));
   Impl& r = *impl_;
+  glGetIntegerv(GL_MAX_SAMPLES, &r.max_samples);
+  r.max_samples = std::max(1, r.max_samples);
   r.font = std::make_unique<FontAtlas>(options.font.empty() ? default_font_path() : options.font);
   const std::string prelude = std::string("#version 330 core\n") + shaders::kShading;
-  r.mesh_program = link("mesh", shaders::kMeshVertex, (prelude + shaders::kMeshFragmentMain).c_str());
-  r.line_program = link("line", shaders::kLineVertex, shaders::kLineFragment);
-  r.text_program = link("text", shaders::kTextVertex, shaders::kTextFragment);
+  r.programs = {Program::start("mesh", shaders::kMeshVertex, (prelude + shaders::kMeshFragmentMain).c_str()),
+                Program::start("line", shaders::kLineVertex, shaders::kLineFragment),
+                Program::start("text", shaders::kTextVertex, shaders::kTextFragment),
+                Program::start("sphere", shaders::kSphereVertex, (prelude + shaders::kSphereFragmentMain).c_str())};
+  r.mesh_program = r.programs[0].id;
+  r.line_program = r.programs[1].id;
+  r.text_program = r.programs[2].id;
+  r.sphere_program = r.programs[3].id;
   r.mesh_stream.create();
   r.line_stream.create();
   r.text_stream.create();
 
-  // The impostor square every sphere is drawn as, and its per-sphere attributes.
-  r.sphere_program = link("sphere", shaders::kSphereVertex, (prelude + shaders::kSphereFragmentMain).c_str());
-  const float corners[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  // The impostor polygon every sphere is drawn as (a strip zigzagging across the regular
+  // 16-gon circumscribing the unit circle), and its per-sphere attributes.
+  std::array<float, 2 * shaders::kSphereCorners> corners{};
+  {
+    constexpr int n = shaders::kSphereCorners;
+    const double outer = 1.0 / std::cos(std::numbers::pi / n);
+    for (int k = 0; k < n; ++k) {
+      // 0, 1, n-1, 2, n-2, ...: each new corner makes a triangle with the two before it.
+      const int corner = k == 0 ? 0 : (k % 2 == 1 ? (k + 1) / 2 : n - k / 2);
+      const double a = 2 * std::numbers::pi * corner / n;
+      corners[2 * k] = float(outer * std::cos(a));
+      corners[2 * k + 1] = float(outer * std::sin(a));
+    }
+  }
   glGenVertexArrays(1, &r.sphere_vao);
   glGenBuffers(1, &r.corner_vbo);
   glGenBuffers(1, &r.instance_vbo);
   glBindVertexArray(r.sphere_vao);
   glBindBuffer(GL_ARRAY_BUFFER, r.corner_vbo);
-  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners.data(), GL_STATIC_DRAW);
   attribute(0, 2, 2, 0);
   glBindBuffer(GL_ARRAY_BUFFER, r.instance_vbo);
   attribute(3, 4, 8, 0);
@@ -682,6 +725,7 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  if (!options.defer_shader_checks) r.check_programs();
 }
 
 Renderer::~Renderer() {
@@ -698,6 +742,7 @@ Renderer::~Renderer() {
   glDeleteProgram(r.text_program);
   glDeleteProgram(r.line_program);
   glDeleteProgram(r.mesh_program);
+  for (Program& p : r.programs) p.release_shaders();
 }
 
 std::vector<TextBox> Renderer::text_boxes(const Figure& figure, int width, int height) {
@@ -737,6 +782,7 @@ float layout_scale(int width, int height) noexcept {
 void Renderer::draw(const Figure& figure, int width, int height) {
   validate(figure);
   Impl& r = *impl_;
+  r.check_programs();
   r.ui = layout_scale(width, height);
   r.line_scale = std::max(1.0f, r.ui);
   glDisable(GL_SCISSOR_TEST);
@@ -744,6 +790,10 @@ void Renderer::draw(const Figure& figure, int width, int height) {
   glViewport(0, 0, width, height);
   glClearColor(figure.background[0], figure.background[1], figure.background[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // One depth function for every draw: the lines' faded edges need GL_LEQUAL to land on their
+  // own cores, and a software rasterizer (SwiftShader, llvmpipe) compiles a shader variant for
+  // each depth state it meets, 20-60 ms each on a page's first frame.
+  glDepthFunc(GL_LEQUAL);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_SCISSOR_TEST);
@@ -770,14 +820,8 @@ void Renderer::draw(const Figure& figure, int width, int height) {
   glBindVertexArray(0);
 }
 
-Image Renderer::render(const Figure& figure, int width, int height, int samples) {
-  if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw Error("render: size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1..16384");
-  validate(figure);
+void Renderer::draw_resolved(const Figure& figure, int width, int height, int samples) {
   Impl& r = *impl_;
-  GLint max_samples = 1;
-  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  samples = std::clamp(samples, 1, std::max(1, int(max_samples)));
   r.ensure_target(width, height, samples);
   glBindFramebuffer(GL_FRAMEBUFFER, r.msaa_fbo);
   draw(figure, width, height);
@@ -785,6 +829,28 @@ Image Renderer::render(const Figure& figure, int width, int height, int samples)
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.resolve_fbo);
   glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, r.resolve_fbo);
+}
+
+void Renderer::draw_multisampled(const Figure& figure, int width, int height, int samples, unsigned framebuffer) {
+  Impl& r = *impl_;
+  samples = std::clamp(samples, 1, r.max_samples);
+  if (samples <= 1 || width < 1 || height < 1) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    draw(figure, width, height);
+    return;
+  }
+  draw_resolved(figure, width, height, samples);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+}
+
+Image Renderer::render(const Figure& figure, int width, int height, int samples) {
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    throw Error("render: size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1..16384");
+  validate(figure);
+  Impl& r = *impl_;
+  draw_resolved(figure, width, height, std::clamp(samples, 1, r.max_samples));
   Image image = read_framebuffer(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)

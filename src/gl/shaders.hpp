@@ -57,10 +57,15 @@ void main() {
 }
 )";
 
-// Spheres as impostors: a camera-facing square per sphere, each pixel ray-traced against the
-// exact sphere (its front or, for the back half of a translucent ball, its back surface), with
-// the true depth written and the silhouette faded over one pixel. Two triangles a sphere at any
-// size, round at any zoom. Lighting as for meshes.
+// Spheres as impostors: each pixel ray-traced against the exact sphere (its front or, for the
+// back half of a translucent ball, its back surface), with the true depth written and the
+// silhouette faded over one pixel. Lighting as for meshes. What is rasterized is a 16-gon
+// around the silhouette (kSphereCorners corners, a triangle strip): in perspective the tangent
+// cone from the eye meets the sphere in a circle of radius r sqrt(d^2 - r^2) / d, at distance
+// d - r^2 / d along the axis, and the polygon circumscribes that circle grown by 1.5 pixels (the
+// fade reaches half a pixel out); in parallel projection it circumscribes the disc about the
+// centre. Every pixel it covers is shaded, so a square would cost 40% more fill.
+inline constexpr int kSphereCorners = 16;
 inline constexpr const char* kSphereVertex = R"(#version 330 core
 layout(location = 0) in vec2 a_corner;
 layout(location = 3) in vec4 a_instance;
@@ -68,6 +73,7 @@ layout(location = 4) in vec4 a_instance_color;
 uniform mat4 u_view;
 uniform mat4 u_projection;
 uniform bool u_orthographic;
+uniform float u_pixel_world;
 out vec3 v_center;
 out float v_radius;
 out vec3 v_point;
@@ -75,16 +81,25 @@ out vec4 v_color;
 void main() {
   vec3 c = (u_view * vec4(a_instance.xyz, 1.0)).xyz;
   float r = a_instance.w;
-  // The square lies in the plane through the centre facing the eye. Seen in perspective the
-  // silhouette is larger than r there: by d / sqrt(d^2 - r^2), and more off the view axis.
-  float grow = 1.05;
-  if (!u_orthographic) {
-    float d = length(c);
-    grow *= d > 1.01 * r ? (d / sqrt(d * d - r * r)) * (d / max(-c.z, 0.25 * d)) : 8.0;
+  float pixel = u_pixel_world * (u_orthographic ? 1.0 : max(-c.z, 1e-3));
+  float grown = r + 1.5 * pixel;
+  float d = length(c);
+  if (u_orthographic) {
+    v_point = c + vec3(a_corner * grown, 0.0);
+  } else if (d > 1.01 * grown) {
+    vec3 axis = c / d;
+    vec3 helper = abs(axis.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+    vec3 u = normalize(cross(axis, helper));
+    vec3 v = cross(axis, u);
+    vec3 middle = axis * (d - grown * grown / d);
+    float radius = grown * sqrt(d * d - grown * grown) / d;
+    v_point = middle + (a_corner.x * u + a_corner.y * v) * radius;
+  } else {
+    // The eye is inside or at the sphere: a large square facing it through the centre.
+    v_point = c + vec3(a_corner * r * 8.4, 0.0);
   }
   v_center = c;
   v_radius = r;
-  v_point = c + vec3(a_corner * r * grow, 0.0);
   v_color = a_instance_color;
   gl_Position = u_projection * vec4(v_point, 1.0);
 }

@@ -4,6 +4,8 @@
 
 #include "quatviz/gl/renderer.hpp"
 
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,6 +103,49 @@ TEST_F(RenderTest, EveryDemoRendersAPictureThatIsNeitherBlankNorFlooded) {
 TEST_F(RenderTest, RenderingIsDeterministic) {
   const Image a = render("torus-knot-frames", {}, 320, 240), b = render("torus-knot-frames", {}, 320, 240);
   EXPECT_EQ(a.rgba, b.rgba);
+}
+
+// draw_multisampled into a framebuffer of the caller's (a web page's canvas, here an FBO made
+// for the test, not bound when it is called): with 4 samples the picture render() reads back,
+// with 1 the picture draw() makes there.
+TEST_F(RenderTest, DrawMultisampledFillsTheFramebufferGiven) {
+  const int w = 320, h = 240;
+  const Figure f = scene("s2-projection", {});
+  GLuint fbo = 0, color = 0, depth = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glGenRenderbuffers(1, &color);
+  glBindRenderbuffer(GL_RENDERBUFFER, color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  glGenRenderbuffers(1, &depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  ASSERT_EQ(glCheckFramebufferStatus(GL_FRAMEBUFFER), GLenum(GL_FRAMEBUFFER_COMPLETE));
+  auto drawn_into_fbo = [&](int samples) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glClearColor(1, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (samples > 0) {
+      renderer_->draw_multisampled(f, w, h, samples, fbo);
+    } else {
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      renderer_->draw(f, w, h);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    return read_framebuffer(w, h);
+  };
+  const Image four = drawn_into_fbo(4), one = drawn_into_fbo(1), direct = drawn_into_fbo(0);
+  EXPECT_EQ(four.rgba, renderer_->render(f, w, h, 4).rgba);
+  EXPECT_EQ(one.rgba, direct.rgba);
+  EXPECT_NE(four.rgba, one.rgba);  // the samples were used
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteRenderbuffers(1, &depth);
+  glDeleteRenderbuffers(1, &color);
+  glDeleteFramebuffers(1, &fbo);
 }
 
 // The growing quaternion's point is drawn in its hemisphere's colour, inside the translucent

@@ -1,9 +1,12 @@
 // The web page's frame rate per demo (a benchmark, not a test): each demo at 1280×800 in
 // Debian's headless chromium, its scene rebuilt at a moving time and drawn every frame for a few
-// seconds, with the time from navigation to the first frame drawn. Prints a Markdown table
-// naming the WebGL renderer (SwiftShader: software, no GPU).
+// seconds (the page's frame rate, compositing and the display's 60 Hz included), then the
+// median time of one frame drawn and waited for (the rendering alone), and the time from
+// navigation to the first frame drawn. Prints a Markdown table naming the WebGL renderer
+// (SwiftShader: software, no GPU).
 //
-//   node tools/web/bench.mjs [--site build/web] [--seconds 3] [--size 1280x800]
+//   node tools/web/bench.mjs [--site build/web] [--seconds 3] [--size 1280x800] [--only a,b]
+//                            [--still: the same picture every frame, no scene rebuilt]
 import path from "node:path";
 import { chromium } from "playwright-core";
 import { launchChromium, serve } from "./serve.mjs";
@@ -13,6 +16,8 @@ const option = (name, fallback) => { const i = args.indexOf(name); return i >= 0
 const site = path.resolve(option("--site", "build/web"));
 const seconds = Number(option("--seconds", "3"));
 const size = option("--size", "1280x800");
+const still = args.includes("--still");
+const only = option("--only", "");
 
 const server = await serve(site);
 const browser = await launchChromium(chromium);
@@ -28,16 +33,17 @@ const renderer = await listing.evaluate(() => {
 await listing.close();
 
 console.log(`WebGL renderer: ${renderer}; ${size}; ${seconds} s a demo; chromium ${browser.version()}`);
-console.log("| demo | first frame (ms after navigation) | frames a second |");
-console.log("| --- | --- | --- |");
-for (const name of demos) {
+console.log("| demo | first frame (ms after navigation) | frames a second | one frame drawn (ms, median of 30) |");
+console.log("| --- | --- | --- | --- |");
+for (const name of demos.filter((d) => !only || only.split(",").includes(d))) {
   const page = await browser.newPage();
   const start = Date.now();
   await page.goto(`${server.url}?demo=${name}&size=${size}`);
   await page.evaluate(() => window.quatviz.ready);
   const first = Date.now() - start;
-  const fps = await page.evaluate((s) => window.quatviz.measureFps(s), seconds);
-  console.log(`| ${name} | ${first} | ${fps.toFixed(1)} |`);
+  const fps = await page.evaluate(([s, k]) => window.quatviz.measureFps(s, k), [seconds, still]);
+  const frame = await page.evaluate(() => window.quatviz.frameTime(30));
+  console.log(`| ${name} | ${first} | ${fps.toFixed(1)} | ${frame.toFixed(1)} |`);
   await page.close();
 }
 await browser.close();

@@ -30,10 +30,15 @@ export async function serve(root, mounts = {}) {
   return { url: `http://127.0.0.1:${server.address().port}/`, close: () => new Promise((r) => server.close(r)) };
 }
 
-/// Debian's chromium, headless, with software WebGL (SwiftShader) where there is no GPU.
+/// Debian's chromium, headless, as it runs where there is no GPU: WebGL on SwiftShader (which
+/// recent Chrome lends only with --enable-unsafe-swiftshader) and the page composited in
+/// software. (--use-angle=swiftshader would instead treat SwiftShader as a GPU and composite and
+/// rasterize the whole page on it too, a configuration no user has, at half the frame rate.)
+/// QUATVIZ_CHROMIUM_FLAGS adds flags, e.g. "--use-angle=swiftshader" to compare.
 export async function launchChromium(chromium) {
+  const extra = (process.env.QUATVIZ_CHROMIUM_FLAGS ?? "").split(" ").filter(Boolean);
   return chromium.launch({
     executablePath: process.env.QUATVIZ_CHROMIUM ?? "/usr/bin/chromium",
-    args: ["--enable-unsafe-swiftshader", "--use-angle=swiftshader", "--no-sandbox", "--disable-gpu-sandbox"],
+    args: ["--enable-unsafe-swiftshader", "--no-sandbox", ...extra],
   });
 }

@@ -323,12 +323,12 @@ function frame(now) {
 
 // Draws `seconds` of frames as fast as the browser shows them, the scene rebuilt at a moving
 // time each frame; returns frames a second (the benchmark in tools/web/bench.mjs).
-function measureFps(seconds) {
+function measureFps(seconds, still = false) {
   return new Promise((resolve) => {
     const start = performance.now();
     let n = 0;
     const step = (now) => {
-      qv.setTime((qv.time() + 1 / 60) % Math.max(page.demo.duration, 1e-9));
+      if (!still) qv.setTime((qv.time() + 1 / 60) % Math.max(page.demo.duration, 1e-9));
       qv.draw();
       n++;
       if (now - start < seconds * 1000) requestAnimationFrame(step);
@@ -338,23 +338,44 @@ function measureFps(seconds) {
   });
 }
 
-// The WebGL 2 implementation's name: a software one (SwiftShader, llvmpipe) draws without
-// multisampling, which would cost it a third to a half of its frame rate.
-function webglRenderer() {
-  const gl = document.createElement("canvas").getContext("webgl2");
+// The time one frame takes to draw, its scene rebuilt at a moving time: each of `frames` frames
+// is drawn and then waited for (a one-pixel read waits for the GPU process), without the page's
+// compositing; returns the median in milliseconds (tools/web/bench.mjs).
+function frameTime(frames) {
+  const gl = document.getElementById("canvas").getContext("webgl2");
+  const pixel = new Uint8Array(4);
+  const times = [];
+  for (let i = 0; i < frames; i++) {
+    const start = performance.now();
+    qv.setTime((qv.time() + 1 / 60) % Math.max(page.demo.duration, 1e-9));
+    qv.draw();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    times.push(performance.now() - start);
+  }
+  times.sort((a, b) => a - b);
+  return times[Math.floor(times.length / 2)];
+}
+
+// The name of the WebGL 2 implementation behind the canvas' context: a software one (SwiftShader,
+// llvmpipe) draws without multisampling, which would cost it a third to a half of its frame rate.
+function webglRenderer(canvas) {
+  const gl = canvas.getContext("webgl2");  // the module's context, not a new one
   if (!gl) return "";
   const info = gl.getExtension("WEBGL_debug_renderer_info");
-  const name = info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER);
-  gl.getExtension("WEBGL_lose_context")?.loseContext();
-  return String(name);
+  return String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+}
+
+// The WebGL 2 context on the canvas and the renderer, multisampled unless WebGL is software.
+function startRenderer() {
+  if (!call("qv_start", "number", ["string", "string"], ["#canvas", "/font.qvatlas"])) throw new Error(qv.error());
+  page.renderer = webglRenderer(document.getElementById("canvas"));
+  page.antialias = !/swiftshader|llvmpipe|software/i.test(page.renderer);
+  call("qv_set_samples", null, ["number"], [page.antialias ? 4 : 1]);
 }
 
 function showDemo(q) {
   const canvas = document.getElementById("canvas");
   document.getElementById("demo").hidden = false;
-  page.renderer = webglRenderer();
-  page.antialias = !/swiftshader|llvmpipe|software/i.test(page.renderer);
-  if (!call("qv_start", "number", ["string", "string", "number"], ["#canvas", "/font.qvatlas", page.antialias ? 1 : 0])) throw new Error(qv.error());
   call("qv_select", "number", ["string"], [page.demo.name]);
   applyUrl(q);
   canvas.width = page.width;
@@ -378,9 +399,11 @@ async function start() {
   })]);
   page.module = module;
   module.FS.writeFile("/font.qvatlas", new Uint8Array(font));
-  page.demos = JSON.parse(call("qv_demos", "string", [], []));
   const q = new URLSearchParams(location.search);
   const name = q.get("demo");
+  // The renderer first: its shaders compile in the GPU process while this thread goes on.
+  if (name !== null) startRenderer();
+  page.demos = JSON.parse(call("qv_demos", "string", [], []));
   if (name === null) return showIndex();
   page.demo = page.demos.find((d) => d.name === name);
   if (!page.demo) {
@@ -393,6 +416,7 @@ async function start() {
 window.quatviz = {
   page,
   measureFps,
+  frameTime,
   ready: start().then(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))).catch((e) => {
     showMessage([String(e.message || e)]);
     throw e;

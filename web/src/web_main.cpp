@@ -27,6 +27,7 @@ struct App {
   std::optional<qv::demos::DemoSession> session;
   std::optional<qv::gl::Renderer> renderer;
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
+  int samples = 1;    // the renderer's MSAA samples per frame
   std::string text;   // the last text returned
   std::string error;  // the last failure's message
 };
@@ -102,15 +103,17 @@ EMSCRIPTEN_KEEPALIVE const char* qv_demos() {
 /// The reason the last call that returned 0 failed.
 EMSCRIPTEN_KEEPALIVE const char* qv_error() { return app().error.c_str(); }
 
-/// Makes the WebGL 2 context on the canvas `selector` (multisampled when `antialias` is nonzero)
-/// and the renderer, with the baked glyph atlas at `font` in the module's file system.
-EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font, int antialias) {
+/// Makes the WebGL 2 context on the canvas `selector` and the renderer, with the baked glyph
+/// atlas at `font` in the module's file system. The context has no multisampling of its own:
+/// qv_set_samples chooses the renderer's, once the page knows what draws (one context, so no
+/// second one is made to ask).
+EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font) {
   return guarded([&] {
     EmscriptenWebGLContextAttributes attributes;
     emscripten_webgl_init_context_attributes(&attributes);
     attributes.majorVersion = 2;
     attributes.minorVersion = 0;
-    attributes.antialias = antialias != 0;
+    attributes.antialias = false;
     attributes.preserveDrawingBuffer = true;  // the screenshot button and the tests read the canvas
     attributes.alpha = false;
     app().context = emscripten_webgl_create_context(selector, &attributes);
@@ -118,6 +121,7 @@ EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font, int an
     emscripten_webgl_make_context_current(app().context);
     qv::gl::RendererOptions options;
     options.font = font;
+    options.defer_shader_checks = true;
     app().renderer.emplace(options);
   });
 }
@@ -238,12 +242,16 @@ EMSCRIPTEN_KEEPALIVE int qv_drag_key(int index, float x, float y, float dx, floa
   });
 }
 
+/// The MSAA samples each frame is drawn with (1: none, as on a software WebGL, where they would
+/// cost a third to a half of the frame rate).
+EMSCRIPTEN_KEEPALIVE void qv_set_samples(int samples) { app().samples = std::max(1, samples); }
+
 /// Draws the demo now into the canvas' width × height drawing buffer.
 EMSCRIPTEN_KEEPALIVE int qv_draw(int width, int height) {
   return guarded([&] {
     if (!app().renderer) throw qv::Error("the renderer has not started");
     emscripten_webgl_make_context_current(app().context);
-    app().renderer->draw(session().shown(), width, height);
+    app().renderer->draw_multisampled(session().shown(), width, height, app().samples);
   });
 }
 

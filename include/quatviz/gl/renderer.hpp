@@ -23,6 +23,10 @@ struct RendererOptions {
   /// The TrueType font for labels; empty: $QUATVIZ_FONT, else DejaVu Sans (Debian's
   /// fonts-dejavu-core) where it is installed.
   std::filesystem::path font;
+  /// Whether the shaders' compile and link results are asked for at the first draw rather than
+  /// in the constructor. In WebGL each such question waits for the GPU process; deferred, the
+  /// page goes on while they compile. Errors then come from that first draw.
+  bool defer_shader_checks = false;
 };
 
 /// Draws figures with the current OpenGL context.
@@ -39,8 +43,9 @@ class Renderer {
  public:
   /// Compiles the shaders and loads the font. Preconditions: an OpenGL ≥ 3.3 core context is
   /// current on this thread and stays current while the renderer is used and destroyed.
-  /// Errors (qv::Error): an older context, a shader that fails to compile (with its log), a
-  /// missing or unreadable font (naming the path and the package that provides it).
+  /// Errors (qv::Error): an older context, a shader that fails to compile or link (with its log;
+  /// from the first draw instead with defer_shader_checks), a missing or unreadable font (naming
+  /// the path and the package that provides it).
   explicit Renderer(const RendererOptions& options = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -50,6 +55,13 @@ class Renderer {
   /// The figure is validated first (qv::validate), so a bad figure draws nothing and throws.
   void draw(const Figure& figure, int width, int height);
 
+  /// Draws the figure into `framebuffer` (an OpenGL framebuffer object; 0, the default one, a
+  /// window's or a web page's canvas) of width × height pixels with up to `samples` MSAA samples
+  /// (clamped to what the context offers): drawn into the renderer's multisampled target,
+  /// resolved, and copied there (two blits, so that framebuffer's format need not match). With
+  /// samples ≤ 1 it draws straight there, as draw() does. For a context made without
+  /// multisampling of its own (a web page chooses per device, with no second context to ask).
+  void draw_multisampled(const Figure& figure, int width, int height, int samples, unsigned framebuffer = 0);
   /// Renders the figure offscreen at width × height with up to `samples` MSAA samples (clamped
   /// to what the context offers) and returns the picture. Errors: a size outside [1, 16384].
   Image render(const Figure& figure, int width, int height, int samples = 4);
@@ -63,6 +75,9 @@ class Renderer {
   std::string context_description() const;
 
  private:
+  // Draws into the multisampled target and resolves it; the resolved picture is left bound for
+  // reading.
+  void draw_resolved(const Figure& figure, int width, int height, int samples);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
