@@ -3,7 +3,7 @@
 # glyphs, libpng the images.
 # The web build draws with WebGL 2 (OpenGL ES 3.0, QUATVIZ_GLES) and reads a baked glyph atlas:
 # no FreeType and no libpng there (the page saves PNGs from the canvas).
-set(gl_sources font.cpp image.cpp renderer.cpp)
+set(gl_sources font.cpp image.cpp renderer.cpp text_drawing.cpp chart_panel.cpp)
 if(EMSCRIPTEN)
   quatviz_add_library(gl SOURCES ${gl_sources} DEPENDS quatviz::scene)
   target_compile_definitions(quatviz_gl PRIVATE QUATVIZ_GLES=1)

@@ -1,5 +1,4 @@
 // The OpenGL 3.3 core renderer: programs, buffers and the draw calls of every drawable kind.
-// One file over 600 lines: the drawables share the GL state and programs set up here.
 
 #include "quatviz/gl/renderer.hpp"
 
@@ -13,129 +12,12 @@
 #include <string_view>
 #include <vector>
 
-#include "font.hpp"
-#include "gl_api.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/scene/shapes.hpp"
+#include "renderer_impl.hpp"
 #include "shaders.hpp"
 
 namespace qv::gl {
-
-namespace {
-
-// OpenGL ES 3.0 (WebGL 2) takes the same shaders with GLSL ES 3.00's version line and default
-// precisions in place of "#version 330 core".
-#ifdef QUATVIZ_GLES
-std::string shader_source(const char* source) {
-  constexpr std::string_view kCore = "#version 330 core\n";
-  std::string s = source;
-  if (s.starts_with(kCore)) s.replace(0, kCore.size(), "#version 300 es\nprecision highp float;\nprecision highp int;\n");
-  return s;
-}
-#else
-std::string shader_source(const char* source) { return source; }
-#endif
-
-GLuint start_shader(GLenum kind, const char* glsl) {
-  const GLuint s = glCreateShader(kind);
-  const std::string text = shader_source(glsl);
-  const char* source = text.c_str();
-  glShaderSource(s, 1, &source, nullptr);
-  glCompileShader(s);
-  return s;
-}
-
-// A program handed to the driver to compile and link. Whether that worked is asked only in
-// check(): in WebGL each such question is a round trip that waits for the GPU process, so the
-// renderer asks once, for every program, when it first needs them.
-struct Program {
-  const char* name = "";
-  GLuint id = 0, vertex = 0, fragment = 0;
-
-  static Program start(const char* name, const char* vertex, const char* fragment) {
-    Program p{name, glCreateProgram(), start_shader(GL_VERTEX_SHADER, vertex),
-              start_shader(GL_FRAGMENT_SHADER, fragment)};
-    glAttachShader(p.id, p.vertex);
-    glAttachShader(p.id, p.fragment);
-    glLinkProgram(p.id);
-    return p;
-  }
-  // Throws naming the shader that does not compile or the program that does not link, with the
-  // driver's log; then the shaders are no longer needed.
-  void check() {
-    GLint ok = 0;
-    glGetProgramiv(id, GL_LINK_STATUS, &ok);
-    char log[2048] = {};
-    if (!ok) {
-      for (const GLuint shader : {vertex, fragment}) {
-        GLint compiled = 0;
-        glGetShaderiv(shader, GL_COMPILE_STATUS, &compiled);
-        if (!compiled) {
-          glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-          throw Error(std::string("renderer: the ") + name + (shader == vertex ? " vertex" : " fragment") +
-                      " shader does not compile: " + log);
-        }
-      }
-      glGetProgramInfoLog(id, sizeof log, nullptr, log);
-      throw Error(std::string("renderer: the ") + name + " program does not link: " + log);
-    }
-    release_shaders();
-  }
-  void release_shaders() {
-    if (vertex) glDeleteShader(vertex);
-    if (fragment) glDeleteShader(fragment);
-    vertex = fragment = 0;
-  }
-};
-
-// A vertex array with one vertex buffer and one index buffer, refilled for each draw.
-struct Stream {
-  GLuint vao = 0, vbo = 0, ebo = 0;
-  void create() {
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(1, &vbo);
-    glGenBuffers(1, &ebo);
-  }
-  void destroy() {
-    glDeleteBuffers(1, &ebo);
-    glDeleteBuffers(1, &vbo);
-    glDeleteVertexArrays(1, &vao);
-  }
-};
-
-void attribute(GLuint index, int count, int stride_floats, int offset_floats) {
-  glEnableVertexAttribArray(index);
-  glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, GLsizei(stride_floats * sizeof(float)),
-                        reinterpret_cast<const void*>(std::uintptr_t(offset_floats) * sizeof(float)));
-}
-
-// The band at a panel's top that its title takes; screen-space labels start below it.
-constexpr float kTitleBand = 40.0f;
-
-// Nice tick values covering [lo, hi]: steps of 1, 2 or 5 times a power of ten.
-std::vector<float> nice_ticks(float lo, float hi, int target = 5) {
-  std::vector<float> ticks;
-  const float span = hi - lo;
-  if (!(span > 0) || !std::isfinite(span)) return {lo};
-  const float raw = span / float(target);
-  const float mag = std::pow(10.0f, std::floor(std::log10(raw)));
-  const float norm_step = raw / mag;
-  const float step = (norm_step < 1.5f ? 1.0f : norm_step < 3.5f ? 2.0f : norm_step < 7.5f ? 5.0f : 10.0f) * mag;
-  for (float t = std::ceil(lo / step - 1e-4f) * step; t <= hi + step * 1e-4f; t += step)
-    ticks.push_back(std::abs(t) < step * 1e-6f ? 0.0f : t);
-  return ticks;
-}
-
-std::string tick_text(float v, float step) {
-  char buf[32];
-  const int decimals = step >= 1 ? 0 : std::min(6, int(std::ceil(-std::log10(step) - 1e-4)));
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, double(v));
-  std::string s = buf;
-  if (!s.empty() && s[0] == '-') s.replace(0, 1, "\u2212");
-  return s;
-}
-
-}  // namespace
 
 std::filesystem::path default_font_path() {
   if (const char* env = std::getenv("QUATVIZ_FONT"); env && *env) return env;
@@ -145,516 +27,271 @@ std::filesystem::path default_font_path() {
   return {};
 }
 
-struct Renderer::Impl {
-  std::array<Program, 4> programs;  // mesh, line, text, sphere
-  bool programs_checked = false;
-  // Whether every program compiled and linked (asked once; RendererOptions::defer_shader_checks).
-  void check_programs() {
-    if (programs_checked) return;
-    for (Program& p : programs) p.check();
-    programs_checked = true;
+void Renderer::Impl::draw_mesh(const MeshItem& item) {
+  const Mesh& m = item.mesh;
+  if (m.triangles.empty()) return;
+  std::vector<float> v;
+  v.reserve(m.positions.size() * 10);
+  const bool colored = m.colors.size() == m.positions.size();
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    const auto& p = m.positions[i];
+    const auto& n = m.normals.size() == m.positions.size() ? m.normals[i] : Vec3<float>{{0, 0, 1}};
+    const Rgba c = colored ? m.colors[i] : item.color;
+    v.insert(v.end(), {p[0], p[1], p[2], n[0], n[1], n[2], c[0], c[1], c[2], c[3]});
   }
-  GLuint mesh_program = 0, line_program = 0, text_program = 0;
-  Stream mesh_stream, line_stream, text_stream;
-  // Sphere impostors: one square's corners, and the per-sphere instance data.
-  GLuint sphere_program = 0, sphere_vao = 0, corner_vbo = 0, instance_vbo = 0;
-  GLuint atlas_texture = 0;
-  std::unique_ptr<FontAtlas> font;
-  // The offscreen targets, kept between renders of one size.
-  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
-  int target_width = 0, target_height = 0, target_samples = 0;
-  int max_samples = 1;  // GL_MAX_SAMPLES, read once
+  glUseProgram(mesh_program);
+  set_camera_uniforms(mesh_program);
+  glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), item.opacity);
+  glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), item.lit ? 1 : 0);
+  glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
+  glBindVertexArray(mesh_stream.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh_stream.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+  attribute(0, 3, 10, 0);
+  attribute(1, 3, 10, 3);
+  attribute(2, 4, 10, 6);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_stream.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.triangles.size() * sizeof(m.triangles[0])), m.triangles.data(),
+               GL_STREAM_DRAW);
+  glDrawElements(GL_TRIANGLES, GLsizei(m.triangles.size() * 3), GL_UNSIGNED_INT, nullptr);
+}
 
-  // Per-panel state.
-  float panel_width = 1, panel_height = 1;
-  // layout_scale of the image being drawn: every size in pixels below is multiplied by it, but
-  // line widths only grow (a thinner line than asked would fade at small sizes).
-  float ui = 1, line_scale = 1;
-  Mat4f view, projection;
-  bool orthographic = false;
-  std::vector<float> text_vertices;
-  std::vector<GLuint> text_indices;
-
-  // The depth mask and the panel's scissor box as last set here: kept rather than read back,
-  // since a glGet is a round trip that waits for the GPU in WebGL.
-  bool depth_mask = true;
-  std::array<GLint, 4> scissor_box{};
-  void set_depth_mask(bool on) {
-    glDepthMask(on ? GL_TRUE : GL_FALSE);
-    depth_mask = on;
+void Renderer::Impl::draw_spheres(std::span<const Vec3<float>> centers, std::span<const float> radii,
+                                  std::span<const Rgba> colors, bool back) {
+  if (centers.empty()) return;
+  std::vector<float> inst;
+  inst.reserve(centers.size() * 8);
+  for (std::size_t i = 0; i < centers.size(); ++i) {
+    const float r = radii.size() == 1 ? radii[0] : radii[i];
+    const Rgba& c = colors.size() == 1 ? colors[0] : colors[i];
+    inst.insert(inst.end(), {centers[i][0], centers[i][1], centers[i][2], r, c[0], c[1], c[2], c[3]});
   }
+  glUseProgram(sphere_program);
+  set_camera_uniforms(sphere_program);
+  glUniform1i(glGetUniformLocation(sphere_program, "u_orthographic"), orthographic ? 1 : 0);
+  glUniform1i(glGetUniformLocation(sphere_program, "u_back"), back ? 1 : 0);
+  glUniform1f(glGetUniformLocation(sphere_program, "u_pixel_world"), 2.0f / (projection(1, 1) * panel_height));
+  glBindVertexArray(sphere_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(inst.size() * sizeof(float)), inst.data(), GL_STREAM_DRAW);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, shaders::kSphereCorners, GLsizei(centers.size()));
+}
 
-  void set_camera_uniforms(GLuint program) {
-    glUniformMatrix4fv(glGetUniformLocation(program, "u_view"), 1, GL_FALSE, view.m.data());
-    glUniformMatrix4fv(glGetUniformLocation(program, "u_projection"), 1, GL_FALSE, projection.m.data());
-  }
-
-  void draw_mesh(const MeshItem& item) {
-    const Mesh& m = item.mesh;
-    if (m.triangles.empty()) return;
-    std::vector<float> v;
-    v.reserve(m.positions.size() * 10);
-    const bool colored = m.colors.size() == m.positions.size();
-    for (std::size_t i = 0; i < m.positions.size(); ++i) {
-      const auto& p = m.positions[i];
-      const auto& n = m.normals.size() == m.positions.size() ? m.normals[i] : Vec3<float>{{0, 0, 1}};
-      const Rgba c = colored ? m.colors[i] : item.color;
-      v.insert(v.end(), {p[0], p[1], p[2], n[0], n[1], n[2], c[0], c[1], c[2], c[3]});
+void Renderer::Impl::draw_lines(std::span<const Polyline> lines, float depth_bias) {
+  const Mat4f clip = projection * view;
+  const float hx = panel_width / 2, hy = panel_height / 2;
+  std::vector<float> v;
+  std::vector<GLuint> idx;
+  for (const Polyline& l : lines) {
+    const std::size_t n = l.points.size();
+    if (n < 2) continue;
+    std::vector<Vec4<float>> c(n);
+    std::vector<float> arc(n, 0.0f);
+    for (std::size_t i = 0; i < n; ++i) {
+      c[i] = clip.transform(l.points[i]);
+      if (i > 0) arc[i] = arc[i - 1] + norm(l.points[i] - l.points[i - 1]);
     }
-    glUseProgram(mesh_program);
-    set_camera_uniforms(mesh_program);
-    glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), item.opacity);
-    glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), item.lit ? 1 : 0);
-    glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
-    glBindVertexArray(mesh_stream.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, mesh_stream.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
-    attribute(0, 3, 10, 0);
-    attribute(1, 3, 10, 3);
-    attribute(2, 4, 10, 6);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_stream.ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.triangles.size() * sizeof(m.triangles[0])), m.triangles.data(),
-                 GL_STREAM_DRAW);
-    glDrawElements(GL_TRIANGLES, GLsizei(m.triangles.size() * 3), GL_UNSIGNED_INT, nullptr);
-  }
-
-  // Spheres as impostors (shaders.hpp): centers, radii and colours (each one for all or one
-  // per sphere); `back` draws their far surfaces.
-  void draw_spheres(std::span<const Vec3<float>> centers, std::span<const float> radii, std::span<const Rgba> colors,
-                    bool back = false) {
-    if (centers.empty()) return;
-    std::vector<float> inst;
-    inst.reserve(centers.size() * 8);
-    for (std::size_t i = 0; i < centers.size(); ++i) {
-      const float r = radii.size() == 1 ? radii[0] : radii[i];
-      const Rgba& c = colors.size() == 1 ? colors[0] : colors[i];
-      inst.insert(inst.end(), {centers[i][0], centers[i][1], centers[i][2], r, c[0], c[1], c[2], c[3]});
-    }
-    glUseProgram(sphere_program);
-    set_camera_uniforms(sphere_program);
-    glUniform1i(glGetUniformLocation(sphere_program, "u_orthographic"), orthographic ? 1 : 0);
-    glUniform1i(glGetUniformLocation(sphere_program, "u_back"), back ? 1 : 0);
-    glUniform1f(glGetUniformLocation(sphere_program, "u_pixel_world"), 2.0f / (projection(1, 1) * panel_height));
-    glBindVertexArray(sphere_vao);
-    glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(inst.size() * sizeof(float)), inst.data(), GL_STREAM_DRAW);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, shaders::kSphereCorners, GLsizei(centers.size()));
-  }
-
-  // Lines in the current camera (3D) or, with pixel_space, in the panel's pixels (y down).
-  // Wide lines: each segment becomes a screen-space quad, built here on the CPU (llvmpipe runs
-  // geometry shaders slowly), one pixel wider than the line so the fragment shader can fade its
-  // edges, and extended by half its width at both ends so joints have no gaps.
-  void draw_lines(std::span<const Polyline> lines, float depth_bias) {
-    const Mat4f clip = projection * view;
-    const float hx = panel_width / 2, hy = panel_height / 2;
-    std::vector<float> v;
-    std::vector<GLuint> idx;
-    for (const Polyline& l : lines) {
-      const std::size_t n = l.points.size();
-      if (n < 2) continue;
-      std::vector<Vec4<float>> c(n);
-      std::vector<float> arc(n, 0.0f);
-      for (std::size_t i = 0; i < n; ++i) {
-        c[i] = clip.transform(l.points[i]);
-        if (i > 0) arc[i] = arc[i - 1] + norm(l.points[i] - l.points[i - 1]);
-      }
-      // Drop the points that lie within a quarter pixel of the chord of their neighbours (and
-      // keep every change of colour or width): dense curves cost triangles, not looks.
-      std::vector<std::size_t> kept{0};
-      auto screen = [&](std::size_t i) {
-        return Vec2<float>{{c[i][0] / std::max(c[i][3], 1e-5f) * hx, c[i][1] / std::max(c[i][3], 1e-5f) * hy}};
-      };
-      for (std::size_t i = 1; i + 1 < n; ++i) {
-        const bool same_look = (l.colors.size() == 1 || l.colors[i] == l.colors[kept.back()]) &&
-                               (l.widths.size() == 1 || l.widths[i] == l.widths[kept.back()]);
-        bool keep = !same_look || l.dashed || c[i][3] <= 1e-5f || c[i + 1][3] <= 1e-5f;
-        if (!keep) {
-          // Every point the chord from the last kept point to i + 1 would replace must lie
-          // within a quarter pixel of it (runs are capped, so the test stays linear).
-          const std::size_t from = kept.back();
-          keep = i - from > 64;
-          const Vec2<float> a = screen(from), b = screen(i + 1);
-          const Vec2<float> ab = b - a;
-          const float len = norm(ab);
-          for (std::size_t j = from + 1; j <= i && !keep; ++j) {
-            const Vec2<float> p = screen(j);
-            const float off = len > 1e-6f ? std::abs(ab[0] * (p[1] - a[1]) - ab[1] * (p[0] - a[0])) / len : norm(p - a);
-            keep = off > 0.25f;
-          }
+    // Drop the points that lie within a quarter pixel of the chord of their neighbours (and
+    // keep every change of colour or width): dense curves cost triangles, not looks.
+    std::vector<std::size_t> kept{0};
+    auto screen = [&](std::size_t i) {
+      return Vec2<float>{{c[i][0] / std::max(c[i][3], 1e-5f) * hx, c[i][1] / std::max(c[i][3], 1e-5f) * hy}};
+    };
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const bool same_look = (l.colors.size() == 1 || l.colors[i] == l.colors[kept.back()]) &&
+                             (l.widths.size() == 1 || l.widths[i] == l.widths[kept.back()]);
+      bool keep = !same_look || l.dashed || c[i][3] <= 1e-5f || c[i + 1][3] <= 1e-5f;
+      if (!keep) {
+        // Every point the chord from the last kept point to i + 1 would replace must lie
+        // within a quarter pixel of it (runs are capped, so the test stays linear).
+        const std::size_t from = kept.back();
+        keep = i - from > 64;
+        const Vec2<float> a = screen(from), b = screen(i + 1);
+        const Vec2<float> ab = b - a;
+        const float len = norm(ab);
+        for (std::size_t j = from + 1; j <= i && !keep; ++j) {
+          const Vec2<float> p = screen(j);
+          const float off = len > 1e-6f ? std::abs(ab[0] * (p[1] - a[1]) - ab[1] * (p[0] - a[0])) / len : norm(p - a);
+          keep = off > 0.25f;
         }
-        if (keep) kept.push_back(i);
       }
-      kept.push_back(n - 1);
-      const float dash = l.dashed ? 0.06f : 0.0f;
-      const std::size_t count = kept.size();
-      const std::size_t segments = l.closed ? count : count - 1;
-      for (std::size_t s = 0; s < segments; ++s) {
-        const std::size_t ends[2] = {kept[s], kept[(s + 1) % count]};
-        const Vec4<float>& p0 = c[ends[0]];
-        const Vec4<float>& p1 = c[ends[1]];
-        if (p0[3] <= 1e-5f || p1[3] <= 1e-5f) continue;  // behind the eye
-        float dx = (p1[0] / p1[3] - p0[0] / p0[3]) * hx, dy = (p1[1] / p1[3] - p0[1] / p0[3]) * hy;
-        const float len = std::hypot(dx, dy);
-        if (len > 1e-6f) {
-          dx /= len;
-          dy /= len;
-        } else {
-          dx = 1;
-          dy = 0;
-        }
-        const auto base = GLuint(v.size() / 12);
-        for (int e = 0; e < 2; ++e) {
-          const std::size_t i = ends[e];
-          const Vec4<float>& p = c[i];
-          const Rgba& color = l.colors.size() == 1 ? l.colors[0] : l.colors[i];
-          const float half = 0.5f * line_scale * (l.widths.size() == 1 ? l.widths[0] : l.widths[i]), w = half + 1.0f;
-          const float ex = dx * w * (e == 0 ? -1.0f : 1.0f), ey = dy * w * (e == 0 ? -1.0f : 1.0f);
-          const float segment_arc =
-              l.closed && e == 1 && ends[1] == 0 ? arc[n - 1] + norm(l.points[0] - l.points[n - 1]) : arc[i];
-          for (int side = -1; side <= 1; side += 2) {
-            const float ox = (-dy * float(side) * w + ex) / hx, oy = (dx * float(side) * w + ey) / hy;
-            v.insert(v.end(), {p[0] + ox * p[3], p[1] + oy * p[3], p[2] - depth_bias * p[3], p[3], color[0], color[1],
-                               color[2], color[3], segment_arc, dash, float(side) * w, half});
-          }
-        }
-        idx.insert(idx.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
+      if (keep) kept.push_back(i);
+    }
+    kept.push_back(n - 1);
+    const float dash = l.dashed ? 0.06f : 0.0f;
+    const std::size_t count = kept.size();
+    const std::size_t segments = l.closed ? count : count - 1;
+    for (std::size_t s = 0; s < segments; ++s) {
+      const std::size_t ends[2] = {kept[s], kept[(s + 1) % count]};
+      const Vec4<float>& p0 = c[ends[0]];
+      const Vec4<float>& p1 = c[ends[1]];
+      if (p0[3] <= 1e-5f || p1[3] <= 1e-5f) continue;  // behind the eye
+      float dx = (p1[0] / p1[3] - p0[0] / p0[3]) * hx, dy = (p1[1] / p1[3] - p0[1] / p0[3]) * hy;
+      const float len = std::hypot(dx, dy);
+      if (len > 1e-6f) {
+        dx /= len;
+        dy /= len;
+      } else {
+        dx = 1;
+        dy = 0;
       }
+      const auto base = GLuint(v.size() / 12);
+      for (int e = 0; e < 2; ++e) {
+        const std::size_t i = ends[e];
+        const Vec4<float>& p = c[i];
+        const Rgba& color = l.colors.size() == 1 ? l.colors[0] : l.colors[i];
+        const float half = 0.5f * line_scale * (l.widths.size() == 1 ? l.widths[0] : l.widths[i]), w = half + 1.0f;
+        const float ex = dx * w * (e == 0 ? -1.0f : 1.0f), ey = dy * w * (e == 0 ? -1.0f : 1.0f);
+        const float segment_arc =
+            l.closed && e == 1 && ends[1] == 0 ? arc[n - 1] + norm(l.points[0] - l.points[n - 1]) : arc[i];
+        for (int side = -1; side <= 1; side += 2) {
+          const float ox = (-dy * float(side) * w + ex) / hx, oy = (dx * float(side) * w + ey) / hy;
+          v.insert(v.end(), {p[0] + ox * p[3], p[1] + oy * p[3], p[2] - depth_bias * p[3], p[3], color[0], color[1],
+                             color[2], color[3], segment_arc, dash, float(side) * w, half});
+        }
+      }
+      idx.insert(idx.end(), {base, base + 1, base + 2, base + 2, base + 1, base + 3});
     }
-    if (idx.empty()) return;
-    glUseProgram(line_program);
-    glBindVertexArray(line_stream.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, line_stream.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
-    attribute(0, 4, 12, 0);
-    attribute(1, 4, 12, 4);
-    attribute(2, 2, 12, 8);
-    attribute(3, 2, 12, 10);
-    glDisableVertexAttribArray(4);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_stream.ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), GL_STREAM_DRAW);
-    // Two passes: the lines' full pixels with depth, then their faded edges without it, so the
-    // edges blend without keeping translucent things behind them from drawing.
-    const bool depth_writes = depth_mask;
-    const GLint part = glGetUniformLocation(line_program, "u_part");
-    glUniform1i(part, 1);
-    glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
-    glUniform1i(part, 2);
-    set_depth_mask(false);
-    glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
-    set_depth_mask(depth_writes);
   }
+  if (idx.empty()) return;
+  glUseProgram(line_program);
+  glBindVertexArray(line_stream.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, line_stream.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+  attribute(0, 4, 12, 0);
+  attribute(1, 4, 12, 4);
+  attribute(2, 2, 12, 8);
+  attribute(3, 2, 12, 10);
+  glDisableVertexAttribArray(4);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_stream.ebo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), GL_STREAM_DRAW);
+  // Two passes: the lines' full pixels with depth, then their faded edges without it, so the
+  // edges blend without keeping translucent things behind them from drawing.
+  const bool depth_writes = depth_mask;
+  const GLint part = glGetUniformLocation(line_program, "u_part");
+  glUniform1i(part, 1);
+  glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
+  glUniform1i(part, 2);
+  set_depth_mask(false);
+  glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
+  set_depth_mask(depth_writes);
+}
 
-  float text_width(const std::u32string& text, float size) const {
-    const float scale = size / float(FontAtlas::kFontPixels);
-    float w = 0;
-    for (char32_t c : text) {
-      const Glyph& g = font->glyph(c);
-      if (!g.combining) w += g.advance * scale;
+void Renderer::Impl::draw_scene_panel(const Panel& panel, float label_top) {
+  view = panel.camera.view_matrix();
+  projection = panel.camera.projection_matrix(panel_width / panel_height);
+  orthographic = panel.camera.lens == Lens::kOrthographic;
+  glEnable(GL_DEPTH_TEST);
+  set_depth_mask(true);
+  glDisable(GL_CULL_FACE);
+
+  // Opaque: meshes, spheres, then lines (slightly toward the eye, so lines on surfaces show).
+  for (const MeshItem& m : panel.meshes)
+    if (m.opacity >= 1.0f) draw_mesh(m);
+  for (const Spheres& s : panel.spheres) draw_spheres(s.centers, s.radii, s.colors);
+  draw_lines(panel.lines, 2e-4f);
+  // The reference spheres' great circles, their colour a darker, more opaque shade of theirs.
+  std::vector<Polyline> rings;
+  for (const ReferenceSphere& r : panel.references) {
+    if (!r.great_circles) continue;
+    Rgba ring = r.color;
+    ring[0] *= 0.7f;
+    ring[1] *= 0.7f;
+    ring[2] *= 0.8f;
+    ring[3] = std::min(1.0f, r.color[3] * 2.5f + 0.2f);
+    for (int k = 0; k < 3; ++k) {
+      Vec3<float> n{};
+      n[k] = 1;
+      rings.push_back(circle_line(r.center, n, r.radius, ring, 1.2f));
     }
-    return w;
   }
+  draw_lines(rings, 2e-4f);
 
-  // Where text at a pixel of the panel goes, placed by the anchor: its pen start, baseline and
-  // width at the scaled size.
-  struct TextPlace {
-    float pen, baseline, width, size;
+  // Translucent: back to front by the depth of each item's centre, back faces first.
+  struct Item {
+    float depth;
+    const MeshItem* mesh;
+    const ReferenceSphere* sphere;
   };
-  TextPlace place_text(const std::u32string& text, float x, float y, float unscaled_size, Anchor anchor) const {
-    const float size = unscaled_size * ui;
-    const float w = text_width(text, size), cap = size * 0.72f, gap = size * 0.35f;
-    float pen = x - w / 2, baseline = y + cap / 2;
-    switch (anchor) {
-      case Anchor::kCenter:
-        break;
-      case Anchor::kAbove:
-        baseline = y - gap;
-        break;
-      case Anchor::kBelow:
-        baseline = y + gap + cap;
-        break;
-      case Anchor::kLeft:
-        pen = x - gap - w;
-        break;
-      case Anchor::kRight:
-        pen = x + gap;
-        break;
-    }
-    return {pen, baseline, w, size};
-  }
-
-  // Queues text at a pixel of the panel, placed by the anchor.
-  void add_text(const std::string& utf8, float x, float y, float unscaled_size, Anchor anchor, const Rgba& color) {
-    const std::u32string text = decode_utf8(utf8);
-    const TextPlace place = place_text(text, x, y, unscaled_size, anchor);
-    float pen = place.pen;
-    const float baseline = place.baseline, size = place.size;
-    const float scale = size / float(FontAtlas::kFontPixels);
-    float previous_pen = pen, previous_advance = 0;
-    for (char32_t c : text) {
-      const Glyph& g = font->glyph(c);
-      float gx = pen + g.left * scale;
-      if (g.combining && g.advance > 0) gx = previous_pen + (previous_advance - g.width * scale) / 2;
-      const float gy = baseline - g.top * scale, gw = g.width * scale, gh = g.height * scale;
-      if (gw > 0 && gh > 0) {
-        const auto base = GLuint(text_vertices.size() / 8);
-        for (int k = 0; k < 4; ++k) {
-          const bool right = k == 1 || k == 2, bottom = k >= 2;
-          text_vertices.insert(text_vertices.end(), {gx + (right ? gw : 0), gy + (bottom ? gh : 0), right ? g.u1 : g.u0,
-                                                     bottom ? g.v1 : g.v0, color[0], color[1], color[2], color[3]});
-        }
-        text_indices.insert(text_indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-      }
-      if (!g.combining || g.advance <= 0) {
-        previous_pen = pen;
-        previous_advance = g.advance * scale;
-        pen += g.advance * scale;
-      }
-    }
-  }
-
-  void flush_text() {
-    if (text_indices.empty()) return;
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(text_program);
-    glUniform2f(glGetUniformLocation(text_program, "u_viewport"), panel_width, panel_height);
-    glUniform1i(glGetUniformLocation(text_program, "u_atlas"), 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, atlas_texture);
-    glBindVertexArray(text_stream.vao);
-    glBindBuffer(GL_ARRAY_BUFFER, text_stream.vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(text_vertices.size() * sizeof(float)), text_vertices.data(),
-                 GL_STREAM_DRAW);
-    attribute(0, 2, 8, 0);
-    attribute(1, 2, 8, 2);
-    attribute(2, 4, 8, 4);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, text_stream.ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(text_indices.size() * sizeof(GLuint)), text_indices.data(),
-                 GL_STREAM_DRAW);
-    glDrawElements(GL_TRIANGLES, GLsizei(text_indices.size()), GL_UNSIGNED_INT, nullptr);
-    text_vertices.clear();
-    text_indices.clear();
-    glEnable(GL_DEPTH_TEST);
-  }
-
-  void draw_scene_panel(const Panel& panel, float label_top) {
-    view = panel.camera.view_matrix();
-    projection = panel.camera.projection_matrix(panel_width / panel_height);
-    orthographic = panel.camera.lens == Lens::kOrthographic;
-    glEnable(GL_DEPTH_TEST);
-    set_depth_mask(true);
-    glDisable(GL_CULL_FACE);
-
-    // Opaque: meshes, spheres, then lines (slightly toward the eye, so lines on surfaces show).
-    for (const MeshItem& m : panel.meshes)
-      if (m.opacity >= 1.0f) draw_mesh(m);
-    for (const Spheres& s : panel.spheres) draw_spheres(s.centers, s.radii, s.colors);
-    draw_lines(panel.lines, 2e-4f);
-    // The reference spheres' great circles, their colour a darker, more opaque shade of theirs.
-    std::vector<Polyline> rings;
-    for (const ReferenceSphere& r : panel.references) {
-      if (!r.great_circles) continue;
-      Rgba ring = r.color;
-      ring[0] *= 0.7f;
-      ring[1] *= 0.7f;
-      ring[2] *= 0.8f;
-      ring[3] = std::min(1.0f, r.color[3] * 2.5f + 0.2f);
+  std::vector<Item> items;
+  auto eye_depth = [&](const Vec3<float>& p) { return view.transform(p)[2]; };
+  for (const MeshItem& m : panel.meshes) {
+    if (m.opacity >= 1.0f || m.mesh.positions.empty()) continue;
+    Vec3<float> lo = m.mesh.positions[0], hi = lo;
+    for (const auto& p : m.mesh.positions)
       for (int k = 0; k < 3; ++k) {
-        Vec3<float> n{};
-        n[k] = 1;
-        rings.push_back(circle_line(r.center, n, r.radius, ring, 1.2f));
+        lo[k] = std::min(lo[k], p[k]);
+        hi[k] = std::max(hi[k], p[k]);
+      }
+    items.push_back({eye_depth((lo + hi) * 0.5f), &m, nullptr});
+  }
+  for (const ReferenceSphere& r : panel.references) items.push_back({eye_depth(r.center), nullptr, &r});
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
+  set_depth_mask(false);
+  for (const Item& it : items)
+    for (GLenum cull : {GL_FRONT, GL_BACK}) {
+      if (it.mesh) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(cull);
+        draw_mesh(*it.mesh);
+        glDisable(GL_CULL_FACE);
+      } else {
+        const float r = it.sphere->radius;
+        const Rgba c = it.sphere->color;
+        draw_spheres(std::span<const Vec3<float>>(&it.sphere->center, 1), std::span<const float>(&r, 1),
+                     std::span<const Rgba>(&c, 1), /*back=*/cull == GL_FRONT);
       }
     }
-    draw_lines(rings, 2e-4f);
+  set_depth_mask(true);
 
-    // Translucent: back to front by the depth of each item's centre, back faces first.
-    struct Item {
-      float depth;
-      const MeshItem* mesh;
-      const ReferenceSphere* sphere;
-    };
-    std::vector<Item> items;
-    auto eye_depth = [&](const Vec3<float>& p) { return view.transform(p)[2]; };
-    for (const MeshItem& m : panel.meshes) {
-      if (m.opacity >= 1.0f || m.mesh.positions.empty()) continue;
-      Vec3<float> lo = m.mesh.positions[0], hi = lo;
-      for (const auto& p : m.mesh.positions)
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min(lo[k], p[k]);
-          hi[k] = std::max(hi[k], p[k]);
-        }
-      items.push_back({eye_depth((lo + hi) * 0.5f), &m, nullptr});
+  for (const Label& l : panel.labels) {
+    if (l.screen_space) {
+      add_text(l.text, l.position[0] * ui, l.position[1] * ui + label_top, l.size, l.anchor, l.color);
+      continue;
     }
-    for (const ReferenceSphere& r : panel.references) items.push_back({eye_depth(r.center), nullptr, &r});
-    std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
-    set_depth_mask(false);
-    for (const Item& it : items)
-      for (GLenum cull : {GL_FRONT, GL_BACK}) {
-        if (it.mesh) {
-          glEnable(GL_CULL_FACE);
-          glCullFace(cull);
-          draw_mesh(*it.mesh);
-          glDisable(GL_CULL_FACE);
-        } else {
-          const float r = it.sphere->radius;
-          const Rgba c = it.sphere->color;
-          draw_spheres(std::span<const Vec3<float>>(&it.sphere->center, 1), std::span<const float>(&r, 1),
-                       std::span<const Rgba>(&c, 1), /*back=*/cull == GL_FRONT);
-        }
-      }
-    set_depth_mask(true);
-
-    for (const Label& l : panel.labels) {
-      if (l.screen_space) {
-        add_text(l.text, l.position[0] * ui, l.position[1] * ui + label_top, l.size, l.anchor, l.color);
-        continue;
-      }
-      const ScreenPoint s = project_to_screen(panel.camera, l.position, panel_width, panel_height);
-      if (s.visible) add_text(l.text, s.pixel[0], s.pixel[1], l.size, l.anchor, l.color);
-    }
+    const ScreenPoint s = project_to_screen(panel.camera, l.position, panel_width, panel_height);
+    if (s.visible) add_text(l.text, s.pixel[0], s.pixel[1], l.size, l.anchor, l.color);
   }
+}
 
-  void draw_chart_panel(const Chart& chart, bool has_title) {
-    // Pixel space: the line shader with an orthographic map of the panel's pixels (y down).
-    view = Mat4f::identity();
-    projection = Mat4f::identity();
-    projection(0, 0) = 2 / panel_width;
-    projection(0, 3) = -1;
-    projection(1, 1) = -2 / panel_height;
-    projection(1, 3) = 1;
-    // The depth test stays on: everything here lies at depth 0.5, which GL_LEQUAL always passes
-    // in a panel whose depth was cleared, and one depth state fewer is one shader variant fewer
-    // for a software rasterizer to compile.
+void Renderer::Impl::ensure_target(int w, int h, int samples) {
+  if (w == target_width && h == target_height && samples == target_samples && msaa_fbo) return;
+  release_target();
+  glGenFramebuffers(1, &msaa_fbo);
+  glGenRenderbuffers(1, &msaa_color);
+  glGenRenderbuffers(1, &msaa_depth);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("renderer: cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer with " +
+                std::to_string(samples) + " samples");
+  glGenFramebuffers(1, &resolve_fbo);
+  glGenRenderbuffers(1, &resolve_color);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
+  glBindRenderbuffer(GL_RENDERBUFFER, resolve_color);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw Error("renderer: cannot make the resolve framebuffer");
+  target_width = w;
+  target_height = h;
+  target_samples = samples;
+}
 
-    float x0 = 0, x1 = 1, y0 = 0, y1 = 1;
-    bool any = false;
-    for (const auto& s : chart.series)
-      for (std::size_t i = 0; i < s.x.size(); ++i) {
-        if (!any) {
-          x0 = x1 = s.x[i];
-          y0 = y1 = s.y[i];
-          any = true;
-        }
-        x0 = std::min(x0, s.x[i]);
-        x1 = std::max(x1, s.x[i]);
-        y0 = std::min(y0, s.y[i]);
-        y1 = std::max(y1, s.y[i]);
-      }
-    if (chart.x_range) std::tie(x0, x1) = std::pair((*chart.x_range)[0], (*chart.x_range)[1]);
-    if (chart.y_range) {
-      std::tie(y0, y1) = std::pair((*chart.y_range)[0], (*chart.y_range)[1]);
-    } else {
-      const float pad = std::max(0.06f * (y1 - y0), 1e-3f * std::max(1.0f, std::abs(y1)));
-      y0 -= pad;
-      y1 += pad;
-    }
-    if (!(x1 > x0)) x1 = x0 + 1;
-    if (!(y1 > y0)) y1 = y0 + 1;
-
-    const float left = 70 * ui, right = panel_width - 18 * ui,
-                top = ((has_title ? 44.0f : 16.0f) + (chart.y_label.empty() ? 0.0f : 22.0f)) * ui,
-                bottom = panel_height - 52 * ui;
-    auto px = [&](float x) { return left + (x - x0) / (x1 - x0) * (right - left); };
-    auto py = [&](float y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
-    auto segment = [](float ax, float ay, float bx, float by, Rgba c, float w) {
-      Polyline l;
-      l.points = {{{ax, ay, 0}}, {{bx, by, 0}}};
-      l.colors = {c};
-      l.widths = {w};
-      return l;
-    };
-
-    std::vector<Polyline> frame;
-    const Rgba grid{{0.88f, 0.88f, 0.90f, 1.0f}};
-    const std::vector<float> xt = nice_ticks(x0, x1), yt = nice_ticks(y0, y1);
-    const float xstep = xt.size() > 1 ? xt[1] - xt[0] : 1, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
-    for (float t : xt) {
-      frame.push_back(segment(px(t), top, px(t), bottom, grid, 1));
-      add_text(tick_text(t, xstep), px(t), bottom, 14, Anchor::kBelow, palette::kInk);
-    }
-    for (float t : yt) {
-      frame.push_back(segment(left, py(t), right, py(t), grid, 1));
-      add_text(tick_text(t, ystep), left, py(t), 14, Anchor::kLeft, palette::kInk);
-    }
-    frame.push_back(segment(left, bottom, right, bottom, palette::kInk, 1.5f));
-    frame.push_back(segment(left, top, left, bottom, palette::kInk, 1.5f));
-    draw_lines(frame, 0);
-
-    // Series and markers, clipped to the plot rectangle.
-    const std::array<GLint, 4> saved = scissor_box;
-    // A panel too small for its margins gets an empty plot area, not a negative one.
-    glScissor(saved[0] + GLint(left), saved[1] + GLint(std::max(0.0f, panel_height - bottom)),
-              GLsizei(std::max(0.0f, right - left)), GLsizei(std::max(0.0f, bottom - top)));
-    std::vector<Polyline> data;
-    // Markers as pixel-space dashes (5 px on, 5 off).
-    for (float m : chart.x_markers)
-      for (float y = top; y < bottom; y += 10 * ui)
-        data.push_back(segment(px(m), y, px(m), std::min(bottom, y + 5 * ui), palette::kHighlight, 1.5f));
-    for (const auto& s : chart.series) {
-      Polyline l;
-      for (std::size_t i = 0; i < s.x.size(); ++i) l.points.push_back({{px(s.x[i]), py(s.y[i]), 0}});
-      l.colors = {s.color};
-      l.widths = {s.width};
-      data.push_back(std::move(l));
-    }
-    draw_lines(data, 0);
-    glScissor(saved[0], saved[1], saved[2], saved[3]);
-
-    // Legend, top right, and axis labels.
-    float ly = top + 14 * ui;
-    std::vector<Polyline> swatches;
-    for (const auto& s : chart.series) {
-      if (s.name.empty()) continue;
-      const float w = text_width(decode_utf8(s.name), 15 * ui);
-      swatches.push_back(segment(right - w - 40 * ui, ly, right - w - 16 * ui, ly, s.color, std::max(1.5f, s.width)));
-      add_text(s.name, right - w - 12 * ui, ly, 15, Anchor::kRight, palette::kInk);
-      ly += 20 * ui;
-    }
-    draw_lines(swatches, 0);
-    if (!chart.x_label.empty())
-      add_text(chart.x_label, (left + right) / 2, panel_height - 10 * ui, 16, Anchor::kAbove, palette::kInk);
-    if (!chart.y_label.empty()) add_text(chart.y_label, left - 40 * ui, top - 14 * ui, 16, Anchor::kRight, palette::kInk);
-  }
-
-  void ensure_target(int w, int h, int samples) {
-    if (w == target_width && h == target_height && samples == target_samples && msaa_fbo) return;
-    release_target();
-    glGenFramebuffers(1, &msaa_fbo);
-    glGenRenderbuffers(1, &msaa_color);
-    glGenRenderbuffers(1, &msaa_depth);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
-    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("renderer: cannot make a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer with " +
-                  std::to_string(samples) + " samples");
-    glGenFramebuffers(1, &resolve_fbo);
-    glGenRenderbuffers(1, &resolve_color);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
-    glBindRenderbuffer(GL_RENDERBUFFER, resolve_color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("renderer: cannot make the resolve framebuffer");
-    target_width = w;
-    target_height = h;
-    target_samples = samples;
-  }
-
-  void release_target() {
-    if (!msaa_fbo) return;
-    glDeleteFramebuffers(1, &msaa_fbo);
-    glDeleteFramebuffers(1, &resolve_fbo);
-    glDeleteRenderbuffers(1, &msaa_color);
-    glDeleteRenderbuffers(1, &msaa_depth);
-    glDeleteRenderbuffers(1, &resolve_color);
-    msaa_fbo = resolve_fbo = msaa_color = msaa_depth = resolve_color = 0;
-  }
-};
+void Renderer::Impl::release_target() {
+  if (!msaa_fbo) return;
+  glDeleteFramebuffers(1, &msaa_fbo);
+  glDeleteFramebuffers(1, &resolve_fbo);
+  glDeleteRenderbuffers(1, &msaa_color);
+  glDeleteRenderbuffers(1, &msaa_depth);
+  glDeleteRenderbuffers(1, &resolve_color);
+  msaa_fbo = resolve_fbo = msaa_color = msaa_depth = resolve_color = 0;
+}
 
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>()) {
   const GLubyte* version = glGetString(GL_VERSION);
@@ -757,8 +394,14 @@ std::vector<TextBox> Renderer::text_boxes(const Figure& figure, int width, int h
     const float h = std::max(1.0f, std::round((panel.viewport.y + panel.viewport.height) * float(height)) - top);
     auto add = [&](const std::string& text, float px, float py, float size, Anchor anchor, bool title) {
       const Impl::TextPlace t = r.place_text(decode_utf8(text), px, py, size, anchor);
-      boxes.push_back({i, text, x + t.pen, top + t.baseline - 0.76f * t.size, x + t.pen + t.width,
-                       top + t.baseline + 0.24f * t.size, {x, top, x + w, top + h}, title});
+      boxes.push_back({i,
+                       text,
+                       x + t.pen,
+                       top + t.baseline - 0.76f * t.size,
+                       x + t.pen + t.width,
+                       top + t.baseline + 0.24f * t.size,
+                       {x, top, x + w, top + h},
+                       title});
     };
     if (!panel.title.empty()) add(panel.title, w / 2, 10 * r.ui, 20, Anchor::kBelow, true);
     if (panel.chart) continue;
