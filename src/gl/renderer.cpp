@@ -19,6 +19,16 @@
 
 namespace qv::gl {
 
+namespace {
+
+void attribute(GLuint index, int count, int stride_floats, int offset_floats) {
+  glEnableVertexAttribArray(index);
+  glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, GLsizei(stride_floats * sizeof(float)),
+                        reinterpret_cast<const void*>(std::uintptr_t(offset_floats) * sizeof(float)));
+}
+
+}  // namespace
+
 std::filesystem::path default_font_path() {
   if (const char* env = std::getenv("QUATVIZ_FONT"); env && *env) return env;
   for (const char* p : {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf", "/usr/share/fonts/TTF/DejaVuSans.ttf",
@@ -44,15 +54,9 @@ void Renderer::Impl::draw_mesh(const MeshItem& item) {
   glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), item.opacity);
   glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), item.lit ? 1 : 0);
   glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
-  glBindVertexArray(mesh_stream.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, mesh_stream.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
-  attribute(0, 3, 10, 0);
-  attribute(1, 3, 10, 3);
-  attribute(2, 4, 10, 6);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_stream.ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.triangles.size() * sizeof(m.triangles[0])), m.triangles.data(),
-               GL_STREAM_DRAW);
+  static_assert(sizeof(m.triangles[0]) == 3 * sizeof(GLuint));
+  mesh_stream.fill(v, {3, 3, 4},
+                   std::span<const GLuint>(reinterpret_cast<const GLuint*>(m.triangles.data()), m.triangles.size() * 3));
   glDrawElements(GL_TRIANGLES, GLsizei(m.triangles.size() * 3), GL_UNSIGNED_INT, nullptr);
 }
 
@@ -155,16 +159,7 @@ void Renderer::Impl::draw_lines(std::span<const Polyline> lines, float depth_bia
   }
   if (idx.empty()) return;
   glUseProgram(line_program);
-  glBindVertexArray(line_stream.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, line_stream.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
-  attribute(0, 4, 12, 0);
-  attribute(1, 4, 12, 4);
-  attribute(2, 2, 12, 8);
-  attribute(3, 2, 12, 10);
-  glDisableVertexAttribArray(4);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_stream.ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(GLuint)), idx.data(), GL_STREAM_DRAW);
+  line_stream.fill(v, {4, 4, 2, 2}, idx);
   // Two passes: the lines' full pixels with depth, then their faded edges without it, so the
   // edges blend without keeping translucent things behind them from drawing.
   const bool depth_writes = depth_mask;

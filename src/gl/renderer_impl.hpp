@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <span>
 #include <string>
@@ -98,13 +99,27 @@ struct Stream {
     glDeleteBuffers(1, &vbo);
     glDeleteVertexArrays(1, &vao);
   }
+  // Binds the vertex array and refills it: interleaved float vertices whose attribute k (at
+  // location k) has sizes[k] floats, and the triangles' indices.
+  void fill(std::span<const float> vertices, std::initializer_list<int> sizes, std::span<const GLuint> indices) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size_bytes()), vertices.data(), GL_STREAM_DRAW);
+    int stride = 0;
+    for (int n : sizes) stride += n;
+    GLuint location = 0;
+    int offset = 0;
+    for (int n : sizes) {
+      glEnableVertexAttribArray(location);
+      glVertexAttribPointer(location++, n, GL_FLOAT, GL_FALSE, GLsizei(stride * sizeof(float)),
+                            reinterpret_cast<const void*>(std::uintptr_t(offset) * sizeof(float)));
+      offset += n;
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size_bytes()), indices.data(), GL_STREAM_DRAW);
+  }
 };
 
-inline void attribute(GLuint index, int count, int stride_floats, int offset_floats) {
-  glEnableVertexAttribArray(index);
-  glVertexAttribPointer(index, count, GL_FLOAT, GL_FALSE, GLsizei(stride_floats * sizeof(float)),
-                        reinterpret_cast<const void*>(std::uintptr_t(offset_floats) * sizeof(float)));
-}
 
 // The band at a panel's top that its title takes; screen-space labels start below it.
 constexpr float kTitleBand = 40.0f;

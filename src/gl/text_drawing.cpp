@@ -77,15 +77,7 @@ void Renderer::Impl::flush_text() {
   glUniform1i(glGetUniformLocation(text_program, "u_atlas"), 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, atlas_texture);
-  glBindVertexArray(text_stream.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, text_stream.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(text_vertices.size() * sizeof(float)), text_vertices.data(), GL_STREAM_DRAW);
-  attribute(0, 2, 8, 0);
-  attribute(1, 2, 8, 2);
-  attribute(2, 4, 8, 4);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, text_stream.ebo);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(text_indices.size() * sizeof(GLuint)), text_indices.data(),
-               GL_STREAM_DRAW);
+  text_stream.fill(text_vertices, {2, 2, 4}, text_indices);
   glDrawElements(GL_TRIANGLES, GLsizei(text_indices.size()), GL_UNSIGNED_INT, nullptr);
   text_vertices.clear();
   text_indices.clear();
