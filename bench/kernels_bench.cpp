@@ -747,7 +747,8 @@ BENCHMARK(compile_expmap_unfitted)->Name("compile-expmap/float/quatviz_unfitted"
 // Three key sets users have, 64 float keys each, 4096 sorted samples over a uniform Catmull-Rom
 // on S^3: a smooth walk (steps 0.2–0.8 rad of rotation), large steps (0.8–2.0 rad: 46°–115°, the
 // common case in keyframed animation) and independent random keys. Rows per set: the compiled
-// track (parameters, evenly spaced), per-sample evaluate, and Schlag's six slerps with Eigen —
+// track (parameters, evenly spaced), per-sample evaluation (QuatCurve::sample over the array, two
+// samples at a time, and one call a sample), and Schlag's six slerps with Eigen —
 // on the library's raw S^3 path at every node (eigen_raw: Eigen's formula without its sign flip)
 // and with Eigen's own shortest-path nodes (eigen), which is a different curve where a node's
 // ends are more than a quarter turn apart.
@@ -796,7 +797,9 @@ void key_set_quatviz(benchmark::State& state, int which, int how) {
   run_batch(state, kN, [&] {
     if (how == 0) track.sample(d.xs, d.out, scratch);
     else if (how == 1) track.sample_uniform(d.xs.front(), d.xs.back(), d.out);
-    else curve.sample(std::span<const float>(d.xs), std::span<Quatf>(d.out));
+    else if (how == 2) curve.sample(std::span<const float>(d.xs), std::span<Quatf>(d.out));
+    else
+      for (std::size_t i = 0; i < kN; ++i) d.out[i] = curve(d.xs[i]);
     benchmark::DoNotOptimize(d.out.data());
   });
   std::size_t fitted = 0;
@@ -804,7 +807,7 @@ void key_set_quatviz(benchmark::State& state, int which, int how) {
   state.counters["fitted_segments"] = double(fitted);
   state.counters["segments"] = double(curve.segment_count());
   // The largest rotation angle from the double curve on the same keys (the construction in double).
-  if (how != 2) {
+  if (how < 2) {
     std::vector<Quatd> dkeys;
     for (const Quatf& k : d.keys) dkeys.push_back(quat_cast<double>(k));
     QuatCurveOptions<double> od;
@@ -865,6 +868,7 @@ const bool key_sets_registered = [] {
     benchmark::RegisterBenchmark((set + "quatviz_exact").c_str(), key_set_quatviz, which, 0);
     benchmark::RegisterBenchmark((set + "quatviz_uniform").c_str(), key_set_quatviz, which, 1);
     benchmark::RegisterBenchmark((set + "quatviz_per_sample").c_str(), key_set_quatviz, which, 2);
+    benchmark::RegisterBenchmark((set + "quatviz_one_call_a_sample").c_str(), key_set_quatviz, which, 4);
     benchmark::RegisterBenchmark((set + "quatviz_compile").c_str(), key_set_quatviz, which, 3);
     benchmark::RegisterBenchmark((set + "eigen_raw").c_str(), key_set_eigen, which, true);
     benchmark::RegisterBenchmark((set + "eigen").c_str(), key_set_eigen, which, false);

@@ -383,6 +383,49 @@ TEST(QuatCurve, ClosedLoopsThroughTheAntipode) {
   }
 }
 
+// sample() over an array takes the sphere-space spline two samples at a time
+// (evaluate_pyramid_pair): its values are those of one call a sample, to the bit, for every
+// scheme and space, float and double, smooth and independent random keys, parameters inside and
+// outside the domain (clamped or extrapolated), an odd count, and the keys' signs kept (raw
+// arcs past the equator, which take the trigonometric fallback).
+template <class T>
+void expect_sample_matches_one_at_a_time() {
+  std::mt19937_64 rng(2026);
+  std::normal_distribution<double> g;
+  std::vector<Quat<T>> smooth, independent;
+  for (const Quatd& q : walk(10, 0.7, 303)) smooth.push_back(quat_cast<T>(q));
+  for (int i = 0; i < 10; ++i) independent.push_back(quat_cast<T>(normalized(Quatd{g(rng), g(rng), g(rng), g(rng)})));
+  std::uniform_real_distribution<double> u(-1.5, 9.5);
+  std::vector<T> xs(101);
+  for (T& x : xs) x = T(u(rng));
+  xs[3] = xs[4];  // two equal parameters side by side
+  for (const auto& keys : {smooth, independent})
+    for (const Case& c : kCases)
+      for (CurveSpace space : kSpaces)
+        for (OutsideRange outside : {OutsideRange::kClamp, OutsideRange::kExtrapolate})
+          for (bool keep : {false, true}) {
+            QuatCurveOptions<T> o;
+            o.spline.scheme = c.scheme;
+            o.spline.ends = c.ends;
+            o.space = space;
+            o.outside = outside;
+            o.keep_signs = keep;
+            const QuatCurve<T> curve(keys, o);
+            std::vector<Quat<T>> out(xs.size());
+            curve.sample(std::span<const T>(xs), std::span<Quat<T>>(out));
+            for (std::size_t i = 0; i < xs.size(); ++i) {
+              const Quat<T> one = curve(xs[i]);
+              ASSERT_TRUE(out[i].w == one.w && out[i].x == one.x && out[i].y == one.y && out[i].z == one.z)
+                  << to_string(c.scheme) << " " << to_string(space) << " keep " << keep << " at x " << xs[i];
+            }
+          }
+}
+
+TEST(QuatCurve, SamplingAnArrayGivesTheValuesOfOneCallASample) {
+  expect_sample_matches_one_at_a_time<float>();
+  expect_sample_matches_one_at_a_time<double>();
+}
+
 TEST(QuatCurve, FloatCurvesWork) {
   const std::vector<Quatf> keys = walk_float(8, 0.6, 107);
   QuatCurveOptions<float> o;

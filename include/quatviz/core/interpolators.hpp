@@ -153,6 +153,36 @@ template <class T>
     }
   return level[0];
 }
+
+// Two such triangles side by side, level by level: the same operations as two calls of
+// slerp_triangle_fma (so the same values, to the bit), with each level's slerps of the two
+// written next to each other so that the processor overlaps their dependency chains.
+template <class T>
+[[gnu::target("avx2,fma")]] void slerp_triangle_pair_fma(const Pyramid<T>& pyramid0, std::span<const Quat<T>> points0,
+                                                         T s0, const Pyramid<T>& pyramid1,
+                                                         std::span<const Quat<T>> points1, T s1, Quat<T>& out0,
+                                                         Quat<T>& out1) {
+  const int degree = pyramid0.degree();
+  Quat<T> level0[4], level1[4];
+  for (int i = 0; i <= degree; ++i) {
+    level0[i] = points0[std::size_t(i)];
+    level1[i] = points1[std::size_t(i)];
+  }
+  for (int r = 1; r <= degree; ++r)
+    for (int j = 0; j <= degree - r; ++j) {
+      const auto n0 = pyramid0.node(r, j), n1 = pyramid1.node(r, j);
+      const T f0 = (s0 - n0.a) / (n0.b - n0.a), f1 = (s1 - n1.a) / (n1.b - n1.a);
+      Quat<T> q0, q1;
+      const bool series0 = slerp_by_series(level0[j], level0[j + 1], f0, q0);
+      const bool series1 = slerp_by_series(level1[j], level1[j + 1], f1, q1);
+      if (!series0) q0 = slerp_trigonometric(level0[j], level0[j + 1], f0, 0);
+      if (!series1) q1 = slerp_trigonometric(level1[j], level1[j + 1], f1, 0);
+      level0[j] = q0;
+      level1[j] = q1;
+    }
+  out0 = level0[0];
+  out1 = level1[0];
+}
 #endif
 
 }  // namespace detail
@@ -170,6 +200,29 @@ Quat<T> evaluate_pyramid(const Pyramid<T>& pyramid, std::span<const Quat<T>> poi
   }
 #endif
   return evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, points, s, interp);
+}
+
+/// evaluate_pyramid_pair (pyramid.hpp) for the quaternion slerp: two raw-path triangles of the
+/// same degree ≤ 3 side by side through the AVX2 + FMA path where the processor has it (the
+/// same values as two evaluate_pyramid calls), two separate evaluations elsewhere.
+template <class T>
+void evaluate_pyramid_pair(const Pyramid<T>& pyramid0, std::span<const Quat<T>> points0, T s0,
+                           const Pyramid<T>& pyramid1, std::span<const Quat<T>> points1, T s1,
+                           const Slerp<Quat<T>>& interp, Quat<T>& out0, Quat<T>& out1) {
+#ifdef QV_SLERP_PYRAMID_FMA
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    auto fits = [](const Pyramid<T>& p, std::span<const Quat<T>> points) {
+      return p.kind() == Pyramid<T>::Kind::kTriangle && p.degree() <= 3 && points.size() == std::size_t(p.degree()) + 1;
+    };
+    if (interp.path == QuatPath::kRaw && fits(pyramid0, points0) && fits(pyramid1, points1) &&
+        pyramid0.degree() == pyramid1.degree() && detail::processor_has_fma()) {
+      detail::slerp_triangle_pair_fma(pyramid0, points0, s0, pyramid1, points1, s1, out0, out1);
+      return;
+    }
+  }
+#endif
+  out0 = evaluate_pyramid(pyramid0, points0, s0, interp);
+  out1 = evaluate_pyramid(pyramid1, points1, s1, interp);
 }
 
 }  // namespace qv

@@ -170,6 +170,18 @@ P evaluate_pyramid(const Pyramid<typename L::Scalar>& pyramid, std::span<const P
   return level[0];
 }
 
+/// evaluate_pyramid of two pyramids, into out0 and out1: the same values as two calls. An
+/// interpolator's overload may interleave the two constructions' independent work (the
+/// quaternion slerp's does: a cubic's three levels are a chain of dependent slerps, and two
+/// chains side by side keep the processor busy while each waits on its own).
+template <class P, class L>
+void evaluate_pyramid_pair(const Pyramid<typename L::Scalar>& pyramid0, std::span<const P> points0,
+                           typename L::Scalar s0, const Pyramid<typename L::Scalar>& pyramid1,
+                           std::span<const P> points1, typename L::Scalar s1, const L& interp, P& out0, P& out1) {
+  out0 = evaluate_pyramid(pyramid0, points0, s0, interp);
+  out1 = evaluate_pyramid(pyramid1, points1, s1, interp);
+}
+
 /// de Casteljau's construction of degree points.size() − 1 over the interpolator L, at t ∈ [0, 1]
 /// (outside: extrapolation). With Slerp it is the notes' iterated SLERP. Needs two points or more.
 template <class P, class L>

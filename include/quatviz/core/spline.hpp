@@ -272,6 +272,13 @@ class Spline {
   /// Segment k's own construction at pyramid parameter s.
   P evaluate_segment(std::size_t k, T s) const { return evaluate_pyramid(segments_[k].pyramid, segment_points(k), s, interp_); }
 
+  /// evaluate_segment at two places at once (evaluate_pyramid_pair: the same values, sooner where
+  /// the interpolator interleaves them).
+  void evaluate_segment_pair(std::size_t k0, T s0, std::size_t k1, T s1, P& out0, P& out1) const {
+    evaluate_pyramid_pair(segments_[k0].pyramid, segment_points(k0), s0, segments_[k1].pyramid, segment_points(k1), s1,
+                          interp_, out0, out1);
+  }
+
   /// The curve at global parameter x (extrapolating outside the domain).
   P operator()(T x) const {
     const Location at = locate(x);
@@ -292,7 +299,12 @@ class Spline {
   void sample(std::span<const T> xs, std::span<P> out) const {
     if (xs.size() != out.size()) throw Error("Spline::sample: " + std::to_string(xs.size()) + " parameters but room for " +
                                              std::to_string(out.size()) + " samples");
-    for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);
+    std::size_t i = 0;
+    for (; i + 1 < xs.size(); i += 2) {
+      const Location l0 = locate(xs[i]), l1 = locate(xs[i + 1]);
+      evaluate_segment_pair(l0.segment, l0.s, l1.segment, l1.s, out[i], out[i + 1]);
+    }
+    if (i < xs.size()) out[i] = (*this)(xs[i]);
   }
 
  private:
