@@ -401,8 +401,16 @@ async function start() {
   module.FS.writeFile("/font.qvatlas", new Uint8Array(font));
   const q = new URLSearchParams(location.search);
   const name = q.get("demo");
-  // The renderer first: its shaders compile in the GPU process while this thread goes on.
-  if (name !== null) startRenderer();
+  // The renderer first: its shaders compile in the GPU process while this thread goes on. A
+  // failure (no WebGL 2) is reported only for a demo that exists; an unknown one shows the index.
+  let rendererError = null;
+  if (name !== null) {
+    try {
+      startRenderer();
+    } catch (e) {
+      rendererError = e;
+    }
+  }
   page.demos = JSON.parse(call("qv_demos", "string", [], []));
   if (name === null) return showIndex();
   page.demo = page.demos.find((d) => d.name === name);
@@ -410,6 +418,7 @@ async function start() {
     showMessage([`demo=${name}: no such demo (use one of ${page.demos.map((d) => d.name).join(", ")})`]);
     return showIndex();
   }
+  if (rendererError) throw rendererError;
   showDemo(q);
 }
 
