@@ -354,17 +354,11 @@ void QuatCurve<T>::sample(std::span<const T> xs, std::span<Quat<T>> out) const {
     throw Error("QuatCurve::sample: " + std::to_string(xs.size()) + " parameters but room for " +
                 std::to_string(out.size()) + " samples");
   if (!rotvec_knots_ && !analytic_ && sphere_) {
-    // The sphere-space spline two samples at a time (Spline::evaluate_segment_pair), clamped
-    // as evaluate clamps.
+    // The sphere-space spline two samples at a time (Spline::sample_at), clamped as evaluate
+    // clamps.
     const T a = domain_begin(), b = domain_end();
     const bool clamp = options_.outside == OutsideRange::kClamp;
-    auto at = [&](T x) { return sphere_->locate(clamp && (x < a || x > b) ? (x < a ? a : b) : x); };
-    std::size_t i = 0;
-    for (; i + 1 < xs.size(); i += 2) {
-      const auto l0 = at(xs[i]), l1 = at(xs[i + 1]);
-      sphere_->evaluate_segment_pair(l0.segment, l0.s, l1.segment, l1.s, out[i], out[i + 1]);
-    }
-    if (i < xs.size()) out[i] = (*this)(xs[i]);
+    sphere_->sample_at(xs, out, [&](T x) { return clamp && (x < a || x > b) ? (x < a ? a : b) : x; });
     return;
   }
   for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);

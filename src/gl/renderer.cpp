@@ -49,11 +49,11 @@ void Renderer::Impl::draw_mesh(const MeshItem& item) {
     const Rgba c = colored ? m.colors[i] : item.color;
     v.insert(v.end(), {p[0], p[1], p[2], n[0], n[1], n[2], c[0], c[1], c[2], c[3]});
   }
-  glUseProgram(mesh_program);
-  set_camera_uniforms(mesh_program);
-  glUniform1f(glGetUniformLocation(mesh_program, "u_opacity"), item.opacity);
-  glUniform1i(glGetUniformLocation(mesh_program, "u_lit"), item.lit ? 1 : 0);
-  glUniform1i(glGetUniformLocation(mesh_program, "u_orthographic"), orthographic ? 1 : 0);
+  glUseProgram(mesh_program.id);
+  set_camera_uniforms(mesh_program.id);
+  glUniform1f(glGetUniformLocation(mesh_program.id, "u_opacity"), item.opacity);
+  glUniform1i(glGetUniformLocation(mesh_program.id, "u_lit"), item.lit ? 1 : 0);
+  glUniform1i(glGetUniformLocation(mesh_program.id, "u_orthographic"), orthographic ? 1 : 0);
   static_assert(sizeof(m.triangles[0]) == 3 * sizeof(GLuint));
   mesh_stream.fill(v, {3, 3, 4},
                    std::span<const GLuint>(reinterpret_cast<const GLuint*>(m.triangles.data()), m.triangles.size() * 3));
@@ -70,11 +70,11 @@ void Renderer::Impl::draw_spheres(std::span<const Vec3<float>> centers, std::spa
     const Rgba& c = colors.size() == 1 ? colors[0] : colors[i];
     inst.insert(inst.end(), {centers[i][0], centers[i][1], centers[i][2], r, c[0], c[1], c[2], c[3]});
   }
-  glUseProgram(sphere_program);
-  set_camera_uniforms(sphere_program);
-  glUniform1i(glGetUniformLocation(sphere_program, "u_orthographic"), orthographic ? 1 : 0);
-  glUniform1i(glGetUniformLocation(sphere_program, "u_back"), back ? 1 : 0);
-  glUniform1f(glGetUniformLocation(sphere_program, "u_pixel_world"), 2.0f / (projection(1, 1) * panel_height));
+  glUseProgram(sphere_program.id);
+  set_camera_uniforms(sphere_program.id);
+  glUniform1i(glGetUniformLocation(sphere_program.id, "u_orthographic"), orthographic ? 1 : 0);
+  glUniform1i(glGetUniformLocation(sphere_program.id, "u_back"), back ? 1 : 0);
+  glUniform1f(glGetUniformLocation(sphere_program.id, "u_pixel_world"), 2.0f / (projection(1, 1) * panel_height));
   glBindVertexArray(sphere_vao);
   glBindBuffer(GL_ARRAY_BUFFER, instance_vbo);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(inst.size() * sizeof(float)), inst.data(), GL_STREAM_DRAW);
@@ -158,12 +158,12 @@ void Renderer::Impl::draw_lines(std::span<const Polyline> lines, float depth_bia
     }
   }
   if (idx.empty()) return;
-  glUseProgram(line_program);
+  glUseProgram(line_program.id);
   line_stream.fill(v, {4, 4, 2, 2}, idx);
   // Two passes: the lines' full pixels with depth, then their faded edges without it, so the
   // edges blend without keeping translucent things behind them from drawing.
   const bool depth_writes = depth_mask;
-  const GLint part = glGetUniformLocation(line_program, "u_part");
+  const GLint part = glGetUniformLocation(line_program.id, "u_part");
   glUniform1i(part, 1);
   glDrawElements(GL_TRIANGLES, GLsizei(idx.size()), GL_UNSIGNED_INT, nullptr);
   glUniform1i(part, 2);
@@ -307,14 +307,10 @@ Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl
   r.max_samples = std::max(1, r.max_samples);
   r.font = std::make_unique<FontAtlas>(options.font.empty() ? default_font_path() : options.font);
   const std::string prelude = std::string("#version 330 core\n") + shaders::kShading;
-  r.programs = {Program::start("mesh", shaders::kMeshVertex, (prelude + shaders::kMeshFragmentMain).c_str()),
-                Program::start("line", shaders::kLineVertex, shaders::kLineFragment),
-                Program::start("text", shaders::kTextVertex, shaders::kTextFragment),
-                Program::start("sphere", shaders::kSphereVertex, (prelude + shaders::kSphereFragmentMain).c_str())};
-  r.mesh_program = r.programs[0].id;
-  r.line_program = r.programs[1].id;
-  r.text_program = r.programs[2].id;
-  r.sphere_program = r.programs[3].id;
+  r.mesh_program = Program::start("mesh", shaders::kMeshVertex, (prelude + shaders::kMeshFragmentMain).c_str());
+  r.line_program = Program::start("line", shaders::kLineVertex, shaders::kLineFragment);
+  r.text_program = Program::start("text", shaders::kTextVertex, shaders::kTextFragment);
+  r.sphere_program = Program::start("sphere", shaders::kSphereVertex, (prelude + shaders::kSphereFragmentMain).c_str());
   r.mesh_stream.create();
   r.line_stream.create();
   r.text_stream.create();
@@ -367,14 +363,13 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &r.instance_vbo);
   glDeleteBuffers(1, &r.corner_vbo);
   glDeleteVertexArrays(1, &r.sphere_vao);
-  glDeleteProgram(r.sphere_program);
   r.text_stream.destroy();
   r.line_stream.destroy();
   r.mesh_stream.destroy();
-  glDeleteProgram(r.text_program);
-  glDeleteProgram(r.line_program);
-  glDeleteProgram(r.mesh_program);
-  for (Program& p : r.programs) p.release_shaders();
+  for (Program* p : r.programs()) {
+    glDeleteProgram(p->id);
+    p->release_shaders();
+  }
 }
 
 std::vector<TextBox> Renderer::text_boxes(const Figure& figure, int width, int height) {

@@ -125,18 +125,18 @@ struct Stream {
 constexpr float kTitleBand = 40.0f;
 
 struct Renderer::Impl {
-  std::array<Program, 4> programs;  // mesh, line, text, sphere
+  Program mesh_program, line_program, text_program, sphere_program;
   bool programs_checked = false;
+  std::array<Program*, 4> programs() { return {&mesh_program, &line_program, &text_program, &sphere_program}; }
   // Whether every program compiled and linked (asked once; RendererOptions::defer_shader_checks).
   void check_programs() {
     if (programs_checked) return;
-    for (Program& p : programs) p.check();
+    for (Program* p : programs()) p->check();
     programs_checked = true;
   }
-  GLuint mesh_program = 0, line_program = 0, text_program = 0;
   Stream mesh_stream, line_stream, text_stream;
   // Sphere impostors: the 16-gon's corners, and the per-sphere instance data.
-  GLuint sphere_program = 0, sphere_vao = 0, corner_vbo = 0, instance_vbo = 0;
+  GLuint sphere_vao = 0, corner_vbo = 0, instance_vbo = 0;
   GLuint atlas_texture = 0;
   std::unique_ptr<FontAtlas> font;
   // The offscreen targets, kept between renders of one size.

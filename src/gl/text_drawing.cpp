@@ -72,9 +72,9 @@ void Renderer::Impl::add_text(const std::string& utf8, float x, float y, float u
 void Renderer::Impl::flush_text() {
   if (text_indices.empty()) return;
   glDisable(GL_DEPTH_TEST);
-  glUseProgram(text_program);
-  glUniform2f(glGetUniformLocation(text_program, "u_viewport"), panel_width, panel_height);
-  glUniform1i(glGetUniformLocation(text_program, "u_atlas"), 0);
+  glUseProgram(text_program.id);
+  glUniform2f(glGetUniformLocation(text_program.id, "u_viewport"), panel_width, panel_height);
+  glUniform1i(glGetUniformLocation(text_program.id, "u_atlas"), 0);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, atlas_texture);
   text_stream.fill(text_vertices, {2, 2, 4}, text_indices);

@@ -135,6 +135,14 @@ inline bool processor_has_fma() noexcept {
   return has;
 }
 
+// Whether slerp_triangle_fma takes this pyramid: a triangle of degree ≤ 3 over its own points,
+// on a processor with AVX2 and FMA.
+template <class T>
+bool fits_slerp_triangle_fma(const Pyramid<T>& pyramid, std::span<const Quat<T>> points) noexcept {
+  return pyramid.kind() == Pyramid<T>::Kind::kTriangle && pyramid.degree() <= 3 &&
+         points.size() == std::size_t(pyramid.degree()) + 1 && processor_has_fma();
+}
+
 // A triangle of raw-path slerps (degree ≤ 3) compiled for AVX2 + FMA, called only where the
 // processor has them: the series' steps fuse their multiply-adds (half the length of its chains),
 // the rest is evaluate_pyramid's own loop.
@@ -194,8 +202,7 @@ template <class T>
 Quat<T> evaluate_pyramid(const Pyramid<T>& pyramid, std::span<const Quat<T>> points, T s, const Slerp<Quat<T>>& interp) {
 #ifdef QV_SLERP_PYRAMID_FMA
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    if (interp.path == QuatPath::kRaw && pyramid.kind() == Pyramid<T>::Kind::kTriangle && pyramid.degree() <= 3 &&
-        points.size() == std::size_t(pyramid.degree()) + 1 && detail::processor_has_fma())
+    if (interp.path == QuatPath::kRaw && detail::fits_slerp_triangle_fma(pyramid, points))
       return detail::slerp_triangle_fma(pyramid, points, s);
   }
 #endif
@@ -211,11 +218,8 @@ void evaluate_pyramid_pair(const Pyramid<T>& pyramid0, std::span<const Quat<T>> 
                            const Slerp<Quat<T>>& interp, Quat<T>& out0, Quat<T>& out1) {
 #ifdef QV_SLERP_PYRAMID_FMA
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    auto fits = [](const Pyramid<T>& p, std::span<const Quat<T>> points) {
-      return p.kind() == Pyramid<T>::Kind::kTriangle && p.degree() <= 3 && points.size() == std::size_t(p.degree()) + 1;
-    };
-    if (interp.path == QuatPath::kRaw && fits(pyramid0, points0) && fits(pyramid1, points1) &&
-        pyramid0.degree() == pyramid1.degree() && detail::processor_has_fma()) {
+    if (interp.path == QuatPath::kRaw && detail::fits_slerp_triangle_fma(pyramid0, points0) &&
+        detail::fits_slerp_triangle_fma(pyramid1, points1) && pyramid0.degree() == pyramid1.degree()) {
       detail::slerp_triangle_pair_fma(pyramid0, points0, s0, pyramid1, points1, s1, out0, out1);
       return;
     }

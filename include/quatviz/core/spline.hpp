@@ -299,12 +299,23 @@ class Spline {
   void sample(std::span<const T> xs, std::span<P> out) const {
     if (xs.size() != out.size()) throw Error("Spline::sample: " + std::to_string(xs.size()) + " parameters but room for " +
                                              std::to_string(out.size()) + " samples");
+    sample_at(xs, out, [](T x) { return x; });
+  }
+
+  /// The curve at parameter(x) for each x of xs, into out (same size, unchecked), two samples
+  /// at a time through evaluate_segment_pair. For callers that map parameters first (a curve
+  /// that clamps to its domain).
+  template <class F>
+  void sample_at(std::span<const T> xs, std::span<P> out, const F& parameter) const {
     std::size_t i = 0;
     for (; i + 1 < xs.size(); i += 2) {
-      const Location l0 = locate(xs[i]), l1 = locate(xs[i + 1]);
+      const Location l0 = locate(parameter(xs[i])), l1 = locate(parameter(xs[i + 1]));
       evaluate_segment_pair(l0.segment, l0.s, l1.segment, l1.s, out[i], out[i + 1]);
     }
-    if (i < xs.size()) out[i] = (*this)(xs[i]);
+    if (i < xs.size()) {
+      const Location l = locate(parameter(xs[i]));
+      out[i] = evaluate_segment(l.segment, l.s);
+    }
   }
 
  private:
