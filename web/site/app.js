@@ -365,6 +365,13 @@ function webglRenderer(canvas) {
   return String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
 }
 
+// The canvas' WebGL 2 context as the module's qv_start asks for it (web_main.cpp): made by the
+// page while the module loads, it is the one the module's emscripten_webgl_create_context gets.
+const kContextAttributes = {
+  alpha: false, depth: true, stencil: false, antialias: false, premultipliedAlpha: true,
+  preserveDrawingBuffer: true, powerPreference: "default", failIfMajorPerformanceCaveat: false,
+};
+
 // The WebGL 2 context on the canvas and the renderer, multisampled unless WebGL is software.
 function startRenderer() {
   if (!call("qv_start", "number", ["string", "string"], ["#canvas", "/font.qvatlas"])) throw new Error(qv.error());
@@ -373,13 +380,24 @@ function startRenderer() {
   call("qv_set_samples", null, ["number"], [page.antialias ? 4 : 1]);
 }
 
-function showDemo(q) {
+// The selected demo's first frame, drawn as soon as its scene is known and sent to the GPU
+// process at once (a fence and a flush), so that the shaders' first use, which a software WebGL
+// turns into compiling, overlaps the page's own work on the controls.
+function drawFirstFrame() {
   const canvas = document.getElementById("canvas");
-  document.getElementById("demo").hidden = false;
-  call("qv_select", "number", ["string"], [page.demo.name]);
-  applyUrl(q);
   canvas.width = page.width;
   canvas.height = page.height;
+  if (!qv.draw()) return;
+  const gl = canvas.getContext("webgl2");
+  gl.deleteSync(gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0));
+  gl.flush();
+  page.dirty = false;
+  page.frames++;
+}
+
+function showDemo() {
+  const canvas = document.getElementById("canvas");
+  document.getElementById("demo").hidden = false;  // the canvas is sized by drawFirstFrame
   document.getElementById("title").textContent = page.demo.title;
   document.getElementById("section").textContent = page.demo.section;
   document.getElementById("caption").textContent = page.demo.caption;
@@ -393,22 +411,30 @@ function showDemo(q) {
 }
 
 async function start() {
-  const [module, font] = await Promise.all([createQuatviz(), fetch("assets/font.qvatlas").then((r) => {
+  const q = new URLSearchParams(location.search);
+  const name = q.get("demo");
+  // A demo's context is made while the module compiles (index.html starts both).
+  if (name !== null) document.getElementById("canvas").getContext("webgl2", kContextAttributes);
+  const boot = window.quatvizBoot;
+  const [module, font] = await Promise.all([boot.module, name === null ? null : boot.font.then((r) => {
     if (!r.ok) throw new Error(`assets/font.qvatlas: ${r.status} ${r.statusText}`);
     return r.arrayBuffer();
   })]);
   page.module = module;
-  module.FS.writeFile("/font.qvatlas", new Uint8Array(font));
-  const q = new URLSearchParams(location.search);
-  const name = q.get("demo");
-  // The renderer first: its shaders compile in the GPU process while this thread goes on. A
-  // failure (no WebGL 2) is reported only for a demo that exists; an unknown one shows the index.
+  // The renderer and the demo's first frame before anything else: the GPU process compiles and
+  // draws while this thread builds the controls. A renderer's failure (no WebGL 2) is reported
+  // only for a demo that exists; an unknown one shows the index.
   let rendererError = null;
   if (name !== null) {
+    module.FS.writeFile("/font.qvatlas", new Uint8Array(font));
     try {
       startRenderer();
     } catch (e) {
       rendererError = e;
+    }
+    if (call("qv_select", "number", ["string"], [name])) {
+      applyUrl(q);
+      if (!rendererError) drawFirstFrame();
     }
   }
   page.demos = JSON.parse(call("qv_demos", "string", [], []));
@@ -419,7 +445,7 @@ async function start() {
     return showIndex();
   }
   if (rendererError) throw rendererError;
-  showDemo(q);
+  showDemo();
 }
 
 window.quatviz = {

@@ -109,6 +109,8 @@ EMSCRIPTEN_KEEPALIVE const char* qv_error() { return app().error.c_str(); }
 /// second one is made to ask).
 EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font) {
   return guarded([&] {
+    // The page may have made the canvas' context already, with these same attributes
+    // (kContextAttributes in site/app.js), while the module loaded; it is then the one returned.
     EmscriptenWebGLContextAttributes attributes;
     emscripten_webgl_init_context_attributes(&attributes);
     attributes.majorVersion = 2;
@@ -116,6 +118,9 @@ EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font) {
     attributes.antialias = false;
     attributes.preserveDrawingBuffer = true;  // the screenshot button and the tests read the canvas
     attributes.alpha = false;
+    // The renderer needs nothing beyond WebGL 2 itself; enabling every extension the browser
+    // offers (emscripten's default) costs a round trip to the GPU process each, 100-150 ms.
+    attributes.enableExtensionsByDefault = false;
     app().context = emscripten_webgl_create_context(selector, &attributes);
     if (app().context <= 0) throw qv::Error("this browser gives no WebGL 2 context");
     emscripten_webgl_make_context_current(app().context);
