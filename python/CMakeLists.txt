@@ -12,6 +12,8 @@ set_target_properties(quatviz_python PROPERTIES
   OUTPUT_NAME _quatviz
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/quatviz)
 target_link_libraries(quatviz_python PRIVATE quatviz::core quatviz_build_flags)
+# pybind11's headers take about five seconds a file to parse: parsed once for the module's files.
+target_precompile_headers(quatviz_python PRIVATE <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h>)
 if(TARGET quatviz::demos)
   target_link_libraries(quatviz_python PRIVATE quatviz::demos quatviz::gl quatviz::platform)
   target_compile_definitions(quatviz_python PRIVATE QUATVIZ_PYTHON_RENDER=1)

@@ -129,3 +129,19 @@ if(TARGET quatviz_python)
   set_tests_properties(python_tests PROPERTIES LABELS python
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The test sources share one precompiled header of GoogleTest and the standard headers they use
+# most (parsing gtest.h alone is about two seconds a file in a debug build). It holds no project
+# header, so a change in the library does not rebuild it, and each test still includes what it
+# uses.
+set(quatviz_test_executables
+  quatviz_core_tests quatviz_scene_tests quatviz_cli_tests quatviz_data_tool_unit_tests quatviz_render_cli_tests
+  quatviz_view_tests quatviz_demos_tests quatviz_gl_tests quatviz_platform_tests)
+list(POP_FRONT quatviz_test_executables quatviz_pch_owner)
+target_precompile_headers(${quatviz_pch_owner} PRIVATE
+  <gtest/gtest.h> <algorithm> <array> <cmath> <filesystem> <fstream> <limits> <numbers> <random> <string> <vector>)
+foreach(test_target IN LISTS quatviz_test_executables)
+  if(TARGET ${test_target})
+    target_precompile_headers(${test_target} REUSE_FROM ${quatviz_pch_owner})
+  endif()
+endforeach()
