@@ -132,8 +132,7 @@ endif()
 
 # The test sources share one precompiled header of GoogleTest and the standard headers they use
 # most (parsing gtest.h alone is about two seconds a file in a debug build). It holds no project
-# header, so a change in the library does not rebuild it, and each test still includes what it
-# uses.
+# header, so a change in the library does not rebuild it; the test files keep their own includes.
 set(quatviz_test_executables
   quatviz_core_tests quatviz_scene_tests quatviz_cli_tests quatviz_data_tool_unit_tests quatviz_render_cli_tests
   quatviz_view_tests quatviz_demos_tests quatviz_gl_tests quatviz_platform_tests)
