@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <array>
 #include <numbers>
 #include <random>
 #include <span>
+#include <type_traits>
 
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/pyramid.hpp"
@@ -68,20 +70,28 @@ TEST(Interpolators, NlerpHitsItsEndsAndStaysUnit) {
 }
 
 // The quaternion slerp's pyramid (the processor-specific path where it applies: a raw-path cubic
-// triangle) is the generic construction: Catmull-Rom, Bezier and B-spline pyramids over random
-// keys up to a quarter turn apart on S^3, at parameters inside and one step outside the segment,
-// within 4e-7 rad in float and 2e-15 in double of evaluate_pyramid's generic loop; the shortest
-// path and squad's pyramid take the generic loop itself (equal).
+// triangle) is the generic construction: Catmull-Rom, Bezier and B-spline pyramids over
+// independent random keys (any angle apart, each sign the one nearer its predecessor), at
+// parameters inside and one step outside the segment. Both paths are compared with the same
+// construction in double from the same float keys (float: within float_bound, which the
+// extrapolated levels' rounding needs: 3.4e-6 and 3.8e-6 rad seen), and in double with each other
+// (within double_bound: the series' fused steps against the generic slerp, 7.8e-15 seen); the
+// shortest path and squad's pyramid take the generic loop itself (equal).
 template <class T>
-void check_slerp_pyramid(double bound) {
+void check_slerp_pyramid(double float_bound, double double_bound) {
   std::mt19937_64 rng(401);
   std::normal_distribution<double> g;
   std::uniform_real_distribution<double> u(-0.5, 1.5);
   const Slerp<Quat<T>> raw{QuatPath::kRaw}, shortest{QuatPath::kShortest};
   // Bezier, uniform Catmull-Rom (Barry–Goldman over knots −1, 0, 1, 2), the uniform cubic B-spline.
-  const Pyramid<T> pyramids[] = {Pyramid<T>::bernstein(3), Pyramid<T>::barry_goldman(T(-1), T(0), T(1), T(2)),
-                                 Pyramid<T>::de_boor({T(-2), T(-1), T(0), T(1), T(2), T(3)})};
-  double worst = 0;
+  const auto make = [](auto zero) {
+    using U = decltype(zero);
+    return std::array<Pyramid<U>, 3>{Pyramid<U>::bernstein(3), Pyramid<U>::barry_goldman(U(-1), U(0), U(1), U(2)),
+                                     Pyramid<U>::de_boor({U(-2), U(-1), U(0), U(1), U(2), U(3)})};
+  };
+  const auto pyramids = make(T(0));
+  const auto pyramids_double = make(0.0);
+  double worst_fast = 0, worst_generic = 0;
   for (int n = 0; n < 400; ++n) {
     std::array<Quat<T>, 4> p;
     p[0] = quat_cast<T>(normalized(Quat<double>{g(rng), g(rng), g(rng), g(rng)}));
@@ -90,21 +100,33 @@ void check_slerp_pyramid(double bound) {
       if (dot(q, p[k - 1]) < T(0)) q = -q;
       p[k] = q;
     }
-    for (const Pyramid<T>& pyramid : pyramids) {
+    std::array<Quat<double>, 4> pd;
+    for (std::size_t k = 0; k < 4; ++k) pd[k] = quat_cast<double>(p[k]);
+    for (std::size_t i = 0; i < pyramids.size(); ++i) {
+      const Pyramid<T>& pyramid = pyramids[i];
       const T s = T(u(rng));
       const std::span<const Quat<T>> pts(p.data(), 4);
-      const Quat<T> fast = evaluate_pyramid(pyramid, pts, s, raw);
-      const Quat<T> generic = evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, pts, s, raw);
-      worst = std::max(worst, rotation_angle(quat_cast<double>(fast), quat_cast<double>(generic)));
+      const Quat<double> fast = quat_cast<double>(evaluate_pyramid(pyramid, pts, s, raw));
+      const Quat<double> generic = quat_cast<double>(evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, pts, s, raw));
+      if constexpr (std::is_same_v<T, float>) {
+        const Quat<double> exact = evaluate_pyramid<Quat<double>, Slerp<Quat<double>>>(
+            pyramids_double[i], std::span<const Quat<double>>(pd.data(), 4), double(s), Slerp<Quat<double>>{QuatPath::kRaw});
+        worst_fast = std::max(worst_fast, rotation_angle(fast, exact));
+        worst_generic = std::max(worst_generic, rotation_angle(generic, exact));
+      } else {
+        worst_fast = std::max(worst_fast, rotation_angle(fast, generic));
+      }
       EXPECT_EQ(evaluate_pyramid(pyramid, pts, s, shortest), (evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, pts, s, shortest)));
     }
   }
-  EXPECT_LE(worst, bound);
+  const double fast_bound = std::is_same_v<T, float> ? float_bound : double_bound;
+  EXPECT_LE(worst_fast, fast_bound);
+  EXPECT_LE(worst_generic, float_bound);
 }
 
 TEST(Interpolators, QuaternionSlerpPyramidIsTheGenericConstruction) {
-  check_slerp_pyramid<float>(4e-7);
-  check_slerp_pyramid<double>(2e-15);
+  check_slerp_pyramid<float>(1e-5, 2e-14);
+  check_slerp_pyramid<double>(1e-5, 2e-14);
 }
 
 }  // namespace

@@ -145,14 +145,16 @@ bool fits_slerp_triangle_fma(const Pyramid<T>& pyramid, std::span<const Quat<T>>
 
 // A triangle of raw-path slerps (degree ≤ 3) compiled for AVX2 + FMA, called only where the
 // processor has them: the series' steps fuse their multiply-adds (half the length of its chains),
-// the rest is evaluate_pyramid's own loop.
-template <class T>
-[[gnu::target("avx2,fma")]] Quat<T> slerp_triangle_fma(const Pyramid<T>& pyramid, std::span<const Quat<T>> points, T s) {
-  const int degree = pyramid.degree();
-  Quat<T> level[4];
-  for (int i = 0; i <= degree; ++i) level[i] = points[std::size_t(i)];
-  for (int r = 1; r <= degree; ++r)
-    for (int j = 0; j <= degree - r; ++j) {
+// the rest is evaluate_pyramid's own loop, unrolled for each degree.
+template <int kDegree, class T>
+[[gnu::target("avx2,fma")]] Quat<T> slerp_triangle_of_degree(const Pyramid<T>& pyramid, std::span<const Quat<T>> points,
+                                                             T s) {
+  Quat<T> level[kDegree + 1];
+  for (int i = 0; i <= kDegree; ++i) level[i] = points[std::size_t(i)];
+#pragma GCC unroll 3
+  for (int r = 1; r <= kDegree; ++r)
+#pragma GCC unroll 3
+    for (int j = 0; j <= kDegree - r; ++j) {
       const auto n = pyramid.node(r, j);
       const T f = (s - n.a) / (n.b - n.a);
       Quat<T> q;
@@ -162,22 +164,34 @@ template <class T>
   return level[0];
 }
 
+template <class T>
+[[gnu::target("avx2,fma")]] Quat<T> slerp_triangle_fma(const Pyramid<T>& pyramid, std::span<const Quat<T>> points, T s) {
+  switch (pyramid.degree()) {
+    case 3: return slerp_triangle_of_degree<3>(pyramid, points, s);
+    case 2: return slerp_triangle_of_degree<2>(pyramid, points, s);
+    default: return slerp_triangle_of_degree<1>(pyramid, points, s);
+  }
+}
+
 // Two such triangles side by side, level by level: the same operations as two calls of
 // slerp_triangle_fma (so the same values, to the bit), with each level's slerps of the two
-// written next to each other so that the processor overlaps their dependency chains.
-template <class T>
-[[gnu::target("avx2,fma")]] void slerp_triangle_pair_fma(const Pyramid<T>& pyramid0, std::span<const Quat<T>> points0,
-                                                         T s0, const Pyramid<T>& pyramid1,
-                                                         std::span<const Quat<T>> points1, T s1, Quat<T>& out0,
-                                                         Quat<T>& out1) {
-  const int degree = pyramid0.degree();
-  Quat<T> level0[4], level1[4];
-  for (int i = 0; i <= degree; ++i) {
+// written next to each other so that the processor overlaps their dependency chains. The
+// degree is a constant here, so the levels unroll and stay in registers.
+template <int kDegree, class T>
+[[gnu::target("avx2,fma")]] void slerp_triangle_pair_of_degree(const Pyramid<T>& pyramid0,
+                                                               std::span<const Quat<T>> points0, T s0,
+                                                               const Pyramid<T>& pyramid1,
+                                                               std::span<const Quat<T>> points1, T s1,
+                                                               Quat<T>& out0, Quat<T>& out1) {
+  Quat<T> level0[kDegree + 1], level1[kDegree + 1];
+  for (int i = 0; i <= kDegree; ++i) {
     level0[i] = points0[std::size_t(i)];
     level1[i] = points1[std::size_t(i)];
   }
-  for (int r = 1; r <= degree; ++r)
-    for (int j = 0; j <= degree - r; ++j) {
+#pragma GCC unroll 3
+  for (int r = 1; r <= kDegree; ++r)
+#pragma GCC unroll 3
+    for (int j = 0; j <= kDegree - r; ++j) {
       const auto n0 = pyramid0.node(r, j), n1 = pyramid1.node(r, j);
       const T f0 = (s0 - n0.a) / (n0.b - n0.a), f1 = (s1 - n1.a) / (n1.b - n1.a);
       Quat<T> q0, q1;
@@ -190,6 +204,18 @@ template <class T>
     }
   out0 = level0[0];
   out1 = level1[0];
+}
+
+template <class T>
+[[gnu::target("avx2,fma")]] void slerp_triangle_pair_fma(const Pyramid<T>& pyramid0, std::span<const Quat<T>> points0,
+                                                         T s0, const Pyramid<T>& pyramid1,
+                                                         std::span<const Quat<T>> points1, T s1, Quat<T>& out0,
+                                                         Quat<T>& out1) {
+  switch (pyramid0.degree()) {
+    case 3: return slerp_triangle_pair_of_degree<3>(pyramid0, points0, s0, pyramid1, points1, s1, out0, out1);
+    case 2: return slerp_triangle_pair_of_degree<2>(pyramid0, points0, s0, pyramid1, points1, s1, out0, out1);
+    default: return slerp_triangle_pair_of_degree<1>(pyramid0, points0, s0, pyramid1, points1, s1, out0, out1);
+  }
 }
 #endif
 
