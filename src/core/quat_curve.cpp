@@ -358,7 +358,7 @@ void QuatCurve<T>::sample(std::span<const T> xs, std::span<Quat<T>> out) const {
     // clamps.
     const T a = domain_begin(), b = domain_end();
     const bool clamp = options_.outside == OutsideRange::kClamp;
-    sphere_->sample_at(xs, out, [&](T x) { return clamp && (x < a || x > b) ? (x < a ? a : b) : x; });
+    sphere_->sample_at(xs, out, [&](T x) { return clamp ? std::clamp(x, a, b) : x; });
     return;
   }
   for (std::size_t i = 0; i < xs.size(); ++i) out[i] = (*this)(xs[i]);

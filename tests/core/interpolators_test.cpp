@@ -72,13 +72,13 @@ TEST(Interpolators, NlerpHitsItsEndsAndStaysUnit) {
 // The quaternion slerp's pyramid (the processor-specific path where it applies: a raw-path cubic
 // triangle) is the generic construction: Catmull-Rom, Bezier and B-spline pyramids over
 // independent random keys (any angle apart, each sign the one nearer its predecessor), at
-// parameters inside and one step outside the segment. Both paths are compared with the same
-// construction in double from the same float keys (float: within float_bound, which the
-// extrapolated levels' rounding needs: 3.4e-6 and 3.8e-6 rad seen), and in double with each other
-// (within double_bound: the series' fused steps against the generic slerp, 7.8e-15 seen); the
-// shortest path and squad's pyramid take the generic loop itself (equal).
+// parameters inside and one step outside the segment, within `bound` of a reference: in float,
+// both paths against the same construction in double from the same keys (the extrapolated
+// levels' rounding: 3.4e-6 and 3.8e-6 rad seen); in double, the fast path against the generic
+// one (the series' fused steps against the generic slerp: 7.8e-15 seen). The shortest path and
+// squad's pyramid take the generic loop itself (equal).
 template <class T>
-void check_slerp_pyramid(double float_bound, double double_bound) {
+void check_slerp_pyramid(double bound) {
   std::mt19937_64 rng(401);
   std::normal_distribution<double> g;
   std::uniform_real_distribution<double> u(-0.5, 1.5);
@@ -100,8 +100,6 @@ void check_slerp_pyramid(double float_bound, double double_bound) {
       if (dot(q, p[k - 1]) < T(0)) q = -q;
       p[k] = q;
     }
-    std::array<Quat<double>, 4> pd;
-    for (std::size_t k = 0; k < 4; ++k) pd[k] = quat_cast<double>(p[k]);
     for (std::size_t i = 0; i < pyramids.size(); ++i) {
       const Pyramid<T>& pyramid = pyramids[i];
       const T s = T(u(rng));
@@ -109,6 +107,8 @@ void check_slerp_pyramid(double float_bound, double double_bound) {
       const Quat<double> fast = quat_cast<double>(evaluate_pyramid(pyramid, pts, s, raw));
       const Quat<double> generic = quat_cast<double>(evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, pts, s, raw));
       if constexpr (std::is_same_v<T, float>) {
+        std::array<Quat<double>, 4> pd;
+        for (std::size_t k = 0; k < 4; ++k) pd[k] = quat_cast<double>(p[k]);
         const Quat<double> exact = evaluate_pyramid<Quat<double>, Slerp<Quat<double>>>(
             pyramids_double[i], std::span<const Quat<double>>(pd.data(), 4), double(s), Slerp<Quat<double>>{QuatPath::kRaw});
         worst_fast = std::max(worst_fast, rotation_angle(fast, exact));
@@ -119,14 +119,15 @@ void check_slerp_pyramid(double float_bound, double double_bound) {
       EXPECT_EQ(evaluate_pyramid(pyramid, pts, s, shortest), (evaluate_pyramid<Quat<T>, Slerp<Quat<T>>>(pyramid, pts, s, shortest)));
     }
   }
-  const double fast_bound = std::is_same_v<T, float> ? float_bound : double_bound;
-  EXPECT_LE(worst_fast, fast_bound);
-  EXPECT_LE(worst_generic, float_bound);
+  EXPECT_LE(worst_fast, bound);
+  if constexpr (std::is_same_v<T, float>) {
+    EXPECT_LE(worst_generic, bound);
+  }
 }
 
 TEST(Interpolators, QuaternionSlerpPyramidIsTheGenericConstruction) {
-  check_slerp_pyramid<float>(1e-5, 2e-14);
-  check_slerp_pyramid<double>(1e-5, 2e-14);
+  check_slerp_pyramid<float>(1e-5);
+  check_slerp_pyramid<double>(2e-14);
 }
 
 }  // namespace
