@@ -37,9 +37,9 @@ std::filesystem::path default_font_path() {
   return {};
 }
 
-void Renderer::Impl::draw_mesh(const MeshItem& item) {
+GLsizei Renderer::Impl::load_mesh(const MeshItem& item) {
   const Mesh& m = item.mesh;
-  if (m.triangles.empty()) return;
+  if (m.triangles.empty()) return 0;
   std::vector<float> v;
   v.reserve(m.positions.size() * 10);
   const bool colored = m.colors.size() == m.positions.size();
@@ -57,7 +57,7 @@ void Renderer::Impl::draw_mesh(const MeshItem& item) {
   static_assert(sizeof(m.triangles[0]) == 3 * sizeof(GLuint));
   mesh_stream.fill(v, {3, 3, 4},
                    std::span<const GLuint>(reinterpret_cast<const GLuint*>(m.triangles.data()), m.triangles.size() * 3));
-  glDrawElements(GL_TRIANGLES, GLsizei(m.triangles.size() * 3), GL_UNSIGNED_INT, nullptr);
+  return GLsizei(m.triangles.size() * 3);
 }
 
 void Renderer::Impl::draw_spheres(std::span<const Vec3<float>> centers, std::span<const float> radii,
@@ -223,20 +223,25 @@ void Renderer::Impl::draw_scene_panel(const Panel& panel, float label_top) {
   for (const ReferenceSphere& r : panel.references) items.push_back({eye_depth(r.center), nullptr, &r});
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth < b.depth; });
   set_depth_mask(false);
-  for (const Item& it : items)
-    for (GLenum cull : {GL_FRONT, GL_BACK}) {
-      if (it.mesh) {
-        glEnable(GL_CULL_FACE);
+  for (const Item& it : items) {
+    if (it.mesh) {
+      // Uploaded once, drawn for both passes.
+      const GLsizei count = load_mesh(*it.mesh);
+      if (count == 0) continue;
+      glEnable(GL_CULL_FACE);
+      for (GLenum cull : {GL_FRONT, GL_BACK}) {
         glCullFace(cull);
-        draw_mesh(*it.mesh);
-        glDisable(GL_CULL_FACE);
-      } else {
-        const float r = it.sphere->radius;
-        const Rgba c = it.sphere->color;
-        draw_spheres(std::span<const Vec3<float>>(&it.sphere->center, 1), std::span<const float>(&r, 1),
-                     std::span<const Rgba>(&c, 1), /*back=*/cull == GL_FRONT);
+        glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
       }
+      glDisable(GL_CULL_FACE);
+      continue;
     }
+    const float r = it.sphere->radius;
+    const Rgba c = it.sphere->color;
+    for (const bool back : {true, false})
+      draw_spheres(std::span<const Vec3<float>>(&it.sphere->center, 1), std::span<const float>(&r, 1),
+                   std::span<const Rgba>(&c, 1), back);
+  }
   set_depth_mask(true);
 
   for (const Label& l : panel.labels) {

@@ -168,7 +168,12 @@ struct Renderer::Impl {
     glUniformMatrix4fv(glGetUniformLocation(program, "u_projection"), 1, GL_FALSE, projection.m.data());
   }
 
-  void draw_mesh(const MeshItem& item);
+  // Binds the mesh program and stream, filled with the item's vertices and triangles, and sets
+  // its uniforms; returns the number of indices to draw (0 for a mesh without triangles).
+  GLsizei load_mesh(const MeshItem& item);
+  void draw_mesh(const MeshItem& item) {
+    if (const GLsizei count = load_mesh(item)) glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+  }
 
   // Spheres as impostors (shaders.hpp): centers, radii and colours (each one for all or one
   // per sphere); `back` draws their far surfaces.
