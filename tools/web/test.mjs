@@ -3,6 +3,8 @@
 //  - the picture matches the native headless render of the same demo at the same size (both
 //    averaged over 4×4 blocks, as their antialiasing differs): mean difference and the share of
 //    blocks that differ by more than 0.2 within the bounds below;
+//  - drawn with the renderer's 4 samples (the path a GPU takes), it matches the native render too
+//    and differs from the 1-sample picture;
 //  - changing one control through its widget changes the picture;
 //  - a fresh page at the page's URL (which now holds the change), with an unknown parameter and
 //    a bad camera added, draws the same picture and names the two bad parameters;
@@ -118,6 +120,22 @@ for (const name of names) {
   if (!(native.mean <= kMeanBound && native.share <= kBlockBound))
     fail(name, `differs from the native render: mean ${native.mean.toFixed(4)}, ${(native.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}`);
 
+  // The path a GPU takes (the page multisamples where WebGL is not software): the renderer's
+  // 4-sample target, resolved and copied to the canvas, draws the same picture, antialiased.
+  const multisampled = await page.evaluate(([w, h]) => {
+    const m = window.quatviz.page.module;
+    m.ccall("qv_set_samples", null, ["number"], [4]);
+    const drawn = m.ccall("qv_draw", "number", ["number", "number"], [w, h]);
+    m.ccall("qv_set_samples", null, ["number"], [1]);
+    return drawn ? "" : m.ccall("qv_error", "string", [], []);
+  }, [width, height]);
+  if (multisampled !== "") fail(name, `drawing with 4 samples: ${multisampled}`);
+  const msaa = (await blocks(page)).page;
+  const msaaNative = difference(msaa, first.native);
+  if (!(msaaNative.mean <= kMeanBound && msaaNative.share <= kBlockBound))
+    fail(name, `with 4 samples, differs from the native render: mean ${msaaNative.mean.toFixed(4)}, ${(msaaNative.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}`);
+  if (!(difference(msaa, first.page).mean > 0)) fail(name, "drawing with 4 samples changed no pixel: no multisampling took place");
+
   // One control changed through its widget: a choice to another choice, a toggle flipped, or a
   // number moved a quarter of its range.
   const changed = await page.evaluate(() => {
@@ -167,7 +185,8 @@ for (const name of names) {
   if (changed && !command.includes(`--set ${changed}=`) && !command.includes(`--set '${changed}=`))
     fail(name, `the render command does not hold ${changed}: ${command}`);
   await again.page.close();
-  if (failures === failuresBefore) console.log(`ok ${name}: native mean ${native.mean.toFixed(4)}, ${(native.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}; ${changed} changes it; the URL reproduces it`);
+  if (failures === failuresBefore)
+    console.log(`ok ${name}: native mean ${native.mean.toFixed(4)} (4 samples: ${msaaNative.mean.toFixed(4)}), ${(native.share * 100).toFixed(2)}% of blocks over ${kBlockDiff}; ${changed} changes it; the URL reproduces it`);
 }
 
 // The keyframe list of a demo that has one: add a key, turn it by ctrl-dragging on the picture
@@ -208,11 +227,14 @@ if (keyed) {
 }
 
 // The camera: a drag orbits a 3D panel, the URL holds the camera, and a fresh page at it draws
-// the same picture; "reset view" gives back the demo's own.
-const turnable = names.find((n) => n === "s3-projection") ?? names[0];
-{
+// the same picture; "reset view" gives back the demo's own. On s3-projection, whose middle panel
+// orbits (2D demos such as s1-projection have no camera to turn).
+const turnable = names.includes("s3-projection") ? "s3-projection" : null;
+if (!turnable) console.log("camera test skipped: it runs on s3-projection, which --only leaves out");
+else {
   const { page, errors } = await open(`${server.url}?demo=${turnable}&size=${width}x${height}`);
   const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const failuresBefore = failures;
   const start = (await blocks(page)).page;
   const box = await page.locator("#canvas").boundingBox();
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
@@ -233,7 +255,7 @@ const turnable = names.find((n) => n === "s3-projection") ?? names[0];
   if (!(difference((await blocks(page)).page, start).mean < 1e-3)) fail(turnable, "reset view does not give back the demo's camera");
   if (errors.length) fail(turnable, `console errors while orbiting: ${errors.join(" | ")}`);
   await page.close();
-  console.log(`ok ${turnable} camera: orbited, held by the URL (mean difference ${same.mean.toFixed(5)} on reload), reset`);
+  if (failures === failuresBefore) console.log(`ok ${turnable} camera: orbited, held by the URL (mean difference ${same.mean.toFixed(5)} on reload), reset`);
 }
 
 {
