@@ -37,9 +37,11 @@ target_link_libraries(quatviz_header_check PRIVATE quatviz::core quatviz::scene 
 if(TARGET quatviz::demos)
   target_link_libraries(quatviz_header_check PRIVATE quatviz::gl quatviz::platform quatviz::demos)
 endif()
+# COST on the longest tests (about their seconds on a 2-core machine): a clean checkout has no
+# timing history, and ctest -j starts tests in descending cost, so these no longer start last.
 add_test(NAME headers_compile_alone
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target quatviz_header_check)
-set_tests_properties(headers_compile_alone PROPERTIES LABELS build)
+set_tests_properties(headers_compile_alone PROPERTIES LABELS build COST 35)
 
 # The installed package works for a consumer: install into a scratch prefix, then configure,
 # build and run examples/ against it with find_package(quatviz).
@@ -50,7 +52,7 @@ add_test(NAME examples_against_installed_package
     -DSCRATCH_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_package
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/examples_against_install.cmake)
-set_tests_properties(examples_against_installed_package PROPERTIES LABELS install)
+set_tests_properties(examples_against_installed_package PROPERTIES LABELS install COST 15)
 
 # The quatviz executable end to end, on real files.
 if(TARGET quatviz)
@@ -96,7 +98,7 @@ if(TARGET quatviz AND TARGET quatviz_app)
   if(XVFB_RUN)
     add_test(NAME quatviz_view_in_xvfb
       COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:quatviz_view_tests>)
-    set_tests_properties(quatviz_view_in_xvfb PROPERTIES LABELS viewer TIMEOUT 600)
+    set_tests_properties(quatviz_view_in_xvfb PROPERTIES LABELS viewer TIMEOUT 600 COST 30)
   else()
     message(WARNING "xvfb-run not found (Debian: xvfb): the viewer's window tests are skipped")
   endif()
