@@ -42,4 +42,10 @@ if(QUATVIZ_SANITIZERS AND NOT QUATVIZ_KERNEL_SANITIZERS STREQUAL QUATVIZ_SANITIZ
     list(APPEND kernel_options -fsanitize=${QUATVIZ_KERNEL_SANITIZERS})
   endif()
 endif()
+# Instrumented, the kernels compile unoptimized (the option comes after the build type's): with
+# AddressSanitizer GCC takes about four times as long over them at -O1 as at -O0, and the
+# sanitized tests take about a tenth longer.
+if(QUATVIZ_SANITIZERS AND QUATVIZ_KERNEL_SANITIZERS)
+  list(APPEND kernel_options -O0)
+endif()
 set_source_files_properties(batch.cpp PROPERTIES COMPILE_OPTIONS "${kernel_options}")
