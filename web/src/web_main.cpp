@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 #include "quatviz/demos/demo.hpp"
 #include "quatviz/demos/session.hpp"
@@ -123,6 +124,18 @@ EMSCRIPTEN_KEEPALIVE int qv_start(const char* selector, const char* font) {
     attributes.enableExtensionsByDefault = false;
     app().context = emscripten_webgl_create_context(selector, &attributes);
     if (app().context <= 0) throw qv::Error("this browser gives no WebGL 2 context");
+    // A context the page made first is returned whatever is asked here: its attributes must be
+    // these (the depth buffer, the canvas kept for reading, no multisampling of its own).
+    EmscriptenWebGLContextAttributes got;
+    emscripten_webgl_get_context_attributes(app().context, &got);
+    for (const auto& [name, wanted, actual] :
+         {std::tuple{"alpha", attributes.alpha, got.alpha}, std::tuple{"depth", attributes.depth, got.depth},
+          std::tuple{"antialias", attributes.antialias, got.antialias},
+          std::tuple{"preserveDrawingBuffer", attributes.preserveDrawingBuffer, got.preserveDrawingBuffer}})
+      if (bool(wanted) != bool(actual))
+        throw qv::Error(std::string("the canvas' WebGL context has ") + name + " " + (actual ? "true" : "false") +
+                        ", the renderer needs " + (wanted ? "true" : "false") +
+                        " (kContextAttributes in app.js must match qv_start's)");
     emscripten_webgl_make_context_current(app().context);
     qv::gl::RendererOptions options;
     options.font = font;
