@@ -181,10 +181,10 @@ void Params::set(std::string_view name, const ParamValue& value) {
         throw Error(at + ": " + std::to_string(keys.size()) + " keys, but it takes " + range_text(s));
       for (std::size_t k = 0; k < keys.size(); ++k) {
         Quat<double>& q = keys[k].q;
-        const double n = norm(q);
-        if (!std::isfinite(keys[k].time) || !std::isfinite(n) || !(n > 0))
+        const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+        if (!std::isfinite(keys[k].time) || !finite || !(norm(q) > 0))
           throw Error(at + ": key " + std::to_string(k + 1) + " needs a finite time and a non-zero finite quaternion");
-        q = q * (1 / n);
+        q = normalized(q);
         if (k > 0 && !(keys[k].time > keys[k - 1].time))
           throw Error(at + ": key " + std::to_string(k + 1) + "'s time " + format(keys[k].time) +
                       " does not follow " + format(keys[k - 1].time));

@@ -98,9 +98,10 @@ class QuatInput {
     const double n = norm(r.q);
     const double off = std::abs(n - 1);
     if (o_.normalize) {
-      if (!(n > 0) || !std::isfinite(n))
+      if (!(n > 0))
         throw Error(reader_.where() + ": the quaternion " + to_string(r.q) + " is zero, so it has no direction to normalize");
-      if (off > 0) r.q = r.q * (1 / n);
+      // normalized, not q/|q|: 1/|q| overflows below |q| = 5.6e-309, and |q| itself above 1.8e308.
+      if (off > 0) r.q = normalized(r.q);
     } else if (off > kFarFromUnit || (o_.strict && off > kStrictUnit)) {
       throw Error(reader_.where() + ": the quaternion " + to_string(r.q) + " has norm " + detail::format_number(n) +
                   (o_.strict ? " (--strict allows no deviation from 1)"

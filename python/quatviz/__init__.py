@@ -61,7 +61,7 @@ def from_rotvec(v, *, degrees: bool = False, scalar_last: bool = False) -> np.nd
 
 
 def as_rotvec(q, *, degrees: bool = False, scalar_last: bool = False) -> np.ndarray:
-    """Rotation vectors (..., 3) of quaternions, angle in [0, π] (sign-blind)."""
+    """Rotation vectors (..., 3) of quaternions, angle in [0, π] (sign-blind); any non-zero q."""
     return _q.as_rotvec(_array(q), degrees, scalar_last)
 
 
@@ -76,7 +76,7 @@ def from_axis_angle(axis, angle, *, degrees: bool = False, scalar_last: bool = F
 
 
 def as_axis_angle(q, *, degrees: bool = False, scalar_last: bool = False):
-    """(axes (..., 3), angles (...)) of quaternions, angle in [0, π]; the identity gives axis x̂."""
+    """(axes (..., 3), angles (...)) of quaternions, angle in [0, π]; the identity gives axis x̂; any non-zero q."""
     v = as_rotvec(q, degrees=degrees, scalar_last=scalar_last)
     angle = np.linalg.norm(v, axis=-1)
     axis = np.zeros_like(v)
@@ -92,7 +92,7 @@ def from_mrp(p, *, scalar_last: bool = False) -> np.ndarray:
 
 
 def as_mrp(q, *, scalar_last: bool = False) -> np.ndarray:
-    """Modified Rodrigues parameters of quaternions, |p| ≤ 1 (the shorter of the two)."""
+    """Modified Rodrigues parameters of quaternions, |p| ≤ 1 (the shorter of the two); any non-zero q."""
     return _q.as_mrp(_array(q), scalar_last)
 
 
@@ -102,7 +102,7 @@ def from_euler(seq: str, angles, *, degrees: bool = False, scalar_last: bool = F
 
 
 def as_euler(q, seq: str, *, degrees: bool = False, scalar_last: bool = False) -> np.ndarray:
-    """Euler angles (..., 3) of quaternions in the sequence seq (scipy's ranges; at gimbal lock a3 = 0)."""
+    """Euler angles (..., 3) of quaternions in the sequence seq (scipy's ranges; at gimbal lock a3 = 0); any non-zero q."""
     return _q.as_euler(_array(q), seq, degrees, scalar_last)
 
 

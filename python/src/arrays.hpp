@@ -141,6 +141,18 @@ QuatIn<T> quat_in(const Array<T>& a, bool scalar_last, const char* name) {
   return q;
 }
 
+// Refuses a zero quaternion (every component ±0) by its index, saying why: for the functions that
+// take any other finite quaternion, at any scale (the core computes on q scaled by a power of two
+// where |q|² would underflow or overflow).
+template <class T>
+void require_nonzero_in(const QuatIn<T>& q, const char* name, const char* why) {
+  for (std::size_t i = 0; i < q.n; ++i) {
+    const Quat<T> x = q[i];
+    if (x.w == T(0) && x.x == T(0) && x.y == T(0) && x.z == T(0))
+      throw Error(std::string(name) + ": quaternion " + std::to_string(i) + " is zero: " + why);
+  }
+}
+
 // Checks the view's lengths against the bound of require_unit (naming the first beyond it) and
 // records whether all are unit to rounding.
 template <class T>
@@ -219,10 +231,12 @@ py::object quat_to_quat(const py::array& a, const char* label, bool scalar_last,
   return out;
 }
 
+// f of each quaternion, any non-zero one (a zero one is no rotation and raises).
 template <class T, class F>
 py::object quat_to_vec(const py::array& a, const char* label, bool scalar_last, const F& f) {
   const Array<T> arr(a);
   const QuatIn<T> q = quat_in(arr, scalar_last, label);
+  require_nonzero_in(q, label, "no rotation");
   Array<T> out = make<T>(leading_shape(a, 4, label), {3});
   T* o = vec_out(out);
   py::gil_scoped_release release;

@@ -17,12 +17,10 @@ py::object as_matrix_t(const py::array& a, bool scalar_last) {
   const QuatIn<T> q = quat_in(arr, scalar_last, "as_matrix");
   Array<T> out = make<T>(leading_shape(a, 4, "as_matrix"), {3, 3});
   T* o = out.mutable_data();
-  for (std::size_t i = 0; i < q.n; ++i)
-    if (!(squared_norm(q[i]) > T(0))) throw Error("as_matrix: quaternion " + std::to_string(i) + " is zero: no rotation");
+  require_nonzero_in(q, "as_matrix", "no rotation");
   py::gil_scoped_release release;
   for (std::size_t i = 0; i < q.n; ++i) {
-    const Quat<T> x = q[i];
-    const Mat3<T> m = to_matrix(x * (T(1) / norm(x)));
+    const Mat3<T> m = to_matrix(q[i]);  // the rotation of q/|q| at any scale
     std::copy(m.e.begin(), m.e.end(), o + 9 * i);
   }
   return out;

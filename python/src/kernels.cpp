@@ -40,8 +40,7 @@ py::object inverse_t(const py::array& a, bool scalar_last) {
   {
     const Array<T> arr(a);
     const QuatIn<T> q = quat_in(arr, scalar_last, "inverse");
-    for (std::size_t i = 0; i < q.n; ++i)
-      if (!(squared_norm(q[i]) > T(0))) throw Error("inverse: quaternion " + std::to_string(i) + " is zero: it has no inverse");
+    require_nonzero_in(q, "inverse", "it has no inverse");
   }
   return quat_to_quat<T>(a, "inverse", scalar_last, [](const Quat<T>& q) { return inverse(q); });
 }

@@ -66,6 +66,12 @@ void throw_not_invertible(const char* what, double w, double x, double y, double
               ": its norm is zero or not finite");
 }
 
+void throw_inverse_overflows(double w, double x, double y, double z) {
+  const Quat<double> q{w, x, y, z};
+  throw Error("cannot invert the quaternion " + to_string(q) + ": its inverse overflows (|q| = " +
+              format_number(norm(q)) + " is below 1/max)");
+}
+
 void throw_size_mismatch(const char* function, std::size_t a, std::size_t b) {
   throw Error(std::string(function) + ": sizes differ (" + std::to_string(a) + " and " + std::to_string(b) + ")");
 }

@@ -45,17 +45,29 @@ Quat<T> log(const Quat<T>& q) {
   if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
     throw Error("log: the quaternion " + to_string(quat_cast<double>(q)) +
                 " is not finite");
-  const T n = stable_norm(q.vec());
-  const T r = std::hypot(q.w, n);
+  // The angle and the axis do not change when q is scaled: where |q|² is unsafe, q = 2^e s with
+  // s's largest component in [1, 2) (exact), and ln|q| = ln|s| + e ln 2 keeps every digit that a
+  // subnormal |q| would lose.
+  int e = 0;
+  Quat<T> s = q;
+  if (!detail::squared_norm_is_safe(squared_norm(q))) [[unlikely]] {
+    const T m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    if (m == T(0)) throw Error("log: the zero quaternion has no logarithm (log 0 = -infinity)");
+    e = std::ilogb(m);
+    s = detail::scaled_to_unit_range(q);
+  }
+  const T n = stable_norm(s.vec());
+  const T r = std::hypot(s.w, n);
   if (r == T(0)) throw Error("log: the zero quaternion has no logarithm (log 0 = -infinity)");
-  const T angle = std::atan2(n, q.w);
-  if (n == T(0)) return Quat<T>{std::log(r), q.w < T(0) ? angle : T(0), T(0), T(0)};
+  const T ln_r = std::log(r) + T(e) * std::numbers::ln2_v<T>;
+  const T angle = std::atan2(n, s.w);
+  if (n == T(0)) return Quat<T>{ln_r, s.w < T(0) ? angle : T(0), T(0), T(0)};
   const T k = angle / n;
   if (!plain_axis(n, k)) [[unlikely]] {
-    const Vec3<T> v = unit_axis_times(q, angle);
-    return Quat<T>{std::log(r), v[0], v[1], v[2]};
+    const Vec3<T> v = unit_axis_times(s, angle);
+    return Quat<T>{ln_r, v[0], v[1], v[2]};
   }
-  return Quat<T>{std::log(r), q.x * k, q.y * k, q.z * k};
+  return Quat<T>{ln_r, s.x * k, s.y * k, s.z * k};
 }
 
 template <class T>
@@ -66,7 +78,10 @@ Quat<T> exp_map(const Vec3<T>& v) noexcept {
 }
 
 template <class T>
-Vec3<T> log_map(const Quat<T>& q) noexcept {
+Vec3<T> log_map(const Quat<T>& in) noexcept {
+  // Scaling q changes neither the angle nor the axis: where |q|² is unsafe, q is first brought
+  // to unit range (exact), so that |q⃗| below keeps its digits when q0 and q⃗ are both tiny.
+  const Quat<T> q = detail::scaled_if_unsafe(in);
   const T n = stable_norm(q.vec());
   if (n == T(0)) return Vec3<T>{{q.w < T(0) ? std::numbers::pi_v<T> : T(0), T(0), T(0)}};
   const T angle = std::atan2(n, q.w);

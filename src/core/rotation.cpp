@@ -130,10 +130,8 @@ Mat3<T> to_matrix(const Quat<T>& in) noexcept {
   // Outside the safe range of |q|² the quaternion is brought to unit length first (scaled by a
   // power of two, then divided by its norm), so that 2/|q|² neither overflows nor underflows.
   Quat<T> q = in;
-  if (!detail::squared_norm_is_safe(squared_norm(q))) [[unlikely]] {
-    q = detail::scaled_to_unit_range(q);
-    q = q * (T(1) / norm(q));
-  }
+  if (!detail::squared_norm_is_safe(squared_norm(q))) [[unlikely]]
+    q = detail::unit_direction(q);
   const T s = T(2) / squared_norm(q);
   const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
@@ -203,11 +201,20 @@ Quat<T> from_axis_angle(const Vec3<T>& axis, T angle) {
 }
 
 template <class T>
-AxisAngle<T> to_axis_angle(const Quat<T>& q) noexcept {
+AxisAngle<T> to_axis_angle(const Quat<T>& in) noexcept {
+  // The angle and the axis are those of any scaled q: where |q|² is unsafe, q is first brought
+  // to unit range (exact), and a q⃗ whose length is subnormal is scaled again for its direction,
+  // so that neither |q⃗| nor q⃗/|q⃗| loses the digits a subnormal length has not got.
+  const Quat<T> q = detail::scaled_if_unsafe(in);
   const T n = stable_norm(q.vec());
   AxisAngle<T> r;
   r.angle = T(2) * std::atan2(n, q.w);
-  if (n > T(0)) r.axis = q.vec() / n;
+  if (n >= std::numeric_limits<T>::min()) {
+    r.axis = q.vec() / n;
+  } else if (n > T(0)) {
+    const Quat<T> v = detail::scaled_to_unit_range(Quat<T>{T(0), q.x, q.y, q.z});
+    r.axis = v.vec() / norm(v.vec());
+  }
   return r;
 }
 
@@ -277,7 +284,9 @@ Quat<T> from_euler(const EulerSequence& seq, const Vec3<T>& angles) noexcept {
 }
 
 template <class T>
-EulerAngles<T> to_euler(const Quat<T>& q, const EulerSequence& seq, T threshold) noexcept {
+EulerAngles<T> to_euler(const Quat<T>& in, const EulerSequence& seq, T threshold) noexcept {
+  // The angles are those of any scaled q; where |q|² is unsafe q is brought to unit range first.
+  const Quat<T> q = detail::scaled_if_unsafe(in);
   // The method is stated for extrinsic sequences; an intrinsic sequence is the extrinsic one
   // with the axes (and so the angles) in reverse order.
   const bool extrinsic = !seq.intrinsic;
@@ -326,7 +335,7 @@ EulerAngles<T> to_euler(const Quat<T>& q, const EulerSequence& seq, T threshold)
 
 template <class T>
 Vec3<T> to_mrp(const Quat<T>& q) noexcept {
-  const Quat<T> c = canonicalize(q * (T(1) / norm(q)));
+  const Quat<T> c = canonicalize(detail::unit_direction(q));
   return c.vec() * (T(1) / (T(1) + c.w));
 }
 

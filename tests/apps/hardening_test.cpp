@@ -187,6 +187,22 @@ TEST(Hardening, ExtremeValuesGiveResultsOrClearErrors) {
   ASSERT_EQ(aa.size(), 1u);
   EXPECT_NEAR(aa[0][0], std::cos(0.5), 1e-15);
   EXPECT_NEAR(aa[0][1], std::sin(0.5), 1e-15);
+  // --normalize takes any non-zero quaternion, from subnormal to near the largest finite length:
+  // each row is the rotation of its direction (1/|q| overflows below 5.6e-309 and |q| itself
+  // above 1.8e308, so q/|q| taken naively is NaN or zero there). A half turn (w = 0) takes the
+  // canonical sign, its first non-zero component positive.
+  r = run("w,x,y,z\n1e-310,0,0,0\n0,5e-324,0,0\n1e308,1e308,1e308,1e308\n0,0,-1e-320,1e-320\n",
+          {"convert", "--normalize", "--from", "quat", "--to", "rotvec", "--in", "IN", "--out", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rv = rows_of(r.out);
+  ASSERT_EQ(rv.size(), 4u);
+  const double pi = std::numbers::pi, third = 2 * pi / 3 / std::sqrt(3.0), half = pi / std::sqrt(2.0);
+  const double want_rv[4][3] = {{0, 0, 0}, {pi, 0, 0}, {third, third, third}, {0, half, -half}};
+  for (std::size_t i = 0; i < 4; ++i)
+    for (std::size_t c = 0; c < 3; ++c) EXPECT_NEAR(rv[i][c], want_rv[i][c], 1e-14) << "row " << i << " column " << c;
+  r = run("w,x,y,z\n0,-0,0,0\n", {"convert", "--normalize", "--from", "quat", "--to", "rotvec", "--in", "IN", "--out", "-"});
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find(":2: the quaternion (0, -0, 0, 0) is zero"), std::string::npos) << r.err;
   // --period that is not finite or too large to shift the keys by: its own message.
   const std::string timed = "t,w,x,y,z\n0,1,0,0,0\n1,0,1,0,0\n2,0,0,1,0\n";
   r = run(timed, {"interp", "--times", "--ends", "closed", "--scheme", "slerp", "--period", "inf", "--samples", "3", "--in", "IN", "--out", "-"});

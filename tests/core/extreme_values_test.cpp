@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../support/errors.hpp"
 #include "../support/typed.hpp"
 #include "quatviz/core/core.hpp"
 
@@ -114,8 +115,25 @@ TYPED_TEST(ExtremeValues, InverseOfTinyAndHugeQuaternions) {
     ASSERT_TRUE(finite(i)) << show(q);
     EXPECT_NEAR(i.w * s, T(1), 4 * eps) << show(q);
   }
-  // 1/denorm_min overflows: refused with a message, not an infinity.
-  EXPECT_THROW(inverse(Quat<T>{std::numeric_limits<T>::denorm_min(), T(0), T(0), T(0)}), Error);
+  // Every wide quaternion whose inverse does not overflow: q⁻¹ q = 1 within 8 eps, also where |q|
+  // itself overflows and q⁻¹ is subnormal (compared in long double, where it is normal).
+  for (const Quat<T>& q : wide_quaternions<T>()) {
+    const long double w = q.w, x = q.x, y = q.y, z = q.z, n2 = w * w + x * x + y * y + z * z;
+    if (1 / std::sqrt(n2) > (long double)std::numeric_limits<T>::max()) continue;
+    const Quat<T> i = inverse(q);
+    ASSERT_TRUE(finite(i)) << show(q);
+    const long double want[4] = {w / n2, -x / n2, -y / n2, -z / n2}, got[4] = {i.w, i.x, i.y, i.z};
+    const long double scale = 1 / std::sqrt(n2);
+    for (int k = 0; k < 4; ++k) {
+      // A subnormal inverse keeps the absolute precision of its type's smallest step.
+      const long double tol = std::max<long double>(8 * eps * scale, std::numeric_limits<T>::denorm_min());
+      EXPECT_NEAR(got[k], want[k], tol) << show(q) << " component " << k;
+    }
+  }
+  // 1/denorm_min overflows: refused with a message that says so, not an infinity.
+  const std::string e = test::error_of([] { inverse(Quat<T>{std::numeric_limits<T>::denorm_min(), T(0), T(0), T(0)}); });
+  EXPECT_NE(e.find("its inverse overflows"), std::string::npos) << e;
+  EXPECT_THROW(inverse(Quat<T>{T(0), -T(0), T(0), T(0)}), Error);
 }
 
 // to_matrix(q) of any finite non-zero q is the rotation of q/|q|: orthonormal within 8 eps.
@@ -130,6 +148,44 @@ TYPED_TEST(ExtremeValues, MatrixOfAnyNonZeroQuaternionIsARotation) {
       EXPECT_NEAR(m.e[i], want.e[i], 8 * eps) << show(q);
     }
     EXPECT_NEAR(determinant(m), T(1), 16 * eps) << show(q);
+  }
+}
+
+// The conversions that take any non-zero q (to_axis_angle, to_rotation_vector, to_mrp, to_euler,
+// and log's angle and axis) give for every scale of q what they give for q/|q|: the angles within 8 eps, the unit axis within
+// 8 eps. A q whose largest component is near the type's largest value or its smallest subnormal
+// has a squared norm that overflows or underflows, so dividing by a norm taken naively fails.
+TYPED_TEST(ExtremeValues, ConversionsOfAnyNonZeroQuaternionAreThoseOfItsDirection) {
+  using T = TypeParam;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  const EulerSequence zyx = EulerSequence::parse("ZYX"), xzx = EulerSequence::parse("xzx");
+  for (const Quat<T>& q : wide_quaternions<T>()) {
+    const Quat<T> u = normalized(q);
+    const AxisAngle<T> aa = to_axis_angle(q), want_aa = to_axis_angle(u);
+    ASSERT_TRUE(std::isfinite(aa.angle) && finite(aa.axis)) << show(q);
+    EXPECT_NEAR(aa.angle, want_aa.angle, 8 * eps) << show(q);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(aa.axis[k], want_aa.axis[k], 8 * eps) << show(q) << " axis " << k;
+    const Vec3<T> rv = to_rotation_vector(q), want_rv = to_rotation_vector(u);
+    const Vec3<T> mrp = to_mrp(q), want_mrp = to_mrp(u);
+    ASSERT_TRUE(finite(rv) && finite(mrp)) << show(q);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(rv[k], want_rv[k], 8 * eps * std::numbers::pi_v<T>) << show(q) << " rotation vector " << k;
+      EXPECT_NEAR(mrp[k], want_mrp[k], 8 * eps) << show(q) << " mrp " << k;
+    }
+    // log: ln|q| (taken in long double, whose range holds every float and double square) and
+    // the vector part of the direction's logarithm.
+    const Quat<T> l = log(q);
+    const Vec3<T> want_l = log_map(u);
+    const long double w = q.w, x = q.x, y = q.y, z = q.z;
+    const long double ln_norm = 0.5L * std::log(w * w + x * x + y * y + z * z);
+    ASSERT_TRUE(finite(l)) << show(q);
+    EXPECT_NEAR(l.w, T(ln_norm), 4 * eps * std::max(T(1), T(std::abs(ln_norm)))) << show(q);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(l.vec()[k], want_l[k], 8 * eps * std::numbers::pi_v<T>) << show(q) << " log " << k;
+    for (const EulerSequence& seq : {zyx, xzx}) {
+      const Vec3<T> e = to_euler(q, seq).angles, want_e = to_euler(u, seq).angles;
+      ASSERT_TRUE(finite(e)) << show(q);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(e[k], want_e[k], 8 * eps * std::numbers::pi_v<T>) << show(q) << " euler " << k;
+    }
   }
 }
 

@@ -62,6 +62,24 @@ TEST(Params, TextRoundTrips) {
   }
 }
 
+// A key's quaternion is any finite non-zero one, kept as its direction: from a subnormal length
+// (whose reciprocal overflows) to one whose length overflows.
+TEST(Params, KeysOfAnyLengthAreTheirDirections) {
+  const std::vector<ParamSpec> spec{
+      ParamSpec::keys("keys", 2, 10, KeyList{{0, Quatd{1, 0, 0, 0}}, {1, Quatd{0, 1, 0, 0}}}, "the keys")};
+  Params p(spec);
+  p.set_text("keys", "0:1e-310,0,0,0;1:0,0,5e-324,0;2:1e308,-1e308,1e308,-1e308");
+  const KeyList& k = p.keys("keys");
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_EQ(k[0].q, (Quatd{1, 0, 0, 0}));
+  EXPECT_EQ(k[1].q, (Quatd{0, 0, 1, 0}));
+  EXPECT_NEAR(k[2].q.w, 0.5, 1e-15);
+  EXPECT_NEAR(k[2].q.x, -0.5, 1e-15);
+  EXPECT_NEAR(k[2].q.z, -0.5, 1e-15);
+  const std::string e = error_of([&] { p.set_text("keys", "0:1,0,0,0;1:0,-0,0,0"); });
+  EXPECT_NE(e.find("key 2 needs a finite time and a non-zero finite quaternion"), std::string::npos) << e;
+}
+
 TEST(Params, ErrorsNameTheParameterAndTheProblem) {
   Params p(specs());
   std::string e = error_of([&] { p.assign("theta=13"); });

@@ -185,6 +185,38 @@ def test_errors_are_value_errors_that_name_the_problem():
         qv.project(np.array([[-1.0, 0, 0, 0]]), "polar")
 
 
+def test_conversions_take_any_nonzero_quaternion_and_refuse_zero():
+    # q = 2^e u at scales whose |q|² underflows or overflows (float64 1e-310, 1e-322 and 9e307;
+    # float32 1e-39, 4e-44 and 1.7e38), against the same q scaled back by 2^-e, which is exact
+    # (a subnormal q keeps only the digits it has, and the reference has those same digits).
+    unit = random_quats(5, seed=4)
+    for dtype, exponents, tol in ((np.float64, (-1030, -1070, 1023), 1e-12), (np.float32, (-130, -143, 127), 1e-5)):
+        u = unit.astype(dtype)
+        for e in exponents:
+            q = np.ldexp(u, e).astype(dtype)
+            assert np.all(np.any(q != 0, axis=1)), (dtype, e)
+            ref = np.ldexp(q, -e).astype(dtype)
+            for name, f in (("as_matrix", qv.as_matrix), ("as_rotvec", qv.as_rotvec), ("as_mrp", qv.as_mrp),
+                            ("as_euler", lambda x: qv.as_euler(x, "ZYX"))):
+                got, want = f(q), f(ref)
+                assert np.all(np.isfinite(got)), (name, dtype, e)
+                np.testing.assert_allclose(got, want, atol=4 * tol, err_msg=f"{name} {dtype.__name__} 2^{e}")
+    # The inverse of a huge quaternion is small (subnormal past 1.8e308), that of a tiny one is
+    # huge or overflows, which is said.
+    big = np.array([1e308, -1e308, 1e308, -1e308])
+    np.testing.assert_allclose(qv.inverse(big), np.array([1, 1, -1, 1]) * 2.5e-309, rtol=1e-9, atol=0)
+    # |big| = 2e308 itself overflows: its rotation is that of (1, -1, 1, -1)/2.
+    np.testing.assert_allclose(qv.as_matrix(big), qv.as_matrix(np.array([0.5, -0.5, 0.5, -0.5])), atol=1e-15)
+    np.testing.assert_allclose(qv.inverse(np.array([1e-30, 0, 0, 0], dtype=np.float32)), [1e30, 0, 0, 0], rtol=1e-6)
+    with pytest.raises(ValueError, match="inverse overflows"):
+        qv.inverse(np.array([1e-310, 0, 0, 0]))
+    for f in (qv.as_matrix, qv.as_rotvec, qv.as_mrp, lambda q: qv.as_euler(q, "xyz"), qv.as_axis_angle):
+        with pytest.raises(ValueError, match="quaternion 1 is zero: no rotation"):
+            f(np.array([[1.0, 0, 0, 0], [0, -0.0, 0, 0]]))
+    with pytest.raises(ValueError, match="quaternion 0 is zero: it has no inverse"):
+        qv.inverse(np.zeros(4))
+
+
 @pytest.mark.skipif(not qv.has_renderer, reason="built without the renderer")
 def test_demos_render_to_arrays_and_notebook_figures():
     names = [d.name for d in qv.demos()]

@@ -108,6 +108,8 @@ constexpr T squared_norm(const Quat<T>& q) noexcept {
 
 namespace detail {
 [[noreturn]] void throw_not_invertible(const char* what, double w, double x, double y, double z);
+/// Throws qv::Error: the inverse of the quaternion (w, x, y, z) overflows.
+[[noreturn]] void throw_inverse_overflows(double w, double x, double y, double z);
 
 /// Whether |q|² lies where squaring loses nothing: at or above min/eps (a component whose square
 /// would be subnormal contributes below eps of it) and finite (no square overflowed).
@@ -125,6 +127,26 @@ Quat<T> scaled_to_unit_range(const Quat<T>& q) noexcept {
   if (!(m > T(0)) || !std::isfinite(m)) return q;
   const int e = std::ilogb(m);
   return Quat<T>{std::scalbn(q.w, -e), std::scalbn(q.x, -e), std::scalbn(q.y, -e), std::scalbn(q.z, -e)};
+}
+
+/// q itself where |q|² is safe, otherwise q scaled by the power of two that brings its largest
+/// component into [1, 2) (exact): for what does not change when q is scaled (angles, axes,
+/// directions), computed without |q|² or |q⃗| underflowing or overflowing.
+template <class T>
+Quat<T> scaled_if_unsafe(const Quat<T>& q) noexcept {
+  return squared_norm_is_safe(squared_norm(q)) ? q : scaled_to_unit_range(q);
+}
+
+/// q/|q| for a finite non-zero q, without overflow or underflow: directly where |q|² is safe,
+/// otherwise after scaling q by a power of two (exact). A zero or non-finite q gives NaN or
+/// infinite components: callers that may see one check first (normalized throws instead).
+template <class T>
+Quat<T> unit_direction(const Quat<T>& q) noexcept {
+  const T n2 = squared_norm(q);
+  if (squared_norm_is_safe(n2)) [[likely]]
+    return q * (T(1) / std::sqrt(n2));
+  const Quat<T> s = scaled_to_unit_range(q);
+  return s * (T(1) / std::sqrt(squared_norm(s)));
 }
 }  // namespace detail
 
@@ -166,9 +188,10 @@ Quat<T> normalized(const Quat<T>& q) {
   return s * (T(1) / std::sqrt(sn2));
 }
 
-/// q⁻¹ = q* / |q|², so q * q⁻¹ = 1, computed as (q*/|q|)/|q| so that neither |q|² nor its
-/// reciprocal leaves the range. Throws qv::Error when q is zero or not finite, or when q⁻¹ is
-/// not representable (|q| below about 1/max).
+/// q⁻¹ = q* / |q|², so q * q⁻¹ = 1. Where |q|² or its reciprocal would leave the range, q = 2^e s
+/// with s's largest component in [1, 2) (exact) and q⁻¹ = 2^−e s*/|s|², rounded once: a q whose
+/// length overflows (components near the largest finite value) has a subnormal inverse. Throws
+/// qv::Error when q is zero or not finite, or when q⁻¹ overflows (|q| below about 1/max).
 template <class T>
 Quat<T> inverse(const Quat<T>& q) {
   const T n2 = squared_norm(q);
@@ -176,13 +199,15 @@ Quat<T> inverse(const Quat<T>& q) {
   if (detail::squared_norm_is_safe(n2) && n2 <= std::numeric_limits<T>::epsilon() / std::numeric_limits<T>::min())
       [[likely]]
     return conjugate(q) * (T(1) / n2);
-  const T n = norm(q);
-  const T r = T(1) / n;
-  if (!(n > T(0)) || !std::isfinite(n) || !std::isfinite(r)) [[unlikely]]
+  const T m = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+  if (!(m > T(0)) || !std::isfinite(m)) [[unlikely]]
     detail::throw_not_invertible("invert", double(q.w), double(q.x), double(q.y), double(q.z));
-  const Quat<T> i = conjugate(normalized(q)) * r;
+  const int e = std::ilogb(m);
+  const Quat<T> s = detail::scaled_to_unit_range(q);
+  const Quat<T> c = conjugate(s) * (T(1) / squared_norm(s));
+  const Quat<T> i{std::scalbn(c.w, -e), std::scalbn(c.x, -e), std::scalbn(c.y, -e), std::scalbn(c.z, -e)};
   if (!std::isfinite(i.w) || !std::isfinite(i.x) || !std::isfinite(i.y) || !std::isfinite(i.z)) [[unlikely]]
-    detail::throw_not_invertible("invert", double(q.w), double(q.x), double(q.y), double(q.z));
+    detail::throw_inverse_overflows(double(q.w), double(q.x), double(q.y), double(q.z));
   return i;
 }
 
