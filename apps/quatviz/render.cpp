@@ -195,7 +195,7 @@ int render_command(const RenderOptions& o, bool parse_only) {
   const int samples = int(o.samples);
   const int frames = int(o.frames.value_or(1));
   const double fps = o.fps;
-  if (!(fps > 0)) throw Error("--fps: must be in (0, 240]");
+  if (!(fps > 0 && fps <= 240)) throw Error("--fps: " + detail::format_number(fps) + " is outside (0, 240]");
   const fs::path out(o.out);
   check_output_folder(out);
   if (!o.frames && out.extension() != ".png")
@@ -401,7 +401,7 @@ Runner declare_render(CLI::App& app) {
   integer_option(app, "--samples", o->samples, "MSAA samples", 1, 16);
   integer_option(app, "--frames", o->frames,
                  "an animation of N frames over the demo's loop (or N/fps seconds if it does not loop)", 1, 100000);
-  number_option(app, "--fps", o->fps, "the animation's frames a second", 0, 240);
+  number_option(app, "--fps", o->fps, "the animation's frames a second (0, 240]");
   require(text_option(app, "--out", o->out, "FILE.png, or FILE.mp4 (FILE.png: a numbered sequence) with --frames"));
   return [o](bool parse_only) { return render_command(*o, parse_only); };
 }

@@ -74,7 +74,8 @@ TEST(RenderCommand, BadArgumentsAreNamedAndWriteNothing) {
       {{"render", "s1-projection", "--size", "big", "--out", out.string()}, "--size: 'big' is not WxH"},
       {{"render", "s1-projection", "--out", (scratch() / "no" / "x.png").string()}, "does not exist"},
       {{"render", "s1-projection", "--out", (scratch() / "x.jpg").string()}, "a still is written as .png"},
-      {{"render", "s1-projection", "--out", out.string(), "--fps", "0", "--frames", "2"}, "--fps"},
+      {{"render", "s1-projection", "--out", out.string(), "--fps", "0", "--frames", "2"}, "--fps: 0 is outside (0, 240]"},
+      {{"render", "s1-projection", "--out", out.string(), "--fps", "300", "--frames", "2"}, "--fps: 300 is outside (0, 240]"},
       // Command lines the parser refuses exit with status 2.
       {{"render", "s1-projection"}, "--out is required", 2},
       {{"render", "s1-projection", "--out", out.string(), "--out", out.string()}, "--out", 2},
