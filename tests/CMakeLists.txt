@@ -61,7 +61,7 @@ if(TARGET quatviz)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/quatviz_cli.cmake)
   set_tests_properties(quatviz_cli PROPERTIES LABELS apps)
 
-  add_executable(quatviz_cli_tests apps/cli_test.cpp apps/data_chain_test.cpp apps/hardening_test.cpp)
+  add_executable(quatviz_cli_tests apps/cli_test.cpp apps/data_chain_test.cpp apps/hardening_test.cpp apps/mesh_cli_test.cpp)
   target_link_libraries(quatviz_cli_tests PRIVATE quatviz::core GTest::gtest_main quatviz_test_flags)
   target_compile_definitions(quatviz_cli_tests PRIVATE QUATVIZ_EXE="$<TARGET_FILE:quatviz>"
     QUATVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

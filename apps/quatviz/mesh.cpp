@@ -1,6 +1,8 @@
 // quatviz mesh: the notes' frame pictures as mesh files for Blender or MeshLab — a curve's tube or
 // ribbon swept by a frame family, with frame glyphs, or the two-degree-of-freedom joint surface.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <span>
@@ -34,6 +36,10 @@ parallel, 400 samples (joint: 41), thickness 0.05, glyphs every 25 samples.)";
 constexpr const char* kExample =
     "example: quatviz mesh --curve torus-knot --p 3 --q 5 --frame frenet --shape frames --out knot.ply";
 
+// A mesh's coordinates are 32-bit floats (OBJ and PLY as the scene layer writes them): every
+// length the mesh is built from stays within 1e-30 to 1e30, where float keeps its digits.
+constexpr double kMeshLength = 1e30;
+
 struct MeshOptions {
   std::string out, shape = "tube", curve = "trefoil", frame = "parallel", order = "xy";
   long glyphs = 25;
@@ -51,15 +57,24 @@ int mesh_command(const MeshOptions& o) {
     const std::string_view order = o.order;
     if (order != "xy" && order != "yx") throw Error("--order: '" + std::string(order) + "' is not xy or yx");
     const double range = o.range;
-    if (!(range > 0)) throw Error("--range must be positive");
+    if (!(range > 0)) throw Error("--range: " + detail::format_number(range) + " is not positive (a and b run over [-A, A])");
     if (o.samples && *o.samples > 2000) throw Error("--samples: " + std::to_string(*o.samples) + " is outside [2, 2000] for the joint surface");
     const auto n = std::size_t(o.samples.value_or(41));
     const auto grid = joint_surface(-range, range, n, -range, range, n, order == "xy" ? JointOrder::kXThenY : JointOrder::kYThenX);
     mesh = quaternion_surface_mesh(grid);
   } else if (shape == "tube" || shape == "ribbon" || shape == "frames") {
     if (o.samples && *o.samples < 3) throw Error("--samples: " + std::to_string(*o.samples) + " is outside [3, 10000000] for a curve");
+    if (!(o.thickness >= 1 / kMeshLength && o.thickness <= kMeshLength))
+      throw Error("--thickness: " + detail::format_number(o.thickness) +
+                  " is outside [1e-30, 1e30] (a mesh's coordinates are 32-bit floats)");
     const auto curve = make_curve_from(o.curve, o.curve_args);
     const auto samples = sample_curve(*curve, std::size_t(o.samples.value_or(400)));
+    double reach = 0;
+    for (const Vec3<double>& p : samples.position)
+      for (double c : p) reach = std::max(reach, std::abs(c));
+    if (reach + 6 * o.thickness > kMeshLength)
+      throw Error(curve->name() + ": reaches " + detail::format_number(reach) +
+                  " from the origin, beyond the 1e30 a mesh's 32-bit coordinates hold (--radius, --pitch, --turns)");
     FrameOptions<double> options;
     options.close = o.close;
     const FrameKind kind = parse_frame_kind(o.frame);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include "../support/generators.hpp"
@@ -67,6 +68,33 @@ TEST(QuatSurface, SamplerIsSignContinuousAndNamesBadValues) {
     EXPECT_EQ(std::string(e.what()), "quaternion surface: the family is zero or not finite at u = 1, v = 0");
   }
   EXPECT_THROW(joint_surface(0.0, 1.0, 1, 0.0, 1.0, 5, JointOrder::kXThenY), Error);
+}
+
+// The grid's parameters are evenly spaced with exact ends for any finite ranges, also where the
+// span (or a step times its index) overflows: [−1e308, 1e308] in 41 samples is −1e308, −9.5e307,
+// ..., 1e308, and every quaternion is finite and unit. A range that is not finite is named.
+TEST(QuatSurface, AnyFiniteRangesAreSampledEvenly) {
+  for (const double a : {1e308, 1e300, 3.0}) {
+    const QuatGrid<double> g = joint_surface(-a, a, 41, -a, a, 41, JointOrder::kXThenY);
+    ASSERT_EQ(g.u.size(), 41u);
+    EXPECT_EQ(g.u.front(), -a);
+    EXPECT_EQ(g.u.back(), a);
+    EXPECT_EQ(g.v[20], 0.0) << a;
+    for (std::size_t i = 0; i < 41; ++i) EXPECT_NEAR(g.u[i] / a, -1 + 2 * double(i) / 40, 1e-15) << a << " " << i;
+    for (const Quatd& q : g.q) {
+      ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z)) << a;
+      EXPECT_NEAR(norm(q), 1.0, 1e-15);
+    }
+  }
+  const QuatGrid<float> f = joint_surface(-3e38f, 3e38f, 5, 0.0f, 1.0f, 2, JointOrder::kYThenX);
+  EXPECT_EQ(f.u[2], 0.0f);
+  EXPECT_FLOAT_EQ(f.u[1], -1.5e38f);
+  try {
+    (void)joint_surface(0.0, std::numeric_limits<double>::infinity(), 3, 0.0, 1.0, 3, JointOrder::kXThenY);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "quaternion surface: the ranges [0, inf] x [0, 1] are not finite");
+  }
 }
 
 }  // namespace

@@ -38,8 +38,10 @@ struct QuatGrid {
 
 /// Samples any two-parameter family f(u, v) on a rows × cols grid over [u0, u1] × [v0, v1]
 /// (both ends included), normalizing each value and choosing signs so that neighbours along the
-/// first column and along every row have a non-negative dot. Errors (qv::Error): fewer than 2
-/// rows or columns; a zero or non-finite value of f (naming u and v).
+/// first column and along every row have a non-negative dot. Any finite ranges (a span that
+/// overflows, such as [−1e308, 1e308], is sampled by weighing its ends). Errors (qv::Error):
+/// fewer than 2 rows or columns; a range that is not finite; a zero or non-finite value of f
+/// (naming u and v).
 template <class T>
 QuatGrid<T> sample_quaternion_surface(const std::function<Quat<T>(T, T)>& f, T u0, T u1, std::size_t rows, T v0, T v1,
                                       std::size_t cols);
