@@ -75,8 +75,13 @@ DualQuat<T> normalized(const DualQuat<T>& a) {
                 to_string(quat_cast<double>(a.dual)) + ") has a non-finite component");
   const T n = norm(a.real);
   if (!(n > T(0))) throw Error("normalized: the dual quaternion's real part is 0: it is no rotation");
-  const Quat<T> r = a.real * (T(1) / n);
-  const Quat<T> d = a.dual * (T(1) / n);
+  // Divided, not multiplied by 1/|r|, which overflows for a subnormal |r|; r's direction from
+  // the scaled real part, for an |r| that overflows or is subnormal.
+  const Quat<T> r = detail::unit_direction(a.real);
+  const Quat<T> d{a.dual.w / n, a.dual.x / n, a.dual.y / n, a.dual.z / n};
+  if (!finite(d))
+    throw Error("normalized: the dual quaternion's dual part (" + to_string(quat_cast<double>(a.dual)) +
+                ") divided by the length of its real part (" + detail::format_number(double(n)) + ") overflows");
   return DualQuat<T>{r, d - r * dot(r, d)};
 }
 

@@ -250,9 +250,8 @@ Quat<T> QuatCurve<T>::segment_value(std::size_t k, T x) const {
     // first point as the value.
     std::vector<Quat<T>> pts(euclid_->segment_points(k).begin(), euclid_->segment_points(k).end());
     for (Quat<T>& q : pts) {
-      const T n = norm(q);
-      if (!(n > T(0))) return normalized(pts.front());
-      q = q * (T(1) / n);
+      if (!(norm(q) > T(0))) return normalized(pts.front());
+      q = normalized(q);
     }
     const Quat<T> r = evaluate_pyramid(euclid_->segment(k).pyramid, std::span<const Quat<T>>(pts), s, Slerp<Quat<T>>{});
     const T rn = norm(r);

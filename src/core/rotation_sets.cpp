@@ -128,13 +128,14 @@ double RandomRotations::uniform() noexcept {
 }
 
 void ChordalMean::add(const Quat<double>& q, double weight) {
-  const double n = norm(q);
-  if (!(n > 0) || !std::isfinite(n))
+  const bool finite = std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+  if (!finite || !(norm(q) > 0))
     throw Error("rotation_mean: rotation " + std::to_string(count_) + " " + to_string(q) + " is zero or not finite");
   if (!std::isfinite(weight) || weight < 0)
     throw Error("rotation_mean: weight " + std::to_string(count_) + " is " + detail::format_number(weight) +
                 " (weights are finite and >= 0)");
-  const double c[4] = {q.w / n, q.x / n, q.y / n, q.z / n};
+  const Quat<double> u = normalized(q);  // any scale: |q| may overflow or be subnormal
+  const double c[4] = {u.w, u.x, u.y, u.z};
   for (int r = 0; r < 4; ++r)
     for (int s = 0; s < 4; ++s) m_[r][s] += weight * c[r] * c[s];
   total_ += weight;

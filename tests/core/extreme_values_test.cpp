@@ -189,6 +189,30 @@ TYPED_TEST(ExtremeValues, ConversionsOfAnyNonZeroQuaternionAreThoseOfItsDirectio
   }
 }
 
+// The chordal mean of one rotation, and a dual quaternion's normalization, at every scale of
+// the quaternion: the rotation of q/|q| (the mean canonicalized), within 4 eps.
+TYPED_TEST(ExtremeValues, MeansAndDualQuaternionsOfAnyScale) {
+  using T = TypeParam;
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  for (const Quat<T>& q : wide_quaternions<T>()) {
+    const Quat<T> u = normalized(q), c = canonicalize(u);
+    const Quat<T> mean = rotation_mean(std::span<const Quat<T>>(&q, 1));
+    ASSERT_TRUE(finite(mean)) << show(q);
+    const T m[4] = {mean.w, mean.x, mean.y, mean.z}, want[4] = {c.w, c.x, c.y, c.z};
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(m[k], want[k], 4 * eps) << show(q) << " mean " << k;
+    const DualQuat<T> d = normalized(DualQuat<T>{q, Quat<T>{T(0), T(0), T(0), T(0)}});
+    ASSERT_TRUE(finite(d.real) && finite(d.dual)) << show(q);
+    const T r[4] = {d.real.w, d.real.x, d.real.y, d.real.z}, ur[4] = {u.w, u.x, u.y, u.z};
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(r[k], ur[k], 4 * eps) << show(q) << " dual quaternion " << k;
+  }
+  // A dual part that the real part's subnormal length cannot divide: refused, saying so.
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  const std::string e = test::error_of([&] {
+    normalized(DualQuat<T>{Quat<T>{tiny, T(0), T(0), T(0)}, Quat<T>{T(0), T(1), T(0), T(0)}});
+  });
+  EXPECT_NE(e.find("overflows"), std::string::npos) << e;
+}
+
 // log, log_map and pow of unit quaternions with subnormal vector parts are finite, and exp
 // takes them back.
 TYPED_TEST(ExtremeValues, LogarithmsOfTinyAnglesAreFinite) {
