@@ -1,5 +1,6 @@
 #include "quatviz/core/rotation_sets.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -166,31 +167,60 @@ Quat<T> rotation_mean(std::span<const Quat<T>> rotations, std::span<const T> wei
   return quat_cast<T>(mean.mean());
 }
 
+// The exponent e of the largest |component| over vs (0 when all are zero): scaling by 2^-e is
+// exact and brings that component into [1, 2).
+template <class V>
+int largest_exponent(const V& vs) {
+  double m = 0;
+  for (const auto& v : vs)
+    for (std::size_t k = 0; k < 3; ++k) m = std::max(m, std::abs(double(v[k])));
+  return m > 0 ? std::ilogb(m) : 0;
+}
+
+Vec3<double> scaled(const Vec3<double>& v, int e) { return detail::scaled_by_power_of_two(v, -e); }
+
+// The direction of a non-zero v of any magnitude.
+Vec3<double> direction(const Vec3<double>& v) {
+  return normalized(scaled(v, largest_exponent(std::array<Vec3<double>, 1>{v})));
+}
+
 template <class T>
 VectorAlignment<T> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec3<T>> b, std::span<const T> weights) {
   if (a.size() != b.size())
     throw Error("align_vectors: " + std::to_string(a.size()) + " vectors a but " + std::to_string(b.size()) +
                 " vectors b: give them in pairs");
   if (a.empty()) throw Error("align_vectors: no vector pairs to align");
-  const std::vector<double> w = checked_weights(weights, a.size(), "align_vectors");
+  std::vector<double> w = checked_weights(weights, a.size(), "align_vectors");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (const Vec3<T>* v : {&a[i], &b[i]}) {
+      if (!std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
+        throw Error("align_vectors: pair " + std::to_string(i) + " has a component that is NaN or infinite");
+      if ((*v)[0] == T(0) && (*v)[1] == T(0) && (*v)[2] == T(0))
+        throw Error("align_vectors: pair " + std::to_string(i) + " has a zero vector, which has no direction to align");
+    }
+  }
+  // The best rotation maximizes Σ wᵢ aᵢ·R bᵢ, which scaling all a's, all b's or all weights by a
+  // positive factor does not change: each is scaled by the power of two (exact) that brings its
+  // largest component into [1, 2), so that no product below underflows or overflows; the
+  // residuals are scaled back at the end.
+  const int ea = largest_exponent(a), eb = largest_exponent(b);
+  double w_max = 0;
+  for (double v : w) w_max = std::max(w_max, v);
+  const int ew = std::ilogb(w_max);
+  for (double& v : w) v = std::scalbn(v, -ew);
+  std::vector<Vec3<double>> as(a.size()), bs(b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) as[i] = scaled(widened(a[i]), ea), bs[i] = scaled(widened(b[i]), eb);
   std::array<std::array<double, 3>, 3> s{};
   std::size_t first = a.size();
   bool parallel = true;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const Vec3<double> ai = widened(a[i]), bi = widened(b[i]);
-    for (const Vec3<double>* v : {&ai, &bi}) {
-      if (!std::isfinite((*v)[0]) || !std::isfinite((*v)[1]) || !std::isfinite((*v)[2]))
-        throw Error("align_vectors: pair " + std::to_string(i) + " has a component that is NaN or infinite");
-    }
-    if (norm(bi) == 0 || norm(ai) == 0)
-      throw Error("align_vectors: pair " + std::to_string(i) + " has a zero vector, which has no direction to align");
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) s[r][c] += w[i] * bi[r] * ai[c];
+      for (int c = 0; c < 3; ++c) s[r][c] += w[i] * bs[i][r] * as[i][c];
     if (w[i] > 0) {
       if (first == a.size()) {
         first = i;
       } else {
-        const Vec3<double> u = normalized(widened(b[first])), v = normalized(bi);
+        const Vec3<double> u = direction(widened(b[first])), v = direction(widened(b[i]));
         parallel = parallel && norm(cross(u, v)) <= 1e-10;
       }
     }
@@ -198,11 +228,12 @@ VectorAlignment<T> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec
   Quat<double> q;
   if (parallel) {
     // Rotations about the common line are free: R b̂ must point along d = Σ wᵢ (bᵢ·b̂) aᵢ.
-    const Vec3<double> u = normalized(widened(b[first]));
+    const Vec3<double> u = direction(widened(b[first]));
     Vec3<double> d{};
-    for (std::size_t i = 0; i < a.size(); ++i) d = d + widened(a[i]) * (w[i] * dot(widened(b[i]), u));
-    if (!(norm(d) > 0)) throw Error("align_vectors: the a vectors cancel out, so no rotation aligns the sets better than another");
-    q = shortest_arc(u, normalized(d));
+    for (std::size_t i = 0; i < a.size(); ++i) d = d + as[i] * (w[i] * dot(bs[i], u));
+    if (!(stable_norm(d) > 0))
+      throw Error("align_vectors: the a vectors cancel out, so no rotation aligns the sets better than another");
+    q = shortest_arc(u, direction(d));
   } else {
     const double sxx = s[0][0], sxy = s[0][1], sxz = s[0][2], syx = s[1][0], syy = s[1][1], syz = s[1][2],
                  szx = s[2][0], szy = s[2][1], szz = s[2][2];
@@ -217,14 +248,27 @@ VectorAlignment<T> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec
   }
   VectorAlignment<T> r;
   r.rotation = quat_cast<T>(q);
+  // The residuals at the inputs' own scale, halved (a − R b cannot overflow then) and scaled by
+  // their largest component's exponent before squaring; Σ wᵢ |dᵢ|² = 4 · 2^(2g + ew) Σ w'ᵢ |d'ᵢ|².
+  std::vector<Vec3<double>> d(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) d[i] = widened(a[i]) * 0.5 - rotate(q, widened(b[i]) * 0.5);
+  const int g = largest_exponent(d);
   double sum = 0, total = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const Vec3<double> d = widened(a[i]) - rotate(q, widened(b[i]));
-    sum += w[i] * dot(d, d);
+    const Vec3<double> di = scaled(d[i], g);
+    sum += w[i] * dot(di, di);
     total += w[i];
   }
-  r.rssd = T(std::sqrt(sum));
-  r.rmsd = T(std::sqrt(sum / total));
+  // √(4 · 2^(2g + ew) · sum): an odd ew leaves a factor √2.
+  const int half = ew >= 0 ? ew / 2 : -((1 - ew) / 2);
+  const double odd = ew - 2 * half == 1 ? std::numbers::sqrt2 : 1.0;
+  const double rssd = std::scalbn(2 * std::sqrt(sum) * odd, g + half), rmsd = std::scalbn(2 * std::sqrt(sum / total), g);
+  r.rssd = T(rssd);
+  r.rmsd = T(rmsd);
+  if (!std::isfinite(r.rssd) || !std::isfinite(r.rmsd))
+    throw Error("align_vectors: the residual overflows (rssd about 2^" +
+                std::to_string(int(std::log2(2 * std::sqrt(sum) * odd)) + g + half) +
+                "): the vectors' and the weights' scales multiply beyond the largest finite value");
   return r;
 }
 

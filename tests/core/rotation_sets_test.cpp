@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "../support/errors.hpp"
 #include "quatviz/core/double_cover.hpp"
 #include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"
@@ -166,6 +167,54 @@ TEST(AlignVectors, ParallelPairsTakeTheShortestArc) {
             1e-15);
   const std::vector<Vec3<double>> opposite{{{-1, 0, 0}}};
   EXPECT_NEAR(rotation_angle(align_vectors<double>(opposite, b).rotation, Quatd::identity()), std::numbers::pi, 1e-15);
+}
+
+// The rotation does not depend on the scale of the a's, of the b's or of the weights, so sets
+// and weights from 2^-1000 to 2^1000 give the rotation of the unit-scale problem, and when a and
+// b share one scale 2^k the residuals are those of the unit problem times 2^k · 2^(kw/2): no
+// product or square underflows or overflows on the way. One pair of tiny vectors takes the
+// shortest arc as a unit pair does.
+TEST(AlignVectors, SetsAndWeightsOfAnyScale) {
+  std::mt19937_64 rng(21);
+  const Quatd r = RandomRotations(5).next();
+  std::vector<Vec3<double>> a, b;
+  std::vector<double> w;
+  for (int i = 0; i < 7; ++i) {
+    b.push_back(gaussian_vector(rng));
+    a.push_back(rotate(r, b.back()) + gaussian_vector(rng) * 0.05);
+    w.push_back(0.25 + i);
+  }
+  const VectorAlignment<double> unit = align_vectors<double>(a, b, w);
+  auto scaled = [](std::vector<Vec3<double>> v, int k) {
+    for (auto& x : v) x = Vec3<double>{{std::ldexp(x[0], k), std::ldexp(x[1], k), std::ldexp(x[2], k)}};
+    return v;
+  };
+  for (int ka : {-1000, 0, 1000})
+    for (int kb : {-1000, 0, 1000})
+      for (int kw : {-1001, 0, 1000}) {
+        std::vector<double> ws = w;
+        for (double& x : ws) x = std::ldexp(x, kw);
+        // Where a and b share a scale, the residual is 2^(ka + kw/2) that of the unit problem,
+        // otherwise about the larger set's scale times 2^(kw/2): beyond 2^1024 it overflows,
+        // which is said; below 2^-1074 it is 0.
+        const double exponent = (ka == kb ? std::log2(unit.rssd) + ka : std::max(ka, kb)) + kw / 2.0;
+        if (exponent > 1024) {
+          const std::string e = test::error_of([&] { align_vectors<double>(scaled(a, ka), scaled(b, kb), ws); });
+          EXPECT_NE(e.find("the residual overflows"), std::string::npos) << e;
+          continue;
+        }
+        const VectorAlignment<double> got = align_vectors<double>(scaled(a, ka), scaled(b, kb), ws);
+        EXPECT_LT(rotation_angle(got.rotation, unit.rotation), 1e-12) << ka << " " << kb << " " << kw;
+        ASSERT_TRUE(std::isfinite(got.rssd) && std::isfinite(got.rmsd)) << ka << " " << kb << " " << kw;
+        if (ka == kb && exponent > -1000) {
+          EXPECT_NEAR(got.rssd / std::ldexp(unit.rssd, ka) / std::pow(2.0, kw / 2.0), 1.0, 1e-12) << ka << " " << kw;
+          EXPECT_NEAR(got.rmsd / std::ldexp(unit.rmsd, ka), 1.0, 1e-12) << ka << " " << kw;
+        }
+      }
+  const std::vector<Vec3<double>> tiny_b{{{1e-300, 0, 0}}}, tiny_a{{{0, 5e-324, 0}}};
+  EXPECT_LT(rotation_angle(align_vectors<double>(tiny_a, tiny_b).rotation,
+                           from_axis_angle(Vec3<double>{{0, 0, 1}}, std::numbers::pi / 2)),
+            1e-15);
 }
 
 TEST(AlignVectors, NamesWhatItCannotAlign) {

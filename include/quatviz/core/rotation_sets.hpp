@@ -72,9 +72,11 @@ struct VectorAlignment {
 /// of absolute orientation using unit quaternions", JOSA A 4(4), 1987): the largest eigenvector
 /// of the 4×4 matrix built from B = Σ wᵢ bᵢ aᵢᵀ. Where all pairs are parallel (one pair, or
 /// several along one line) the rotation about the line is free: the shortest arc from b to a is
-/// taken, as scipy does for one pair. Errors (qv::Error): no pairs; a and b of different sizes;
-/// weights not one per pair, finite, ≥ 0 and not all 0; a non-finite or zero vector; sets that
-/// leave the rotation undetermined otherwise (b's parallel but a's not within 1e-10).
+/// taken, as scipy does for one pair. The a's, the b's and the weights are each scaled by a power
+/// of two first (the rotation does not change), so sets of any finite magnitude align. Errors
+/// (qv::Error): no pairs; a and b of different sizes; weights not one per pair, finite, ≥ 0 and
+/// not all 0; a non-finite or zero vector; sets that leave the rotation undetermined otherwise
+/// (b's parallel but a's not within 1e-10); a residual beyond the largest finite value.
 template <class T>
 VectorAlignment<T> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec3<T>> b,
                                  std::span<const T> weights = {});
