@@ -349,8 +349,9 @@ ScriptAction DemoSession::run_script_line(std::string_view line, const std::stri
       } else if (w[1] == "axis-angle") {
         need(7, "key axis-angle I X Y Z ANGLE");
         const Vec3<double> axis{{parse_number(w[3], where), parse_number(w[4], where), parse_number(w[5], where)}};
-        if (!(norm(axis) > 0)) throw Error("the axis is zero");
-        set_key(parse_index(w[2], n, where), from_axis_angle(normalized(axis), parse_number(w[6], where)));
+        if (axis[0] == 0 && axis[1] == 0 && axis[2] == 0) throw Error("the axis is zero");
+        // from_axis_angle takes the direction of any non-zero axis, however short or long.
+        set_key(parse_index(w[2], n, where), from_axis_angle(axis, parse_number(w[6], where)));
       } else if (w[1] == "euler") {
         need(7, "key euler I SEQUENCE A1 A2 A3");
         const EulerSequence seq = EulerSequence::parse(w[3]);

@@ -135,6 +135,11 @@ TEST(DemoSession, ScriptsDriveEverythingAndNameTheirErrors) {
       << flag_error;
   s.run_script_line("key axis-angle 2 0 0 1 1.5", "t:2");
   EXPECT_NEAR(rotation_angle(Quatd::identity(), s.keys()[1].q), 1.5, 1e-12);
+  // An axis of any length but zero: 1e-200 (whose naive norm underflows) is still ẑ.
+  s.run_script_line("key axis-angle 2 0 0 1e-200 1.5", "t:2");
+  EXPECT_NEAR(s.keys()[1].q.z, std::sin(0.75), 1e-15);
+  EXPECT_NE(error_of([&] { s.run_script_line("key axis-angle 2 0 -0 0 1.5", "t:2"); }).find("the axis is zero"),
+            std::string::npos);
   s.run_script_line("key euler 3 ZYX 0.5 0 0", "t:3");
   EXPECT_NEAR(rotation_angle(Quatd::identity(), s.keys()[2].q), 0.5, 1e-12);
   s.run_script_line("time 3", "t:4");
