@@ -157,6 +157,10 @@ std::vector<DualQuat<T>> checked_keys(const char* who, std::span<const Pose<T>> 
     if (i > 0 && !(times_out[i] > times_out[i - 1]))
       throw Error(name + ": key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(times_out[i])) +
                   " is not after the one before (" + detail::format_number(double(times_out[i - 1])) + ")");
+    if (i > 0 && !std::isfinite(times_out[i] - times_out[i - 1]))
+      throw Error(name + ": key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(times_out[i])) +
+                  " is so far from the one before (" + detail::format_number(double(times_out[i - 1])) +
+                  ") that the interval overflows");
   }
   std::vector<DualQuat<T>> y(n);
   Quat<T> previous{};
@@ -166,8 +170,15 @@ std::vector<DualQuat<T>> checked_keys(const char* who, std::span<const Pose<T>> 
     if (!(std::abs(len - T(1)) <= T(1e-6)))
       throw Error(name + ": key " + std::to_string(i + 1) + "'s rotation has length " + detail::format_number(double(len)) +
                   ", not 1 (within 1e-06)");
-    for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t c = 0; c < 3; ++c) {
       if (!std::isfinite(k.translation[c])) throw Error(name + ": key " + std::to_string(i + 1) + "'s translation is not finite");
+      // The motion between two keys moves by their difference, which must be a number.
+      if (i > 0 && !std::isfinite(k.translation[c] - keys[i - 1].translation[c]))
+        throw Error(name + ": key " + std::to_string(i + 1) + "'s translation is so far from key " + std::to_string(i) +
+                    "'s that their difference overflows (component " + std::to_string(c) + ": " +
+                    detail::format_number(double(keys[i - 1].translation[c])) + " to " +
+                    detail::format_number(double(k.translation[c])) + ")");
+    }
     Pose<T> aligned{k.rotation * (T(1) / len), k.translation};
     if (i > 0 && dot(aligned.rotation, previous) < T(0)) aligned.rotation = -aligned.rotation;
     previous = aligned.rotation;

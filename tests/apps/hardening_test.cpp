@@ -203,6 +203,20 @@ TEST(Hardening, ExtremeValuesGiveResultsOrClearErrors) {
   r = run("w,x,y,z\n0,-0,0,0\n", {"convert", "--normalize", "--from", "quat", "--to", "rotvec", "--in", "IN", "--out", "-"});
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find(":2: the quaternion (0, -0, 0, 0) is zero"), std::string::npos) << r.err;
+  // Poses whose translations (or times) differ by more than a double holds: every motion refuses
+  // them by key, before writing (the decoupled lerp and its velocity would be NaN and infinite).
+  for (const char* motion : {"decoupled", "screw", "rational"}) {
+    r = run("px,py,pz,w,x,y,z\n-1e308,0,0,1,0,0,0\n1e308,1,0,0,1,0,0\n",
+            {"interp", "--motion", motion, "--samples", "3", "--velocity", "--in", "IN", "--out", "-"});
+    EXPECT_EQ(r.status, 1) << motion;
+    EXPECT_NE(r.err.find("key 2's translation is so far from key 1's that their difference overflows"), std::string::npos)
+        << motion << ": " << r.err;
+    EXPECT_EQ(r.out, "") << motion;
+    r = run("t,px,py,pz,w,x,y,z\n-1e308,0,0,0,1,0,0,0\n1e308,1,0,0,0,1,0,0\n",
+            {"interp", "--motion", motion, "--times", "--samples", "3", "--in", "IN", "--out", "-"});
+    EXPECT_NE(r.err.find("key 2's time 1e+308 is so far from the one before (-1e+308)"), std::string::npos)
+        << motion << ": " << r.err;
+  }
   // --period that is not finite or too large to shift the keys by: its own message.
   const std::string timed = "t,w,x,y,z\n0,1,0,0,0\n1,0,1,0,0\n2,0,0,1,0\n";
   r = run(timed, {"interp", "--times", "--ends", "closed", "--scheme", "slerp", "--period", "inf", "--samples", "3", "--in", "IN", "--out", "-"});

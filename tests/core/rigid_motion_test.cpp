@@ -199,6 +199,19 @@ TEST(RationalMotion, BadKeysAreNamed) {
   auto lost = keys;
   lost[3].translation[1] = NAN;
   EXPECT_NE(test::error_of([&] { RationalMotion<double> m(lost); }).find("key 4's translation is not finite"), std::string::npos);
+  // Finite keys whose difference is not: the motion between them would move by it.
+  auto far = keys;
+  far[1].translation[2] = -1e308;
+  far[2].translation[2] = 1e308;
+  for (const std::string& e : {test::error_of([&] { RationalMotion<double> m(far); }),
+                               test::error_of([&] { ScrewMotion<double> m(far); })})
+    EXPECT_NE(e.find("key 3's translation is so far from key 2's that their difference overflows (component 2: -1e+308 to "
+                     "1e+308)"),
+              std::string::npos)
+        << e;
+  const std::vector<double> wide{-1e308, 1e308, 1.2e308, 1.5e308};
+  EXPECT_NE(test::error_of([&] { ScrewMotion<double> m(keys, wide); }).find("key 2's time 1e+308 is so far"),
+            std::string::npos);
 }
 
 // ScrewMotion is ScLERP between consecutive keys, with its constant body twist as velocity.
