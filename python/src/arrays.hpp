@@ -164,9 +164,10 @@ void require_unit_in(QuatIn<T>& q, const char* name) {
     if (std::abs(n2 - T(1)) <= kRounding) continue;
     q.unit = false;
     const T n = std::sqrt(n2);
+    // The message quotes norm(q), which neither underflows nor overflows where n2 does.
     if (!(std::abs(n - T(1)) <= bound))
-      throw Error(std::string(name) + ": quaternion " + std::to_string(i) + " has length " + detail::format_number(double(n)) +
-                  ", not 1 (normalize it first)");
+      throw Error(std::string(name) + ": quaternion " + std::to_string(i) + " has length " +
+                  detail::format_number(double(norm(q[i]))) + ", not 1 (normalize it first)");
   }
 }
 

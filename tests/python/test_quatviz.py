@@ -215,6 +215,9 @@ def test_conversions_take_any_nonzero_quaternion_and_refuse_zero():
             f(np.array([[1.0, 0, 0, 0], [0, -0.0, 0, 0]]))
     with pytest.raises(ValueError, match="quaternion 0 is zero: it has no inverse"):
         qv.inverse(np.zeros(4))
+    # Functions of unit quaternions quote the length as it is, not as its underflowing square.
+    with pytest.raises(ValueError, match=r"quaternion 0 has length 1e-310, not 1"):
+        qv.log(np.array([1e-310, 0, 0, 0]))
 
 
 @pytest.mark.skipif(not qv.has_renderer, reason="built without the renderer")
