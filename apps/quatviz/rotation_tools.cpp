@@ -2,6 +2,7 @@
 // Rotation.random, Rotation.mean and Rotation.align_vectors do them, on CSV tables that chain
 // with the other tools (columns found by name, the others passed through where rows map to rows).
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -72,6 +73,16 @@ struct ReduceOptions {
   TableOptions table;
 };
 
+// The rotated vector, which can be longer in one component than the largest double although v's
+// components are not (|v| up to √3 times it): then the row is refused by its line.
+Vec3<double> rotated_row(const Quatd& q, const Vec3<double>& v, const std::string& where) {
+  const Vec3<double> r = rotate(q, v);
+  if (!std::isfinite(r[0]) || !std::isfinite(r[1]) || !std::isfinite(r[2]))
+    throw Error(where + ": the rotated vector overflows (a component beyond " +
+                detail::format_number(std::numeric_limits<double>::max()) + ")");
+  return r;
+}
+
 int apply(const ApplyOptions& o, bool parse_only) {
   const std::optional<Quatd> fixed =
       o.rotation.empty() ? std::nullopt : std::optional<Quatd>(quaternion_option(o.rotation, "--rotation"));
@@ -89,7 +100,7 @@ int apply(const ApplyOptions& o, bool parse_only) {
     const Quatd q = o.inverse ? conjugate(*fixed) : *fixed;
     double v[3];
     while (in.next(std::span<double>(v, 3))) {
-      const Vec3<double> r = rotate(q, Vec3<double>{{v[0], v[1], v[2]}});
+      const Vec3<double> r = rotated_row(q, Vec3<double>{{v[0], v[1], v[2]}}, in.where());
       out.row(std::span<const double>(r.data(), 3), in.passed());
     }
     out.finish();
@@ -102,7 +113,8 @@ int apply(const ApplyOptions& o, bool parse_only) {
   const std::vector<std::string> header{"w", "x", "y", "z", "vx", "vy", "vz"};
   CsvWriter out(o.out, pass_through_layout(in.reader(), in.consumed(), header), int(o.precision));
   while (const auto r = in.next()) {
-    const Vec3<double> v = rotate(o.inverse ? conjugate(r->q) : r->q, Vec3<double>{{r->extra[0], r->extra[1], r->extra[2]}});
+    const Vec3<double> v = rotated_row(o.inverse ? conjugate(r->q) : r->q,
+                                       Vec3<double>{{r->extra[0], r->extra[1], r->extra[2]}}, in.reader().where());
     const double row[] = {r->q.w, r->q.x, r->q.y, r->q.z, v[0], v[1], v[2]};
     out.row(row, in.passed());
   }

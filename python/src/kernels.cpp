@@ -4,6 +4,8 @@
 #include "arrays.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "quatviz/core/batch.hpp"
@@ -52,13 +54,28 @@ py::object rotate_t(const py::array& a, const py::array& v, bool scalar_last) {
   require_unit_in(q, "rotate");
   const auto lead = leading_shape(v, 3, "rotate");
   const std::size_t nv = count_of(lead);
-  for (std::size_t i = 0; i < 3 * nv; ++i)
-    if (!std::isfinite(varr.data()[i])) throw Error("rotate: vector " + std::to_string(i / 3) + " is not finite");
+  // The batched kernel forms 2 q⃗ × v directly; a component beyond max/8 sends the whole call
+  // through the scalar rotate, which scales such a vector first.
+  bool huge = false;
+  for (std::size_t i = 0; i < 3 * nv; ++i) {
+    const T c = varr.data()[i];
+    if (!std::isfinite(c)) throw Error("rotate: vector " + std::to_string(i / 3) + " is not finite");
+    huge = huge || std::abs(c) > std::numeric_limits<T>::max() / T(8);
+  }
   if (q.n != nv && q.n != 1)
     throw Error("rotate: " + std::to_string(q.n) + " rotations for " + std::to_string(nv) + " vectors: give as many, or one");
   Array<T> out = make<T>(lead, {3});
   T* o = vec_out(out);
   std::vector<Quat<T>> store;
+  if (huge) {
+    for (std::size_t i = 0; i < nv; ++i) {
+      const Vec3<T> r = qv::rotate(q.unit_at(q.n == 1 ? 0 : i), vec_at(varr.data(), i));
+      if (!std::isfinite(r[0]) || !std::isfinite(r[1]) || !std::isfinite(r[2]))
+        throw Error("rotate: vector " + std::to_string(i) + " rotated overflows (a component beyond the largest value)");
+      set_vec(o, i, r);
+    }
+    return out;
+  }
   py::gil_scoped_release release;
   if (q.n == nv) {
     const auto x = std::span<const Vec3<T>>(reinterpret_cast<const Vec3<T>*>(varr.data()), nv);

@@ -203,6 +203,21 @@ TEST(Hardening, ExtremeValuesGiveResultsOrClearErrors) {
   r = run("w,x,y,z\n0,-0,0,0\n", {"convert", "--normalize", "--from", "quat", "--to", "rotvec", "--in", "IN", "--out", "-"});
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find(":2: the quaternion (0, -0, 0, 0) is zero"), std::string::npos) << r.err;
+  // apply turns vectors up to the largest double (the 15-multiply form alone overflows there),
+  // and refuses by its line a row whose image has a component beyond it: (1, 1, 1) · 1.7e308
+  // turned onto x̂ is 2.9e308 long.
+  r = run("w,x,y,z,vx,vy,vz\n0.70710678118654757,0.70710678118654757,0,0,1.7976931348623157e308,0,1e308\n",
+          {"apply", "--in", "IN", "--out", "-"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto turned = rows_of(r.out);
+  ASSERT_EQ(turned.size(), 1u);
+  EXPECT_EQ(turned[0][4], 1.7976931348623157e308);
+  EXPECT_NEAR(turned[0][5] / 1e308, -1.0, 1e-15);
+  EXPECT_NEAR(turned[0][6] / 1e308, 0.0, 1e-15);
+  r = run("w,x,y,z,vx,vy,vz\n1,0,0,0,1,2,3\n0.8880738339771153,0,0.3250575836718682,-0.3250575836718682,1.7e308,1.7e308,1.7e308\n",
+          {"apply", "--in", "IN", "--out", "-"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(":3: the rotated vector overflows"), std::string::npos) << r.err;
   // Poses whose translations (or times) differ by more than a double holds: every motion refuses
   // them by key, before writing (the decoupled lerp and its velocity would be NaN and infinite).
   for (const char* motion : {"decoupled", "screw", "rational"}) {

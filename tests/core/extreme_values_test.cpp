@@ -213,6 +213,31 @@ TYPED_TEST(ExtremeValues, MeansAndDualQuaternionsOfAnyScale) {
   EXPECT_NE(e.find("overflows"), std::string::npos) << e;
 }
 
+// rotate turns vectors of any finite length whose image is representable: components from
+// max/8 (where 2 q⃗ × v would overflow) to max, against the rotation in long double (whose
+// range holds them), within 8 eps of |v|.
+TYPED_TEST(ExtremeValues, RotateVectorsOfAnySize) {
+  using T = TypeParam;
+  constexpr T eps = std::numeric_limits<T>::epsilon(), big = std::numeric_limits<T>::max();
+  const Quat<T> q = normalized(Quat<T>{T(0.3), T(-0.5), T(0.7), T(0.2)});
+  const long double w = q.w, x = q.x, y = q.y, z = q.z;
+  const long double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                               {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                               {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+  for (const T s : {big / T(7), big / T(2), big, std::numeric_limits<T>::denorm_min(), T(1)})
+    for (const Vec3<T>& dir : {Vec3<T>{{T(1), T(0), T(0)}}, Vec3<T>{{T(0), T(-0.5), T(0.5)}}, Vec3<T>{{T(0.4), T(-0.3), T(0.5)}}}) {
+      const Vec3<T> v = dir * s;
+      const Vec3<T> r = rotate(q, v);
+      ASSERT_TRUE(finite(r)) << "scale " << s;
+      const long double len = std::sqrt((long double)v[0] * v[0] + (long double)v[1] * v[1] + (long double)v[2] * v[2]);
+      for (int i = 0; i < 3; ++i) {
+        const long double want = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+        EXPECT_NEAR((long double)r[i], want, std::max<long double>(8 * eps * len, std::numeric_limits<T>::denorm_min()))
+            << "scale " << s << " component " << i;
+      }
+    }
+}
+
 // log, log_map and pow of unit quaternions with subnormal vector parts are finite, and exp
 // takes them back.
 TYPED_TEST(ExtremeValues, LogarithmsOfTinyAnglesAreFinite) {

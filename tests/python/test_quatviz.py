@@ -215,6 +215,16 @@ def test_conversions_take_any_nonzero_quaternion_and_refuse_zero():
             f(np.array([[1.0, 0, 0, 0], [0, -0.0, 0, 0]]))
     with pytest.raises(ValueError, match="quaternion 0 is zero: it has no inverse"):
         qv.inverse(np.zeros(4))
+    # rotate turns vectors up to the largest float64 (and float32), and names one whose image
+    # overflows.
+    quarter = np.array([[0.7071067811865476, 0.7071067811865476, 0, 0]] * 2)
+    huge = np.array([[1.7976931348623157e308, 0, 1e308], [1.0, 2.0, 3.0]])
+    np.testing.assert_allclose(qv.rotate(quarter, huge), [[1.7976931348623157e308, -1e308, 0], [1, -3, 2]],
+                               rtol=1e-15, atol=1e293)
+    np.testing.assert_allclose(qv.rotate(quarter[0].astype(np.float32), np.array([3.4e38, 0, 1e38], dtype=np.float32)),
+                               [3.4e38, -1e38, 0], rtol=1e-6, atol=1e32)
+    with pytest.raises(ValueError, match="vector 0 rotated overflows"):
+        qv.rotate(np.array([0.8880738339771153, 0, 0.3250575836718682, -0.3250575836718682]), np.full(3, 1.7e308))
     # Functions of unit quaternions quote the length as it is, not as its underflowing square.
     with pytest.raises(ValueError, match=r"quaternion 0 has length 1e-310, not 1"):
         qv.log(np.array([1e-310, 0, 0, 0]))
