@@ -114,7 +114,11 @@ QuatCurve<T>::QuatCurve(std::span<const Quat<T>> points, const QuatCurveOptions<
       structure.scheme = SplineScheme::kSlerp;
       rotvec_knots_.emplace(std::span<const Vec3<T>>(zeros), structure, Lerp<Vec3<T>>{}, std::span<const T>(r.params));
       rotvec_keys_ = r.samples;
-      rotvec_cubics_ = detail::rotation_spline_cubics<T>(rotvec_keys_, r.params);
+      try {
+        rotvec_cubics_ = detail::rotation_spline_cubics<T>(rotvec_keys_, r.params);
+      } catch (const Error& e) {
+        throw Error(std::string("min-accel, through its optimized samples: ") + e.what());
+      }
     } else {
       SplineOptions<T> inner = so;
       inner.scheme = SplineScheme::kCatmullRom;

@@ -1,7 +1,9 @@
 #include "rotation_spline.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "quatviz/core/error.hpp"
 #include "quatviz/core/exp_log.hpp"
 
 namespace qv::detail {
@@ -142,6 +144,21 @@ std::vector<std::array<Vec3<T>, 3>> rotation_spline_cubics(std::span<const Quat<
     const double h = dt[k];
     const V c0 = (r[k] * -2.0 + start[k] * h + end_dot[k] * h) * (1 / (h * h * h));
     const V c1 = (r[k] * 3.0 - start[k] * (2 * h) - end_dot[k] * h) * (1 / (h * h));
+    // The fixed-point solve above (scipy's) can diverge for keys far apart in rotation at uneven
+    // intervals: rates that run off to infinity, or so large that the cubic no longer reaches
+    // the next key (r(h) = r_k up to rounding). That is an error, not a curve.
+    const V reached = ((c0 * h + c1) * h + start[k]) * h;
+    const double miss = norm(reached - r[k]), scale = 1 + norm(r[k]);
+    if (!(miss <= 1e-6 * scale)) {
+      double shortest = dt[0], longest = dt[0];
+      for (double x : dt) shortest = std::min(shortest, x), longest = std::max(longest, x);
+      const std::string how = std::isfinite(miss) ? " misses its end key by " + format_number(miss) + " rad"
+                                                  : "'s rates are not finite";
+      throw Error("rotation spline: the angular rates at the keys diverge (segment " + std::to_string(k + 1) + how +
+                  "): keys far apart in rotation at intervals "
+                  "from " + format_number(shortest) + " to " + format_number(longest) +
+                  " are beyond its fixed-point solve; use catmull-rom, squad or kochanek-bartels, or keys closer in rotation");
+    }
     for (int i = 0; i < 3; ++i) out[k][0][i] = T(c0[i]), out[k][1][i] = T(c1[i]), out[k][2][i] = T(start[k][i]);
   }
   return out;

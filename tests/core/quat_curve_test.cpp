@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../support/batch_isa.hpp"
+#include "../support/errors.hpp"
 #include "../support/curve_keys.hpp"
 #include "../support/generators.hpp"
 #include "quatviz/core/compiled_curve.hpp"
@@ -299,6 +300,26 @@ TEST(QuatCurve, EuclidChordThroughTheOriginTakesTheSphereValue) {
 // continuous at the inner keys (one-sided evaluations of the two segments meeting there agree);
 // two keys give the constant-rate slerp; the end keys turn at their segment's mean rate; timed
 // and uniform; keys far apart as well as a smooth walk.
+// Quarter turns between keys, one interval of 0.01 s among 1 s ones: the rate solve (scipy's
+// fixed point) diverges, and both schemes that rest on it say so instead of returning NaN; at
+// 0.2 s the same keys make a curve through every key.
+TEST(QuatCurve, RotationSplineSaysWhenItsRatesDiverge) {
+  const std::vector<Quatd> keys{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}, {1, 0, 0, 0}};
+  for (SplineScheme scheme : {SplineScheme::kRotationSpline, SplineScheme::kMinAccel}) {
+    const std::vector<double> uneven{0, 0.01, 1, 2, 3}, fine{0, 0.2, 1, 2, 3};
+    const std::string e = test::error_of([&] { QuatCurve<double>(keys, options(scheme, CurveSpace::kSphere), uneven); });
+    EXPECT_NE(e.find("the angular rates at the keys diverge"), std::string::npos) << e;
+    if (scheme == SplineScheme::kRotationSpline) {
+      EXPECT_NE(e.find("intervals from 0.01 to 1"), std::string::npos) << e;
+    } else {
+      EXPECT_NE(e.find("min-accel, through its optimized samples"), std::string::npos) << e;
+    }
+    const QuatCurve<double> curve(keys, options(scheme, CurveSpace::kSphere), fine);
+    for (std::size_t k = 0; k < keys.size(); ++k) EXPECT_LT(rotation_angle(curve(fine[k]), keys[k]), 1e-12) << k;
+    for (double t = 0; t <= 3; t += 0.01) ASSERT_TRUE(std::isfinite(curve(t).w)) << t;
+  }
+}
+
 TEST(QuatCurve, RotationSplineIsC2ThroughEveryKey) {
   for (double step : {0.4, 2.5}) {
     const auto keys = walk(9, step, 131);
