@@ -217,47 +217,19 @@ bool is_unit(const Quat<T>& q, T tolerance = T(16) * std::numeric_limits<T>::eps
   return std::abs(norm(q) - T(1)) <= tolerance;
 }
 
-namespace detail {
-/// v's components lie within max/8, where 2 q⃗ × v and the sums of rotate cannot overflow.
-template <class T>
-constexpr bool rotation_is_safe(const Vec3<T>& v) noexcept {
-  constexpr T kLimit = std::numeric_limits<T>::max() / T(8);
-  return v[0] <= kLimit && v[0] >= -kLimit && v[1] <= kLimit && v[1] >= -kLimit && v[2] <= kLimit && v[2] >= -kLimit;
-}
-/// rotate for a v beyond rotation_is_safe (or not finite): turned at the scale 2^−e that brings
-/// its largest component into [1, 2), then scaled back (exact both ways).
-template <class T>
-Vec3<T> rotate_scaled(const Quat<T>& q, const Vec3<T>& v) noexcept;
-}  // namespace detail
-
 /// Rotates v by the unit quaternion q (active): q (0, v) q*, computed as
-/// v + 2 q0 (q⃗ × v) + 2 q⃗ × (q⃗ × v) in 15 multiplies. Precondition |q| = 1; for a non-unit
-/// q the result is scaled by |q|². A v with a component beyond max/8 (where 2 q⃗ × v could
-/// overflow) is rotated scaled by a power of two and scaled back, so the result is finite
-/// wherever the rotated vector is representable.
+/// v + 2 q0 (q⃗ × v) + 2 q⃗ × (q⃗ × v) in 15 multiplies, on v/8 and scaled back by 8 (exact
+/// both ways in the normal range, so the result is that of the plain form), so that 2 q⃗ × v
+/// cannot overflow: the result is finite wherever the rotated vector is representable (a
+/// subnormal v keeps three bits fewer). Precondition |q| = 1; for a non-unit q the result is
+/// scaled by |q|².
 template <class T>
 constexpr Vec3<T> rotate(const Quat<T>& q, const Vec3<T>& v) noexcept {
-  if (!detail::rotation_is_safe(v)) [[unlikely]]
-    return detail::rotate_scaled(q, v);
+  const Vec3<T> w = v * T(0.125);
   const Vec3<T> u = q.vec();
-  const Vec3<T> t = T(2) * cross(u, v);
-  return v + q.w * t + cross(u, t);
+  const Vec3<T> t = T(2) * cross(u, w);
+  return (w + q.w * t + cross(u, t)) * T(8);
 }
-
-namespace detail {
-template <class T>
-Vec3<T> rotate_scaled(const Quat<T>& q, const Vec3<T>& v) noexcept {
-  const T m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
-  if (!std::isfinite(m)) {
-    const Vec3<T> u = q.vec();
-    const Vec3<T> t = T(2) * cross(u, v);
-    return v + q.w * t + cross(u, t);
-  }
-  const int e = std::ilogb(m);
-  const Vec3<T> r = rotate(q, Vec3<T>{{std::scalbn(v[0], -e), std::scalbn(v[1], -e), std::scalbn(v[2], -e)}});
-  return Vec3<T>{{std::scalbn(r[0], e), std::scalbn(r[1], e), std::scalbn(r[2], e)}};
-}
-}  // namespace detail
 
 /// Human-readable "(w, x, y, z)" with 17 significant digits, for messages and logs.
 std::string to_string(const Quat<double>& q);
