@@ -55,7 +55,7 @@ py::object rotate_t(const py::array& a, const py::array& v, bool scalar_last) {
   const auto lead = leading_shape(v, 3, "rotate");
   const std::size_t nv = count_of(lead);
   // The batched kernel forms 2 q⃗ × v directly; a component beyond max/8 sends the whole call
-  // through the scalar rotate, which scales such a vector first.
+  // through the scalar rotate, which works on v/8.
   bool huge = false;
   for (std::size_t i = 0; i < 3 * nv; ++i) {
     const T c = varr.data()[i];

@@ -189,8 +189,9 @@ Quat<T> normalized(const Quat<T>& q) {
 }
 
 /// q⁻¹ = q* / |q|², so q * q⁻¹ = 1. Where |q|² or its reciprocal would leave the range, q = 2^e s
-/// with s's largest component in [1, 2) (exact) and q⁻¹ = 2^−e s*/|s|², rounded once: a q whose
-/// length overflows (components near the largest finite value) has a subnormal inverse. Throws
+/// with s's largest component in [1, 2) (exact) and q⁻¹ = 2^−e s*/|s|² (the scaling exact unless
+/// the inverse is subnormal): a q whose length overflows (components near the largest finite
+/// value) has a subnormal inverse. Throws
 /// qv::Error when q is zero or not finite, or when q⁻¹ overflows (|q| below about 1/max).
 template <class T>
 Quat<T> inverse(const Quat<T>& q) {
