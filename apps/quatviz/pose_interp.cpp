@@ -57,20 +57,9 @@ MotionContinuity parse_smoothness(const std::string& name) {
 
 PoseCurve::PoseCurve(PoseMotion motion, MotionContinuity continuity, std::vector<Pose<double>> keys, std::vector<double> times)
     : motion_(motion), keys_(std::move(keys)), times_(std::move(times)) {
-  // The decoupled motion moves by each difference of translations and of times, as the other two
-  // do (their classes check the same).
-  for (std::size_t i = 1; i < keys_.size(); ++i) {
-    for (std::size_t c = 0; c < 3; ++c)
-      if (!std::isfinite(keys_[i].translation[c] - keys_[i - 1].translation[c]))
-        throw Error("key " + std::to_string(i + 1) + "'s translation is so far from key " + std::to_string(i) +
-                    "'s that their difference overflows (component " + std::to_string(c) + ": " +
-                    detail::format_number(keys_[i - 1].translation[c]) + " to " +
-                    detail::format_number(keys_[i].translation[c]) + ")");
-    if (i < times_.size() && !std::isfinite(times_[i] - times_[i - 1]))
-      throw Error("key " + std::to_string(i + 1) + "'s time " + detail::format_number(times_[i]) +
-                  " is so far from the one before (" + detail::format_number(times_[i - 1]) +
-                  ") that the interval overflows");
-  }
+  // The decoupled motion needs its keys as the other two do (their classes check them the same way).
+  if (motion_ == PoseMotion::kDecoupled)
+    check_key_poses("decoupled motion", std::span<const Pose<double>>(keys_), std::span<const double>(times_));
   if (motion_ == PoseMotion::kRational) rational_.emplace(keys_, times_, continuity);
   if (motion_ == PoseMotion::kScrew) screw_.emplace(keys_, times_);
 }

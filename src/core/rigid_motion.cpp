@@ -141,45 +141,16 @@ Vec3<T> RationalBezier<T>::evaluate(T t) const noexcept {
 }
 
 // The keys' unit dual quaternions, each sign-aligned to the one before, and the times (0, 1, …
-// without them), checked; `who` names the class in messages.
+// without them), checked (check_key_poses); `who` names the class in messages.
 template <class T>
 std::vector<DualQuat<T>> checked_keys(const char* who, std::span<const Pose<T>> keys, std::span<const T> times,
                                       std::vector<T>& times_out) {
-  const std::size_t n = keys.size();
-  const std::string name(who);
-  if (n < 2) throw Error(name + ": " + std::to_string(n) + " key pose" + (n == 1 ? "" : "s") + ": a motion needs at least 2");
-  if (!times.empty() && times.size() != n)
-    throw Error(name + ": " + std::to_string(times.size()) + " times for " + std::to_string(n) + " keys: give one time a key");
-  times_out.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    times_out[i] = times.empty() ? T(i) : times[i];
-    if (!std::isfinite(times_out[i])) throw Error(name + ": key " + std::to_string(i + 1) + "'s time is not finite");
-    if (i > 0 && !(times_out[i] > times_out[i - 1]))
-      throw Error(name + ": key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(times_out[i])) +
-                  " is not after the one before (" + detail::format_number(double(times_out[i - 1])) + ")");
-    if (i > 0 && !std::isfinite(times_out[i] - times_out[i - 1]))
-      throw Error(name + ": key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(times_out[i])) +
-                  " is so far from the one before (" + detail::format_number(double(times_out[i - 1])) +
-                  ") that the interval overflows");
-  }
-  std::vector<DualQuat<T>> y(n);
+  times_out = check_key_poses(who, keys, times);
+  std::vector<DualQuat<T>> y(keys.size());
   Quat<T> previous{};
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
     const Pose<T>& k = keys[i];
-    const T len = norm(k.rotation);
-    if (!(std::abs(len - T(1)) <= T(1e-6)))
-      throw Error(name + ": key " + std::to_string(i + 1) + "'s rotation has length " + detail::format_number(double(len)) +
-                  ", not 1 (within 1e-06)");
-    for (std::size_t c = 0; c < 3; ++c) {
-      if (!std::isfinite(k.translation[c])) throw Error(name + ": key " + std::to_string(i + 1) + "'s translation is not finite");
-      // The motion between two keys moves by their difference, which must be a number.
-      if (i > 0 && !std::isfinite(k.translation[c] - keys[i - 1].translation[c]))
-        throw Error(name + ": key " + std::to_string(i + 1) + "'s translation is so far from key " + std::to_string(i) +
-                    "'s that their difference overflows (component " + std::to_string(c) + ": " +
-                    detail::format_number(double(keys[i - 1].translation[c])) + " to " +
-                    detail::format_number(double(k.translation[c])) + ")");
-    }
-    Pose<T> aligned{k.rotation * (T(1) / len), k.translation};
+    Pose<T> aligned{k.rotation * (T(1) / norm(k.rotation)), k.translation};
     if (i > 0 && dot(aligned.rotation, previous) < T(0)) aligned.rotation = -aligned.rotation;
     previous = aligned.rotation;
     y[i] = to_dual_quat(aligned);
@@ -196,6 +167,43 @@ std::size_t locate_in(const std::vector<T>& times, T t, T& u) noexcept {
   if (k + 1 >= times.size()) k = times.size() - 2;
   u = (tc - times[k]) / (times[k + 1] - times[k]);
   return k;
+}
+
+template <class T>
+std::vector<T> check_key_poses(const char* who, std::span<const Pose<T>> keys, std::span<const T> times) {
+  const std::size_t n = keys.size();
+  const std::string name(who);
+  if (n < 2) throw Error(name + ": " + std::to_string(n) + " key pose" + (n == 1 ? "" : "s") + ": a motion needs at least 2");
+  if (!times.empty() && times.size() != n)
+    throw Error(name + ": " + std::to_string(times.size()) + " times for " + std::to_string(n) + " keys: give one time a key");
+  std::vector<T> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = times.empty() ? T(i) : times[i];
+    if (!std::isfinite(out[i])) throw Error(name + ": key " + std::to_string(i + 1) + "'s time is not finite");
+    if (i > 0 && !(out[i] > out[i - 1]))
+      throw Error(name + ": key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(out[i])) +
+                  " is not after the one before (" + detail::format_number(double(out[i - 1])) + ")");
+    if (i > 0 && !std::isfinite(out[i] - out[i - 1]))
+      throw Error(name + ": key " + std::to_string(i + 1) + "'s time " + detail::format_number(double(out[i])) +
+                  " is so far from the one before (" + detail::format_number(double(out[i - 1])) +
+                  ") that the interval overflows");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Pose<T>& k = keys[i];
+    const T len = norm(k.rotation);
+    if (!(std::abs(len - T(1)) <= T(1e-6)))
+      throw Error(name + ": key " + std::to_string(i + 1) + "'s rotation has length " + detail::format_number(double(len)) +
+                  ", not 1 (within 1e-06)");
+    for (std::size_t c = 0; c < 3; ++c) {
+      if (!std::isfinite(k.translation[c])) throw Error(name + ": key " + std::to_string(i + 1) + "'s translation is not finite");
+      if (i > 0 && !std::isfinite(k.translation[c] - keys[i - 1].translation[c]))
+        throw Error(name + ": key " + std::to_string(i + 1) + "'s translation is so far from key " + std::to_string(i) +
+                    "'s that their difference overflows (component " + std::to_string(c) + ": " +
+                    detail::format_number(double(keys[i - 1].translation[c])) + " to " +
+                    detail::format_number(double(k.translation[c])) + ")");
+    }
+  }
+  return out;
 }
 
 template <class T>
@@ -354,6 +362,8 @@ template class RationalMotion<float>;
 template class RationalMotion<double>;
 template class ScrewMotion<float>;
 template class ScrewMotion<double>;
+template std::vector<float> check_key_poses(const char*, std::span<const Pose<float>>, std::span<const float>);
+template std::vector<double> check_key_poses(const char*, std::span<const Pose<double>>, std::span<const double>);
 template std::vector<Pose<float>> pose_track(const FrameFamily<float>&);
 template std::vector<Pose<double>> pose_track(const FrameFamily<double>&);
 

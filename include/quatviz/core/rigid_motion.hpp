@@ -118,6 +118,14 @@ class ScrewMotion {
   std::vector<Twist<T>> twists_;
 };
 
+/// Checks key poses as every motion through them needs them, naming the key: at least 2; times
+/// (empty: 0, 1, …, n − 1) one a key, finite, strictly increasing and with finite intervals;
+/// unit rotations (within 1e-6); finite translations whose consecutive differences are finite
+/// (the motion between two keys moves by them). Errors (qv::Error) begin with `who`. Returns the
+/// times. RationalMotion and ScrewMotion check their keys with it.
+template <class T>
+std::vector<T> check_key_poses(const char* who, std::span<const Pose<T>> keys, std::span<const T> times);
+
 /// The frames of a space curve (frames.hpp: Frenet, parallel transport, rotation-minimizing) as
 /// poses: the frame's rotation and the curve's point, one a sample (a camera flying along the
 /// curve looks along the frame's first axis, the tangent).
@@ -130,6 +138,8 @@ extern template class RationalMotion<float>;
 extern template class RationalMotion<double>;
 extern template class ScrewMotion<float>;
 extern template class ScrewMotion<double>;
+extern template std::vector<float> check_key_poses(const char*, std::span<const Pose<float>>, std::span<const float>);
+extern template std::vector<double> check_key_poses(const char*, std::span<const Pose<double>>, std::span<const double>);
 extern template std::vector<Pose<float>> pose_track(const FrameFamily<float>&);
 extern template std::vector<Pose<double>> pose_track(const FrameFamily<double>&);
 
