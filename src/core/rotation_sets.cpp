@@ -212,6 +212,7 @@ VectorAlignment<T> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec
   for (std::size_t i = 0; i < a.size(); ++i) as[i] = scaled(widened(a[i]), ea), bs[i] = scaled(widened(b[i]), eb);
   std::array<std::array<double, 3>, 3> s{};
   std::size_t first = a.size();
+  Vec3<double> u{};  // the direction of the first weighted b
   bool parallel = true;
   for (std::size_t i = 0; i < a.size(); ++i) {
     for (int r = 0; r < 3; ++r)
@@ -219,16 +220,15 @@ VectorAlignment<T> align_vectors(std::span<const Vec3<T>> a, std::span<const Vec
     if (w[i] > 0) {
       if (first == a.size()) {
         first = i;
+        u = direction(widened(b[i]));
       } else {
-        const Vec3<double> u = direction(widened(b[first])), v = direction(widened(b[i]));
-        parallel = parallel && norm(cross(u, v)) <= 1e-10;
+        parallel = parallel && norm(cross(u, direction(widened(b[i])))) <= 1e-10;
       }
     }
   }
   Quat<double> q;
   if (parallel) {
     // Rotations about the common line are free: R b̂ must point along d = Σ wᵢ (bᵢ·b̂) aᵢ.
-    const Vec3<double> u = direction(widened(b[first]));
     Vec3<double> d{};
     for (std::size_t i = 0; i < a.size(); ++i) d = d + as[i] * (w[i] * dot(bs[i], u));
     if (!(stable_norm(d) > 0))
