@@ -2,14 +2,17 @@
 // Debian's headless chromium, its scene rebuilt at a moving time and drawn every frame for a few
 // seconds (the page's frame rate, compositing and the display's 60 Hz included), then the
 // median time of one frame drawn and waited for (the rendering alone), and the time from
-// navigation to the first frame drawn. Prints a Markdown table naming the WebGL renderer
-// (SwiftShader: software, no GPU).
+// navigation to the first frame drawn. Each demo opens in a new page (a fresh browser context:
+// nothing cached), and the clock starts once the browser is idle after opening it, as in a
+// window that a person opened before typing the address. Prints a Markdown table naming the
+// WebGL renderer (SwiftShader: software, no GPU).
 //
 //   node tools/web/bench.mjs [--site build/web] [--seconds 3] [--size 1280x800] [--only a,b]
 //                            [--still: the same picture every frame, no scene rebuilt]
+//                            [--browser-ui: keep headless chromium's omnibox popup (serve.mjs)]
 import path from "node:path";
 import { chromium } from "playwright-core";
-import { launchChromium, serve } from "./serve.mjs";
+import { launchChromium, serve, waitForIdleBrowser } from "./serve.mjs";
 
 const args = process.argv.slice(2);
 const option = (name, fallback) => { const i = args.indexOf(name); return i >= 0 ? args[i + 1] : fallback; };
@@ -18,9 +21,10 @@ const seconds = Number(option("--seconds", "3"));
 const size = option("--size", "1280x800");
 const still = args.includes("--still");
 const only = option("--only", "");
+const browserUi = args.includes("--browser-ui");
 
 const server = await serve(site);
-const browser = await launchChromium(chromium);
+const browser = await launchChromium(chromium, { browserUi });
 const listing = await browser.newPage();
 await listing.goto(server.url);
 await listing.evaluate(() => window.quatviz.ready);
@@ -32,11 +36,12 @@ const renderer = await listing.evaluate(() => {
 });
 await listing.close();
 
-console.log(`WebGL renderer: ${renderer}; ${size}; ${seconds} s a demo; chromium ${browser.version()}`);
+console.log(`WebGL renderer: ${renderer}; ${size}; ${seconds} s a demo; chromium ${browser.version()}${browserUi ? "; omnibox popup kept" : ""}`);
 console.log("| demo | first frame (ms after navigation) | frames a second | one frame drawn (ms, median of 30) |");
 console.log("| --- | --- | --- | --- |");
 for (const name of demos.filter((d) => !only || only.split(",").includes(d))) {
   const page = await browser.newPage();
+  await waitForIdleBrowser(browser);
   const start = Date.now();
   await page.goto(`${server.url}?demo=${name}&size=${size}`);
   await page.evaluate(() => window.quatviz.ready);

@@ -34,11 +34,36 @@ export async function serve(root, mounts = {}) {
 /// recent Chrome lends only with --enable-unsafe-swiftshader) and the page composited in
 /// software. (--use-angle=swiftshader would instead treat SwiftShader as a GPU and composite and
 /// rasterize the whole page on it too, a configuration no user has, at half the frame rate.)
+///
+/// Headless chromium 156 builds, for every new page (a window of its own), that window's omnibox
+/// popup: two WebUI pages (chrome://omnibox-popup.top-chrome/) in a renderer of their own, about
+/// 1.3 s of one core in the 1.5 s after the page opens, which on a 2-core machine competes with
+/// the page under test. A person's browser builds it when the window opens, before an address
+/// is typed, and a headless window shows no omnibox; so it is switched off unless `browserUi`.
 /// QUATVIZ_CHROMIUM_FLAGS adds flags, e.g. "--use-angle=swiftshader" to compare.
-export async function launchChromium(chromium) {
+export async function launchChromium(chromium, { browserUi = false } = {}) {
   const extra = (process.env.QUATVIZ_CHROMIUM_FLAGS ?? "").split(" ").filter(Boolean);
+  const ui = browserUi ? [] : ["--disable-features=WebUIOmniboxPopup,WebUIOmniboxFullPopup,WebUIOmniboxAimPopup"];
   return chromium.launch({
     executablePath: process.env.QUATVIZ_CHROMIUM ?? "/usr/bin/chromium",
-    args: ["--enable-unsafe-swiftshader", "--no-sandbox", ...extra],
+    args: ["--enable-unsafe-swiftshader", "--no-sandbox", ...ui, ...extra],
   });
+}
+
+/// Waits until the browser's processes together use under a tenth of one core over 250 ms (at
+/// most `limitMs`): a new page's own start-up done, as in a window that a person has opened
+/// before typing an address. Resolves to the milliseconds waited.
+export async function waitForIdleBrowser(browser, limitMs = 10000) {
+  const cdp = await browser.newBrowserCDPSession();
+  const cpu = async () => (await cdp.send("SystemInfo.getProcessInfo")).processInfo.reduce((s, p) => s + p.cpuTime, 0);
+  const start = Date.now();
+  let before = await cpu();
+  while (Date.now() - start < limitMs) {
+    await new Promise((r) => setTimeout(r, 250));
+    const now = await cpu();
+    if (now - before < 0.025) break;
+    before = now;
+  }
+  await cdp.detach();
+  return Date.now() - start;
 }
