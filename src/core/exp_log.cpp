@@ -31,13 +31,23 @@ bool plain_axis(T n, T k) noexcept {
 }  // namespace
 
 template <class T>
-Quat<T> exp(const Quat<T>& q) noexcept {
+Quat<T> exp(const Quat<T>& q) {
   const T n = stable_norm(q.vec());
   const T e = std::exp(q.w);
   const T s = detail::sinc(n);
-  // Zero components stay zero even when e^w overflows (∞ · 0 would be NaN).
-  auto scaled = [e](T c) { return c == T(0) ? c : c * e; };
-  return Quat<T>{scaled(std::cos(n)), scaled(q.x * s), scaled(q.y * s), scaled(q.z * s)};
+  const Quat<T> unscaled{std::cos(n), q.x * s, q.y * s, q.z * s};
+  if (std::isfinite(e)) return unscaled * e;
+  // Each component is e^w times a number of magnitude at most 1, so it can be finite where e^w
+  // is not: (c e^(w/2)) e^(w/2). Zero components stay zero (∞ · 0 would be NaN).
+  const T e_half = std::exp(q.w / 2);
+  auto scaled = [&](T c) {
+    const T v = c == T(0) ? c : (c * e_half) * e_half;
+    if (!std::isfinite(v))
+      throw Error("exp: e^q of the quaternion " + to_string(quat_cast<double>(q)) +
+                  " overflows (e^w = e^" + detail::format_number(double(q.w)) + ")");
+    return v;
+  };
+  return Quat<T>{scaled(unscaled.w), scaled(unscaled.x), scaled(unscaled.y), scaled(unscaled.z)};
 }
 
 template <class T>
@@ -98,7 +108,7 @@ Quat<T> pow(const Quat<T>& q, T t) {
 }
 
 #define QV_INSTANTIATE_EXP_LOG(T)                           \
-  template Quat<T> exp(const Quat<T>&) noexcept;            \
+  template Quat<T> exp(const Quat<T>&);                     \
   template Quat<T> log(const Quat<T>&);                     \
   template Quat<T> exp_map(const Vec3<T>&) noexcept;        \
   template Vec3<T> log_map(const Quat<T>&) noexcept;        \

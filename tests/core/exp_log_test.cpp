@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "../support/generators.hpp"
@@ -51,10 +53,29 @@ TYPED_TEST(ExpLogTest, FullExpAndLogOfAnyQuaternion) {
   // e^(π i) = −1 (Euler's identity in the quaternions).
   const Quat<T> minus_one = exp(Quat<T>{0, std::numbers::pi_v<T>, 0, 0});
   EXPECT_LE(test::max_abs_diff(minus_one, Quat<T>{-1, 0, 0, 0}), 4 * kEps<T>);
-  // Overflowing e^w keeps zero components zero rather than making NaN of ∞ · 0.
-  const Quat<T> big = exp(Quat<T>{T(1000), 0, 0, 0});
-  EXPECT_TRUE(std::isinf(big.w));
-  EXPECT_EQ(big.x, T(0));
+  // Where e^w alone overflows but every component of e^q is finite, the components are
+  // accurate and zero ones stay zero: w just past ln(max), q⃗ = (0.7, 0, 0) and (2.4, 0, 0), whose
+  // e^w cos|q⃗| and e^w sin|q⃗| are below the largest value, against long double.
+  const T w = std::log(std::numeric_limits<T>::max()) + T(0.1);
+  for (const T angle : {T(0.7), T(2.4)}) {
+    const long double e_w = std::exp((long double)w);
+    const T c = T(e_w * std::cos((long double)angle)), s = T(e_w * std::sin((long double)angle));
+    if (!std::isfinite(c) || !std::isfinite(s)) continue;  // long double's own range is no wider
+    const Quat<T> past = exp(Quat<T>{w, angle, 0, 0});
+    EXPECT_NEAR(past.w / c, T(1), 8 * kEps<T>) << past.w;
+    EXPECT_NEAR(past.x / s, T(1), 8 * kEps<T>) << past.x;
+    EXPECT_EQ(past.y, T(0));
+    EXPECT_EQ(past.z, T(0));
+  }
+  // A component beyond the largest value is an error that names the quaternion, never ∞.
+  EXPECT_THROW((void)exp(Quat<T>{w + T(10), 0, 0, 0}), Error);
+  EXPECT_THROW((void)exp(Quat<T>{w, T(1.57), 0, 0}), Error);  // e^w sin 1.57 > max
+  try {
+    (void)exp(Quat<T>{w + T(10), 0, 0, 0});
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("overflows"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW((void)pow(Quat<T>{T(10), 0, 0, 0}, T(1e6)), Error);
 }
 
 // The branches: log of a negative real picks x̂; log of 0 and of non-finite input is an error.

@@ -11,9 +11,12 @@ namespace qv {
 
 /// The full exponential e^q = e^w (cos |q⃗|, q⃗ sin|q⃗| / |q⃗|) of any finite quaternion.
 /// sin|q⃗|/|q⃗| uses its Taylor series 1 − x²/6 + x⁴/120 when x² < sqrt(eps), where the series'
-/// first omitted term is below eps/5040, so there is no 0/0 at q⃗ = 0.
+/// first omitted term is below eps/5040, so there is no 0/0 at q⃗ = 0. Where e^w overflows
+/// (w > ln(max)), each component is formed as (c e^(w/2)) e^(w/2), finite where its value is;
+/// a zero component stays zero. Errors (qv::Error): a component of e^q beyond the largest
+/// finite value.
 template <class T>
-Quat<T> exp(const Quat<T>& q) noexcept;
+Quat<T> exp(const Quat<T>& q);
 
 /// The principal logarithm log q = (ln|q|, q⃗/|q⃗| · atan2(|q⃗|, w)) of any non-zero quaternion,
 /// with the angle atan2(|q⃗|, w) ∈ [0, π] (never acos, which loses half the digits near 0 and π).
@@ -38,7 +41,8 @@ Vec3<T> log_map(const Quat<T>& q) noexcept;
 
 /// q^t = exp(t log q) for any non-zero quaternion and real t (|q|^t times the unit power):
 /// for unit q, the rotation by t θ about the same axis, along the great circle from 1
-/// through q (so pow(q, t) = slerp(1, q, t) with the raw path). Errors as for log.
+/// through q (so pow(q, t) = slerp(1, q, t) with the raw path). Errors as for log, and where
+/// |q|^t overflows (as for exp).
 template <class T>
 Quat<T> pow(const Quat<T>& q, T t);
 
@@ -55,7 +59,7 @@ inline T sinc(T x) noexcept {
 }  // namespace detail
 
 #define QV_DECLARE_EXP_LOG(T)                                      \
-  extern template Quat<T> exp(const Quat<T>&) noexcept;            \
+  extern template Quat<T> exp(const Quat<T>&);                     \
   extern template Quat<T> log(const Quat<T>&);                     \
   extern template Quat<T> exp_map(const Vec3<T>&) noexcept;        \
   extern template Vec3<T> log_map(const Quat<T>&) noexcept;        \
