@@ -54,8 +54,8 @@ py::object rotate_t(const py::array& a, const py::array& v, bool scalar_last) {
   require_unit_in(q, "rotate");
   const auto lead = leading_shape(v, 3, "rotate");
   const std::size_t nv = count_of(lead);
-  // The batched kernel forms 2 q⃗ × v directly; a component beyond max/8 sends the whole call
-  // through the scalar rotate, which works on v/8.
+  // Only a vector with a component beyond max/8 can have an image beyond the largest value
+  // (|R v| = |v|); such a call's images are checked by row.
   bool huge = false;
   for (std::size_t i = 0; i < 3 * nv; ++i) {
     const T c = varr.data()[i];
@@ -67,23 +67,20 @@ py::object rotate_t(const py::array& a, const py::array& v, bool scalar_last) {
   Array<T> out = make<T>(lead, {3});
   T* o = vec_out(out);
   std::vector<Quat<T>> store;
-  if (huge) {
-    for (std::size_t i = 0; i < nv; ++i) {
-      const Vec3<T> r = qv::rotate(q.unit_at(q.n == 1 ? 0 : i), vec_at(varr.data(), i));
-      if (!std::isfinite(r[0]) || !std::isfinite(r[1]) || !std::isfinite(r[2]))
-        throw Error("rotate: vector " + std::to_string(i) + " rotated overflows (a component beyond the largest value)");
-      set_vec(o, i, r);
+  {
+    py::gil_scoped_release release;
+    if (q.n == nv) {
+      const auto x = std::span<const Vec3<T>>(reinterpret_cast<const Vec3<T>*>(varr.data()), nv);
+      rotate(kernel_span(q, store), x, std::span<Vec3<T>>(reinterpret_cast<Vec3<T>*>(o), nv));
+    } else {
+      const Quat<T> r = q.unit_at(0);
+      for (std::size_t i = 0; i < nv; ++i) set_vec(o, i, qv::rotate(r, vec_at(varr.data(), i)));
     }
-    return out;
   }
-  py::gil_scoped_release release;
-  if (q.n == nv) {
-    const auto x = std::span<const Vec3<T>>(reinterpret_cast<const Vec3<T>*>(varr.data()), nv);
-    rotate(kernel_span(q, store), x, std::span<Vec3<T>>(reinterpret_cast<Vec3<T>*>(o), nv));
-  } else {
-    const Quat<T> r = q.unit_at(0);
-    for (std::size_t i = 0; i < nv; ++i) set_vec(o, i, qv::rotate(r, vec_at(varr.data(), i)));
-  }
+  if (huge)
+    for (std::size_t i = 0; i < 3 * nv; ++i)
+      if (!std::isfinite(o[i]))
+        throw Error("rotate: vector " + std::to_string(i / 3) + " rotated overflows (a component beyond the largest value)");
   return out;
 }
 

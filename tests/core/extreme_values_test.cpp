@@ -37,6 +37,11 @@ std::string show(const Quat<T>& q) {
   return to_string(quat_cast<double>(q));
 }
 
+template <class T>
+std::string show(const Vec3<T>& v) {
+  return to_string(Quat<double>::pure(Vec3<double>{{double(v[0]), double(v[1]), double(v[2])}}));
+}
+
 // Magnitudes from the smallest subnormal to near the largest finite value.
 template <class T>
 std::vector<T> magnitudes() {
@@ -215,7 +220,7 @@ TYPED_TEST(ExtremeValues, MeansAndDualQuaternionsOfAnyScale) {
 
 // rotate turns vectors of any finite length whose image is representable: components from
 // max/8 (where 2 q⃗ × v would overflow) to max, against the rotation in long double (whose
-// range holds them), within 8 eps of |v|.
+// range holds them), within 8 eps of |v|; the batched rotate the same on every instruction set.
 TYPED_TEST(ExtremeValues, RotateVectorsOfAnySize) {
   using T = TypeParam;
   constexpr T eps = std::numeric_limits<T>::epsilon(), big = std::numeric_limits<T>::max();
@@ -224,18 +229,32 @@ TYPED_TEST(ExtremeValues, RotateVectorsOfAnySize) {
   const long double m[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
                                {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
                                {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+  std::vector<Vec3<T>> vs;
   for (const T s : {big / T(7), big / T(2), big, std::numeric_limits<T>::denorm_min(), T(1)})
-    for (const Vec3<T>& dir : {Vec3<T>{{T(1), T(0), T(0)}}, Vec3<T>{{T(0), T(-0.5), T(0.5)}}, Vec3<T>{{T(0.4), T(-0.3), T(0.5)}}}) {
-      const Vec3<T> v = dir * s;
-      const Vec3<T> r = rotate(q, v);
-      ASSERT_TRUE(finite(r)) << "scale " << s;
-      const long double len = std::sqrt((long double)v[0] * v[0] + (long double)v[1] * v[1] + (long double)v[2] * v[2]);
-      for (int i = 0; i < 3; ++i) {
-        const long double want = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
-        EXPECT_NEAR((long double)r[i], want, std::max<long double>(8 * eps * len, std::numeric_limits<T>::denorm_min()))
-            << "scale " << s << " component " << i;
-      }
+    for (const Vec3<T>& dir : {Vec3<T>{{T(1), T(0), T(0)}}, Vec3<T>{{T(0), T(-0.5), T(0.5)}}, Vec3<T>{{T(0.4), T(-0.3), T(0.5)}}})
+      vs.push_back(dir * s);
+  // Enough copies for the wide kernels' full vectors as well as their tails.
+  for (std::size_t k = vs.size(); k < 64; ++k) vs.push_back(vs[k % 15]);
+  auto check = [&](const Vec3<T>& v, const Vec3<T>& r, const std::string& where) {
+    ASSERT_TRUE(finite(r)) << where;
+    const long double len = std::sqrt((long double)v[0] * v[0] + (long double)v[1] * v[1] + (long double)v[2] * v[2]);
+    for (int i = 0; i < 3; ++i) {
+      const long double want = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+      EXPECT_NEAR((long double)r[i], want, std::max<long double>(8 * eps * len, std::numeric_limits<T>::denorm_min()))
+          << where << " component " << i;
     }
+  };
+  for (const Vec3<T>& v : vs) check(v, rotate(q, v), "scalar, v = " + show(v));
+  const std::vector<Quat<T>> qs(vs.size(), q);
+  const BatchIsa original = batch_isa();
+  for (BatchIsa isa : {BatchIsa::kBaseline, BatchIsa::kAvx2, BatchIsa::kAvx512}) {
+    if (int(isa) > int(best_batch_isa())) continue;
+    set_batch_isa(isa);
+    std::vector<Vec3<T>> out(vs.size());
+    rotate(std::span<const Quat<T>>(qs), std::span<const Vec3<T>>(vs), std::span<Vec3<T>>(out));
+    for (std::size_t k = 0; k < vs.size(); ++k) check(vs[k], out[k], std::string(to_string(isa)) + ", v = " + show(vs[k]));
+  }
+  set_batch_isa(original);
 }
 
 // log, log_map and pow of unit quaternions with subnormal vector parts are finite, and exp

@@ -60,8 +60,8 @@ void slerp(std::span<const Quatf> a, std::span<const Quatf> b, std::span<const f
 void slerp(std::span<const Quatd> a, std::span<const Quatd> b, std::span<const double> t, std::span<Quatd> out,
            QuatPath path, SlerpMode mode = SlerpMode::kExact);
 
-/// out[i] = rotate(q[i], v[i]) (the 15-multiply form); spans of one size. Preconditions: unit q,
-/// v's components within max/8 (the scalar rotate scales longer vectors; this kernel does not).
+/// out[i] = rotate(q[i], v[i]) (the scalar rotate, vectorized: products on v/8, so any finite v
+/// whose image is representable); spans of one size. Preconditions: unit q.
 void rotate(std::span<const Quatf> q, std::span<const Vec3<float>> v, std::span<Vec3<float>> out);
 /// The double overload.
 void rotate(std::span<const Quatd> q, std::span<const Vec3<double>> v, std::span<Vec3<double>> out);
