@@ -32,6 +32,8 @@ bool plain_axis(T n, T k) noexcept {
 
 template <class T>
 Quat<T> exp(const Quat<T>& q) {
+  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+    throw Error("exp: the quaternion " + to_string(quat_cast<double>(q)) + " is not finite");
   const T n = stable_norm(q.vec());
   const T e = std::exp(q.w);
   const T s = detail::sinc(n);

@@ -76,6 +76,9 @@ TYPED_TEST(ExpLogTest, FullExpAndLogOfAnyQuaternion) {
     EXPECT_NE(std::string(error.what()).find("overflows"), std::string::npos) << error.what();
   }
   EXPECT_THROW((void)pow(Quat<T>{T(10), 0, 0, 0}, T(1e6)), Error);
+  // Non-finite input is named, not turned into NaN.
+  EXPECT_THROW((void)exp(Quat<T>{0, std::numeric_limits<T>::infinity(), 0, 0}), Error);
+  EXPECT_THROW((void)exp(Quat<T>{std::numeric_limits<T>::quiet_NaN(), 0, 0, 0}), Error);
 }
 
 // The branches: log of a negative real picks x̂; log of 0 and of non-finite input is an error.

@@ -13,8 +13,8 @@ namespace qv {
 /// sin|q⃗|/|q⃗| uses its Taylor series 1 − x²/6 + x⁴/120 when x² < sqrt(eps), where the series'
 /// first omitted term is below eps/5040, so there is no 0/0 at q⃗ = 0. Where e^w overflows
 /// (w > ln(max)), each component is formed as (c e^(w/2)) e^(w/2), finite where its value is;
-/// a zero component stays zero. Errors (qv::Error): a component of e^q beyond the largest
-/// finite value.
+/// a zero component stays zero. Errors (qv::Error): a non-finite q, or a component of e^q
+/// beyond the largest finite value.
 template <class T>
 Quat<T> exp(const Quat<T>& q);
 
