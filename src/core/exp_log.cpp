@@ -28,12 +28,18 @@ bool plain_axis(T n, T k) noexcept {
   return n >= std::numeric_limits<T>::min() && std::isfinite(k);
 }
 
+// Throws qv::Error "WHO: the quaternion (…) is not finite" unless every component is finite.
+template <class T>
+void require_finite(const char* who, const Quat<T>& q) {
+  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+    throw Error(std::string(who) + ": the quaternion " + to_string(quat_cast<double>(q)) + " is not finite");
+}
+
 }  // namespace
 
 template <class T>
 Quat<T> exp(const Quat<T>& q) {
-  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-    throw Error("exp: the quaternion " + to_string(quat_cast<double>(q)) + " is not finite");
+  require_finite("exp", q);
   const T n = stable_norm(q.vec());
   const T e = std::exp(q.w);
   const T s = detail::sinc(n);
@@ -54,9 +60,7 @@ Quat<T> exp(const Quat<T>& q) {
 
 template <class T>
 Quat<T> log(const Quat<T>& q) {
-  if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-    throw Error("log: the quaternion " + to_string(quat_cast<double>(q)) +
-                " is not finite");
+  require_finite("log", q);
   // The angle and the axis do not change when q is scaled: where |q|² is unsafe, q = 2^e s with
   // s's largest component in [1, 2) (exact), and ln|q| = ln|s| + e ln 2 keeps every digit that a
   // subnormal |q| would lose.
