@@ -98,6 +98,7 @@ using D = simd::ScalarLanes<double>;
 
 static_assert(sizeof(Quatf) == 4 * sizeof(float) && sizeof(Quatd) == 4 * sizeof(double),
               "the kernels read quaternions as four packed scalars");
+static_assert(sizeof(Vec3<float>) == 3 * sizeof(float), "the rotate kernel reads vectors as three packed scalars");
 
 // Calls f with the entry points (batch_kernels.inl's Entry) of the active instruction set.
 template <class F>
@@ -154,8 +155,6 @@ template <class T>
 [[gnu::always_inline]] inline void rotate_loop(const Quat<T>* q, const Vec3<T>* v, Vec3<T>* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) out[i] = rotate(q[i], v[i]);
 }
-QV_DISPATCHED(rotate_f, (const Quatf* q, const Vec3<float>* v, Vec3<float>* out, std::size_t n), (q, v, out, n),
-              rotate_loop(q, v, out, n);)
 QV_DISPATCHED(rotate_d, (const Quatd* q, const Vec3<double>* v, Vec3<double>* out, std::size_t n), (q, v, out, n),
               rotate_loop(q, v, out, n);)
 
@@ -321,7 +320,10 @@ void slerp(std::span<const Quatd> a, std::span<const Quatd> b, std::span<const d
 
 void rotate(std::span<const Quatf> q, std::span<const Vec3<float>> v, std::span<Vec3<float>> out) {
   check_sizes("rotate", q.size(), v.size(), out.size(), out.size());
-  rotate_f(q.data(), v.data(), out.data(), q.size());
+  with_active_isa([&](auto entry) {
+    entry.rotate(reinterpret_cast<const float*>(q.data()), reinterpret_cast<const float*>(v.data()),
+                 reinterpret_cast<float*>(out.data()), q.size());
+  });
 }
 
 void rotate(std::span<const Quatd> q, std::span<const Vec3<double>> v, std::span<Vec3<double>> out) {

@@ -322,6 +322,40 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
   if (i < n) padded(i, n - i);
 }
 
+// out[i] = rotate(q[i], v[i]) for n elements, quaternions as 4 scalars and vectors as 3: quat.hpp's
+// rotate lane by lane (on w = v/8: t = 2 u⃗ × w, taken as u⃗ × (v/4), then (w + q0 t + u⃗ × t)·8,
+// so that its range holds here too), the vectors read and written as triples by load_vec3s /
+// store_vec3s. The tail runs on padded copies.
+template <class S>
+QV_SIMD_INLINE void rotate_span(const typename S::T* q, const typename S::T* v, typename S::T* out, std::size_t n) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr std::size_t L = S::kLanes;
+  const V eighth = S::set1(T(0.125)), quarter = S::set1(T(0.25)), eight = S::set1(T(8));
+  auto one_vector = [&](const T* pq, const T* pv, T* po) {
+    V qw, ux, uy, uz, vx, vy, vz;
+    S::load_quats(pq, qw, ux, uy, uz);
+    S::load_vec3s(pv, vx, vy, vz);
+    const V wx = vx * eighth, wy = vy * eighth, wz = vz * eighth;
+    const V hx = vx * quarter, hy = vy * quarter, hz = vz * quarter;
+    const V tx = S::fms(uy, hz, uz * hy), ty = S::fms(uz, hx, ux * hz), tz = S::fms(ux, hy, uy * hx);
+    const V rx = S::fma(qw, tx, wx) + S::fms(uy, tz, uz * ty), ry = S::fma(qw, ty, wy) + S::fms(uz, tx, ux * tz),
+            rz = S::fma(qw, tz, wz) + S::fms(ux, ty, uy * tx);
+    S::store_vec3s(po, rx * eight, ry * eight, rz * eight);
+  };
+  std::size_t i = 0;
+  for (; i + L <= n; i += L) one_vector(q + 4 * i, v + 3 * i, out + 3 * i);
+  if (i < n) {
+    T pq[4 * L], pv[3 * L], po[3 * L];
+    for (std::size_t j = 0; j < 4 * L; ++j) pq[j] = (j % 4 == 0) ? T(1) : T(0);
+    for (std::size_t j = 0; j < 3 * L; ++j) pv[j] = T(0);
+    for (std::size_t j = 0; j < 4 * (n - i); ++j) pq[j] = q[4 * i + j];
+    for (std::size_t j = 0; j < 3 * (n - i); ++j) pv[j] = v[3 * i + j];
+    one_vector(pq, pv, po);
+    for (std::size_t j = 0; j < 3 * (n - i); ++j) out[3 * i + j] = po[j];
+  }
+}
+
 // (−1)^(k/2)/k!, the Taylor coefficient of u^k in sin u (k odd) or cos u (k even).
 constexpr double taylor_coefficient(int k) {
   double factorial = 1;
@@ -840,6 +874,7 @@ struct Entry {
         slerp_span<D, 1, 3, false>(a, b, t, out, n, shortest, fallback);
     }
   }
+  static void rotate(const float* q, const float* v, float* out, std::size_t n) { rotate_span<F>(q, v, out, n); }
   // The cubic's exact float slerps take 5 terms (series error 7e-8): with the rounding of its three
   // levels that stays inside the curve's 1e-6 rad (tests), and a slerp's sixth term is 10 flops.
   static bool cubic(const kernels::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,

@@ -7,6 +7,8 @@
 // load_quats / store_quats transpose kLanes array-of-structures quaternions in and out of that
 // layout in registers; per-element scalars load with load in the same lane order, and bits reads
 // a lane mask back in the array's order (AVX-512 float keeps the cheaper in-lane order).
+// The float structs also read and write three-component vectors (load_vec3s / store_vec3s:
+// kLanes array-of-structures triples into x, y, z vectors in the lanes' order of load_quats).
 //
 // The AVX-512 and AVX2 structs are defined in regions compiled for those sets
 // (QV_SIMD_BEGIN_TARGET), and so must be every function that uses them: batch.cpp includes
@@ -62,6 +64,8 @@ struct ScalarLanes {
   static QV_SIMD_INLINE V abs(V v) { return v < T(0) ? -v : v; }
   static QV_SIMD_INLINE V rsqrt(V v) { return T(1) / std::sqrt(v); }
   static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) { w = p[0], x = p[1], y = p[2], z = p[3]; }
+  static QV_SIMD_INLINE void load_vec3s(const T* p, V& x, V& y, V& z) { x = p[0], y = p[1], z = p[2]; }
+  static QV_SIMD_INLINE void store_vec3s(T* p, V x, V y, V z) { p[0] = x, p[1] = y, p[2] = z; }
   static constexpr std::size_t kStreamAlign = 0;  // no streaming stores
   static QV_SIMD_INLINE void stream_fence() {}
   template <bool Stream = false>
@@ -118,6 +122,24 @@ struct Sse2Float {
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
     _MM_TRANSPOSE4_PS(w, x, y, z);
     put<Stream>(p, w), put<Stream>(p + 4, x), put<Stream>(p + 8, y), put<Stream>(p + 12, z);
+  }
+  // Four triples a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3 into x, y, z: five shuffles.
+  static QV_SIMD_INLINE void load_vec3s(const T* p, V& x, V& y, V& z) {
+    const V a = _mm_loadu_ps(p), b = _mm_loadu_ps(p + 4), c = _mm_loadu_ps(p + 8);
+    const V t0 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
+    const V t1 = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
+    x = _mm_shuffle_ps(a, t1, _MM_SHUFFLE(2, 0, 3, 0));
+    y = _mm_shuffle_ps(t0, t1, _MM_SHUFFLE(3, 1, 2, 0));
+    z = _mm_shuffle_ps(t0, c, _MM_SHUFFLE(3, 0, 3, 1));
+  }
+  // The inverse: six shuffles.
+  static QV_SIMD_INLINE void store_vec3s(T* p, V x, V y, V z) {
+    const V t0 = _mm_shuffle_ps(x, y, _MM_SHUFFLE(2, 0, 2, 0));  // x0 x2 y0 y2
+    const V t1 = _mm_shuffle_ps(y, z, _MM_SHUFFLE(3, 1, 3, 1));  // y1 y3 z1 z3
+    const V t2 = _mm_shuffle_ps(z, x, _MM_SHUFFLE(3, 1, 2, 0));  // z0 z2 x1 x3
+    _mm_storeu_ps(p, _mm_shuffle_ps(t0, t2, _MM_SHUFFLE(2, 0, 2, 0)));
+    _mm_storeu_ps(p + 4, _mm_shuffle_ps(t1, t0, _MM_SHUFFLE(3, 1, 2, 0)));
+    _mm_storeu_ps(p + 8, _mm_shuffle_ps(t2, t1, _MM_SHUFFLE(3, 1, 3, 1)));
   }
 };
 
@@ -236,6 +258,30 @@ struct Avx2Float {
     put<Stream>(p + 8, _mm256_permute2f128_ps(y, z, 0x20));
     put<Stream>(p + 16, _mm256_permute2f128_ps(w, x, 0x31));
     put<Stream>(p + 24, _mm256_permute2f128_ps(y, z, 0x31));
+  }
+  static QV_SIMD_INLINE V load_halves(const T* lo, const T* hi) {
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
+  }
+  // Eight triples: 128-bit loads put triples 0–3 in the low lanes and 4–7 in the high ones, then
+  // Sse2Float's shuffles, which _mm256_shuffle_ps does in each lane.
+  static QV_SIMD_INLINE void load_vec3s(const T* p, V& x, V& y, V& z) {
+    const V a = load_halves(p, p + 12), b = load_halves(p + 4, p + 16), c = load_halves(p + 8, p + 20);
+    const V t0 = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 2, 1));
+    const V t1 = _mm256_shuffle_ps(b, c, _MM_SHUFFLE(2, 1, 3, 2));
+    x = _mm256_shuffle_ps(a, t1, _MM_SHUFFLE(2, 0, 3, 0));
+    y = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(3, 1, 2, 0));
+    z = _mm256_shuffle_ps(t0, c, _MM_SHUFFLE(3, 0, 3, 1));
+  }
+  static QV_SIMD_INLINE void store_vec3s(T* p, V x, V y, V z) {
+    const V t0 = _mm256_shuffle_ps(x, y, _MM_SHUFFLE(2, 0, 2, 0));
+    const V t1 = _mm256_shuffle_ps(y, z, _MM_SHUFFLE(3, 1, 3, 1));
+    const V t2 = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 1, 2, 0));
+    const V a = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(2, 0, 2, 0));
+    const V b = _mm256_shuffle_ps(t1, t0, _MM_SHUFFLE(3, 1, 2, 0));
+    const V c = _mm256_shuffle_ps(t2, t1, _MM_SHUFFLE(3, 1, 3, 1));
+    _mm_storeu_ps(p, _mm256_castps256_ps128(a)), _mm_storeu_ps(p + 4, _mm256_castps256_ps128(b));
+    _mm_storeu_ps(p + 8, _mm256_castps256_ps128(c)), _mm_storeu_ps(p + 12, _mm256_extractf128_ps(a, 1));
+    _mm_storeu_ps(p + 16, _mm256_extractf128_ps(b, 1)), _mm_storeu_ps(p + 20, _mm256_extractf128_ps(c, 1));
   }
 };
 
@@ -373,6 +419,53 @@ struct Avx512Float {
   static QV_SIMD_INLINE void store_quats(T* p, V w, V x, V y, V z) {
     transpose_lanes(w, x, y, z);
     put<Stream>(p, w), put<Stream>(p + 16, x), put<Stream>(p + 32, y), put<Stream>(p + 48, z);
+  }
+  // Sixteen triples (48 floats in three registers) in load_quats' lane order: lane j holds element
+  // e(j) = 4(j mod 4) + ⌊j/4⌋, and e is its own inverse. Each component is one two-register
+  // permute for the floats below 32 and a masked one from the third register for the rest; the
+  // store takes each output register from x and y by a two-register permute and from z by a
+  // masked one.
+  struct Vec3Permutes {
+    int load[3][16];    // the float of p[0 … 48) that lane j of component c holds
+    unsigned high[3];   // the lanes of load[c] at 32 or above (from the third register)
+    int store[3][16];   // for output register r, float i: lane of x (0–15) or of y (16–31), or of z
+    unsigned from_z[3]; // the floats of store[r] that come from z
+  };
+  static constexpr Vec3Permutes vec3_permutes() {
+    Vec3Permutes t{};
+    for (int j = 0; j < 16; ++j) {
+      const int e = 4 * (j % 4) + j / 4;
+      for (int c = 0; c < 3; ++c) {
+        t.load[c][j] = 3 * e + c;
+        if (3 * e + c >= 32) t.high[c] |= 1u << j;
+      }
+    }
+    for (int r = 0; r < 3; ++r)
+      for (int i = 0; i < 16; ++i) {
+        const int g = 16 * r + i, e = g / 3, c = g % 3, lane = 4 * (e % 4) + e / 4;
+        t.store[r][i] = c == 1 ? 16 + lane : lane;
+        if (c == 2) t.from_z[r] |= 1u << i;
+      }
+    return t;
+  }
+  static QV_SIMD_INLINE void load_vec3s(const T* p, V& x, V& y, V& z) {
+    static constexpr Vec3Permutes kP = vec3_permutes();
+    const V r0 = _mm512_loadu_ps(p), r1 = _mm512_loadu_ps(p + 16), r2 = _mm512_loadu_ps(p + 32);
+    V* out[3] = {&x, &y, &z};
+#pragma GCC unroll 3
+    for (int c = 0; c < 3; ++c) {
+      const __m512i idx = _mm512_loadu_si512(kP.load[c]);
+      *out[c] = _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(r0, idx, r1), __mmask16(kP.high[c]), idx, r2);
+    }
+  }
+  static QV_SIMD_INLINE void store_vec3s(T* p, V x, V y, V z) {
+    static constexpr Vec3Permutes kP = vec3_permutes();
+#pragma GCC unroll 3
+    for (int r = 0; r < 3; ++r) {
+      const __m512i idx = _mm512_loadu_si512(kP.store[r]);
+      _mm512_storeu_ps(p + 16 * r, _mm512_mask_permutexvar_ps(_mm512_permutex2var_ps(x, idx, y),
+                                                               __mmask16(kP.from_z[r]), idx, z));
+    }
   }
 };
 

@@ -189,6 +189,17 @@ TYPED_TEST(BatchTest, RotateAndMultiplyAreTheScalarOnes) {
       EXPECT_LE(test::max_abs_diff(rv[i], rotate(a[i], v[i])), 8 * test::kEps<T>);
     }
   });
+  // Every length from an empty span through several vectors of the widest set, so that each
+  // kernel's tail (padded copies) runs; the element after the span must stay untouched.
+  for (std::size_t n = 0; n <= 50; ++n) {
+    for_each_batch_isa([&] {
+      std::vector<Vec3<T>> out(n + 1, Vec3<T>{{T(7), T(7), T(7)}});
+      rotate(std::span<const Quat<T>>(a).first(n), std::span<const Vec3<T>>(v).first(n), std::span<Vec3<T>>(out).first(n));
+      for (std::size_t i = 0; i < n; ++i)
+        EXPECT_LE(test::max_abs_diff(out[i], rotate(a[i], v[i])), 8 * test::kEps<T>) << "n " << n << ", element " << i;
+      EXPECT_EQ(out[n], (Vec3<T>{{T(7), T(7), T(7)}})) << "n " << n;
+    });
+  }
   std::vector<Quat<T>> short_out(999);
   EXPECT_THROW(multiply(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<Quat<T>>(short_out)), Error);
 }
