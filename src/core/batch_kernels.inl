@@ -122,6 +122,23 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
   for (int k = 0; k < U; ++k) c1[k] = s[k] * b[k], c0[k] = r[k] * a[k];
 }
 
+// From h2 = (1 + cos φ)/2 = cos²(φ/2) ∈ [1/2, 1]: cos(φ/2) and 1/(2 cos(φ/2)), the scale of the
+// midpoint (e₀ + e₁)/(2 cos(φ/2)). Where S::kCutBySqrt, one square root and one division (the
+// divider runs beside the multiply-add pipes); else a reciprocal square root (S::rsqrt) and two
+// products.
+template <class S>
+QV_SIMD_INLINE void half_angle(typename S::V h2, typename S::V& cos_half, typename S::V& inv_two_cos_half) {
+  using T = typename S::T;
+  if constexpr (S::kCutBySqrt) {
+    cos_half = S::sqrt(h2);
+    inv_two_cos_half = S::set1(T(0.5)) / cos_half;
+  } else {
+    const typename S::V r = S::rsqrt(h2);
+    cos_half = h2 * r;
+    inv_two_cos_half = r * S::set1(T(0.5));
+  }
+}
+
 // The end of a one-cut slerp (the float modes): with Cut, the arc is cut at its midpoint
 // m = inv·(a + b), inv = 1/(2 cos(θ/2)), and the series applied on the half holding s, whose
 // coefficients on a and b are then, for the lower half [a, m], α = c0 + c1·inv, β = c1·inv and
@@ -129,9 +146,8 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
 // instantiations rather than one body with selects, so that the uncut one (nearby keys: the
 // curves' levels 2 and 3) keeps no cut state live across the series.
 template <class S, int N, int U, bool Cut>
-QV_SIMD_INLINE void slerp_one_cut(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U],
-                                  typename S::V (&c)[U], const typename S::V (&dot_ab)[U], bool shortest,
-                                  Lanes4<S> (&out)[U]) {
+QV_SIMD_INLINE void slerp_one_cut(typename S::V (&s)[U], typename S::V (&c)[U], const typename S::V (&dot_ab)[U],
+                                  bool shortest, typename S::V (&alpha_out)[U], typename S::V (&beta_out)[U]) {
   using T = typename S::T;
   using V = typename S::V;
   const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
@@ -140,10 +156,7 @@ QV_SIMD_INLINE void slerp_one_cut(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[
   if constexpr (Cut) {
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
-      const V h2 = S::fma(c[k], half, half);
-      const V inv_cos_half = S::rsqrt(h2);
-      c[k] = h2 * inv_cos_half;
-      cut_inv[k] = inv_cos_half * half;
+      half_angle<S>(S::fma(c[k], half, half), c[k], cut_inv[k]);
       cut_lower[k] = S::lt(s[k], half);
       s[k] = (s[k] + s[k]) - S::select(cut_lower[k], zero, one);
     }
@@ -160,7 +173,7 @@ QV_SIMD_INLINE void slerp_one_cut(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[
       beta = g + S::select(cut_lower[k], zero, c1[k]);
     }
     if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
-    out[k] = combine_lanes<S>(alpha, a[k], beta, b[k]);
+    alpha_out[k] = alpha, beta_out[k] = beta;
   }
 }
 
@@ -170,20 +183,20 @@ QV_SIMD_INLINE void slerp_one_cut(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[
 // holding s. Pieces of θ/2 ≤ π/4 make 8 terms good to 1.4e-8, pieces of θ/4 ≤ π/8 make 10 terms
 // good to 2e-17, over a whole quarter circle 8 terms are good to 1.9e-5 (measured in long
 // double). The piece's end points are kept as their coefficients on a and b (e₀ = p₀₀a + p₀₁b,
-// e₁ = p₁₀a + p₁₁b: four scalars a lane, not eight), so the result is one combination αa + βb.
-// Sets the bits of the lanes the series cannot do (a raw path across the equator, s outside
-// [0, 1]) in outside[k].
+// e₁ = p₁₀a + p₁₁b: four scalars a lane, not eight), so the result is one combination αa + βb:
+// this computes α and β from the dot products a·b and s. Sets outside[k] on the lanes the series
+// cannot do (a raw path across the equator, s outside [0, 1]).
 template <class S, int Splits, int N, int U>
-QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U], bool shortest,
-                                Lanes4<S> (&out)[U], unsigned (&outside)[U]) {
+QV_SIMD_INLINE void slerp_coefficients(const typename S::V (&dot_ab)[U], typename S::V (&s)[U], bool shortest,
+                                       typename S::V (&alpha)[U], typename S::V (&beta)[U],
+                                       typename S::M (&outside)[U]) {
   using T = typename S::T;
   using V = typename S::V;
   const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
-  V c[U], dot_ab[U];
+  V c[U];
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) {
     // The shortest path's flip of b is kept as the sign of b's coefficient (applied at the end).
-    dot_ab[k] = dot_lanes(a[k], b[k]);
     typename S::M out_of_range = S::lor(S::lt(s[k], zero), S::gt(s[k], one));
     V d = dot_ab[k];
     if (shortest) {
@@ -191,7 +204,7 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
     } else {
       out_of_range = S::lor(out_of_range, S::lt(d, zero));
     }
-    outside[k] = S::bits(out_of_range);
+    outside[k] = out_of_range;
     c[k] = S::min(S::max(d, zero), one);  // cos of the current piece
   }
   // Once every lane's piece is within the series' reach (θ ≤ π/2^(Splits+1)), further cuts
@@ -199,9 +212,9 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
   const V reach = S::set1(T(kPieceCos[Splits]));
   if constexpr (Splits == 1) {
     if (any_lane_below<S, U>(c, reach)) {
-      slerp_one_cut<S, N, U, true>(a, b, s, c, dot_ab, shortest, out);
+      slerp_one_cut<S, N, U, true>(s, c, dot_ab, shortest, alpha, beta);
     } else {
-      slerp_one_cut<S, N, U, false>(a, b, s, c, dot_ab, shortest, out);
+      slerp_one_cut<S, N, U, false>(s, c, dot_ab, shortest, alpha, beta);
     }
   } else {
     V p00[U], p01[U], p10[U], p11[U], xm1[U], c0[U], c1[U];
@@ -212,10 +225,8 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
       if (!any_lane_below<S, U>(c, reach)) break;
 #pragma GCC unroll 8
       for (int k = 0; k < U; ++k) {
-        const V h2 = S::fma(c[k], half, half);
-        const V inv_cos_half = S::rsqrt(h2);
-        c[k] = h2 * inv_cos_half;
-        const V inv = inv_cos_half * half;
+        V inv;
+        half_angle<S>(S::fma(c[k], half, half), c[k], inv);
         const V m0 = (p00[k] + p10[k]) * inv, m1 = (p01[k] + p11[k]) * inv;
         const typename S::M lower = S::lt(s[k], half);
         p00[k] = S::select(lower, p00[k], m0), p01[k] = S::select(lower, p01[k], m1);
@@ -228,11 +239,69 @@ QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U]
     eberly_coefficients<S, Splits, N, U>(s, xm1, c0, c1);
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) {
-      const V alpha = S::fma(c1[k], p10[k], c0[k] * p00[k]);
-      V beta = S::fma(c1[k], p11[k], c0[k] * p01[k]);
-      if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
-      out[k] = combine_lanes<S>(alpha, a[k], beta, b[k]);
+      alpha[k] = S::fma(c1[k], p10[k], c0[k] * p00[k]);
+      beta[k] = S::fma(c1[k], p11[k], c0[k] * p01[k]);
+      if (shortest) beta[k] = S::negate_where_negative(beta[k], dot_ab[k]);
     }
+  }
+}
+
+// U vectors of slerps of quaternions held as lanes (slerp_coefficients on their dot products,
+// then αa + βb); outside[k] as there, read back as bits in array order.
+template <class S, int Splits, int N, int U>
+QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U], bool shortest,
+                                Lanes4<S> (&out)[U], unsigned (&outside)[U]) {
+  typename S::V dot_ab[U], alpha[U], beta[U];
+  typename S::M range[U];
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) dot_ab[k] = dot_lanes(a[k], b[k]);
+  slerp_coefficients<S, Splits, N, U>(dot_ab, s, shortest, alpha, beta, range);
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) out[k] = combine_lanes<S>(alpha[k], a[k], beta[k], b[k]), outside[k] = S::bits(range[k]);
+}
+
+// Whether S has the array-of-structures slerp primitives: dot_quats (the dot products of kLanes
+// quaternion pairs, in a lane order of its own), load_dot_order (per-element scalars in that
+// order), combine_quats (αa + βb from α, β in that order, on the quaternions as stored) and
+// dot_order_bits (a lane mask in array order).
+template <class S>
+constexpr bool kHasAosSlerp = requires(const typename S::T* p, typename S::T* o, typename S::V v, typename S::M m) {
+  S::dot_quats(p, p);
+  S::load_dot_order(p);
+  S::template combine_quats<false>(o, p, p, v, v);
+  S::dot_order_bits(m);
+};
+
+// W vectors of slerps (W·kLanes consecutive elements) from a, b, t into out, the lanes left for
+// the scalar slerp set in outside[k] (array order); NonTemporal writes with streaming stores (out
+// aligned to S::kStreamAlign). With the array-of-structures primitives, the dots come from
+// products and horizontal adds and α, β are applied to the quaternions as loaded: no transposes,
+// and no quaternion held in registers across the series. Otherwise through lanes (load_quats).
+template <class S, int Splits, int N, int W, bool NonTemporal>
+QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b, const typename S::T* t,
+                                  typename S::T* out, bool shortest, unsigned (&outside)[W]) {
+  constexpr std::size_t L = S::kLanes;
+  using V = typename S::V;
+  if constexpr (kHasAosSlerp<S>) {
+    V d[W], s[W], alpha[W], beta[W];
+    typename S::M range[W];
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k) d[k] = S::dot_quats(a + 4 * k * L, b + 4 * k * L), s[k] = S::load_dot_order(t + k * L);
+    slerp_coefficients<S, Splits, N, W>(d, s, shortest, alpha, beta, range);
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k) {
+      S::template combine_quats<NonTemporal>(out + 4 * k * L, a + 4 * k * L, b + 4 * k * L, alpha[k], beta[k]);
+      outside[k] = S::dot_order_bits(range[k]);
+    }
+  } else {
+    Lanes4<S> qa[W], qb[W], q[W];
+    V s[W];
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k)
+      qa[k] = load_lanes4<S>(a + 4 * k * L), qb[k] = load_lanes4<S>(b + 4 * k * L), s[k] = S::load(t + k * L);
+    slerp_lanes<S, Splits, N, W>(qa, qb, s, shortest, q, outside);
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k) S::template store_quats<NonTemporal>(out + 4 * k * L, q[k].w, q[k].x, q[k].y, q[k].z);
   }
 }
 
@@ -252,12 +321,8 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
   clear_marks(fallback, n);
   // One vector from pa, pb, pt into po, its first `count` lanes marked from element `first` on.
   auto one_vector = [&](const T* pa, const T* pb, const T* pt, T* po, std::size_t first, std::size_t count) {
-    const Lanes4<S> qa[1] = {load_lanes4<S>(pa)}, qb[1] = {load_lanes4<S>(pb)};
-    Lanes4<S> q[1];
-    typename S::V s[1] = {S::load(pt)};
     unsigned bits[1];
-    slerp_lanes<S, Splits, N, 1>(qa, qb, s, shortest, q, bits);
-    store_lanes4<S>(po, q[0]);
+    slerp_vectors<S, Splits, N, 1, false>(pa, pb, pt, po, shortest, bits);
     mark_lanes(fallback, first, bits[0], count);
   };
   auto padded = [&](std::size_t i, std::size_t count) {
@@ -280,8 +345,6 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
     }
   }
   for (; i + U * L <= n; i += U * L) {
-    Lanes4<S> qa[U], qb[U], q[U];
-    typename S::V s[U];
     unsigned bits[U];
     if constexpr (Stream) {
       // Streaming from memory: ask for the inputs kAhead elements on early, so that the misses
@@ -299,23 +362,15 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
 #pragma GCC unroll 8
       for (std::size_t j = 0; j < U * L * sizeof(T); j += kLine)
         __builtin_prefetch(reinterpret_cast<const void*>(pt + j));
+      if (stream)
+        slerp_vectors<S, Splits, N, U, true>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+      else
+        slerp_vectors<S, Splits, N, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+    } else {
+      slerp_vectors<S, Splits, N, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
     }
 #pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) {
-      qa[k] = load_lanes4<S>(a + 4 * (i + k * L));
-      qb[k] = load_lanes4<S>(b + 4 * (i + k * L));
-      s[k] = S::load(t + i + k * L);
-    }
-    slerp_lanes<S, Splits, N, U>(qa, qb, s, shortest, q, bits);
-#pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) {
-      if (stream) {
-        S::template store_quats<true>(out + 4 * (i + k * L), q[k].w, q[k].x, q[k].y, q[k].z);
-      } else {
-        store_lanes4<S>(out + 4 * (i + k * L), q[k]);
-      }
-      mark_lanes(fallback, i + k * L, bits[k], L);
-    }
+    for (int k = 0; k < U; ++k) mark_lanes(fallback, i + k * L, bits[k], L);
   }
   if (stream) S::stream_fence();
   for (; i + L <= n; i += L) one_vector(a + 4 * i, b + 4 * i, t + i, out + 4 * i, i, L);

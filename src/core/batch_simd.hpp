@@ -9,6 +9,9 @@
 // a lane mask back in the array's order (AVX-512 float keeps the cheaper in-lane order).
 // The float structs also read and write three-component vectors (load_vec3s / store_vec3s:
 // kLanes array-of-structures triples into x, y, z vectors in the lanes' order of load_quats).
+// The AVX2 structs add the array-of-structures slerp primitives (dot_quats, load_dot_order,
+// dot_order_bits, combine_quats; batch_kernels.inl's kHasAosSlerp), which have a lane order of
+// their own. kCutBySqrt picks how a slerp's arc cut takes cos(φ/2) (batch_kernels.inl's half_angle).
 //
 // The AVX-512 and AVX2 structs are defined in regions compiled for those sets
 // (QV_SIMD_BEGIN_TARGET), and so must be every function that uses them: batch.cpp includes
@@ -47,6 +50,9 @@ struct ScalarLanes {
   using M = bool;
   static constexpr int kLanes = 1;
   static constexpr bool kHasFma = false;
+  // The arc cuts by a square root and a division, which the divider does beside the FMA pipes.
+  static constexpr bool kCutBySqrt = true;
+  static QV_SIMD_INLINE V sqrt(V v) { return std::sqrt(v); }
   static QV_SIMD_INLINE V set1(T v) { return v; }
   static QV_SIMD_INLINE V load(const T* p) { return *p; }
   static QV_SIMD_INLINE void store(T* p, V v) { *p = v; }
@@ -62,7 +68,6 @@ struct ScalarLanes {
   static QV_SIMD_INLINE V select(M m, V if_true, V if_false) { return m ? if_true : if_false; }
   static QV_SIMD_INLINE V negate_where_negative(V v, V sign_source) { return sign_source < T(0) ? -v : v; }
   static QV_SIMD_INLINE V abs(V v) { return v < T(0) ? -v : v; }
-  static QV_SIMD_INLINE V rsqrt(V v) { return T(1) / std::sqrt(v); }
   static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) { w = p[0], x = p[1], y = p[2], z = p[3]; }
   static QV_SIMD_INLINE void load_vec3s(const T* p, V& x, V& y, V& z) { x = p[0], y = p[1], z = p[2]; }
   static QV_SIMD_INLINE void store_vec3s(T* p, V x, V y, V z) { p[0] = x, p[1] = y, p[2] = z; }
@@ -84,6 +89,9 @@ struct Sse2Float {
   using M = __m128;
   static constexpr int kLanes = 4;
   static constexpr bool kHasFma = false;
+  // The arc cuts by a square root and a division, which the divider does beside the FMA pipes.
+  static constexpr bool kCutBySqrt = true;
+  static QV_SIMD_INLINE V sqrt(V v) { return _mm_sqrt_ps(v); }
   static QV_SIMD_INLINE V set1(T v) { return _mm_set1_ps(v); }
   static QV_SIMD_INLINE V load(const T* p) { return _mm_loadu_ps(p); }
   static QV_SIMD_INLINE void store(T* p, V v) { _mm_storeu_ps(p, v); }
@@ -103,7 +111,6 @@ struct Sse2Float {
     return _mm_xor_ps(v, _mm_and_ps(sign_source, _mm_set1_ps(-0.0f)));
   }
   static QV_SIMD_INLINE V abs(V v) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), v); }
-  static QV_SIMD_INLINE V rsqrt(V v) { return _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(v)); }
   static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
     w = _mm_loadu_ps(p), x = _mm_loadu_ps(p + 4), y = _mm_loadu_ps(p + 8), z = _mm_loadu_ps(p + 12);
     _MM_TRANSPOSE4_PS(w, x, y, z);
@@ -149,6 +156,9 @@ struct Sse2Double {
   using M = __m128d;
   static constexpr int kLanes = 2;
   static constexpr bool kHasFma = false;
+  // The arc cuts by a square root and a division, which the divider does beside the FMA pipes.
+  static constexpr bool kCutBySqrt = true;
+  static QV_SIMD_INLINE V sqrt(V v) { return _mm_sqrt_pd(v); }
   static QV_SIMD_INLINE V set1(T v) { return _mm_set1_pd(v); }
   static QV_SIMD_INLINE V load(const T* p) { return _mm_loadu_pd(p); }
   static QV_SIMD_INLINE void store(T* p, V v) { _mm_storeu_pd(p, v); }
@@ -168,7 +178,6 @@ struct Sse2Double {
     return _mm_xor_pd(v, _mm_and_pd(sign_source, _mm_set1_pd(-0.0)));
   }
   static QV_SIMD_INLINE V abs(V v) { return _mm_andnot_pd(_mm_set1_pd(-0.0), v); }
-  static QV_SIMD_INLINE V rsqrt(V v) { return _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(v)); }
   static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
     const V a0 = _mm_loadu_pd(p), a1 = _mm_loadu_pd(p + 2), b0 = _mm_loadu_pd(p + 4), b1 = _mm_loadu_pd(p + 6);
     w = _mm_unpacklo_pd(a0, b0), x = _mm_unpackhi_pd(a0, b0), y = _mm_unpacklo_pd(a1, b1), z = _mm_unpackhi_pd(a1, b1);
@@ -199,6 +208,9 @@ struct Avx2Float {
   using M = __m256;
   static constexpr int kLanes = 8;
   static constexpr bool kHasFma = true;
+  // The arc cuts by a square root and a division, which the divider does beside the FMA pipes.
+  static constexpr bool kCutBySqrt = true;
+  static QV_SIMD_INLINE V sqrt(V v) { return _mm256_sqrt_ps(v); }
   static QV_SIMD_INLINE V set1(T v) { return _mm256_set1_ps(v); }
   static QV_SIMD_INLINE V load(const T* p) { return _mm256_loadu_ps(p); }
   static QV_SIMD_INLINE void store(T* p, V v) { _mm256_storeu_ps(p, v); }
@@ -216,13 +228,6 @@ struct Avx2Float {
     return _mm256_xor_ps(v, _mm256_and_ps(sign_source, _mm256_set1_ps(-0.0f)));
   }
   static QV_SIMD_INLINE V abs(V v) { return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), v); }
-  // rsqrtps is good to 1.5·2⁻¹²; two Newton steps take it to rounding.
-  static QV_SIMD_INLINE V rsqrt(V v) {
-    const V half_v = _mm256_mul_ps(v, _mm256_set1_ps(0.5f)), three_halves = _mm256_set1_ps(1.5f);
-    V y = _mm256_rsqrt_ps(v);
-    y = _mm256_mul_ps(y, _mm256_fnmadd_ps(_mm256_mul_ps(half_v, y), y, three_halves));
-    return _mm256_mul_ps(y, _mm256_fnmadd_ps(_mm256_mul_ps(half_v, y), y, three_halves));
-  }
   // In-lane 4×4 transposes of rows regrouped so that lane 0 holds quaternions 0–3, lane 1 4–7.
   static QV_SIMD_INLINE void transpose_lanes(V& a, V& b, V& c, V& d) {
     const V t0 = _mm256_unpacklo_ps(a, b), t1 = _mm256_unpacklo_ps(c, d);
@@ -259,6 +264,38 @@ struct Avx2Float {
     put<Stream>(p + 16, _mm256_permute2f128_ps(w, x, 0x31));
     put<Stream>(p + 24, _mm256_permute2f128_ps(y, z, 0x31));
   }
+  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors). Products of the pairs as
+  // loaded (two quaternions a register) summed by two rounds of horizontal adds leave the dots
+  // in the lane order 0, 2, 4, 6 | 1, 3, 5, 7.
+  static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {
+    V p[4];
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) p[k] = _mm256_mul_ps(_mm256_loadu_ps(a + 8 * k), _mm256_loadu_ps(b + 8 * k));
+    return _mm256_hadd_ps(_mm256_hadd_ps(p[0], p[1]), _mm256_hadd_ps(p[2], p[3]));
+  }
+  static QV_SIMD_INLINE V load_dot_order(const T* p) {
+    return _mm256_permutevar8x32_ps(_mm256_loadu_ps(p), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7));
+  }
+  // Lanes 0–3 hold the even elements, 4–7 the odd ones.
+  static QV_SIMD_INLINE unsigned dot_order_bits(M m) {
+    const unsigned lanes = unsigned(_mm256_movemask_ps(m));
+    if (__builtin_expect(lanes == 0, 1)) return 0;
+    unsigned bits = 0;
+    for (unsigned j = 0; j < 4; ++j) bits |= ((lanes >> j) & 1u) << (2 * j) | ((lanes >> (4 + j)) & 1u) << (2 * j + 1);
+    return bits;
+  }
+  // out = αa + βb, register k (quaternions 2k and 2k + 1) taking α and β from position k of each
+  // 128-bit lane: an in-lane broadcast.
+  template <bool Stream>
+  static QV_SIMD_INLINE void combine_quats(T* out, const T* a, const T* b, V alpha, V beta) {
+    combine_pair<0, Stream>(out, a, b, alpha, beta), combine_pair<1, Stream>(out, a, b, alpha, beta);
+    combine_pair<2, Stream>(out, a, b, alpha, beta), combine_pair<3, Stream>(out, a, b, alpha, beta);
+  }
+  template <int K, bool Stream>
+  static QV_SIMD_INLINE void combine_pair(T* out, const T* a, const T* b, V alpha, V beta) {
+    const V ak = _mm256_permute_ps(alpha, 0x55 * K), bk = _mm256_permute_ps(beta, 0x55 * K);
+    put<Stream>(out + 8 * K, _mm256_fmadd_ps(bk, _mm256_loadu_ps(b + 8 * K), _mm256_mul_ps(ak, _mm256_loadu_ps(a + 8 * K))));
+  }
   static QV_SIMD_INLINE V load_halves(const T* lo, const T* hi) {
     return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
   }
@@ -291,6 +328,9 @@ struct Avx2Double {
   using M = __m256d;
   static constexpr int kLanes = 4;
   static constexpr bool kHasFma = true;
+  // The arc cuts by a square root and a division, which the divider does beside the FMA pipes.
+  static constexpr bool kCutBySqrt = true;
+  static QV_SIMD_INLINE V sqrt(V v) { return _mm256_sqrt_pd(v); }
   static QV_SIMD_INLINE V set1(T v) { return _mm256_set1_pd(v); }
   static QV_SIMD_INLINE V load(const T* p) { return _mm256_loadu_pd(p); }
   static QV_SIMD_INLINE void store(T* p, V v) { _mm256_storeu_pd(p, v); }
@@ -308,7 +348,29 @@ struct Avx2Double {
     return _mm256_xor_pd(v, _mm256_and_pd(sign_source, _mm256_set1_pd(-0.0)));
   }
   static QV_SIMD_INLINE V abs(V v) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v); }
-  static QV_SIMD_INLINE V rsqrt(V v) { return _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(v)); }
+  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors): one quaternion's products
+  // a register; horizontal adds pair them within 128-bit lanes ([q0 wx, q1 wx | q0 yz, q1 yz]) and
+  // the halves are added across, leaving the dots in array order.
+  static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {
+    V p[4];
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) p[k] = _mm256_mul_pd(_mm256_loadu_pd(a + 4 * k), _mm256_loadu_pd(b + 4 * k));
+    const V h01 = _mm256_hadd_pd(p[0], p[1]), h23 = _mm256_hadd_pd(p[2], p[3]);
+    return _mm256_add_pd(_mm256_permute2f128_pd(h01, h23, 0x20), _mm256_permute2f128_pd(h01, h23, 0x31));
+  }
+  static QV_SIMD_INLINE V load_dot_order(const T* p) { return _mm256_loadu_pd(p); }
+  static QV_SIMD_INLINE unsigned dot_order_bits(M m) { return unsigned(_mm256_movemask_pd(m)); }
+  // out = αa + βb, quaternion k taking α and β from lane k.
+  template <bool Stream>
+  static QV_SIMD_INLINE void combine_quats(T* out, const T* a, const T* b, V alpha, V beta) {
+    combine_one<0, Stream>(out, a, b, alpha, beta), combine_one<1, Stream>(out, a, b, alpha, beta);
+    combine_one<2, Stream>(out, a, b, alpha, beta), combine_one<3, Stream>(out, a, b, alpha, beta);
+  }
+  template <int K, bool Stream>
+  static QV_SIMD_INLINE void combine_one(T* out, const T* a, const T* b, V alpha, V beta) {
+    const V ak = _mm256_permute4x64_pd(alpha, 0x55 * K), bk = _mm256_permute4x64_pd(beta, 0x55 * K);
+    put<Stream>(out + 4 * K, _mm256_fmadd_pd(bk, _mm256_loadu_pd(b + 4 * K), _mm256_mul_pd(ak, _mm256_loadu_pd(a + 4 * K))));
+  }
   static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
     const V r0 = _mm256_loadu_pd(p), r1 = _mm256_loadu_pd(p + 4), r2 = _mm256_loadu_pd(p + 8),
             r3 = _mm256_loadu_pd(p + 12);
@@ -347,6 +409,8 @@ struct Avx512Float {
   using M = __mmask16;
   static constexpr int kLanes = 16;
   static constexpr bool kHasFma = true;
+  // The arc cuts by rsqrt14 and Newton steps (no faster than a square root and a division here).
+  static constexpr bool kCutBySqrt = false;
   static QV_SIMD_INLINE V set1(T v) { return _mm512_set1_ps(v); }
   // Lanes hold quaternions in the order of the in-lane transpose (load_quats): lane 4k + i is
   // element 4i + k; per-element scalars load through the same permutation and masks read back
@@ -475,6 +539,8 @@ struct Avx512Double {
   using M = __mmask8;
   static constexpr int kLanes = 8;
   static constexpr bool kHasFma = true;
+  // The arc cuts by rsqrt14 and Newton steps (no faster than a square root and a division here).
+  static constexpr bool kCutBySqrt = false;
   static QV_SIMD_INLINE V set1(T v) { return _mm512_set1_pd(v); }
   static QV_SIMD_INLINE V load(const T* p) { return _mm512_loadu_pd(p); }
   static QV_SIMD_INLINE void store(T* p, V v) { _mm512_storeu_pd(p, v); }
