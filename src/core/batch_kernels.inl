@@ -87,11 +87,14 @@ QV_SIMD_INLINE bool any_lane_below(const typename S::V (&c)[U], typename S::V li
 }
 
 // Eberly's series for both coefficients at once: c1 = sin(sθ)/sin θ, c0 = sin((1−s)θ)/sin θ,
-// from xm1 = cos θ − 1: t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (u_i t² − v_i)(cos θ − 1),
+// from y = cos θ − 1: s·B₁ with B_i = 1 + b_i B_{i+1}, B_{N+1} = 1, b_i = (u_i s² − v_i) y,
 // u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last term scaled by μ (eberly_mu), which balances the
-// truncation error over the angles the series sees. The products v_i·xm1 are shared by the two
-// series; U independent vectors are stepped together so that their Horner chains overlap
-// in the pipeline.
+// truncation error over the angles the series sees. Since v_i = i² u_i, b_i = g_i (w − z_i) with
+// w = s² y, z_i = i² y and g_i = u_i (μ u_N for the last); the Horner chain is run on
+// E_i = k_i B_i, k_1 = 1, k_{i+1} = k_i g_i, which makes each step E_i = k_i + (w − z_i) E_{i+1}:
+// a subtraction and a fused multiply-add a series, z_i shared by the two series (b_i as written
+// takes two fused operations a series and a shared product). U independent vectors are stepped
+// together so that their chains overlap in the pipeline.
 template <class S, int Splits, int N, int U>
 QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typename S::V (&xm1)[U],
                                         typename S::V (&c0)[U], typename S::V (&c1)[U]) {
@@ -99,27 +102,35 @@ QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typen
   using V = typename S::V;
   constexpr double kMu = eberly_mu(Splits, N);
   static_assert(kMu > 0, "no last-term scale searched for this (cuts, terms): run bench/eberly_mu.cpp");
+  // k_i for i = 1 … N + 1 in double, each rounded once to T where it is used.
+  constexpr auto k = [] {
+    struct Scales {
+      double v[N + 2];
+    } out{};
+    out.v[1] = 1.0;
+    for (int i = 1; i <= N; ++i) out.v[i + 1] = out.v[i] * (i == N ? kMu : 1.0) / double(i * (2 * i + 1));
+    return out;
+  }();
   const V one = S::set1(T(1));
-  V r[U], s2x[U], r2x[U], a[U], b[U];
+  V r[U], ws[U], wr[U], a[U], b[U];
 #pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) {
-    r[k] = one - s[k], a[k] = b[k] = one;
-    s2x[k] = (s[k] * s[k]) * xm1[k], r2x[k] = (r[k] * r[k]) * xm1[k];
+  for (int j = 0; j < U; ++j) {
+    r[j] = one - s[j];
+    ws[j] = (s[j] * s[j]) * xm1[j], wr[j] = (r[j] * r[j]) * xm1[j];
+    a[j] = b[j] = S::set1(T(k.v[N + 1]));
   }
 #pragma GCC unroll 16
   for (int i = N; i >= 1; --i) {
-    const T scale = i == N ? T(kMu) : T(1);
-    const V ui = S::set1(scale / T(i * (2 * i + 1))), vi = S::set1(scale * T(i) / T(2 * i + 1));
+    const V ki = S::set1(T(k.v[i])), i2 = S::set1(T(i * i));
 #pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) {
-      // b_i = u_i·(t² xm1) − v_i·xm1: the products with xm1 are taken once, not once a term.
-      const V v = vi * xm1[k];
-      b[k] = S::fma(S::fms(ui, s2x[k], v), b[k], one);
-      a[k] = S::fma(S::fms(ui, r2x[k], v), a[k], one);
+    for (int j = 0; j < U; ++j) {
+      const V z = i2 * xm1[j];
+      b[j] = S::fma(ws[j] - z, b[j], ki);
+      a[j] = S::fma(wr[j] - z, a[j], ki);
     }
   }
 #pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) c1[k] = s[k] * b[k], c0[k] = r[k] * a[k];
+  for (int j = 0; j < U; ++j) c1[j] = s[j] * b[j], c0[j] = r[j] * a[j];
 }
 
 // From h2 = (1 + cos φ)/2 = cos²(φ/2) ∈ [1/2, 1]: cos(φ/2) and 1/(2 cos(φ/2)), the scale of the
