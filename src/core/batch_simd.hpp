@@ -9,9 +9,9 @@
 // a lane mask back in the array's order (AVX-512 float keeps the cheaper in-lane order).
 // The float structs also read and write three-component vectors (load_vec3s / store_vec3s:
 // kLanes array-of-structures triples into x, y, z vectors in the lanes' order of load_quats).
-// The AVX2 structs add the array-of-structures slerp primitives (dot_quats, load_dot_order,
-// dot_order_bits, combine_quats; batch_kernels.inl's kHasAosSlerp), which have a lane order of
-// their own. kCutBySqrt picks how a slerp's arc cut takes cos(φ/2) (batch_kernels.inl's half_angle).
+// The AVX2 and AVX-512 structs add the array-of-structures slerp primitives (dot_quats,
+// load_dot_order, dot_order_bits, combine_quats; batch_kernels.inl's kHasAosSlerp), whose lane
+// order may be their own. kCutBySqrt picks how a slerp's arc cut takes cos(φ/2) (batch_kernels.inl's half_angle).
 //
 // The AVX-512 and AVX2 structs are defined in regions compiled for those sets
 // (QV_SIMD_BEGIN_TARGET), and so must be every function that uses them: batch.cpp includes
@@ -475,6 +475,30 @@ struct Avx512Float {
     c = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
     d = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
   }
+  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors): the pairs' products as
+  // loaded (four quaternions a register) through the in-lane transpose and summed leave the dots
+  // in load_quats' lane order, which load and bits already use.
+  static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {
+    V p[4];
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) p[k] = _mm512_mul_ps(_mm512_loadu_ps(a + 16 * k), _mm512_loadu_ps(b + 16 * k));
+    transpose_lanes(p[0], p[1], p[2], p[3]);
+    return _mm512_add_ps(_mm512_add_ps(p[0], p[1]), _mm512_add_ps(p[2], p[3]));
+  }
+  static QV_SIMD_INLINE V load_dot_order(const T* p) { return load(p); }
+  static QV_SIMD_INLINE unsigned dot_order_bits(M m) { return bits(m); }
+  // out = αa + βb: register k holds elements 4k … 4k + 3, one a 128-bit lane, whose α and β sit at
+  // position k of that lane (lane 4i + k holds element 4k + i): an in-lane broadcast.
+  template <bool Stream>
+  static QV_SIMD_INLINE void combine_quats(T* out, const T* a, const T* b, V alpha, V beta) {
+    combine_four<0, Stream>(out, a, b, alpha, beta), combine_four<1, Stream>(out, a, b, alpha, beta);
+    combine_four<2, Stream>(out, a, b, alpha, beta), combine_four<3, Stream>(out, a, b, alpha, beta);
+  }
+  template <int K, bool Stream>
+  static QV_SIMD_INLINE void combine_four(T* out, const T* a, const T* b, V alpha, V beta) {
+    const V ak = _mm512_permute_ps(alpha, 0x55 * K), bk = _mm512_permute_ps(beta, 0x55 * K);
+    put<Stream>(out + 16 * K, _mm512_fmadd_ps(bk, _mm512_loadu_ps(b + 16 * K), _mm512_mul_ps(ak, _mm512_loadu_ps(a + 16 * K))));
+  }
   static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
     w = _mm512_loadu_ps(p), x = _mm512_loadu_ps(p + 16), y = _mm512_loadu_ps(p + 32), z = _mm512_loadu_ps(p + 48);
     transpose_lanes(w, x, y, z);
@@ -567,14 +591,40 @@ struct Avx512Double {
     y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half_v, y), y, three_halves));
     return _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half_v, y), y, three_halves));
   }
-  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors): the pairs' products as
+  // loaded (two quaternions a register) through load_quats' transpose and summed leave the dots
+  // in array order.
+  static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {
+    V p[4];
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) p[k] = _mm512_mul_pd(_mm512_loadu_pd(a + 8 * k), _mm512_loadu_pd(b + 8 * k));
+    V w, x, y, z;
+    transpose_quats(p[0], p[1], p[2], p[3], w, x, y, z);
+    return _mm512_add_pd(_mm512_add_pd(w, x), _mm512_add_pd(y, z));
+  }
+  static QV_SIMD_INLINE V load_dot_order(const T* p) { return load(p); }
+  static QV_SIMD_INLINE unsigned dot_order_bits(M m) { return bits(m); }
+  // out = αa + βb, register k (elements 2k and 2k + 1) taking α and β from lanes 2k and 2k + 1.
+  template <bool Stream>
+  static QV_SIMD_INLINE void combine_quats(T* out, const T* a, const T* b, V alpha, V beta) {
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) {
+      const __m512i lanes = _mm512_setr_epi64(2 * k, 2 * k, 2 * k, 2 * k, 2 * k + 1, 2 * k + 1, 2 * k + 1, 2 * k + 1);
+      const V ak = _mm512_permutexvar_pd(lanes, alpha), bk = _mm512_permutexvar_pd(lanes, beta);
+      put<Stream>(out + 8 * k, _mm512_fmadd_pd(bk, _mm512_loadu_pd(b + 8 * k), _mm512_mul_pd(ak, _mm512_loadu_pd(a + 8 * k))));
+    }
+  }
+  // Eight quaternions in four registers (two each, as stored) into their components.
+  static QV_SIMD_INLINE void transpose_quats(V r0, V r1, V r2, V r3, V& w, V& x, V& y, V& z) {
     const __m512i wx = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13), yz = _mm512_setr_epi64(2, 6, 10, 14, 3, 7, 11, 15);
-    const V r0 = _mm512_loadu_pd(p), r1 = _mm512_loadu_pd(p + 8), r2 = _mm512_loadu_pd(p + 16),
-            r3 = _mm512_loadu_pd(p + 24);
     const V a = _mm512_permutex2var_pd(r0, wx, r1), b = _mm512_permutex2var_pd(r0, yz, r1);  // [w0-3 x0-3], [y0-3 z0-3]
     const V c = _mm512_permutex2var_pd(r2, wx, r3), d = _mm512_permutex2var_pd(r2, yz, r3);
     w = _mm512_shuffle_f64x2(a, c, 0x44), x = _mm512_shuffle_f64x2(a, c, 0xEE);
     y = _mm512_shuffle_f64x2(b, d, 0x44), z = _mm512_shuffle_f64x2(b, d, 0xEE);
+  }
+  static QV_SIMD_INLINE void load_quats(const T* p, V& w, V& x, V& y, V& z) {
+    transpose_quats(_mm512_loadu_pd(p), _mm512_loadu_pd(p + 8), _mm512_loadu_pd(p + 16), _mm512_loadu_pd(p + 24), w, x,
+                    y, z);
   }
   // A plain store, or with Stream a non-temporal one (p aligned to kStreamAlign bytes).
   static constexpr std::size_t kStreamAlign = 64;

@@ -18,9 +18,9 @@
 ///  - kFast: one cut and 3 terms (6e-6; ≤ 2e-5 rad, measured 3.9e-6).
 /// Cuts stop early when every lane of a vector is already within the series' reach (nearby
 /// keys), so an element's last bits may depend on its neighbours in the batch (always within
-/// the bound). Quaternions are read as array-of-structures: on AVX2 the dot products come from
-/// horizontal adds and the result is αa + βb on the quaternions as stored, elsewhere they are
-/// transposed in registers. Batches of 8 MB of output or more prefetch their inputs and are
+/// the bound). Quaternions are read as array-of-structures: on AVX2 and AVX-512 the dot products
+/// come from the pairs' products summed in registers and the result is αa + βb on the quaternions
+/// as stored; on SSE2 they are transposed in registers. Batches of 8 MB of output or more prefetch their inputs and are
 /// written with non-temporal stores.
 /// Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator, extrapolation) are computed
 /// by the scalar slerp of sphere.hpp. Bounds measured against long double in
