@@ -464,11 +464,12 @@ BENCHMARK(fma_peak)->Name("peak/float/fma");
 // measured in the same run (the bandwidth a kernel that reads a, b, t and writes out can reach).
 constexpr std::size_t kStream = 10000000;
 
+template <class T>
 struct StreamData {
-  std::vector<Quatf> a, b, out;
-  std::vector<float> t;
+  std::vector<Quat<T>> a, b, out;
+  std::vector<T> t;
   StreamData() : a(kStream), b(kStream), out(kStream), t(kStream) {
-    const auto& d = data<float>();
+    const auto& d = data<T>();
     for (std::size_t i = 0; i < kStream; ++i) {
       a[i] = d.a[i % kN];
       b[i] = d.b[(i * 7) % kN];
@@ -476,51 +477,57 @@ struct StreamData {
     }
   }
 };
-StreamData& stream_data() {
-  static StreamData d;
+template <class T>
+StreamData<T>& stream_data() {
+  static StreamData<T> d;
   return d;
 }
 
 // Copies the bytes the streaming slerp moves: reads a, b and t, writes out.
+template <class T>
 void stream_copy(benchmark::State& state) {
-  auto& d = stream_data();
+  auto& d = stream_data<T>();
   run_batch(state, kStream, [&] {
     for (std::size_t i = 0; i < kStream; ++i) {
-      const Quatf x = d.a[i], y = d.b[i];
-      d.out[i] = Quatf{x.w + y.w, x.x + y.x, x.y + y.y, x.z + d.t[i]};
+      const Quat<T> x = d.a[i], y = d.b[i];
+      d.out[i] = Quat<T>{x.w + y.w, x.x + y.x, x.y + y.y, x.z + d.t[i]};
     }
     benchmark::DoNotOptimize(d.out.data());
   });
-  state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quatf) + sizeof(float))));
+  state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quat<T>) + sizeof(T))));
 }
-BENCHMARK(stream_copy)->Name("stream/float/copy_same_bytes")->Unit(benchmark::kMillisecond);
+BENCHMARK(stream_copy<float>)->Name("stream/float/copy_same_bytes")->Unit(benchmark::kMillisecond);
+BENCHMARK(stream_copy<double>)->Name("stream/double/copy_same_bytes")->Unit(benchmark::kMillisecond);
 
+template <class T>
 void stream_slerp(benchmark::State& state) {
-  auto& d = stream_data();
+  auto& d = stream_data<T>();
   run_batch(state, kStream, [&] {
-    slerp(std::span<const Quatf>(d.a), std::span<const Quatf>(d.b), std::span<const float>(d.t), std::span<Quatf>(d.out),
-          QuatPath::kShortest, SlerpMode::kExact);
+    slerp(std::span<const Quat<T>>(d.a), std::span<const Quat<T>>(d.b), std::span<const T>(d.t),
+          std::span<Quat<T>>(d.out), QuatPath::kShortest, SlerpMode::kExact);
     benchmark::DoNotOptimize(d.out.data());
   });
-  state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quatf) + sizeof(float))));
+  state.SetBytesProcessed(std::int64_t(state.iterations() * kStream * (3 * sizeof(Quat<T>) + sizeof(T))));
 }
-BENCHMARK(stream_slerp)->Name("stream/float/quatviz_exact")->Unit(benchmark::kMillisecond);
+BENCHMARK(stream_slerp<float>)->Name("stream/float/quatviz_exact")->Unit(benchmark::kMillisecond);
+BENCHMARK(stream_slerp<double>)->Name("stream/double/quatviz_exact")->Unit(benchmark::kMillisecond);
 
+// Eigen stores x, y, z, w: the inputs are converted once, outside the timing.
+template <class T>
 void stream_eigen(benchmark::State& state) {
-  auto& d = stream_data();
-  const auto* a = reinterpret_cast<const Eigen::Quaternionf*>(d.a.data());  // both are 4 floats;
-  (void)a;  // Eigen stores x, y, z, w: convert once, outside the timing
-  std::vector<Eigen::Quaternionf> ea(kStream), eb(kStream), eo(kStream);
+  auto& d = stream_data<T>();
+  std::vector<Eigen::Quaternion<T>> ea(kStream), eb(kStream), eo(kStream);
   for (std::size_t i = 0; i < kStream; ++i) {
-    ea[i] = Eigen::Quaternionf(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
-    eb[i] = Eigen::Quaternionf(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
+    ea[i] = Eigen::Quaternion<T>(d.a[i].w, d.a[i].x, d.a[i].y, d.a[i].z);
+    eb[i] = Eigen::Quaternion<T>(d.b[i].w, d.b[i].x, d.b[i].y, d.b[i].z);
   }
   run_batch(state, kStream, [&] {
     for (std::size_t i = 0; i < kStream; ++i) eo[i] = ea[i].slerp(d.t[i], eb[i]);
     benchmark::DoNotOptimize(eo.data());
   });
 }
-BENCHMARK(stream_eigen)->Name("stream/float/eigen")->Unit(benchmark::kMillisecond);
+BENCHMARK(stream_eigen<float>)->Name("stream/float/eigen")->Unit(benchmark::kMillisecond);
+BENCHMARK(stream_eigen<double>)->Name("stream/double/eigen")->Unit(benchmark::kMillisecond);
 
 // A uniform Catmull-Rom on S^3 through 31 keys, 4096 sorted samples: the batched sampling, the
 // per-sample evaluation, and the notes' Schlag construction written with six Eigen slerps.

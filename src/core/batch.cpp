@@ -120,8 +120,8 @@ void for_each_mark(const std::uint64_t* marks, std::size_t n, F&& fix) {
     for (std::uint64_t bits = marks[w]; bits != 0; bits &= bits - 1) fix(w * 64 + std::size_t(__builtin_ctzll(bits)));
 }
 
-// Batches from this many bytes of output are written with non-temporal stores: far larger than
-// the caches, they would only evict the inputs still to be read.
+// Batches from this many bytes of output are far larger than the caches: their kernels prefetch
+// the inputs, and the double ones write with non-temporal stores (batch_kernels.inl's slerp_span).
 constexpr std::size_t kStreamBytes = std::size_t(8) << 20;
 
 template <class T>

@@ -318,10 +318,13 @@ QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b
 
 // out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); the elements
 // left for the scalar slerp are marked in the bitmap `fallback`. Four vectors a step, then one;
-// partial vectors (the tail, and with Stream the head up to the first aligned element) run on padded
-// copies. Stream writes the output with non-temporal stores (for batches far larger than the
-// caches: no read of the lines written); off when out is not aligned to whole elements.
-template <class S, int Splits, int N, bool Stream>
+// partial vectors (the tail, and with non-temporal stores the head up to the first aligned
+// element) run on padded copies. Stream is for batches far larger than the caches: the inputs
+// are prefetched, and with NonTemporal the output is written with non-temporal stores (no read
+// of the lines written; off when out is not aligned to whole elements). The float kernels keep
+// plain stores, which measured faster here (10^7 elements: AVX2 19.6 against 23.5 ms, AVX-512
+// 17.2 against 18.7); the double ones stream (AVX2 67 against 71 ms, AVX-512 equal).
+template <class S, int Splits, int N, bool Stream, bool NonTemporal = Stream>
 QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, const typename S::T* t,
                                typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
   using T = typename S::T;
@@ -347,7 +350,7 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
   };
   std::size_t i = 0;
   bool stream = false;
-  if constexpr (Stream && S::kStreamAlign > 0) {
+  if constexpr (Stream && NonTemporal && S::kStreamAlign > 0) {
     const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(out), element = 4 * sizeof(T);
     if (address % element == 0) {
       const std::size_t head = ((S::kStreamAlign - address % S::kStreamAlign) % S::kStreamAlign) / element;
@@ -916,12 +919,12 @@ struct Entry {
                     SlerpMode mode, bool stream, std::uint64_t* fallback) {
     if (mode == SlerpMode::kExact) {
       if (stream)
-        slerp_span<F, 1, 6, true>(a, b, t, out, n, shortest, fallback);
+        slerp_span<F, 1, 6, true, false>(a, b, t, out, n, shortest, fallback);
       else
         slerp_span<F, 1, 6, false>(a, b, t, out, n, shortest, fallback);
     } else {
       if (stream)
-        slerp_span<F, 1, 3, true>(a, b, t, out, n, shortest, fallback);
+        slerp_span<F, 1, 3, true, false>(a, b, t, out, n, shortest, fallback);
       else
         slerp_span<F, 1, 3, false>(a, b, t, out, n, shortest, fallback);
     }

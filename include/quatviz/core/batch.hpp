@@ -20,8 +20,8 @@
 /// keys), so an element's last bits may depend on its neighbours in the batch (always within
 /// the bound). Quaternions are read as array-of-structures: on AVX2 and AVX-512 the dot products
 /// come from the pairs' products summed in registers and the result is αa + βb on the quaternions
-/// as stored; on SSE2 they are transposed in registers. Batches of 8 MB of output or more prefetch their inputs and are
-/// written with non-temporal stores.
+/// as stored; on SSE2 they are transposed in registers. Batches of 8 MB of output or more prefetch
+/// their inputs, and double ones are written with non-temporal stores.
 /// Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator, extrapolation) are computed
 /// by the scalar slerp of sphere.hpp. Bounds measured against long double in
 /// tests/core/batch_test.cpp, on every instruction set.
