@@ -285,9 +285,10 @@ constexpr bool kHasAosSlerp = requires(const typename S::T* p, typename S::T* o,
 
 // W vectors of slerps (W·kLanes consecutive elements) from a, b, t into out, the lanes left for
 // the scalar slerp set in outside[k] (array order); NonTemporal writes with streaming stores (out
-// aligned to S::kStreamAlign). With the array-of-structures primitives, the dots come from
-// products and horizontal adds and α, β are applied to the quaternions as loaded: no transposes,
-// and no quaternion held in registers across the series. Otherwise through lanes (load_quats).
+// aligned to S::kStreamAlign). With the array-of-structures primitives, the dots come from the
+// pairs' products as loaded and α, β are applied to the quaternions as loaded: no transposes of
+// inputs or output, and no quaternion held in registers across the series. Otherwise through
+// lanes (load_quats).
 template <class S, int Splits, int N, int W, bool NonTemporal>
 QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b, const typename S::T* t,
                                   typename S::T* out, bool shortest, unsigned (&outside)[W]) {
@@ -321,9 +322,9 @@ QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b
 // partial vectors (the tail, and with non-temporal stores the head up to the first aligned
 // element) run on padded copies. Stream is for batches far larger than the caches: the inputs
 // are prefetched, and with NonTemporal the output is written with non-temporal stores (no read
-// of the lines written; off when out is not aligned to whole elements). The float kernels keep
-// plain stores, which measured faster here (10^7 elements: AVX2 19.6 against 23.5 ms, AVX-512
-// 17.2 against 18.7); the double ones stream (AVX2 67 against 71 ms, AVX-512 equal).
+// of the lines written; off when out is not aligned to whole elements): the double kernels do,
+// the float ones keep plain stores, which were the faster on the processors measured
+// (docs/performance.md).
 template <class S, int Splits, int N, bool Stream, bool NonTemporal = Stream>
 QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, const typename S::T* t,
                                typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
@@ -945,7 +946,7 @@ struct Entry {
   }
   static void rotate(const float* q, const float* v, float* out, std::size_t n) { rotate_span<F>(q, v, out, n); }
   // The cubic's exact float slerps take 5 terms (series error 7e-8): with the rounding of its three
-  // levels that stays inside the curve's 1e-6 rad (tests), and a slerp's sixth term is 10 flops.
+  // levels that stays inside the curve's 1e-6 rad (tests), and a slerp's sixth term is 7 flops.
   static bool cubic(const kernels::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
     return mode == SlerpMode::kExact ? cubic_span<F, 1, 5>(g, x, out, n, fallback) : cubic_span<F, 1, 3>(g, x, out, n, fallback);

@@ -66,5 +66,25 @@ TYPED_TEST(BatchSimdTest, ScalarLanesMatchTheDispatchedKernels) {
   }
 }
 
+// The float rotate kernel on one lane (the path off x86) against the dispatched one, at every
+// length through a few vectors of the widest set, huge vectors included.
+TEST(BatchSimdRotate, ScalarLanesMatchTheDispatchedKernel) {
+  std::mt19937_64 rng(132);
+  std::vector<Quatf> q(40);
+  std::vector<Vec3<float>> v(40);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    q[i] = test::random_unit<float>(rng);
+    v[i] = test::random_unit_vec3<float>(rng) * (i % 5 == 0 ? 1e38f : 3.0f);
+  }
+  for (std::size_t n = 0; n <= q.size(); ++n) {
+    std::vector<Vec3<float>> lanes(n), dispatched(n);
+    scalar_lanes::Entry::rotate(&q[0].w, v[0].data(), lanes.empty() ? nullptr : lanes[0].data(), n);
+    rotate(std::span<const Quatf>(q).first(n), std::span<const Vec3<float>>(v).first(n), std::span<Vec3<float>>(dispatched));
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(double(lanes[i][c]), double(dispatched[i][c]), 8e-7 * (i % 5 == 0 ? 1e38 : 3.0)) << n << " " << i;
+  }
+}
+
 }  // namespace
 }  // namespace qv
