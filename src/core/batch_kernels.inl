@@ -654,8 +654,10 @@ __attribute__((noinline)) void poly_span_any(const kernels::PolySegmentConstants
 // parameters to load, no clamp, no marks: sample_poly_uniform's caller keeps every t_j within
 // the segment). Each vector's t is one fused multiply-add of its lanes' j (exact in T below
 // 2^24: the caller's runs are shorter) with dt and t0 — lane j in the order of S::load, so the
-// stores' transposes put it at element j. B vectors a step, then single vectors, the last one
-// ending at n and overlapping samples already done, as segment_span does.
+// stores' transposes put it at element j, or where S has store_quats_in_lane_order in the order
+// that store wants (AVX2: one in-lane transpose and whole-register stores). B vectors a step,
+// then single vectors, the last one ending at n and overlapping samples already done, as
+// segment_span does.
 template <class S, int D>
 QV_SIMD_INLINE void poly_uniform_span(const kernels::PolySegmentConstants<typename S::T>& g, typename S::T t0,
                                       typename S::T dt, typename S::T* out, std::size_t n) {
@@ -666,7 +668,14 @@ QV_SIMD_INLINE void poly_uniform_span(const kernels::PolySegmentConstants<typena
   // From memory the stores have not just written (a vector load of scalar stores stalls).
   alignas(64) static constexpr T kIota[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
   static_assert(L <= 16);
-  const V lane = S::load(kIota), vdt = S::set1(dt), vt0 = S::set1(t0);
+  constexpr bool kLaneOrder = requires(T* p, V v) { S::store_quats_in_lane_order(p, v, v, v, v); };
+  const V lane = [&] {
+    if constexpr (kLaneOrder)
+      return S::load_dot_order(kIota);
+    else
+      return S::load(kIota);
+  }();
+  const V vdt = S::set1(dt), vt0 = S::set1(t0);
   auto step = [&]<int W>(std::integral_constant<int, W>, std::size_t at, T* to) __attribute__((always_inline)) {
     V t[W];
     Lanes4<S> q[W];
@@ -674,7 +683,12 @@ QV_SIMD_INLINE void poly_uniform_span(const kernels::PolySegmentConstants<typena
     for (int v = 0; v < W; ++v) t[v] = S::fma(lane + S::set1(T(at + v * L)), vdt, vt0);
     poly_vectors_at<S, D, W>(g, t, q);
 #pragma GCC unroll 8
-    for (int v = 0; v < W; ++v) store_lanes4<S>(to + 4 * (v * L), q[v]);
+    for (int v = 0; v < W; ++v) {
+      if constexpr (kLaneOrder)
+        S::store_quats_in_lane_order(to + 4 * (v * L), q[v].w, q[v].x, q[v].y, q[v].z);
+      else
+        store_lanes4<S>(to + 4 * (v * L), q[v]);
+    }
   };
   std::size_t i = 0;
   for (; i + B * L <= n; i += B * L) step(std::integral_constant<int, B>{}, i, out + 4 * i);

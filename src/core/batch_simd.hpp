@@ -297,6 +297,12 @@ struct Avx2Float {
     const V ak = _mm256_permute_ps(alpha, 0x55 * K), bk = _mm256_permute_ps(beta, 0x55 * K);
     put<Stream>(out + 8 * K, _mm256_fmadd_ps(bk, _mm256_loadu_ps(b + 8 * K), _mm256_mul_ps(ak, _mm256_loadu_ps(a + 8 * K))));
   }
+  // Eight quaternions whose lanes are in load_dot_order's order (0, 2, 4, 6 | 1, 3, 5, 7): after
+  // the in-lane transpose each register holds two consecutive ones, stored whole.
+  static QV_SIMD_INLINE void store_quats_in_lane_order(T* p, V w, V x, V y, V z) {
+    transpose_lanes(w, x, y, z);
+    _mm256_storeu_ps(p, w), _mm256_storeu_ps(p + 8, x), _mm256_storeu_ps(p + 16, y), _mm256_storeu_ps(p + 24, z);
+  }
   static QV_SIMD_INLINE V load_halves(const T* lo, const T* hi) {
     return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
   }
