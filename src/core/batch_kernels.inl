@@ -668,7 +668,10 @@ QV_SIMD_INLINE void poly_uniform_span(const kernels::PolySegmentConstants<typena
   // From memory the stores have not just written (a vector load of scalar stores stalls).
   alignas(64) static constexpr T kIota[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
   static_assert(L <= 16);
-  constexpr bool kLaneOrder = requires(T* p, V v) { S::store_quats_in_lane_order(p, v, v, v, v); };
+  constexpr bool kLaneOrder = requires(T* p, V v) {
+    S::store_quats_in_lane_order(p, v, v, v, v);
+    S::load_dot_order(p);
+  };
   const V lane = [&] {
     if constexpr (kLaneOrder)
       return S::load_dot_order(kIota);

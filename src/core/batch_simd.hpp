@@ -11,7 +11,8 @@
 // kLanes array-of-structures triples into x, y, z vectors in the lanes' order of load_quats).
 // The AVX2 and AVX-512 structs add the array-of-structures slerp primitives (dot_quats,
 // load_dot_order, dot_order_bits, combine_quats; batch_kernels.inl's kHasAosSlerp), whose lane
-// order may be their own. kCutBySqrt picks how a slerp's arc cut takes cos(φ/2)
+// order may be their own; Avx2Float also stores quaternions held in that order with whole-register
+// stores (store_quats_in_lane_order). kCutBySqrt picks how a slerp's arc cut takes cos(φ/2)
 // (batch_kernels.inl's half_angle).
 //
 // The AVX-512 and AVX2 structs are defined in regions compiled for those sets
