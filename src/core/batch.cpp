@@ -121,7 +121,7 @@ void for_each_mark(const std::uint64_t* marks, std::size_t n, F&& fix) {
 }
 
 // Batches from this many bytes of output are far larger than the caches: their kernels prefetch
-// the inputs, and the double ones write with non-temporal stores (batch_kernels.inl's slerp_span).
+// the inputs, and the double ones write with non-temporal stores (batch_slerp_kernels.inl's slerp_span).
 constexpr std::size_t kStreamBytes = std::size_t(8) << 20;
 
 template <class T>

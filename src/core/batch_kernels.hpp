@@ -19,7 +19,7 @@ namespace qv::kernels {
 /// and a short Taylor polynomial gives sin and cos to rounding); every node's parameter is an
 /// affine function of the global parameter x, f_j = (x − x_begin)·scale_j + shift_j (nodes
 /// (1,0), (1,1), (1,2), (2,0), (2,1), (3,0)); levels 2 and 3 are the batched slerp's polynomial
-/// (batch_kernels.inl). A vector of samples runs the whole pyramid in registers. (Used by
+/// (batch_slerp_kernels.inl). A vector of samples runs the whole pyramid in registers. (Used by
 /// CompiledCurve.)
 template <class T>
 struct CubicSegmentConstants {
@@ -54,7 +54,7 @@ bool sample_cubic_segment(const CubicSegmentConstants<double>& seg, const double
 ///  - base: v = (p_0, p_1, p_2)(σ) the Euclidean spline of logs, q = K_000 exp(v).
 /// The cubic basis within a segment is a cubic polynomial in σ (each level of the pyramid is
 /// affine in it), fitted from four evaluations and checked at three more; |u_j|, |v| ≤ 1.9 on
-/// the segment, where cos and sin come from one short series (batch_kernels.inl).
+/// the segment, where cos and sin come from one short series (batch_segment_kernels.inl).
 template <class T>
 struct ExpSegmentConstants {
   T poly[3][4]{};

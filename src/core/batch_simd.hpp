@@ -10,10 +10,10 @@
 // The float structs also read and write three-component vectors (load_vec3s / store_vec3s:
 // kLanes array-of-structures triples into x, y, z vectors in the lanes' order of load_quats).
 // The AVX2 and AVX-512 structs add the array-of-structures slerp primitives (dot_quats,
-// load_dot_order, dot_order_bits, combine_quats; batch_kernels.inl's kHasAosSlerp), whose lane
+// load_dot_order, dot_order_bits, combine_quats; batch_slerp_kernels.inl's kHasAosSlerp), whose lane
 // order may be their own; Avx2Float also stores quaternions held in that order with whole-register
 // stores (store_quats_in_lane_order). kCutBySqrt picks how a slerp's arc cut takes cos(φ/2)
-// (batch_kernels.inl's half_angle).
+// (batch_slerp_kernels.inl's half_angle).
 //
 // The AVX-512 and AVX2 structs are defined in regions compiled for those sets
 // (QV_SIMD_BEGIN_TARGET), and so must be every function that uses them: batch.cpp includes
@@ -266,7 +266,7 @@ struct Avx2Float {
     put<Stream>(p + 16, _mm256_permute2f128_ps(w, x, 0x31));
     put<Stream>(p + 24, _mm256_permute2f128_ps(y, z, 0x31));
   }
-  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors). Products of the pairs as
+  // The array-of-structures slerp (batch_slerp_kernels.inl's slerp_vectors). Products of the pairs as
   // loaded (two quaternions a register) summed by two rounds of horizontal adds leave the dots
   // in the lane order 0, 2, 4, 6 | 1, 3, 5, 7.
   static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {
@@ -356,7 +356,7 @@ struct Avx2Double {
     return _mm256_xor_pd(v, _mm256_and_pd(sign_source, _mm256_set1_pd(-0.0)));
   }
   static QV_SIMD_INLINE V abs(V v) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), v); }
-  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors): one quaternion's products
+  // The array-of-structures slerp (batch_slerp_kernels.inl's slerp_vectors): one quaternion's products
   // a register; horizontal adds pair them within 128-bit lanes ([q0 wx, q1 wx | q0 yz, q1 yz]) and
   // the halves are added across, leaving the dots in array order.
   static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {
@@ -483,7 +483,7 @@ struct Avx512Float {
     c = _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
     d = _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
   }
-  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors): the pairs' products as
+  // The array-of-structures slerp (batch_slerp_kernels.inl's slerp_vectors): the pairs' products as
   // loaded (four quaternions a register) through the in-lane transpose and summed leave the dots
   // in load_quats' lane order, which load and bits already use.
   static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {
@@ -599,7 +599,7 @@ struct Avx512Double {
     y = _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half_v, y), y, three_halves));
     return _mm512_mul_pd(y, _mm512_fnmadd_pd(_mm512_mul_pd(half_v, y), y, three_halves));
   }
-  // The array-of-structures slerp (batch_kernels.inl's slerp_vectors): the pairs' products as
+  // The array-of-structures slerp (batch_slerp_kernels.inl's slerp_vectors): the pairs' products as
   // loaded (two quaternions a register) through load_quats' transpose and summed leave the dots
   // in array order.
   static QV_SIMD_INLINE V dot_quats(const T* a, const T* b) {

@@ -112,7 +112,7 @@ kernels::ExpSegmentConstants<T> CompiledCurve<T>::Track::exp_segment_constants(s
   const T x0 = span.first, x1 = span.second;
   if (!(x1 > x0)) return c;
   // The fitted polynomials must reproduce the construction (tolerance) and keep every angle
-  // within the series' reach (batch_kernels.inl: |u| ≤ 2; 1.9 leaves room for rounding).
+  // within the series' reach (batch_segment_kernels.inl: |u| ≤ 2; 1.9 leaves room for rounding).
   const double tolerance = sizeof(T) == 4 ? 1e-5 : 1e-11, reach = 1.9;
   c.x_begin = x0;
   c.inv_span = T(1) / (x1 - x0);

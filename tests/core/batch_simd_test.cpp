@@ -1,5 +1,5 @@
-// src/core/batch_simd.hpp and batch_kernels.inl: the one-lane ScalarLanes struct is the whole
-// batched path on processors without x86 vector sets. Compiled here on x86 as well, it must
+// src/core/batch_simd.hpp and batch_kernels.inl (with the two it includes): the one-lane
+// ScalarLanes struct is the whole batched path on processors without x86 vector sets. Compiled here on x86 as well, it must
 // give what the dispatched kernels give, within the modes' bounds, on the same hard inputs.
 
 #include "../../src/core/batch_simd.hpp"

@@ -1,0 +1,424 @@
+// The slerp and rotate kernels and what they share with the segment kernels (the fallback marks,
+// quaternions as lanes, Eberly's series, the arc cuts), over a vector struct S of
+// batch_simd.hpp. Included by batch_kernels.inl, once per instruction set: no include guard.
+
+// The scale μ of the series' last term that minimizes its largest error over the pieces it is
+// applied to (θ ≤ π/2 with no cut, ≤ π/4 after one, ≤ π/8 after two), found by a search over μ
+// against long double (bench/eberly_mu.cpp prints this table); the errors in the comments are
+// those maxima of |c − sin(tθ)/sin θ|, t in [0, 1]. No cut and 8 terms is Eberly's own μ (JGT 2011).
+constexpr double eberly_mu(int splits, int terms) {
+  if (splits == 0 && terms == 8) return 1.85298109240830;  // 1.9e-5
+  if (splits == 1 && terms == 3) return 1.1351872;         // 6.2e-6
+  if (splits == 1 && terms == 4) return 1.1421056;         // 6.5e-7
+  if (splits == 1 && terms == 5) return 1.1468032;         // 7.2e-8
+  if (splits == 1 && terms == 6) return 1.1502016;         // 8.3e-9
+  if (splits == 2 && terms == 9) return 1.0364;            // 1.8e-17
+  return 0.0;                                                // not searched: refused below
+}
+
+// cos(π/2^(k+1)): the largest piece the series takes after k cuts.
+constexpr double kPieceCos[4] = {0.0, 0.70710678118654752440, 0.92387953251128675613, 0.98078528040323044913};
+
+// The fallback marks: an element bitmap, bit i of marks[i / 64].
+QV_SIMD_INLINE void clear_marks(std::uint64_t* marks, std::size_t n) {
+  for (std::size_t w = 0; w < (n + 63) / 64; ++w) marks[w] = 0;
+}
+
+// Marks elements first … first + count − 1 (count ≤ 32) where the low bits of `bits` are set.
+QV_SIMD_INLINE void mark_lanes(std::uint64_t* marks, std::size_t first, unsigned bits, std::size_t count) {
+  const std::uint64_t b = std::uint64_t(bits) & ((std::uint64_t(1) << count) - 1u);
+  if (b == 0) return;
+  marks[first / 64] |= b << (first % 64);
+  if (first % 64 + count > 64) marks[first / 64 + 1] |= b >> (64 - first % 64);
+}
+
+// Fallback marks over n elements written only once one is marked, so that a run with none (the
+// common case) costs no clearing and no scan; any says whether one was.
+struct LazyMarks {
+  std::uint64_t* marks;
+  std::size_t n;
+  bool any = false;
+  QV_SIMD_INLINE void add(std::size_t first, unsigned bits, std::size_t count) {
+    if (__builtin_expect(bits == 0, 1)) return;
+    if (!any) clear_marks(marks, n);
+    any = true;
+    mark_lanes(marks, first, bits, count);
+  }
+};
+
+template <class S>
+struct Lanes4 {
+  typename S::V w, x, y, z;
+};
+
+template <class S>
+QV_SIMD_INLINE Lanes4<S> load_lanes4(const typename S::T* p) {
+  Lanes4<S> q;
+  S::load_quats(p, q.w, q.x, q.y, q.z);
+  return q;
+}
+
+template <class S>
+QV_SIMD_INLINE void store_lanes4(typename S::T* p, const Lanes4<S>& q) {
+  S::store_quats(p, q.w, q.x, q.y, q.z);
+}
+
+template <class S>
+QV_SIMD_INLINE typename S::V dot_lanes(const Lanes4<S>& a, const Lanes4<S>& b) {
+  return S::fma(a.z, b.z, S::fma(a.y, b.y, S::fma(a.x, b.x, a.w * b.w)));
+}
+
+// c0 a + c1 b.
+template <class S>
+QV_SIMD_INLINE Lanes4<S> combine_lanes(typename S::V c0, const Lanes4<S>& a, typename S::V c1, const Lanes4<S>& b) {
+  return {S::fma(c1, b.w, c0 * a.w), S::fma(c1, b.x, c0 * a.x), S::fma(c1, b.y, c0 * a.y), S::fma(c1, b.z, c0 * a.z)};
+}
+
+// Whether any lane of the U vectors c is below `limit` (one mask test, not one a vector).
+template <class S, int U>
+QV_SIMD_INLINE bool any_lane_below(const typename S::V (&c)[U], typename S::V limit) {
+  typename S::M below = S::lt(c[0], limit);
+#pragma GCC unroll 8
+  for (int k = 1; k < U; ++k) below = S::lor(below, S::lt(c[k], limit));
+  return S::bits(below) != 0;
+}
+
+// Eberly's series for both coefficients at once: c1 = sin(sθ)/sin θ, c0 = sin((1−s)θ)/sin θ,
+// from y = cos θ − 1: s·B₁ with B_i = 1 + b_i B_{i+1}, B_{N+1} = 1, b_i = (u_i s² − v_i) y,
+// u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last term scaled by μ (eberly_mu), which balances the
+// truncation error over the angles the series sees. Since v_i = i² u_i, b_i = g_i (w − z_i) with
+// w = s² y, z_i = i² y and g_i = u_i (μ u_N for the last); the Horner chain is run on
+// E_i = k_i B_i, k_1 = 1, k_{i+1} = k_i g_i, which makes each step E_i = k_i + (w − z_i) E_{i+1}:
+// a subtraction and a fused multiply-add a series, z_i shared by the two series (b_i as written
+// takes two fused operations a series and a shared product). U independent vectors are stepped
+// together so that their chains overlap in the pipeline.
+template <class S, int Splits, int N, int U>
+QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typename S::V (&xm1)[U],
+                                        typename S::V (&c0)[U], typename S::V (&c1)[U]) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr double kMu = eberly_mu(Splits, N);
+  static_assert(kMu > 0, "no last-term scale searched for this (cuts, terms): run bench/eberly_mu.cpp");
+  // k_i for i = 1 … N + 1 in double, each rounded once to T where it is used.
+  constexpr auto k = [] {
+    struct Scales {
+      double v[N + 2];
+    } out{};
+    out.v[1] = 1.0;
+    for (int i = 1; i <= N; ++i) out.v[i + 1] = out.v[i] * (i == N ? kMu : 1.0) / double(i * (2 * i + 1));
+    return out;
+  }();
+  const V one = S::set1(T(1));
+  V r[U], ws[U], wr[U], a[U], b[U];
+#pragma GCC unroll 8
+  for (int j = 0; j < U; ++j) {
+    r[j] = one - s[j];
+    ws[j] = (s[j] * s[j]) * xm1[j], wr[j] = (r[j] * r[j]) * xm1[j];
+    a[j] = b[j] = S::set1(T(k.v[N + 1]));
+  }
+#pragma GCC unroll 16
+  for (int i = N; i >= 1; --i) {
+    const V ki = S::set1(T(k.v[i])), i2 = S::set1(T(i * i));
+#pragma GCC unroll 8
+    for (int j = 0; j < U; ++j) {
+      const V z = i2 * xm1[j];
+      b[j] = S::fma(ws[j] - z, b[j], ki);
+      a[j] = S::fma(wr[j] - z, a[j], ki);
+    }
+  }
+#pragma GCC unroll 8
+  for (int j = 0; j < U; ++j) c1[j] = s[j] * b[j], c0[j] = r[j] * a[j];
+}
+
+// From h2 = (1 + cos φ)/2 = cos²(φ/2) ∈ [1/2, 1]: cos(φ/2) and 1/(2 cos(φ/2)), the scale of the
+// midpoint (e₀ + e₁)/(2 cos(φ/2)). Where S::kCutBySqrt, one square root and one division (the
+// divider runs beside the multiply-add pipes); else a reciprocal square root (S::rsqrt) and two
+// products.
+template <class S>
+QV_SIMD_INLINE void half_angle(typename S::V h2, typename S::V& cos_half, typename S::V& inv_two_cos_half) {
+  using T = typename S::T;
+  if constexpr (S::kCutBySqrt) {
+    cos_half = S::sqrt(h2);
+    inv_two_cos_half = S::set1(T(0.5)) / cos_half;
+  } else {
+    const typename S::V r = S::rsqrt(h2);
+    cos_half = h2 * r;
+    inv_two_cos_half = r * S::set1(T(0.5));
+  }
+}
+
+// The end of a one-cut slerp (the float modes): with Cut, the arc is cut at its midpoint
+// m = inv·(a + b), inv = 1/(2 cos(θ/2)), and the series applied on the half holding s, whose
+// coefficients on a and b are then, for the lower half [a, m], α = c0 + c1·inv, β = c1·inv and
+// for the upper [m, b], α = c0·inv, β = c0·inv + c1; without, the series on the whole arc. Two
+// instantiations rather than one body with selects, so that the uncut one (nearby keys: the
+// curves' levels 2 and 3) keeps no cut state live across the series.
+template <class S, int N, int U, bool Cut>
+QV_SIMD_INLINE void slerp_one_cut(typename S::V (&s)[U], typename S::V (&c)[U], const typename S::V (&dot_ab)[U],
+                                  bool shortest, typename S::V (&alpha_out)[U], typename S::V (&beta_out)[U]) {
+  using T = typename S::T;
+  using V = typename S::V;
+  const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
+  V xm1[U], c0[U], c1[U], cut_inv[U];
+  typename S::M cut_lower[U];
+  if constexpr (Cut) {
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) {
+      half_angle<S>(S::fma(c[k], half, half), c[k], cut_inv[k]);
+      cut_lower[k] = S::lt(s[k], half);
+      s[k] = (s[k] + s[k]) - S::select(cut_lower[k], zero, one);
+    }
+  }
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
+  eberly_coefficients<S, 1, N, U>(s, xm1, c0, c1);
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) {
+    V alpha = c0[k], beta = c1[k];
+    if constexpr (Cut) {
+      const V g = S::select(cut_lower[k], c1[k], c0[k]) * cut_inv[k];
+      alpha = g + S::select(cut_lower[k], c0[k], zero);
+      beta = g + S::select(cut_lower[k], zero, c1[k]);
+    }
+    if (shortest) beta = S::negate_where_negative(beta, dot_ab[k]);
+    alpha_out[k] = alpha, beta_out[k] = beta;
+  }
+}
+
+// U vectors of slerps by the polynomial: the arc from a to b (θ ≤ π/2 after the shortest-path
+// flip) is cut at exact midpoints `Splits` times — m = (e₀ + e₁)/(2 cos(φ/2)) bisects an arc of
+// angle φ, cos(φ/2) = sqrt((1 + cos φ)/2) — and the series of N terms is applied on the piece
+// holding s. Pieces of θ/2 ≤ π/4 make 8 terms good to 1.4e-8, pieces of θ/4 ≤ π/8 make 10 terms
+// good to 2e-17, over a whole quarter circle 8 terms are good to 1.9e-5 (measured in long
+// double). The piece's end points are kept as their coefficients on a and b (e₀ = p₀₀a + p₀₁b,
+// e₁ = p₁₀a + p₁₁b: four scalars a lane, not eight), so the result is one combination αa + βb:
+// this computes α and β from the dot products a·b and s. Sets outside[k] on the lanes the series
+// cannot do (a raw path across the equator, s outside [0, 1]).
+template <class S, int Splits, int N, int U>
+QV_SIMD_INLINE void slerp_coefficients(const typename S::V (&dot_ab)[U], typename S::V (&s)[U], bool shortest,
+                                       typename S::V (&alpha)[U], typename S::V (&beta)[U],
+                                       typename S::M (&outside)[U]) {
+  using T = typename S::T;
+  using V = typename S::V;
+  const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
+  V c[U];
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) {
+    // The shortest path's flip of b is kept as the sign of b's coefficient (applied at the end).
+    typename S::M out_of_range = S::lor(S::lt(s[k], zero), S::gt(s[k], one));
+    V d = dot_ab[k];
+    if (shortest) {
+      d = S::abs(d);
+    } else {
+      out_of_range = S::lor(out_of_range, S::lt(d, zero));
+    }
+    outside[k] = out_of_range;
+    c[k] = S::min(S::max(d, zero), one);  // cos of the current piece
+  }
+  // Once every lane's piece is within the series' reach (θ ≤ π/2^(Splits+1)), further cuts
+  // change nothing but the rounding: stop (smooth curves' nearby keys rarely need one).
+  const V reach = S::set1(T(kPieceCos[Splits]));
+  if constexpr (Splits == 1) {
+    if (any_lane_below<S, U>(c, reach)) {
+      slerp_one_cut<S, N, U, true>(s, c, dot_ab, shortest, alpha, beta);
+    } else {
+      slerp_one_cut<S, N, U, false>(s, c, dot_ab, shortest, alpha, beta);
+    }
+  } else {
+    V p00[U], p01[U], p10[U], p11[U], xm1[U], c0[U], c1[U];
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) p00[k] = one, p01[k] = zero, p10[k] = zero, p11[k] = one;
+#pragma GCC unroll 8
+    for (int split = 0; split < Splits; ++split) {
+      if (!any_lane_below<S, U>(c, reach)) break;
+#pragma GCC unroll 8
+      for (int k = 0; k < U; ++k) {
+        V inv;
+        half_angle<S>(S::fma(c[k], half, half), c[k], inv);
+        const V m0 = (p00[k] + p10[k]) * inv, m1 = (p01[k] + p11[k]) * inv;
+        const typename S::M lower = S::lt(s[k], half);
+        p00[k] = S::select(lower, p00[k], m0), p01[k] = S::select(lower, p01[k], m1);
+        p10[k] = S::select(lower, m0, p10[k]), p11[k] = S::select(lower, m1, p11[k]);
+        s[k] = (s[k] + s[k]) - S::select(lower, zero, one);
+      }
+    }
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
+    eberly_coefficients<S, Splits, N, U>(s, xm1, c0, c1);
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) {
+      alpha[k] = S::fma(c1[k], p10[k], c0[k] * p00[k]);
+      beta[k] = S::fma(c1[k], p11[k], c0[k] * p01[k]);
+      if (shortest) beta[k] = S::negate_where_negative(beta[k], dot_ab[k]);
+    }
+  }
+}
+
+// U vectors of slerps of quaternions held as lanes (slerp_coefficients on their dot products,
+// then αa + βb); outside[k] as there, read back as bits in array order.
+template <class S, int Splits, int N, int U>
+QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U], bool shortest,
+                                Lanes4<S> (&out)[U], unsigned (&outside)[U]) {
+  typename S::V dot_ab[U], alpha[U], beta[U];
+  typename S::M range[U];
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) dot_ab[k] = dot_lanes(a[k], b[k]);
+  slerp_coefficients<S, Splits, N, U>(dot_ab, s, shortest, alpha, beta, range);
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) out[k] = combine_lanes<S>(alpha[k], a[k], beta[k], b[k]), outside[k] = S::bits(range[k]);
+}
+
+// Whether S has the array-of-structures slerp primitives: dot_quats (the dot products of kLanes
+// quaternion pairs, in a lane order of its own), load_dot_order (per-element scalars in that
+// order), combine_quats (αa + βb from α, β in that order, on the quaternions as stored) and
+// dot_order_bits (a lane mask in array order).
+template <class S>
+constexpr bool kHasAosSlerp = requires(const typename S::T* p, typename S::T* o, typename S::V v, typename S::M m) {
+  S::dot_quats(p, p);
+  S::load_dot_order(p);
+  S::template combine_quats<false>(o, p, p, v, v);
+  S::dot_order_bits(m);
+};
+
+// W vectors of slerps (W·kLanes consecutive elements) from a, b, t into out, the lanes left for
+// the scalar slerp set in outside[k] (array order); NonTemporal writes with streaming stores (out
+// aligned to S::kStreamAlign). With the array-of-structures primitives, the dots come from the
+// pairs' products as loaded and α, β are applied to the quaternions as loaded: no transposes of
+// inputs or output, and no quaternion held in registers across the series. Otherwise through
+// lanes (load_quats).
+template <class S, int Splits, int N, int W, bool NonTemporal>
+QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b, const typename S::T* t,
+                                  typename S::T* out, bool shortest, unsigned (&outside)[W]) {
+  constexpr std::size_t L = S::kLanes;
+  using V = typename S::V;
+  if constexpr (kHasAosSlerp<S>) {
+    V d[W], s[W], alpha[W], beta[W];
+    typename S::M range[W];
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k) d[k] = S::dot_quats(a + 4 * k * L, b + 4 * k * L), s[k] = S::load_dot_order(t + k * L);
+    slerp_coefficients<S, Splits, N, W>(d, s, shortest, alpha, beta, range);
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k) {
+      S::template combine_quats<NonTemporal>(out + 4 * k * L, a + 4 * k * L, b + 4 * k * L, alpha[k], beta[k]);
+      outside[k] = S::dot_order_bits(range[k]);
+    }
+  } else {
+    Lanes4<S> qa[W], qb[W], q[W];
+    V s[W];
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k)
+      qa[k] = load_lanes4<S>(a + 4 * k * L), qb[k] = load_lanes4<S>(b + 4 * k * L), s[k] = S::load(t + k * L);
+    slerp_lanes<S, Splits, N, W>(qa, qb, s, shortest, q, outside);
+#pragma GCC unroll 8
+    for (int k = 0; k < W; ++k) S::template store_quats<NonTemporal>(out + 4 * k * L, q[k].w, q[k].x, q[k].y, q[k].z);
+  }
+}
+
+// out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); the elements
+// left for the scalar slerp are marked in the bitmap `fallback`. Four vectors a step, then one;
+// partial vectors (the tail, and with non-temporal stores the head up to the first aligned
+// element) run on padded copies. Stream is for batches far larger than the caches: the inputs
+// are prefetched, and with NonTemporal the output is written with non-temporal stores (no read
+// of the lines written; off when out is not aligned to whole elements): the double kernels do,
+// the float ones keep plain stores, which were the faster on the processors measured
+// (docs/performance.md).
+template <class S, int Splits, int N, bool Stream, bool NonTemporal = Stream>
+QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, const typename S::T* t,
+                               typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
+  using T = typename S::T;
+  constexpr std::size_t L = S::kLanes;
+  // Streaming on 16 lanes: one vector a step keeps the next loads in the window; on 8 lanes four,
+  // as in cache (one 8-lane vector a step leaves the series' chains too short to hide their latency).
+  constexpr int U = Stream && L >= 16 ? 1 : 4;
+  clear_marks(fallback, n);
+  // One vector from pa, pb, pt into po, its first `count` lanes marked from element `first` on.
+  auto one_vector = [&](const T* pa, const T* pb, const T* pt, T* po, std::size_t first, std::size_t count) {
+    unsigned bits[1];
+    slerp_vectors<S, Splits, N, 1, false>(pa, pb, pt, po, shortest, bits);
+    mark_lanes(fallback, first, bits[0], count);
+  };
+  auto padded = [&](std::size_t i, std::size_t count) {
+    T pa[4 * L], pb[4 * L], pt[L], po[4 * L];
+    for (std::size_t j = 0; j < 4 * L; ++j) pa[j] = pb[j] = (j % 4 == 0) ? T(1) : T(0);
+    for (std::size_t j = 0; j < L; ++j) pt[j] = T(0);
+    for (std::size_t j = 0; j < 4 * count; ++j) pa[j] = a[4 * i + j], pb[j] = b[4 * i + j];
+    for (std::size_t j = 0; j < count; ++j) pt[j] = t[i + j];
+    one_vector(pa, pb, pt, po, i, count);
+    for (std::size_t j = 0; j < 4 * count; ++j) out[4 * i + j] = po[j];
+  };
+  std::size_t i = 0;
+  bool stream = false;
+  if constexpr (Stream && NonTemporal && S::kStreamAlign > 0) {
+    const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(out), element = 4 * sizeof(T);
+    if (address % element == 0) {
+      const std::size_t head = ((S::kStreamAlign - address % S::kStreamAlign) % S::kStreamAlign) / element;
+      if (head > 0 && head < n) padded(0, head), i = head;
+      stream = head < n;
+    }
+  }
+  for (; i + U * L <= n; i += U * L) {
+    unsigned bits[U];
+    if constexpr (Stream) {
+      // Streaming from memory: ask for the inputs kAhead elements on early, so that the misses
+      // overlap the arithmetic of the elements before them (by address: a prefetch past the end
+      // of the batch is harmless, a pointer there would not be).
+      constexpr std::size_t kAhead = 256, kLine = 64;
+      const std::uintptr_t pa = reinterpret_cast<std::uintptr_t>(a + 4 * i) + 4 * kAhead * sizeof(T),
+                           pb = reinterpret_cast<std::uintptr_t>(b + 4 * i) + 4 * kAhead * sizeof(T),
+                           pt = reinterpret_cast<std::uintptr_t>(t + i) + kAhead * sizeof(T);
+#pragma GCC unroll 16
+      for (std::size_t j = 0; j < 4 * U * L * sizeof(T); j += kLine) {
+        __builtin_prefetch(reinterpret_cast<const void*>(pa + j));
+        __builtin_prefetch(reinterpret_cast<const void*>(pb + j));
+      }
+#pragma GCC unroll 8
+      for (std::size_t j = 0; j < U * L * sizeof(T); j += kLine)
+        __builtin_prefetch(reinterpret_cast<const void*>(pt + j));
+      if (stream)
+        slerp_vectors<S, Splits, N, U, true>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+      else
+        slerp_vectors<S, Splits, N, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+    } else {
+      slerp_vectors<S, Splits, N, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+    }
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) mark_lanes(fallback, i + k * L, bits[k], L);
+  }
+  if (stream) S::stream_fence();
+  for (; i + L <= n; i += L) one_vector(a + 4 * i, b + 4 * i, t + i, out + 4 * i, i, L);
+  if (i < n) padded(i, n - i);
+}
+
+// out[i] = rotate(q[i], v[i]) for n elements, quaternions as 4 scalars and vectors as 3: quat.hpp's
+// rotate lane by lane (on w = v/8: t = 2 u⃗ × w, taken as u⃗ × (v/4), then (w + q0 t + u⃗ × t)·8,
+// so that its range holds here too), the vectors read and written as triples by load_vec3s /
+// store_vec3s. The tail runs on padded copies.
+template <class S>
+QV_SIMD_INLINE void rotate_span(const typename S::T* q, const typename S::T* v, typename S::T* out, std::size_t n) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr std::size_t L = S::kLanes;
+  const V eighth = S::set1(T(0.125)), quarter = S::set1(T(0.25)), eight = S::set1(T(8));
+  auto one_vector = [&](const T* pq, const T* pv, T* po) {
+    V qw, ux, uy, uz, vx, vy, vz;
+    S::load_quats(pq, qw, ux, uy, uz);
+    S::load_vec3s(pv, vx, vy, vz);
+    const V wx = vx * eighth, wy = vy * eighth, wz = vz * eighth;
+    const V hx = vx * quarter, hy = vy * quarter, hz = vz * quarter;
+    const V tx = S::fms(uy, hz, uz * hy), ty = S::fms(uz, hx, ux * hz), tz = S::fms(ux, hy, uy * hx);
+    const V rx = S::fma(qw, tx, wx) + S::fms(uy, tz, uz * ty), ry = S::fma(qw, ty, wy) + S::fms(uz, tx, ux * tz),
+            rz = S::fma(qw, tz, wz) + S::fms(ux, ty, uy * tx);
+    S::store_vec3s(po, rx * eight, ry * eight, rz * eight);
+  };
+  std::size_t i = 0;
+  for (; i + L <= n; i += L) one_vector(q + 4 * i, v + 3 * i, out + 3 * i);
+  if (i < n) {
+    T pq[4 * L], pv[3 * L], po[3 * L];
+    for (std::size_t j = 0; j < 4 * L; ++j) pq[j] = (j % 4 == 0) ? T(1) : T(0);
+    for (std::size_t j = 0; j < 3 * L; ++j) pv[j] = T(0);
+    for (std::size_t j = 0; j < 4 * (n - i); ++j) pq[j] = q[4 * i + j];
+    for (std::size_t j = 0; j < 3 * (n - i); ++j) pv[j] = v[3 * i + j];
+    one_vector(pq, pv, po);
+    for (std::size_t j = 0; j < 3 * (n - i); ++j) out[3 * i + j] = po[j];
+  }
+}
