@@ -8,8 +8,16 @@
 #include "batch_slerp_kernels.inl"
 #include "batch_segment_kernels.inl"
 
-// The entry points batch.cpp dispatches to: exact float one cut and 6 terms, exact double two
-// cuts and 9 terms, fast both one cut and 3 terms.
+// The series the entry points take (SlerpSeries: cuts, sine terms, cosine terms; their errors in
+// series_mu): exact float none and 6 + 5 terms, exact double one cut and 9 + 8, fast both none
+// and 3 + 2. The cubic's exact float slerps take 5 + 4 terms (series error 5e-8): with the
+// rounding of its three levels that stays inside the curve's 1e-6 rad (tests).
+using ExactFloatSeries = SlerpSeries<0, 6, 5>;
+using ExactDoubleSeries = SlerpSeries<0, 15, 13>;
+using FastSeries = SlerpSeries<0, 4, 2>;
+using CubicFloatSeries = SlerpSeries<1, 3, 2, 5>;
+using CubicFastSeries = SlerpSeries<1, 2, 1, 3>;
+
 // The number of leading elements of x[0 … n) within [lo, hi] (NaN is not): a vector at a time,
 // the first failing lane from the mask.
 template <class S>
@@ -76,40 +84,38 @@ struct Entry {
                     SlerpMode mode, bool stream, std::uint64_t* fallback) {
     if (mode == SlerpMode::kExact) {
       if (stream)
-        slerp_span<F, 1, 6, true, false>(a, b, t, out, n, shortest, fallback);
+        slerp_span<F, ExactFloatSeries, true, false>(a, b, t, out, n, shortest, fallback);
       else
-        slerp_span<F, 1, 6, false>(a, b, t, out, n, shortest, fallback);
+        slerp_span<F, ExactFloatSeries, false>(a, b, t, out, n, shortest, fallback);
     } else {
       if (stream)
-        slerp_span<F, 1, 3, true, false>(a, b, t, out, n, shortest, fallback);
+        slerp_span<F, FastSeries, true, false>(a, b, t, out, n, shortest, fallback);
       else
-        slerp_span<F, 1, 3, false>(a, b, t, out, n, shortest, fallback);
+        slerp_span<F, FastSeries, false>(a, b, t, out, n, shortest, fallback);
     }
   }
   static void slerp(const double* a, const double* b, const double* t, double* out, std::size_t n, bool shortest,
                     SlerpMode mode, bool stream, std::uint64_t* fallback) {
     if (mode == SlerpMode::kExact) {
       if (stream)
-        slerp_span<D, 2, 9, true>(a, b, t, out, n, shortest, fallback);
+        slerp_span<D, ExactDoubleSeries, true>(a, b, t, out, n, shortest, fallback);
       else
-        slerp_span<D, 2, 9, false>(a, b, t, out, n, shortest, fallback);
+        slerp_span<D, ExactDoubleSeries, false>(a, b, t, out, n, shortest, fallback);
     } else {
       if (stream)
-        slerp_span<D, 1, 3, true>(a, b, t, out, n, shortest, fallback);
+        slerp_span<D, FastSeries, true>(a, b, t, out, n, shortest, fallback);
       else
-        slerp_span<D, 1, 3, false>(a, b, t, out, n, shortest, fallback);
+        slerp_span<D, FastSeries, false>(a, b, t, out, n, shortest, fallback);
     }
   }
   static void rotate(const float* q, const float* v, float* out, std::size_t n) { rotate_span<F>(q, v, out, n); }
-  // The cubic's exact float slerps take 5 terms (series error 7e-8): with the rounding of its three
-  // levels that stays inside the curve's 1e-6 rad (tests), and a slerp's sixth term is 7 flops.
   static bool cubic(const kernels::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
-    return mode == SlerpMode::kExact ? cubic_span<F, 1, 5>(g, x, out, n, fallback) : cubic_span<F, 1, 3>(g, x, out, n, fallback);
+    return mode == SlerpMode::kExact ? cubic_span<F, CubicFloatSeries>(g, x, out, n, fallback) : cubic_span<F, CubicFastSeries>(g, x, out, n, fallback);
   }
   static bool cubic(const kernels::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
-    return mode == SlerpMode::kExact ? cubic_span<D, 2, 9>(g, x, out, n, fallback) : cubic_span<D, 1, 3>(g, x, out, n, fallback);
+    return mode == SlerpMode::kExact ? cubic_span<D, ExactDoubleSeries>(g, x, out, n, fallback) : cubic_span<D, CubicFastSeries>(g, x, out, n, fallback);
   }
   static bool poly(const kernels::PolySegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                    std::uint64_t* fallback) {

@@ -32,7 +32,7 @@ QV_SIMD_INLINE void sincos_quarter_turn(typename S::V u, typename S::V& sn, type
 // whole pyramid in registers — six node parameters, three level-1 arcs by sin and cos about
 // their midpoints, then the level-2 slerps together and the level-3 ones by the polynomial of
 // slerp_lanes. B vectors are stepped together so that the three levels' latency chains overlap.
-template <class S, int Splits, int N, int B>
+template <class S, class Series, int B>
 QV_SIMD_INLINE void cubic_vectors(const kernels::CubicSegmentConstants<typename S::T>& g, const typename S::V (&xin)[B],
                                   Lanes4<S> (&result)[B], unsigned (&fallback)[B]) {
   using T = typename S::T;
@@ -64,11 +64,11 @@ QV_SIMD_INLINE void cubic_vectors(const kernels::CubicSegmentConstants<typename 
     a2[2 * v + 1] = l1[1], b2[2 * v + 1] = l1[2], s2[2 * v + 1] = f[4];
     s3[v] = f[5];
   }
-  slerp_lanes<S, Splits, N, 2 * B>(a2, b2, s2, g.shortest, q2, bits2);
+  slerp_lanes<S, Series, 2 * B>(a2, b2, s2, g.shortest, q2, bits2);
   Lanes4<S> a3[B], b3[B];
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) a3[v] = q2[2 * v], b3[v] = q2[2 * v + 1];
-  slerp_lanes<S, Splits, N, B>(a3, b3, s3, g.shortest, result, bits3);
+  slerp_lanes<S, Series, B>(a3, b3, s3, g.shortest, result, bits3);
 #pragma GCC unroll 8
   for (int v = 0; v < B; ++v) fallback[v] = unusable[v] | bits2[2 * v] | bits2[2 * v + 1] | bits3[v];
 }
@@ -121,13 +121,13 @@ QV_SIMD_INLINE bool segment_span(const typename S::T* xs, typename S::T* out, st
   return marks.any;
 }
 
-template <class S, int Splits, int N>
+template <class S, class Series>
 QV_SIMD_INLINE bool cubic_span(const kernels::CubicSegmentConstants<typename S::T>& g, const typename S::T* xs,
                                typename S::T* out, std::size_t n, std::uint64_t* fallback) {
   return segment_span<S, 2>(xs, out, n, fallback,
                             [&]<int W>(const typename S::V (&x)[W], Lanes4<S> (&q)[W], unsigned (&bits)[W])
                                 __attribute__((always_inline)) {
-                              cubic_vectors<S, Splits, N, W>(g, x, q, bits);
+                              cubic_vectors<S, Series, W>(g, x, q, bits);
                             });
 }
 

@@ -12,8 +12,8 @@
 // The AVX2 and AVX-512 structs add the array-of-structures slerp primitives (dot_quats,
 // load_dot_order, dot_order_bits, combine_quats; batch_slerp_kernels.inl's kHasAosSlerp), whose lane
 // order may be their own; Avx2Float also stores quaternions held in that order with whole-register
-// stores (store_quats_in_lane_order). kCutBySqrt picks how a slerp's arc cut takes cos(φ/2)
-// (batch_slerp_kernels.inl's half_angle).
+// stores (store_quats_in_lane_order). kCutBySqrt picks how a slerp takes the cosine of a half angle,
+// for its series and its cut (batch_slerp_kernels.inl's half_angle).
 //
 // The AVX-512 and AVX2 structs are defined in regions compiled for those sets
 // (QV_SIMD_BEGIN_TARGET), and so must be every function that uses them: batch.cpp includes

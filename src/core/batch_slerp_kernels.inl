@@ -1,23 +1,45 @@
 // The slerp and rotate kernels and what they share with the segment kernels (the fallback marks,
-// quaternions as lanes, Eberly's series, the arc cuts), over a vector struct S of
+// quaternions as lanes, the slerp series, the arc cuts), over a vector struct S of
 // batch_simd.hpp. Included by batch_kernels.inl, once per instruction set: no include guard.
 
-// The scale μ of the series' last term that minimizes its largest error over the pieces it is
-// applied to (θ ≤ π/2 with no cut, ≤ π/4 after one, ≤ π/8 after two), found by a search over μ
+// How the batched slerp takes its coefficients (slerp_coefficients): Cuts exact midpoint cuts of
+// the arc (0 or 1), then the half-angle series of half_angle_coefficients on the piece holding s,
+// SinTerms terms for its part B and CosTerms for its part A. With one cut and DirectTerms > 0, a
+// vector whose arcs are all within π/4 takes Eberly's series on the whole arc instead
+// (direct_coefficients, DirectTerms terms): no square root on its latency chain, for the curve
+// kernels' nearby arcs.
+template <int Cuts, int SinTerms, int CosTerms, int DirectTerms = 0>
+struct SlerpSeries {
+  static_assert(Cuts == 0 || Cuts == 1, "the slerp kernels cut an arc at most once");
+  static_assert(DirectTerms == 0 || Cuts == 1, "the direct series is the uncut branch of a one-cut series");
+  static constexpr int kCuts = Cuts, kSinTerms = SinTerms, kCosTerms = CosTerms, kDirectTerms = DirectTerms;
+};
+
+// The scales μ of the two series' last terms that minimize their largest errors over the pieces
+// they are applied to (half angles φ ≤ π/4 with no cut, ≤ π/8 after one), found by a search
 // against long double (bench/eberly_mu.cpp prints this table); the errors in the comments are
-// those maxima of |c − sin(tθ)/sin θ|, t in [0, 1]. No cut and 8 terms is Eberly's own μ (JGT 2011).
-constexpr double eberly_mu(int splits, int terms) {
-  if (splits == 0 && terms == 8) return 1.85298109240830;  // 1.9e-5
-  if (splits == 1 && terms == 3) return 1.1351872;         // 6.2e-6
-  if (splits == 1 && terms == 4) return 1.1421056;         // 6.5e-7
-  if (splits == 1 && terms == 5) return 1.1468032;         // 7.2e-8
-  if (splits == 1 && terms == 6) return 1.1502016;         // 8.3e-9
-  if (splits == 2 && terms == 9) return 1.0364;            // 1.8e-17
-  return 0.0;                                                // not searched: refused below
+// those maxima of |B − sin(vφ)/(2 sin φ)| and |A − cos(vφ)/(2 cos φ)| over v in [−1, 1]. B's
+// series on a half angle φ ≤ π/4 is Eberly's on a whole arc θ ≤ π/4 (it depends on v² = (2s − 1)²
+// as his on s², over the same range), so the uncut sine rows serve direct_coefficients too, their
+// errors there twice those listed (no factor 1/2).
+constexpr double series_mu(bool cosine, int cuts, int terms) {
+  if (!cosine && cuts == 0 && terms == 3) return 1.1351875000;   // 3.1e-6
+  if (!cosine && cuts == 0 && terms == 4) return 1.1421062500;   // 3.2e-7
+  if (!cosine && cuts == 0 && terms == 5) return 1.1468031250;   // 3.6e-8
+  if (!cosine && cuts == 0 && terms == 6) return 1.1502031250;   // 4.2e-9
+  if (!cosine && cuts == 0 && terms == 15) return 1.1620000000;  // 3.7e-17
+  if (cosine && cuts == 0 && terms == 2) return 1.0926031250;    // 1.4e-6
+  if (cosine && cuts == 0 && terms == 5) return 1.1242875000;    // 9.9e-10
+  if (cosine && cuts == 0 && terms == 13) return 1.1486375000;   // 3.1e-17
+  if (!cosine && cuts == 1 && terms == 2) return 1.0292562500;   // 4.9e-7
+  if (!cosine && cuts == 1 && terms == 3) return 1.0317781250;   // 1.2e-8
+  if (cosine && cuts == 1 && terms == 1) return 1.0167218750;    // 2.8e-7
+  if (cosine && cuts == 1 && terms == 2) return 1.0221625000;    // 4.4e-9
+  return 0.0;                                                      // not searched: refused below
 }
 
-// cos(π/2^(k+1)): the largest piece the series takes after k cuts.
-constexpr double kPieceCos[4] = {0.0, 0.70710678118654752440, 0.92387953251128675613, 0.98078528040323044913};
+// Where Cuts is 1, arcs wider than π/4 (cos θ below this) are cut.
+constexpr double kCutBelowCos = 0.70710678118654752440;
 
 // The fallback marks: an element bitmap, bit i of marks[i / 64].
 QV_SIMD_INLINE void clear_marks(std::uint64_t* marks, std::size_t n) {
@@ -83,57 +105,9 @@ QV_SIMD_INLINE bool any_lane_below(const typename S::V (&c)[U], typename S::V li
   return S::bits(below) != 0;
 }
 
-// Eberly's series for both coefficients at once: c1 = sin(sθ)/sin θ, c0 = sin((1−s)θ)/sin θ,
-// from y = cos θ − 1: s·B₁ with B_i = 1 + b_i B_{i+1}, B_{N+1} = 1, b_i = (u_i s² − v_i) y,
-// u_i = 1/(i(2i+1)), v_i = i/(2i+1), the last term scaled by μ (eberly_mu), which balances the
-// truncation error over the angles the series sees. Since v_i = i² u_i, b_i = g_i (w − z_i) with
-// w = s² y, z_i = i² y and g_i = u_i (μ u_N for the last); the Horner chain is run on
-// E_i = k_i B_i, k_1 = 1, k_{i+1} = k_i g_i, which makes each step E_i = k_i + (w − z_i) E_{i+1}:
-// a subtraction and a fused multiply-add a series, z_i shared by the two series (b_i as written
-// takes two fused operations a series and a shared product). U independent vectors are stepped
-// together so that their chains overlap in the pipeline.
-template <class S, int Splits, int N, int U>
-QV_SIMD_INLINE void eberly_coefficients(const typename S::V (&s)[U], const typename S::V (&xm1)[U],
-                                        typename S::V (&c0)[U], typename S::V (&c1)[U]) {
-  using T = typename S::T;
-  using V = typename S::V;
-  constexpr double kMu = eberly_mu(Splits, N);
-  static_assert(kMu > 0, "no last-term scale searched for this (cuts, terms): run bench/eberly_mu.cpp");
-  // k_i for i = 1 … N + 1 in double, each rounded once to T where it is used.
-  constexpr auto k = [] {
-    struct Scales {
-      double v[N + 2];
-    } out{};
-    out.v[1] = 1.0;
-    for (int i = 1; i <= N; ++i) out.v[i + 1] = out.v[i] * (i == N ? kMu : 1.0) / double(i * (2 * i + 1));
-    return out;
-  }();
-  const V one = S::set1(T(1));
-  V r[U], ws[U], wr[U], a[U], b[U];
-#pragma GCC unroll 8
-  for (int j = 0; j < U; ++j) {
-    r[j] = one - s[j];
-    ws[j] = (s[j] * s[j]) * xm1[j], wr[j] = (r[j] * r[j]) * xm1[j];
-    a[j] = b[j] = S::set1(T(k.v[N + 1]));
-  }
-#pragma GCC unroll 16
-  for (int i = N; i >= 1; --i) {
-    const V ki = S::set1(T(k.v[i])), i2 = S::set1(T(i * i));
-#pragma GCC unroll 8
-    for (int j = 0; j < U; ++j) {
-      const V z = i2 * xm1[j];
-      b[j] = S::fma(ws[j] - z, b[j], ki);
-      a[j] = S::fma(wr[j] - z, a[j], ki);
-    }
-  }
-#pragma GCC unroll 8
-  for (int j = 0; j < U; ++j) c1[j] = s[j] * b[j], c0[j] = r[j] * a[j];
-}
-
-// From h2 = (1 + cos φ)/2 = cos²(φ/2) ∈ [1/2, 1]: cos(φ/2) and 1/(2 cos(φ/2)), the scale of the
-// midpoint (e₀ + e₁)/(2 cos(φ/2)). Where S::kCutBySqrt, one square root and one division (the
-// divider runs beside the multiply-add pipes); else a reciprocal square root (S::rsqrt) and two
-// products.
+// From h2 = (1 + cos φ)/2 = cos²(φ/2) ∈ [1/2, 1]: cos(φ/2) and 1/(2 cos(φ/2)). Where
+// S::kCutBySqrt, one square root and one division (the divider runs beside the multiply-add
+// pipes); else a reciprocal square root (S::rsqrt) and two products.
 template <class S>
 QV_SIMD_INLINE void half_angle(typename S::V h2, typename S::V& cos_half, typename S::V& inv_two_cos_half) {
   using T = typename S::T;
@@ -147,19 +121,143 @@ QV_SIMD_INLINE void half_angle(typename S::V h2, typename S::V& cos_half, typena
   }
 }
 
-// The end of a one-cut slerp (the float modes): with Cut, the arc is cut at its midpoint
+// Returns v as computed, through a register the compiler cannot see into: a product kept for
+// several sums is then not contracted into each of them as a fused multiply-add (which would
+// redo the product there, on the multiply pipes, instead of one product and cheaper additions).
+template <class V>
+QV_SIMD_INLINE V materialized(V v) {
+#if QV_SIMD_X86
+  __asm__("" : "+v"(v));
+#elif defined(__aarch64__)
+  __asm__("" : "+w"(v));
+#endif
+  return v;
+}
+
+// Both coefficients of U vectors of slerps, c1 = sin(sθ)/sin θ and c0 = sin((1 − s)θ)/sin θ, from
+// c = cos θ of the piece (θ ≤ π/2, or π/4 after a cut) and s ∈ [0, 1], by the half angle φ = θ/2
+// and v = 2s − 1: since sin((1 ± v)φ) = sin φ cos(vφ) ± cos φ sin(vφ),
+//   c1, c0 = A ± B,  A = cos(vφ)/(2 cos φ),  B = sin(vφ)/(2 sin φ),
+// both series in y = cos φ − 1 on d_j = (v² − j²)y, cos φ = sqrt((1 + c)/2) (half_angle):
+//   B = (v/2)(1 + g₁d₁(1 + g₂d₂(…(1 + μ g_N d_N)))), g_i = 1/(i(2i + 1)) — Eberly's series for
+//       sin(vφ)/sin φ (JGT 2011), N = SinTerms;
+//   A = 1/2 + (d₁/(2 cos φ))·H, H = 1 + (d₀/6)(1 + h₂d₂(…(1 + μ h_M d_M))), h_n = 1/((n + 1)(2n + 1))
+//       — cos(vφ) = Σ a_n yⁿ, a_{n+1} = a_n (v² − n²)/((n + 1)(2n + 1)) (Chebyshev's equation about
+//       φ = 0), whose terms past 1 + y = cos φ carry the factor v² − 1; M = CosTerms;
+// μ (series_mu) scaling each last term. The two share the d_j, one fused multiply-add each, and
+// each step of a chain is one more on the scaled partial sums E_i = k_i + d_i E_{i+1} (k₁ = 1/2
+// for B, 1 for H, k_{i+1} = k_i g_i): three operations a term for both series, where Eberly's pair
+// of series on θ takes five. On the half angle they converge as on an arc cut in two, with no
+// cut's selects. At s = 0 and 1 (v = ∓1) d₁ = 0, so the coefficients come out exactly 1, 0 and
+// 0, 1; at s = 1/2, B = 0 and c0 = c1. U independent vectors are stepped together so that their
+// chains overlap in the pipeline.
+template <class S, class Series, int U>
+QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const typename S::V (&c)[U],
+                                            typename S::V (&c0)[U], typename S::V (&c1)[U]) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr int kSin = Series::kSinTerms, kCos = Series::kCosTerms, kTerms = kSin > kCos ? kSin : kCos;
+  constexpr double kSinMu = series_mu(false, Series::kCuts, kSin), kCosMu = series_mu(true, Series::kCuts, kCos);
+  static_assert(kSinMu > 0 && kCosMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
+  // k_i for i = 1 … terms + 1 in double, each rounded once to T where it is used.
+  constexpr auto ks = [=] {
+    struct Scales {
+      double sin[kTerms + 2], cos[kTerms + 2];
+    } out{};
+    out.sin[1] = 0.5, out.cos[1] = 1.0;
+    for (int i = 1; i <= kSin; ++i) out.sin[i + 1] = out.sin[i] * (i == kSin ? kSinMu : 1.0) / double(i * (2 * i + 1));
+    for (int i = 1; i <= kCos; ++i) out.cos[i + 1] = out.cos[i] * (i == kCos ? kCosMu : 1.0) / double((i + 1) * (2 * i + 1));
+    return out;
+  }();
+  const V one = S::set1(T(1)), half = S::set1(T(0.5)), two = S::set1(T(2));
+  V y[U], v[U], w[U], inv[U], eb[U], ea[U], d1[U];
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) {
+    V cos_half;
+    half_angle<S>(S::fma(c[k], half, half), cos_half, inv[k]);
+    y[k] = cos_half - one;
+    v[k] = S::fms(s[k], two, one);
+    w[k] = materialized((v[k] * v[k]) * y[k]);
+    eb[k] = S::set1(T(ks.sin[kSin + 1])), ea[k] = S::set1(T(ks.cos[kCos + 1]));
+  }
+  // B's chain stops at E₂: B = v/2 + v d₁E₂, and its first term is taken with A's below.
+#pragma GCC unroll 16
+  for (int i = kTerms; i >= 1; --i) {
+    const V minus_i2 = S::set1(T(-i * i));
+#pragma GCC unroll 8
+    for (int k = 0; k < U; ++k) {
+      const V d = S::fma(minus_i2, y[k], w[k]);
+      if (i >= 2 && i <= kSin) eb[k] = S::fma(d, eb[k], S::set1(T(ks.sin[i])));
+      if (i <= kCos) ea[k] = S::fma(i == 1 ? w[k] : d, ea[k], S::set1(T(ks.cos[i])));
+      if (i == 1) d1[k] = d;
+    }
+  }
+  // c1 = s + (A − 1/2) + (B − v/2), c0 = (1 − s) + (A − 1/2) − (B − v/2): the exact linear part
+  // plus two corrections of the order of y, so that a coefficient near 0 keeps its own precision
+  // (A + B as such would leave it the rounding of two halves).
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) {
+    const V a = (d1[k] * inv[k]) * ea[k], b = v[k] * (d1[k] * eb[k]);
+    c1[k] = s[k] + (a + b), c0[k] = (one - s[k]) + (a - b);
+  }
+}
+
+// Eberly's series for both coefficients on the whole arc, for arcs θ ≤ π/4 (JGT 2011):
+// c1 = s·(1 + b₁(1 + b₂(…(1 + μ b_N)))), b_i = (s² − i²)(cos θ − 1)/(i(2i + 1)), and c0 the same in
+// 1 − s, the last term's μ that of B's series with no cut (series_mu: the same function on the
+// same range). Each step E_i = k_i + (w − z_i)E_{i+1} on w = s²(cos θ − 1), z_i = i²(cos θ − 1),
+// z_i shared by the two series.
+template <class S, int N, int U>
+QV_SIMD_INLINE void direct_coefficients(const typename S::V (&s)[U], const typename S::V (&c)[U],
+                                        typename S::V (&c0)[U], typename S::V (&c1)[U]) {
+  using T = typename S::T;
+  using V = typename S::V;
+  constexpr double kMu = series_mu(false, 0, N);
+  static_assert(kMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
+  constexpr auto k = [] {
+    struct Scales {
+      double v[N + 2];
+    } out{};
+    out.v[1] = 1.0;
+    for (int i = 1; i <= N; ++i) out.v[i + 1] = out.v[i] * (i == N ? kMu : 1.0) / double(i * (2 * i + 1));
+    return out;
+  }();
+  const V one = S::set1(T(1));
+  V x[U], r[U], ws[U], wr[U], a[U], b[U];
+#pragma GCC unroll 8
+  for (int j = 0; j < U; ++j) {
+    x[j] = c[j] - one;
+    r[j] = one - s[j];
+    ws[j] = (s[j] * s[j]) * x[j], wr[j] = (r[j] * r[j]) * x[j];
+    a[j] = b[j] = S::set1(T(k.v[N + 1]));
+  }
+#pragma GCC unroll 16
+  for (int i = N; i >= 1; --i) {
+    const V ki = S::set1(T(k.v[i])), i2 = S::set1(T(i * i));
+#pragma GCC unroll 8
+    for (int j = 0; j < U; ++j) {
+      const V z = i2 * x[j];
+      b[j] = S::fma(ws[j] - z, b[j], ki);
+      a[j] = S::fma(wr[j] - z, a[j], ki);
+    }
+  }
+#pragma GCC unroll 8
+  for (int j = 0; j < U; ++j) c1[j] = s[j] * b[j], c0[j] = r[j] * a[j];
+}
+
+// The end of a slerp with at most one cut: with Cut, the arc is cut at its midpoint
 // m = inv·(a + b), inv = 1/(2 cos(θ/2)), and the series applied on the half holding s, whose
 // coefficients on a and b are then, for the lower half [a, m], α = c0 + c1·inv, β = c1·inv and
 // for the upper [m, b], α = c0·inv, β = c0·inv + c1; without, the series on the whole arc. Two
-// instantiations rather than one body with selects, so that the uncut one (nearby keys: the
-// curves' levels 2 and 3) keeps no cut state live across the series.
-template <class S, int N, int U, bool Cut>
+// instantiations rather than one body with selects, so that the uncut one (nearby keys) keeps no
+// cut state live across the series.
+template <class S, class Series, int U, bool Cut>
 QV_SIMD_INLINE void slerp_one_cut(typename S::V (&s)[U], typename S::V (&c)[U], const typename S::V (&dot_ab)[U],
                                   bool shortest, typename S::V (&alpha_out)[U], typename S::V (&beta_out)[U]) {
   using T = typename S::T;
   using V = typename S::V;
   const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
-  V xm1[U], c0[U], c1[U], cut_inv[U];
+  V c0[U], c1[U], cut_inv[U];
   typename S::M cut_lower[U];
   if constexpr (Cut) {
 #pragma GCC unroll 8
@@ -169,14 +267,16 @@ QV_SIMD_INLINE void slerp_one_cut(typename S::V (&s)[U], typename S::V (&c)[U], 
       s[k] = (s[k] + s[k]) - S::select(cut_lower[k], zero, one);
     }
   }
-#pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
-  eberly_coefficients<S, 1, N, U>(s, xm1, c0, c1);
+  if constexpr (!Cut && Series::kDirectTerms > 0) {
+    direct_coefficients<S, Series::kDirectTerms, U>(s, c, c0, c1);
+  } else {
+    half_angle_coefficients<S, Series, U>(s, c, c0, c1);
+  }
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) {
     V alpha = c0[k], beta = c1[k];
     if constexpr (Cut) {
-      const V g = S::select(cut_lower[k], c1[k], c0[k]) * cut_inv[k];
+      const V g = materialized(S::select(cut_lower[k], c1[k], c0[k]) * cut_inv[k]);
       alpha = g + S::select(cut_lower[k], c0[k], zero);
       beta = g + S::select(cut_lower[k], zero, c1[k]);
     }
@@ -185,22 +285,20 @@ QV_SIMD_INLINE void slerp_one_cut(typename S::V (&s)[U], typename S::V (&c)[U], 
   }
 }
 
-// U vectors of slerps by the polynomial: the arc from a to b (θ ≤ π/2 after the shortest-path
-// flip) is cut at exact midpoints `Splits` times — m = (e₀ + e₁)/(2 cos(φ/2)) bisects an arc of
-// angle φ, cos(φ/2) = sqrt((1 + cos φ)/2) — and the series of N terms is applied on the piece
-// holding s. Pieces of θ/2 ≤ π/4 make 8 terms good to 1.4e-8, pieces of θ/4 ≤ π/8 make 10 terms
-// good to 2e-17, over a whole quarter circle 8 terms are good to 1.9e-5 (measured in long
-// double). The piece's end points are kept as their coefficients on a and b (e₀ = p₀₀a + p₀₁b,
-// e₁ = p₁₀a + p₁₁b: four scalars a lane, not eight), so the result is one combination αa + βb:
-// this computes α and β from the dot products a·b and s. Sets outside[k] on the lanes the series
-// cannot do (a raw path across the equator, s outside [0, 1]).
-template <class S, int Splits, int N, int U>
+// U vectors of slerps by the series: the arc from a to b (θ ≤ π/2 after the shortest-path flip)
+// is cut at its exact midpoint where Series::kCuts is 1 and it is wider than π/4 — m = (a + b)/(2
+// cos(θ/2)) bisects it, cos(θ/2) = sqrt((1 + cos θ)/2) — and the half-angle series
+// (half_angle_coefficients) applied on the piece holding s. The piece's end points are kept as
+// their coefficients on a and b, so the result is one combination αa + βb: this computes α and β
+// from the dot products a·b and s. Sets outside[k] on the lanes the series cannot do (a raw path
+// across the equator, s outside [0, 1]).
+template <class S, class Series, int U>
 QV_SIMD_INLINE void slerp_coefficients(const typename S::V (&dot_ab)[U], typename S::V (&s)[U], bool shortest,
                                        typename S::V (&alpha)[U], typename S::V (&beta)[U],
                                        typename S::M (&outside)[U]) {
   using T = typename S::T;
   using V = typename S::V;
-  const V zero = S::set1(T(0)), one = S::set1(T(1)), half = S::set1(T(0.5));
+  const V zero = S::set1(T(0)), one = S::set1(T(1));
   V c[U];
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) {
@@ -215,55 +313,27 @@ QV_SIMD_INLINE void slerp_coefficients(const typename S::V (&dot_ab)[U], typenam
     outside[k] = out_of_range;
     c[k] = S::min(S::max(d, zero), one);  // cos of the current piece
   }
-  // Once every lane's piece is within the series' reach (θ ≤ π/2^(Splits+1)), further cuts
-  // change nothing but the rounding: stop (smooth curves' nearby keys rarely need one).
-  const V reach = S::set1(T(kPieceCos[Splits]));
-  if constexpr (Splits == 1) {
-    if (any_lane_below<S, U>(c, reach)) {
-      slerp_one_cut<S, N, U, true>(s, c, dot_ab, shortest, alpha, beta);
-    } else {
-      slerp_one_cut<S, N, U, false>(s, c, dot_ab, shortest, alpha, beta);
-    }
-  } else {
-    V p00[U], p01[U], p10[U], p11[U], xm1[U], c0[U], c1[U];
-#pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) p00[k] = one, p01[k] = zero, p10[k] = zero, p11[k] = one;
-#pragma GCC unroll 8
-    for (int split = 0; split < Splits; ++split) {
-      if (!any_lane_below<S, U>(c, reach)) break;
-#pragma GCC unroll 8
-      for (int k = 0; k < U; ++k) {
-        V inv;
-        half_angle<S>(S::fma(c[k], half, half), c[k], inv);
-        const V m0 = (p00[k] + p10[k]) * inv, m1 = (p01[k] + p11[k]) * inv;
-        const typename S::M lower = S::lt(s[k], half);
-        p00[k] = S::select(lower, p00[k], m0), p01[k] = S::select(lower, p01[k], m1);
-        p10[k] = S::select(lower, m0, p10[k]), p11[k] = S::select(lower, m1, p11[k]);
-        s[k] = (s[k] + s[k]) - S::select(lower, zero, one);
-      }
-    }
-#pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) xm1[k] = c[k] - one;
-    eberly_coefficients<S, Splits, N, U>(s, xm1, c0, c1);
-#pragma GCC unroll 8
-    for (int k = 0; k < U; ++k) {
-      alpha[k] = S::fma(c1[k], p10[k], c0[k] * p00[k]);
-      beta[k] = S::fma(c1[k], p11[k], c0[k] * p01[k]);
-      if (shortest) beta[k] = S::negate_where_negative(beta[k], dot_ab[k]);
+  // A cut changes nothing but the rounding once every lane's arc is within the series' reach
+  // (θ ≤ π/4): skip it then (smooth curves' nearby keys rarely need one).
+  if constexpr (Series::kCuts == 1) {
+    if (any_lane_below<S, U>(c, S::set1(T(kCutBelowCos)))) {
+      slerp_one_cut<S, Series, U, true>(s, c, dot_ab, shortest, alpha, beta);
+      return;
     }
   }
+  slerp_one_cut<S, Series, U, false>(s, c, dot_ab, shortest, alpha, beta);
 }
 
 // U vectors of slerps of quaternions held as lanes (slerp_coefficients on their dot products,
 // then αa + βb); outside[k] as there, read back as bits in array order.
-template <class S, int Splits, int N, int U>
+template <class S, class Series, int U>
 QV_SIMD_INLINE void slerp_lanes(const Lanes4<S> (&a)[U], const Lanes4<S> (&b)[U], typename S::V (&s)[U], bool shortest,
                                 Lanes4<S> (&out)[U], unsigned (&outside)[U]) {
   typename S::V dot_ab[U], alpha[U], beta[U];
   typename S::M range[U];
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) dot_ab[k] = dot_lanes(a[k], b[k]);
-  slerp_coefficients<S, Splits, N, U>(dot_ab, s, shortest, alpha, beta, range);
+  slerp_coefficients<S, Series, U>(dot_ab, s, shortest, alpha, beta, range);
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) out[k] = combine_lanes<S>(alpha[k], a[k], beta[k], b[k]), outside[k] = S::bits(range[k]);
 }
@@ -286,7 +356,7 @@ constexpr bool kHasAosSlerp = requires(const typename S::T* p, typename S::T* o,
 // pairs' products as loaded and α, β are applied to the quaternions as loaded: no transposes of
 // inputs or output, and no quaternion held in registers across the series. Otherwise through
 // lanes (load_quats).
-template <class S, int Splits, int N, int W, bool NonTemporal>
+template <class S, class Series, int W, bool NonTemporal>
 QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b, const typename S::T* t,
                                   typename S::T* out, bool shortest, unsigned (&outside)[W]) {
   constexpr std::size_t L = S::kLanes;
@@ -296,7 +366,7 @@ QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b
     typename S::M range[W];
 #pragma GCC unroll 8
     for (int k = 0; k < W; ++k) d[k] = S::dot_quats(a + 4 * k * L, b + 4 * k * L), s[k] = S::load_dot_order(t + k * L);
-    slerp_coefficients<S, Splits, N, W>(d, s, shortest, alpha, beta, range);
+    slerp_coefficients<S, Series, W>(d, s, shortest, alpha, beta, range);
 #pragma GCC unroll 8
     for (int k = 0; k < W; ++k) {
       S::template combine_quats<NonTemporal>(out + 4 * k * L, a + 4 * k * L, b + 4 * k * L, alpha[k], beta[k]);
@@ -308,7 +378,7 @@ QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b
 #pragma GCC unroll 8
     for (int k = 0; k < W; ++k)
       qa[k] = load_lanes4<S>(a + 4 * k * L), qb[k] = load_lanes4<S>(b + 4 * k * L), s[k] = S::load(t + k * L);
-    slerp_lanes<S, Splits, N, W>(qa, qb, s, shortest, q, outside);
+    slerp_lanes<S, Series, W>(qa, qb, s, shortest, q, outside);
 #pragma GCC unroll 8
     for (int k = 0; k < W; ++k) S::template store_quats<NonTemporal>(out + 4 * k * L, q[k].w, q[k].x, q[k].y, q[k].z);
   }
@@ -322,7 +392,7 @@ QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b
 // of the lines written; off when out is not aligned to whole elements): the double kernels do,
 // the float ones keep plain stores, which were the faster on the processors measured
 // (docs/performance.md).
-template <class S, int Splits, int N, bool Stream, bool NonTemporal = Stream>
+template <class S, class Series, bool Stream, bool NonTemporal = Stream>
 QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, const typename S::T* t,
                                typename S::T* out, std::size_t n, bool shortest, std::uint64_t* fallback) {
   using T = typename S::T;
@@ -334,7 +404,7 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
   // One vector from pa, pb, pt into po, its first `count` lanes marked from element `first` on.
   auto one_vector = [&](const T* pa, const T* pb, const T* pt, T* po, std::size_t first, std::size_t count) {
     unsigned bits[1];
-    slerp_vectors<S, Splits, N, 1, false>(pa, pb, pt, po, shortest, bits);
+    slerp_vectors<S, Series, 1, false>(pa, pb, pt, po, shortest, bits);
     mark_lanes(fallback, first, bits[0], count);
   };
   auto padded = [&](std::size_t i, std::size_t count) {
@@ -375,11 +445,11 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
       for (std::size_t j = 0; j < U * L * sizeof(T); j += kLine)
         __builtin_prefetch(reinterpret_cast<const void*>(pt + j));
       if (stream)
-        slerp_vectors<S, Splits, N, U, true>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+        slerp_vectors<S, Series, U, true>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
       else
-        slerp_vectors<S, Splits, N, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+        slerp_vectors<S, Series, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
     } else {
-      slerp_vectors<S, Splits, N, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
+      slerp_vectors<S, Series, U, false>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, bits);
     }
 #pragma GCC unroll 8
     for (int k = 0; k < U; ++k) mark_lanes(fallback, i + k * L, bits[k], L);

@@ -95,10 +95,10 @@ long double check_mode(const Inputs<T>& in, SlerpMode mode, long double bound, l
 }
 
 // The error bounds, against long double on random pairs, small angles (1e-6 to 0.5 rad) and
-// identical pairs: exact within 4e-7 rad in float (one cut, 6 terms) and 2e-15 rad in double
-// (two cuts, 9 terms), as batch.hpp states, unit to the same bound plus 4 eps; fast within 2e-5
-// rad (one cut and 3 terms: the series' 6e-6 plus rounding), its two
-// coefficients' errors adding up in the norm, which stays within 4e-5 of 1.
+// identical pairs: exact within 4e-7 rad in float (6 + 5 terms) and 2e-15 rad in double (15 + 13
+// terms), as batch.hpp states, unit to the same bound plus 4 eps; fast within 2e-5 rad (4 + 2
+// terms: the series' 2e-6 plus rounding), its two coefficients' errors adding up in the norm,
+// which stays within 4e-5 of 1.
 TYPED_TEST(BatchTest, SlerpModesHoldTheirBounds) {
   using T = TypeParam;
   const Inputs<T> in = inputs<T>();
@@ -113,6 +113,40 @@ TYPED_TEST(BatchTest, SlerpModesHoldTheirBounds) {
     report += text;
   });
   this->RecordProperty("worst_error_rad", report);
+}
+
+// At t = 0 and t = 1 the batched slerp returns its ends exactly (a, and b or −b on the shortest
+// path), on every instruction set and in both modes, whatever the arc: random pairs, pairs far
+// apart (a cut where a series takes one) and nearby ones. Batches of ends alone and ends mixed
+// with other parameters in one vector, so that lanes of both kinds share a vector's branches.
+TYPED_TEST(BatchTest, SlerpReturnsItsEndsExactly) {
+  using T = TypeParam;
+  const Inputs<T> in = inputs<T>();
+  const std::size_t n = in.a.size();
+  std::mt19937_64 rng(125);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<T> t(n);
+  std::vector<Quat<T>> out(n);
+  for (int pattern = 0; pattern < 3; ++pattern) {
+    for (std::size_t i = 0; i < n; ++i)
+      t[i] = pattern == 0 ? T(0) : pattern == 1 ? T(1) : (i % 3 == 0 ? T(0) : i % 3 == 1 ? T(1) : T(u(rng)));
+    for_each_batch_isa([&] {
+      for (SlerpMode mode : {SlerpMode::kExact, SlerpMode::kFast}) {
+        slerp(std::span<const Quat<T>>(in.a), std::span<const Quat<T>>(in.b), std::span<const T>(t),
+              std::span<Quat<T>>(out), QuatPath::kShortest, mode);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (t[i] == T(0)) {
+            EXPECT_EQ(out[i], in.a[i]) << to_string(batch_isa()) << ", element " << i;
+          } else if (t[i] == T(1)) {
+            // Near a·b = 0 the sign rests on the dot's rounding (fused or not): either end is right.
+            const T d = dot(in.a[i], in.b[i]);
+            if (std::abs(d) <= 8 * test::kEps<T> && out[i] == -in.b[i]) continue;
+            EXPECT_EQ(out[i], d < T(0) ? -in.b[i] : in.b[i]) << to_string(batch_isa()) << ", element " << i;
+          }
+        }
+      }
+    });
+  }
 }
 
 // The elements the polynomial cannot do — a raw path across the equator, t outside [0, 1] —
@@ -139,8 +173,8 @@ TYPED_TEST(BatchTest, OutsideThePolynomialIsTheScalarSlerp) {
 // Batches of 8 MB of output and more are written with non-temporal stores (and, when the output
 // does not start on a vector boundary, a padded head first): the results are those of the same
 // elements in small batches, on every instruction set, in both modes, within the mode's bound
-// (not bit for bit: a vector skips its midpoint cut when all its lanes are near, and the
-// streaming loop steps one vector at a time where the cached one steps two together).
+// (not bit for bit: on AVX-512 the streaming loop steps one vector at a time where the cached
+// one steps four together, and the compiler may fuse their operations differently).
 TYPED_TEST(BatchTest, LargeBatchesStreamTheSameResults) {
   using T = TypeParam;
   const std::size_t n = (std::size_t(8) << 20) / sizeof(Quat<T>) + 77;

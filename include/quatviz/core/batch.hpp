@@ -9,16 +9,19 @@
 /// still runs the wide code; set_batch_isa forces a narrower one (tests run every path,
 /// benchmarks compare them).
 ///
-/// Slerp, both modes Eberly's polynomial ("A Fast and Accurate Algorithm for Computing SLERP",
-/// JGT 2011): sin(tθ)/sin θ = t(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (t²/(i(2i+1)) − i/(2i+1))(cos θ − 1),
-/// the last term scaled by the μ that minimizes the largest error on the pieces it sees,
-/// q = c(1−t) a + c(t) b, on pieces of the arc cut at exact midpoints (e₀ + e₁)/(2 cos(φ/2)):
-///  - kExact: float one cut and 6 terms (series error 8e-9; ≤ 4e-7 rad with rounding), double two
-///    cuts and 9 terms (2e-17; ≤ 2e-15 rad);
-///  - kFast: one cut and 3 terms (6e-6; ≤ 2e-5 rad, measured 3.9e-6).
-/// Cuts stop early when every lane of a vector is already within the series' reach (nearby
-/// keys), so an element's last bits may depend on its neighbours in the batch (always within
-/// the bound). Quaternions are read as array-of-structures: on AVX2 and AVX-512 the dot products
+/// Slerp, both modes by the half angle φ = θ/2 and v = 2t − 1: c(t) = sin(tθ)/sin θ and
+/// c(1 − t) are A ± B, A = cos(vφ)/(2 cos φ) and B = sin(vφ)/(2 sin φ), B by Eberly's polynomial
+/// ("A Fast and Accurate Algorithm for Computing SLERP", JGT 2011),
+/// sin(vφ)/sin φ = v(1 + b₁(1 + b₂(… (1 + b_N)))), b_i = (v² − i²)(cos φ − 1)/(i(2i+1)), and A by
+/// the companion series of cos(vφ) in the same products, each last term scaled by the μ that
+/// minimizes its largest error; q = c(1−t) a + c(t) b, exactly a at t = 0 and b at t = 1:
+///  - kExact: float 6 + 5 terms (series error 5e-9; ≤ 4e-7 rad with rounding), double 15 + 13
+///    terms (7e-17; ≤ 2e-15 rad);
+///  - kFast: 4 + 2 terms (2e-6; ≤ 2e-5 rad, measured 2.7e-6).
+/// (The curve kernels' slerps cut arcs wider than π/4 once at their exact midpoint first, and take
+/// Eberly's series on the whole arc when every lane of a vector is nearer, so there a sample's
+/// last bits may depend on its neighbours, always within the bound.) Quaternions are read as
+/// array-of-structures: on AVX2 and AVX-512 the dot products
 /// come from the pairs' products summed in registers and the result is αa + βb on the quaternions
 /// as stored; on SSE2 they are transposed in registers. Batches of 8 MB of output or more prefetch
 /// their inputs, and double ones are written with non-temporal stores.
