@@ -175,8 +175,8 @@ namespace detail {
 
 // Eberly's polynomial for sin(sθ)/sin θ and sin((1−s)θ)/sin θ from xm1 = cos θ − 1 ("A Fast and
 // Accurate Algorithm for Computing SLERP", JGT 2011): s(1 + b₁(1 + b₂(… (1 + b_N)))),
-// b_i = (s²/(i(2i+1)) − i/(2i+1))·xm1, the last term scaled by mu — the batched kernels' series
-// (batch.hpp), one pair at a time.
+// b_i = (s²/(i(2i+1)) − i/(2i+1))·xm1, the last term scaled by mu — one pair at a time, on the
+// whole arc (the batched kernels take it on the half angle with a companion series: batch.hpp).
 template <class T, int N>
 [[gnu::always_inline]] inline void eberly_pair(T s, T xm1, T mu, T& c0, T& c1) noexcept {
   const T r = T(1) - s, s2x = s * s * xm1, r2x = r * r * xm1;
@@ -196,9 +196,8 @@ template <class T, int N>
 // point at t ∈ (1, 2] is the slerp from b to the reflection 2(a·b)b − a at t − 1, the same arc
 // further on; t ∈ [−1, 0) likewise backwards). The arc is cut at exact midpoints until it is
 // within the series' reach (float at most once, double twice; one cut more where a·b < 0) and
-// the series takes 6 (float) or 9 (double) terms: 8e-9 and 2e-17 series error, the batched exact
-// mode's (batch.hpp); past the equator within 1e-6 rad (float) and 8e-15 (double), as the
-// trigonometric form. Below a·b = −0.9 (|a + b| < 0.45) the midpoint would cost digits.
+// the series takes 6 (float) or 9 (double) terms: 8e-9 and 2e-17 series error; past the equator
+// within 1e-6 rad (float) and 8e-15 (double), as the trigonometric form. Below a·b = −0.9 (|a + b| < 0.45) the midpoint would cost digits.
 // False elsewhere (the caller takes the trigonometric form); always false for long double.
 // slerp_by_series on t ∈ [0, 1], c = a·b ∈ [−0.9, 1].
 template <class T>
