@@ -197,7 +197,8 @@ template <class T, int N>
 // further on; t ∈ [−1, 0) likewise backwards). The arc is cut at exact midpoints until it is
 // within the series' reach (float at most once, double twice; one cut more where a·b < 0) and
 // the series takes 6 (float) or 9 (double) terms: 8e-9 and 2e-17 series error; past the equator
-// within 1e-6 rad (float) and 8e-15 (double), as the trigonometric form. Below a·b = −0.9 (|a + b| < 0.45) the midpoint would cost digits.
+// within 1e-6 rad (float) and 8e-15 (double), as the trigonometric form. Below a·b = −0.9
+// (|a + b| < 0.45) the midpoint would cost digits.
 // False elsewhere (the caller takes the trigonometric form); always false for long double.
 // slerp_by_series on t ∈ [0, 1], c = a·b ∈ [−0.9, 1].
 template <class T>
