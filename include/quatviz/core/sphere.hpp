@@ -190,28 +190,67 @@ template <class T, int N>
   c1 = s * b, c0 = r * a;
 }
 
+// The same two coefficients by the half angle φ = θ/2, from c = cos θ ≥ 0 (θ ≤ π/2) and s ∈ [0, 1]:
+// with v = 2s − 1 and y = cos φ − 1, cos φ = sqrt((1 + c)/2), they are A ∓ B, A = cos(vφ)/(2 cos φ)
+// = 1/2 + (d₁/(2 cos φ))(1 + (d₀/6)(1 + h₂d₂(…))), h_n = 1/((n + 1)(2n + 1)), and B = sin(vφ)/(2 sin φ)
+// = (v/2)(1 + g₁d₁(1 + g₂d₂(…))), g_i = 1/(i(2i + 1)), on d_j = (v² − j²)y, each last term
+// scaled by its μ — the batched kernels' series (batch.hpp; src/core/batch_slerp_kernels.inl's
+// half_angle_coefficients, which derives them), one pair at a time, float's 6 + 5 terms: no cut
+// and so no branch on s. Formed as s + (A − 1/2) ± (B − v/2), so that s = 0 and 1 give exactly
+// 1, 0 and 0, 1.
+template <class T, int SinTerms, int CosTerms>
+[[gnu::always_inline]] inline void half_angle_pair(T s, T c, T& c0, T& c1) noexcept {
+  static_assert(SinTerms == 6 && CosTerms == 5, "the series' scales are those of the batched float exact mode");
+  // bench/eberly_mu.cpp: 4.2e-9 and 9.9e-10.
+  constexpr double kSinMu = 1.1502031250, kCosMu = 1.1242875000;
+  constexpr int kTerms = SinTerms > CosTerms ? SinTerms : CosTerms;
+  constexpr auto k = [] {
+    struct Scales {
+      double sin[kTerms + 2], cos[kTerms + 2];
+    } out{};
+    out.sin[1] = 0.5, out.cos[1] = 1.0;
+    for (int i = 1; i <= SinTerms; ++i) out.sin[i + 1] = out.sin[i] * (i == SinTerms ? kSinMu : 1.0) / (i * (2 * i + 1));
+    for (int i = 1; i <= CosTerms; ++i) out.cos[i + 1] = out.cos[i] * (i == CosTerms ? kCosMu : 1.0) / ((i + 1) * (2 * i + 1));
+    return out;
+  }();
+  const T cos_half = std::sqrt(c * T(0.5) + T(0.5)), inv = T(0.5) / cos_half;
+  const T y = cos_half - T(1), v = T(2) * s - T(1), w = v * v * y;
+  T eb = T(k.sin[SinTerms + 1]), ea = T(k.cos[CosTerms + 1]), d1 = T(0);
+  for (int i = kTerms; i >= 1; --i) {
+    const T d = w - T(i * i) * y;
+    if (i >= 2 && i <= SinTerms) eb = d * eb + T(k.sin[i]);
+    if (i <= CosTerms) ea = (i == 1 ? w : d) * ea + T(k.cos[i]);
+    if (i == 1) d1 = d;
+  }
+  const T a = d1 * inv * ea, b = v * (d1 * eb);
+  c1 = s + (a + b), c0 = (T(1) - s) + (a - b);
+}
+
 // The slerp of unit quaternions a → b at t by Eberly's polynomial, where it reaches: a·b ≥ −0.9
 // (an arc of up to 2.69 rad on S^3, the raw path's long arcs between keys far apart included) and
 // t in [−1, 2] (one step of extrapolation either way, as Catmull-Rom's level-1 nodes take: the
 // point at t ∈ (1, 2] is the slerp from b to the reflection 2(a·b)b − a at t − 1, the same arc
-// further on; t ∈ [−1, 0) likewise backwards). The arc is cut at exact midpoints until it is
-// within the series' reach (float at most once, double twice; one cut more where a·b < 0) and
-// the series takes 6 (float) or 9 (double) terms: 8e-9 and 2e-17 series error; past the equator
-// within 1e-6 rad (float) and 8e-15 (double), as the trigonometric form. Below a·b = −0.9
+// further on; t ∈ [−1, 0) likewise backwards). Arcs within π/4 (float) or π/8 (double) take
+// Eberly's series on the whole arc, 6 or 9 terms (8e-9 and 2e-17 series error). Wider float arcs
+// take the half-angle pair (half_angle_pair: 5e-9), past the equator after one cut at the exact
+// midpoint; wider double ones are cut at exact midpoints until within reach (at most twice, once
+// more past the equator), where the half-angle pair's 15 + 13 terms measured slower. Past the
+// equator within 1e-6 rad (float) and 8e-15 (double), as the trigonometric form. Below a·b = −0.9
 // (|a + b| < 0.45) the midpoint would cost digits.
 // False elsewhere (the caller takes the trigonometric form); always false for long double.
 // slerp_by_series on t ∈ [0, 1], c = a·b ∈ [−0.9, 1].
 template <class T>
 [[gnu::always_inline]] inline Quat<T> slerp_series_within(Quat<T> p, Quat<T> q, T c, T t) noexcept {
   constexpr bool kFloat = std::is_same_v<T, float>;
-  constexpr int kCuts = kFloat ? 1 : 2, kTerms = kFloat ? 6 : 9;
+  constexpr int kTerms = kFloat ? 6 : 9;
   constexpr T kMu = kFloat ? T(1.1502016) : T(1.0364);
-  // The series reaches arcs up to π/4 on S^3 after one cut (float), π/8 after two (double):
-  // shorter arcs (smooth keys, most of a spline's nodes) need no cut.
+  // Eberly's series on the whole arc reaches arcs up to π/4 on S^3 (float), π/8 (double): nearer
+  // ones (smooth keys, most of a spline's nodes) take it with no cut and no square root.
   constexpr T kReach = kFloat ? T(0.70710678118654752) : T(0.92387953251128675613);
-  const int cuts = c < T(0) ? kCuts + 1 : kCuts;
-  for (int k = 0; k < cuts && c < kReach; ++k) {
-    // |p + q| = sqrt(2 + 2c); past the equator 2 + 2c cancels, the sum itself does not.
+  T c0, c1;
+  // The midpoint cut: |p + q| = sqrt(2 + 2c); past the equator 2 + 2c cancels, the sum itself
+  // does not.
+  auto cut = [&] {
     const Quat<T> sum = p + q;
     const T n = c < T(0) ? std::sqrt(squared_norm(sum)) : std::sqrt(T(2) + T(2) * c);
     const Quat<T> m = sum * (T(1) / n);
@@ -221,9 +260,19 @@ template <class T>
     } else {
       p = m, t = T(2) * t - T(1);
     }
+  };
+  if constexpr (kFloat) {
+    if (c >= kReach) {
+      eberly_pair<T, kTerms>(t, c - T(1), kMu, c0, c1);
+    } else {
+      if (c < T(0)) cut();
+      half_angle_pair<T, 6, 5>(t, c, c0, c1);
+    }
+  } else {
+    const int cuts = c < T(0) ? 3 : 2;
+    for (int k = 0; k < cuts && c < kReach; ++k) cut();
+    eberly_pair<T, kTerms>(t, c - T(1), kMu, c0, c1);
   }
-  T c0, c1;
-  eberly_pair<T, kTerms>(t, c - T(1), kMu, c0, c1);
   return p * c0 + q * c1;
 }
 
