@@ -8,10 +8,13 @@
 #include "batch_slerp_kernels.inl"
 #include "batch_segment_kernels.inl"
 
-// The series the entry points take (SlerpSeries: cuts, sine terms, cosine terms; their errors in
-// series_mu): exact float none and 6 + 5 terms, exact double one cut and 9 + 8, fast both none
-// and 3 + 2. The cubic's exact float slerps take 5 + 4 terms (series error 5e-8): with the
-// rounding of its three levels that stays inside the curve's 1e-6 rad (tests).
+// The series the entry points take (SlerpSeries: cuts, sine terms, cosine terms, direct terms;
+// their errors in series_mu): exact float no cut and 6 + 5 terms, exact double no cut and 15 + 13,
+// fast no cut and 4 + 2. The cubic's slerps (levels 2 and 3 of its pyramid) cut arcs wider than
+// π/4, then 3 + 2 terms (exact float) or 2 + 1 (fast), and a vector of nearer arcs takes Eberly's
+// series on the whole arc, 5 terms (7e-8) or 3 (6e-6): with the rounding of the three levels the
+// exact one stays inside the curve's 1e-6 rad (tests). The double cubic's exact slerps are the
+// exact double slerp's.
 using ExactFloatSeries = SlerpSeries<0, 6, 5>;
 using ExactDoubleSeries = SlerpSeries<0, 15, 13>;
 using FastSeries = SlerpSeries<0, 4, 2>;
@@ -111,11 +114,13 @@ struct Entry {
   static void rotate(const float* q, const float* v, float* out, std::size_t n) { rotate_span<F>(q, v, out, n); }
   static bool cubic(const kernels::CubicSegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
-    return mode == SlerpMode::kExact ? cubic_span<F, CubicFloatSeries>(g, x, out, n, fallback) : cubic_span<F, CubicFastSeries>(g, x, out, n, fallback);
+    return mode == SlerpMode::kExact ? cubic_span<F, CubicFloatSeries>(g, x, out, n, fallback)
+                                     : cubic_span<F, CubicFastSeries>(g, x, out, n, fallback);
   }
   static bool cubic(const kernels::CubicSegmentConstants<double>& g, const double* x, double* out, std::size_t n,
                     SlerpMode mode, std::uint64_t* fallback) {
-    return mode == SlerpMode::kExact ? cubic_span<D, ExactDoubleSeries>(g, x, out, n, fallback) : cubic_span<D, CubicFastSeries>(g, x, out, n, fallback);
+    return mode == SlerpMode::kExact ? cubic_span<D, ExactDoubleSeries>(g, x, out, n, fallback)
+                                     : cubic_span<D, CubicFastSeries>(g, x, out, n, fallback);
   }
   static bool poly(const kernels::PolySegmentConstants<float>& g, const float* x, float* out, std::size_t n,
                    std::uint64_t* fallback) {

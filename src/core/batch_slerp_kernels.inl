@@ -35,7 +35,7 @@ constexpr double series_mu(bool cosine, int cuts, int terms) {
   if (!cosine && cuts == 1 && terms == 3) return 1.0317781250;   // 1.2e-8
   if (cosine && cuts == 1 && terms == 1) return 1.0167218750;    // 2.8e-7
   if (cosine && cuts == 1 && terms == 2) return 1.0221625000;    // 4.4e-9
-  return 0.0;                                                      // not searched: refused below
+  return 0.0;                                                    // not searched: refused below
 }
 
 // Where Cuts is 1, arcs wider than π/4 (cos θ below this) are cut.
@@ -162,11 +162,12 @@ QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const t
   // k_i for i = 1 … terms + 1 in double, each rounded once to T where it is used.
   constexpr auto ks = [=] {
     struct Scales {
-      double sin[kTerms + 2], cos[kTerms + 2];
+      double sin[Series::kSinTerms + 2], cos[Series::kCosTerms + 2];
     } out{};
     out.sin[1] = 0.5, out.cos[1] = 1.0;
     for (int i = 1; i <= kSin; ++i) out.sin[i + 1] = out.sin[i] * (i == kSin ? kSinMu : 1.0) / double(i * (2 * i + 1));
-    for (int i = 1; i <= kCos; ++i) out.cos[i + 1] = out.cos[i] * (i == kCos ? kCosMu : 1.0) / double((i + 1) * (2 * i + 1));
+    for (int i = 1; i <= kCos; ++i)
+      out.cos[i + 1] = out.cos[i] * (i == kCos ? kCosMu : 1.0) / double((i + 1) * (2 * i + 1));
     return out;
   }();
   const V one = S::set1(T(1)), half = S::set1(T(0.5)), two = S::set1(T(2));
@@ -248,7 +249,8 @@ QV_SIMD_INLINE void direct_coefficients(const typename S::V (&s)[U], const typen
 // The end of a slerp with at most one cut: with Cut, the arc is cut at its midpoint
 // m = inv·(a + b), inv = 1/(2 cos(θ/2)), and the series applied on the half holding s, whose
 // coefficients on a and b are then, for the lower half [a, m], α = c0 + c1·inv, β = c1·inv and
-// for the upper [m, b], α = c0·inv, β = c0·inv + c1; without, the series on the whole arc. Two
+// for the upper [m, b], α = c0·inv, β = c0·inv + c1; without, the series on the whole arc
+// (Eberly's direct series where Series has DirectTerms, else the half-angle series). Two
 // instantiations rather than one body with selects, so that the uncut one (nearby keys) keeps no
 // cut state live across the series.
 template <class S, class Series, int U, bool Cut>
@@ -288,10 +290,11 @@ QV_SIMD_INLINE void slerp_one_cut(typename S::V (&s)[U], typename S::V (&c)[U], 
 // U vectors of slerps by the series: the arc from a to b (θ ≤ π/2 after the shortest-path flip)
 // is cut at its exact midpoint where Series::kCuts is 1 and it is wider than π/4 — m = (a + b)/(2
 // cos(θ/2)) bisects it, cos(θ/2) = sqrt((1 + cos θ)/2) — and the half-angle series
-// (half_angle_coefficients) applied on the piece holding s. The piece's end points are kept as
-// their coefficients on a and b, so the result is one combination αa + βb: this computes α and β
-// from the dot products a·b and s. Sets outside[k] on the lanes the series cannot do (a raw path
-// across the equator, s outside [0, 1]).
+// (half_angle_coefficients) applied on the piece holding s; a one-cut series' vector with no arc
+// wider than π/4 takes Eberly's on the whole arc where Series has DirectTerms. The piece's end
+// points are kept as their coefficients on a and b, so the result is one combination αa + βb:
+// this computes α and β from the dot products a·b and s. Sets outside[k] on the lanes the series
+// cannot do (a raw path across the equator, s outside [0, 1]).
 template <class S, class Series, int U>
 QV_SIMD_INLINE void slerp_coefficients(const typename S::V (&dot_ab)[U], typename S::V (&s)[U], bool shortest,
                                        typename S::V (&alpha)[U], typename S::V (&beta)[U],

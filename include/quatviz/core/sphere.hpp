@@ -190,14 +190,14 @@ template <class T, int N>
   c1 = s * b, c0 = r * a;
 }
 
-// The same two coefficients by the half angle φ = θ/2, from c = cos θ ≥ 0 (θ ≤ π/2) and s ∈ [0, 1]:
-// with v = 2s − 1 and y = cos φ − 1, cos φ = sqrt((1 + c)/2), they are A ∓ B, A = cos(vφ)/(2 cos φ)
-// = 1/2 + (d₁/(2 cos φ))(1 + (d₀/6)(1 + h₂d₂(…))), h_n = 1/((n + 1)(2n + 1)), and B = sin(vφ)/(2 sin φ)
-// = (v/2)(1 + g₁d₁(1 + g₂d₂(…))), g_i = 1/(i(2i + 1)), on d_j = (v² − j²)y, each last term
-// scaled by its μ — the batched kernels' series (batch.hpp; src/core/batch_slerp_kernels.inl's
-// half_angle_coefficients, which derives them), one pair at a time, float's 6 + 5 terms: no cut
-// and so no branch on s. Formed as s + (A − 1/2) ± (B − v/2), so that s = 0 and 1 give exactly
-// 1, 0 and 0, 1.
+// The same two coefficients by the half angle φ = θ/2, from c = cos θ ≥ 0 (θ ≤ π/2) and
+// s ∈ [0, 1]. With v = 2s − 1, y = cos φ − 1, cos φ = sqrt((1 + c)/2) and d_j = (v² − j²)y:
+//   c0 = A − B, c1 = A + B,
+//   A = cos(vφ)/(2 cos φ) = 1/2 + (d₁/(2 cos φ))(1 + (d₀/6)(1 + h₂d₂(…))), h_n = 1/((n + 1)(2n + 1)),
+//   B = sin(vφ)/(2 sin φ) = (v/2)(1 + g₁d₁(1 + g₂d₂(…))), g_i = 1/(i(2i + 1)),
+// each last term scaled by its μ: the batched kernels' series (batch.hpp), one pair at a time,
+// float's 6 + 5 terms, with no cut and so no branch on s. Formed as s + (A − 1/2) ± (B − v/2), so
+// that s = 0 and 1 give exactly 1, 0 and 0, 1.
 template <class T, int SinTerms, int CosTerms>
 [[gnu::always_inline]] inline void half_angle_pair(T s, T c, T& c0, T& c1) noexcept {
   static_assert(SinTerms == 6 && CosTerms == 5, "the series' scales are those of the batched float exact mode");
@@ -206,11 +206,13 @@ template <class T, int SinTerms, int CosTerms>
   constexpr int kTerms = SinTerms > CosTerms ? SinTerms : CosTerms;
   constexpr auto k = [] {
     struct Scales {
-      double sin[kTerms + 2], cos[kTerms + 2];
+      double sin[SinTerms + 2], cos[CosTerms + 2];
     } out{};
     out.sin[1] = 0.5, out.cos[1] = 1.0;
-    for (int i = 1; i <= SinTerms; ++i) out.sin[i + 1] = out.sin[i] * (i == SinTerms ? kSinMu : 1.0) / (i * (2 * i + 1));
-    for (int i = 1; i <= CosTerms; ++i) out.cos[i + 1] = out.cos[i] * (i == CosTerms ? kCosMu : 1.0) / ((i + 1) * (2 * i + 1));
+    for (int i = 1; i <= SinTerms; ++i)
+      out.sin[i + 1] = out.sin[i] * (i == SinTerms ? kSinMu : 1.0) / (i * (2 * i + 1));
+    for (int i = 1; i <= CosTerms; ++i)
+      out.cos[i + 1] = out.cos[i] * (i == CosTerms ? kCosMu : 1.0) / ((i + 1) * (2 * i + 1));
     return out;
   }();
   const T cos_half = std::sqrt(c * T(0.5) + T(0.5)), inv = T(0.5) / cos_half;
