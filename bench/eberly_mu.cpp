@@ -1,6 +1,6 @@
-// Finds the scales μ of the last terms of the batched slerp's two series that minimize their
-// largest errors, for each (cuts, terms) the kernels use (src/core/batch_slerp_kernels.inl,
-// series_mu). With v = 2s − 1, φ = θ/2 and y = cos φ − 1 the kernel takes
+// Finds the scales μ of the last terms of the slerp's two series that minimize their largest
+// errors, for each (cuts, terms) the slerps use (include/quatviz/core/sphere.hpp,
+// detail::slerp_series_mu). With v = 2s − 1, φ = θ/2 and y = cos φ − 1 the kernel takes
 //   sin(sθ)/sin θ, sin((1 − s)θ)/sin θ = A ± B,  A = cos(vφ)/(2 cos φ),  B = sin(vφ)/(2 sin φ),
 // B by Eberly's series (v/2)(1 + g₁d₁(1 + g₂d₂(…(1 + μ g_N d_N)))), g_i = 1/(i(2i + 1)), and
 // A = 1/2 + (d₁/(2 cos φ))·H with H = 1 + (d₀/6)(1 + h₂d₂(…(1 + μ h_M d_M))), h_n = 1/((n + 1)(2n + 1)),
@@ -46,10 +46,11 @@ Real largest_error(bool cosine, int terms, Real mu, Real phi_max) {
 }  // namespace
 
 int main() {
-  // {cuts, part (0 sine, 1 cosine), terms}: batch_kernels.inl's series (the sine rows with no cut
-  // also serve the direct series on whole arcs within π/4).
+  // {cuts, part (0 sine, 1 cosine), terms}: the batched kernels' series (batch_kernels.inl) and the
+  // scalar slerp's (sphere.hpp); a sine row also serves Eberly's series on a whole arc as wide as
+  // its half angle (π/4 with no cut, π/8 with one).
   const int cases[][3] = {{0, 0, 3}, {0, 0, 4}, {0, 0, 5}, {0, 0, 6}, {0, 0, 15}, {0, 1, 2}, {0, 1, 5},
-                          {0, 1, 13}, {1, 0, 2}, {1, 0, 3}, {1, 1, 1}, {1, 1, 2}};
+                          {0, 1, 13}, {1, 0, 2}, {1, 0, 3}, {1, 0, 9}, {1, 1, 1}, {1, 1, 2}};
   std::printf("cuts part terms  mu            largest error\n");
   for (const auto& c : cases) {
     const Real phi_max = std::numbers::pi_v<Real> / 4 / (1 << c[0]);

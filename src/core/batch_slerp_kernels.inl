@@ -15,29 +15,6 @@ struct SlerpSeries {
   static constexpr int kCuts = Cuts, kSinTerms = SinTerms, kCosTerms = CosTerms, kDirectTerms = DirectTerms;
 };
 
-// The scales μ of the two series' last terms that minimize their largest errors over the pieces
-// they are applied to (half angles φ ≤ π/4 with no cut, ≤ π/8 after one), found by a search
-// against long double (bench/eberly_mu.cpp prints this table); the errors in the comments are
-// those maxima of |B − sin(vφ)/(2 sin φ)| and |A − cos(vφ)/(2 cos φ)| over v in [−1, 1]. B's
-// series on a half angle φ ≤ π/4 is Eberly's on a whole arc θ ≤ π/4 (it depends on v² = (2s − 1)²
-// as his on s², over the same range), so the uncut sine rows serve direct_coefficients too, their
-// errors there twice those listed (no factor 1/2).
-constexpr double series_mu(bool cosine, int cuts, int terms) {
-  if (!cosine && cuts == 0 && terms == 3) return 1.1351875000;   // 3.1e-6
-  if (!cosine && cuts == 0 && terms == 4) return 1.1421062500;   // 3.2e-7
-  if (!cosine && cuts == 0 && terms == 5) return 1.1468031250;   // 3.6e-8
-  if (!cosine && cuts == 0 && terms == 6) return 1.1502031250;   // 4.2e-9
-  if (!cosine && cuts == 0 && terms == 15) return 1.1620000000;  // 3.7e-17
-  if (cosine && cuts == 0 && terms == 2) return 1.0926031250;    // 1.4e-6
-  if (cosine && cuts == 0 && terms == 5) return 1.1242875000;    // 9.9e-10
-  if (cosine && cuts == 0 && terms == 13) return 1.1486375000;   // 3.1e-17
-  if (!cosine && cuts == 1 && terms == 2) return 1.0292562500;   // 4.9e-7
-  if (!cosine && cuts == 1 && terms == 3) return 1.0317781250;   // 1.2e-8
-  if (cosine && cuts == 1 && terms == 1) return 1.0167218750;    // 2.8e-7
-  if (cosine && cuts == 1 && terms == 2) return 1.0221625000;    // 4.4e-9
-  return 0.0;                                                    // not searched: refused below
-}
-
 // Where Cuts is 1, arcs wider than π/4 (cos θ below this) are cut.
 constexpr double kCutBelowCos = 0.70710678118654752440;
 
@@ -144,10 +121,10 @@ QV_SIMD_INLINE V materialized(V v) {
 //   A = 1/2 + (d₁/(2 cos φ))·H, H = 1 + (d₀/6)(1 + h₂d₂(…(1 + μ h_M d_M))), h_n = 1/((n + 1)(2n + 1))
 //       — cos(vφ) = Σ a_n yⁿ, a_{n+1} = a_n (v² − n²)/((n + 1)(2n + 1)) (Chebyshev's equation about
 //       φ = 0), whose terms past 1 + y = cos φ carry the factor v² − 1; M = CosTerms;
-// μ (series_mu) scaling each last term. The two share the d_j, one fused multiply-add each, and
-// each step of a chain is one more on the scaled partial sums E_i = k_i + d_i E_{i+1} (k₁ = 1/2
-// for B, 1 for H, k_{i+1} = k_i g_i): three operations a term for both series, where Eberly's pair
-// of series on θ takes five. On the half angle they converge as on an arc cut in two, with no
+// μ (sphere.hpp's detail::slerp_series_mu, the table the scalar slerp takes too) scaling each last
+// term. The two share the d_j, one fused multiply-add each, and each step of a chain is one more
+// on the scaled partial sums E_i = k_i + d_i E_{i+1} (detail::half_angle_scales): three
+// operations a term for both series, where Eberly's pair of series on θ takes five. On the half angle they converge as on an arc cut in two, with no
 // cut's selects. At s = 0 and 1 (v = ∓1) d₁ = 0, so the coefficients come out exactly 1, 0 and
 // 0, 1; at s = 1/2, B = 0 and c0 = c1. U independent vectors are stepped together so that their
 // chains overlap in the pipeline.
@@ -157,19 +134,8 @@ QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const t
   using T = typename S::T;
   using V = typename S::V;
   constexpr int kSin = Series::kSinTerms, kCos = Series::kCosTerms, kTerms = kSin > kCos ? kSin : kCos;
-  constexpr double kSinMu = series_mu(false, Series::kCuts, kSin), kCosMu = series_mu(true, Series::kCuts, kCos);
-  static_assert(kSinMu > 0 && kCosMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
   // k_i for i = 1 … terms + 1 in double, each rounded once to T where it is used.
-  constexpr auto ks = [=] {
-    struct Scales {
-      double sin[Series::kSinTerms + 2], cos[Series::kCosTerms + 2];
-    } out{};
-    out.sin[1] = 0.5, out.cos[1] = 1.0;
-    for (int i = 1; i <= kSin; ++i) out.sin[i + 1] = out.sin[i] * (i == kSin ? kSinMu : 1.0) / double(i * (2 * i + 1));
-    for (int i = 1; i <= kCos; ++i)
-      out.cos[i + 1] = out.cos[i] * (i == kCos ? kCosMu : 1.0) / double((i + 1) * (2 * i + 1));
-    return out;
-  }();
+  constexpr auto ks = detail::half_angle_scales<Series::kCuts, kSin, kCos>();
   const V one = S::set1(T(1)), half = S::set1(T(0.5)), two = S::set1(T(2));
   V y[U], v[U], w[U], inv[U], eb[U], ea[U], d1[U];
 #pragma GCC unroll 8
@@ -205,15 +171,15 @@ QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const t
 
 // Eberly's series for both coefficients on the whole arc, for arcs θ ≤ π/4 (JGT 2011):
 // c1 = s·(1 + b₁(1 + b₂(…(1 + μ b_N)))), b_i = (s² − i²)(cos θ − 1)/(i(2i + 1)), and c0 the same in
-// 1 − s, the last term's μ that of B's series with no cut (series_mu: the same function on the
-// same range). Each step E_i = k_i + (w − z_i)E_{i+1} on w = s²(cos θ − 1), z_i = i²(cos θ − 1),
+// 1 − s, the last term's μ that of B's series with no cut (detail::slerp_series_mu: the same
+// function on the same range). Each step E_i = k_i + (w − z_i)E_{i+1} on w = s²(cos θ − 1), z_i = i²(cos θ − 1),
 // z_i shared by the two series.
 template <class S, int N, int U>
 QV_SIMD_INLINE void direct_coefficients(const typename S::V (&s)[U], const typename S::V (&c)[U],
                                         typename S::V (&c0)[U], typename S::V (&c1)[U]) {
   using T = typename S::T;
   using V = typename S::V;
-  constexpr double kMu = series_mu(false, 0, N);
+  constexpr double kMu = detail::slerp_series_mu(false, 0, N);
   static_assert(kMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
   constexpr auto k = [] {
     struct Scales {

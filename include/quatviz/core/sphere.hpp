@@ -190,6 +190,51 @@ template <class T, int N>
   c1 = s * b, c0 = r * a;
 }
 
+// The scales μ of the slerp series' last terms that minimize their largest errors over the pieces
+// they are applied to (half angles φ ≤ π/4 with no cut, ≤ π/8 after one), found by a search
+// against long double (bench/eberly_mu.cpp prints this table); the errors in the comments are
+// those maxima of |B − sin(vφ)/(2 sin φ)| and |A − cos(vφ)/(2 cos φ)| over v in [−1, 1]
+// (half_angle_pair). B's series on a half angle φ ≤ π/4 (π/8) is Eberly's on a whole arc θ ≤ π/4
+// (π/8): it depends on v² = (2s − 1)² as his on s², over the same range. So the sine rows serve
+// eberly_pair and the batched kernels' direct series too, their errors there twice those listed.
+// One table for the scalar path here and the batched kernels (src/core/batch_slerp_kernels.inl).
+constexpr double slerp_series_mu(bool cosine, int cuts, int terms) {
+  if (!cosine && cuts == 0 && terms == 3) return 1.1351875000;   // 3.1e-6
+  if (!cosine && cuts == 0 && terms == 4) return 1.1421062500;   // 3.2e-7
+  if (!cosine && cuts == 0 && terms == 5) return 1.1468031250;   // 3.6e-8
+  if (!cosine && cuts == 0 && terms == 6) return 1.1502031250;   // 4.2e-9
+  if (!cosine && cuts == 0 && terms == 15) return 1.1620000000;  // 3.7e-17
+  if (cosine && cuts == 0 && terms == 2) return 1.0926031250;    // 1.4e-6
+  if (cosine && cuts == 0 && terms == 5) return 1.1242875000;    // 9.9e-10
+  if (cosine && cuts == 0 && terms == 13) return 1.1486375000;   // 3.1e-17
+  if (!cosine && cuts == 1 && terms == 2) return 1.0292562500;   // 4.9e-7
+  if (!cosine && cuts == 1 && terms == 3) return 1.0317781250;   // 1.2e-8
+  if (!cosine && cuts == 1 && terms == 9) return 1.0364000000;   // 8.8e-18
+  if (cosine && cuts == 1 && terms == 1) return 1.0167218750;    // 2.8e-7
+  if (cosine && cuts == 1 && terms == 2) return 1.0221625000;    // 4.4e-9
+  return 0.0;                                                    // not searched: refused below
+}
+
+// The constants of the half-angle series' Horner chains on scaled partial sums,
+// E_i = k_i + d_i E_{i+1}: k_i for i = 1 … terms + 1, k₁ = 1/2 for B (sin) and 1 for H (cos),
+// k_{i+1} = k_i/(i(2i + 1)) and k_i/((i + 1)(2i + 1)), the last step scaled by slerp_series_mu.
+template <int SinTerms, int CosTerms>
+struct HalfAngleScales {
+  double sin[SinTerms + 2], cos[CosTerms + 2];
+};
+template <int Cuts, int SinTerms, int CosTerms>
+constexpr HalfAngleScales<SinTerms, CosTerms> half_angle_scales() {
+  constexpr double kSinMu = slerp_series_mu(false, Cuts, SinTerms), kCosMu = slerp_series_mu(true, Cuts, CosTerms);
+  static_assert(kSinMu > 0 && kCosMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
+  HalfAngleScales<SinTerms, CosTerms> out{};
+  out.sin[1] = 0.5, out.cos[1] = 1.0;
+  for (int i = 1; i <= SinTerms; ++i)
+    out.sin[i + 1] = out.sin[i] * (i == SinTerms ? kSinMu : 1.0) / (i * (2 * i + 1));
+  for (int i = 1; i <= CosTerms; ++i)
+    out.cos[i + 1] = out.cos[i] * (i == CosTerms ? kCosMu : 1.0) / ((i + 1) * (2 * i + 1));
+  return out;
+}
+
 // The same two coefficients by the half angle φ = θ/2, from c = cos θ ≥ 0 (θ ≤ π/2) and
 // s ∈ [0, 1]. With v = 2s − 1, y = cos φ − 1, cos φ = sqrt((1 + c)/2) and d_j = (v² − j²)y:
 //   c0 = A − B, c1 = A + B,
@@ -200,21 +245,8 @@ template <class T, int N>
 // that s = 0 and 1 give exactly 1, 0 and 0, 1.
 template <class T, int SinTerms, int CosTerms>
 [[gnu::always_inline]] inline void half_angle_pair(T s, T c, T& c0, T& c1) noexcept {
-  static_assert(SinTerms == 6 && CosTerms == 5, "the series' scales are those of the batched float exact mode");
-  // bench/eberly_mu.cpp: 4.2e-9 and 9.9e-10.
-  constexpr double kSinMu = 1.1502031250, kCosMu = 1.1242875000;
   constexpr int kTerms = SinTerms > CosTerms ? SinTerms : CosTerms;
-  constexpr auto k = [] {
-    struct Scales {
-      double sin[SinTerms + 2], cos[CosTerms + 2];
-    } out{};
-    out.sin[1] = 0.5, out.cos[1] = 1.0;
-    for (int i = 1; i <= SinTerms; ++i)
-      out.sin[i + 1] = out.sin[i] * (i == SinTerms ? kSinMu : 1.0) / (i * (2 * i + 1));
-    for (int i = 1; i <= CosTerms; ++i)
-      out.cos[i + 1] = out.cos[i] * (i == CosTerms ? kCosMu : 1.0) / ((i + 1) * (2 * i + 1));
-    return out;
-  }();
+  constexpr auto k = half_angle_scales<0, SinTerms, CosTerms>();
   const T cos_half = std::sqrt(c * T(0.5) + T(0.5)), inv = T(0.5) / cos_half;
   const T y = cos_half - T(1), v = T(2) * s - T(1), w = v * v * y;
   T eb = T(k.sin[SinTerms + 1]), ea = T(k.cos[CosTerms + 1]), d1 = T(0);
@@ -245,7 +277,8 @@ template <class T>
 [[gnu::always_inline]] inline Quat<T> slerp_series_within(Quat<T> p, Quat<T> q, T c, T t) noexcept {
   constexpr bool kFloat = std::is_same_v<T, float>;
   constexpr int kTerms = kFloat ? 6 : 9;
-  constexpr T kMu = kFloat ? T(1.1502016) : T(1.0364);
+  // Eberly's series on θ ≤ π/4 (float) and π/8 (double): B's rows with no cut and one.
+  constexpr T kMu = T(slerp_series_mu(false, kFloat ? 0 : 1, kTerms));
   // Eberly's series on the whole arc reaches arcs up to π/4 on S^3 (float), π/8 (double): nearer
   // ones (smooth keys, most of a spline's nodes) take it with no cut and no square root.
   constexpr T kReach = kFloat ? T(0.70710678118654752) : T(0.92387953251128675613);
