@@ -306,8 +306,9 @@ void branch_free_slerp_bench(benchmark::State& state) {
 
 // Pair sets users have besides random pairs: a mix (random pairs, identical pairs, pairs 1e-7 to
 // 1e-3 rad apart, near-antipodal pairs within 1e-4 of −a, pairs about π apart in rotation, a
-// fifth each, shuffled), and fresh batches (64 batches of random pairs cycled, so that no
-// branch predictor learns one batch).
+// fifth each, shuffled; one batch repeated, so a branch predictor may learn the branchy peers'
+// paths through it), fresh batches (64 batches of random pairs cycled, so that none learns one
+// batch) and the mix in 64 fresh batches.
 template <class T>
 struct PairSet {
   std::vector<Data<T>> batches;
@@ -342,16 +343,17 @@ struct PairSet {
     }
   }
 };
+enum class PairKind { kMix, kFresh, kFreshMix };
 template <class T>
-PairSet<T>& pair_set(bool mix) {
-  static PairSet<T> m(true, 1), f(false, 64);
-  return mix ? m : f;
+PairSet<T>& pair_set(PairKind kind) {
+  static PairSet<T> m(true, 1), f(false, 64), fm(true, 64);
+  return kind == PairKind::kMix ? m : kind == PairKind::kFresh ? f : fm;
 }
 
 // impl 0: QuatViz exact, 1: Eigen, 2: the branch-free peer (float).
 template <class T>
-void pair_set_bench(benchmark::State& state, bool mix, int impl) {
-  PairSet<T>& set = pair_set<T>(mix);
+void pair_set_bench(benchmark::State& state, PairKind kind, int impl) {
+  PairSet<T>& set = pair_set<T>(kind);
   std::vector<Eigen::Quaternion<T>> ea, eb, eo(kN);
   std::size_t next = 0;
   for (auto _ : state) {
@@ -379,13 +381,15 @@ void pair_set_bench(benchmark::State& state, bool mix, int impl) {
 }
 
 const bool pair_sets_registered = [] {
-  for (bool mix : {true, false}) {
-    const std::string set = mix ? "slerp-mix" : "slerp-fresh";
-    benchmark::RegisterBenchmark((set + "/float/quatviz_exact").c_str(), pair_set_bench<float>, mix, 0);
-    benchmark::RegisterBenchmark((set + "/float/eigen").c_str(), pair_set_bench<float>, mix, 1);
-    benchmark::RegisterBenchmark((set + "/float/branch_free").c_str(), pair_set_bench<float>, mix, 2);
-    benchmark::RegisterBenchmark((set + "/double/quatviz_exact").c_str(), pair_set_bench<double>, mix, 0);
-    benchmark::RegisterBenchmark((set + "/double/eigen").c_str(), pair_set_bench<double>, mix, 1);
+  for (PairKind kind : {PairKind::kMix, PairKind::kFresh, PairKind::kFreshMix}) {
+    const std::string set = kind == PairKind::kMix     ? "slerp-mix"
+                            : kind == PairKind::kFresh ? "slerp-fresh"
+                                                       : "slerp-fresh-mix";
+    benchmark::RegisterBenchmark((set + "/float/quatviz_exact").c_str(), pair_set_bench<float>, kind, 0);
+    benchmark::RegisterBenchmark((set + "/float/eigen").c_str(), pair_set_bench<float>, kind, 1);
+    benchmark::RegisterBenchmark((set + "/float/branch_free").c_str(), pair_set_bench<float>, kind, 2);
+    benchmark::RegisterBenchmark((set + "/double/quatviz_exact").c_str(), pair_set_bench<double>, kind, 0);
+    benchmark::RegisterBenchmark((set + "/double/eigen").c_str(), pair_set_bench<double>, kind, 1);
   }
   return true;
 }();
