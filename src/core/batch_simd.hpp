@@ -212,6 +212,8 @@ struct Avx2Float {
   static constexpr bool kHasFma = true;
   // The arc cuts by a square root and a division, which the divider does beside the FMA pipes.
   static constexpr bool kCutBySqrt = true;
+  // Batched slerps in cache run in blocks of 32 vectors, two passes each (slerp_block).
+  static constexpr int kSlerpBlockVectors = 32;
   static QV_SIMD_INLINE V sqrt(V v) { return _mm256_sqrt_ps(v); }
   static QV_SIMD_INLINE V set1(T v) { return _mm256_set1_ps(v); }
   static QV_SIMD_INLINE V load(const T* p) { return _mm256_loadu_ps(p); }
@@ -338,6 +340,8 @@ struct Avx2Double {
   static constexpr bool kHasFma = true;
   // The arc cuts by a square root and a division, which the divider does beside the FMA pipes.
   static constexpr bool kCutBySqrt = true;
+  // Batched slerps in cache run in blocks of 32 vectors, two passes each (slerp_block).
+  static constexpr int kSlerpBlockVectors = 32;
   static QV_SIMD_INLINE V sqrt(V v) { return _mm256_sqrt_pd(v); }
   static QV_SIMD_INLINE V set1(T v) { return _mm256_set1_pd(v); }
   static QV_SIMD_INLINE V load(const T* p) { return _mm256_loadu_pd(p); }

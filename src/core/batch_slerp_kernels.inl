@@ -124,25 +124,24 @@ QV_SIMD_INLINE V materialized(V v) {
 // μ (sphere.hpp's detail::slerp_series_mu, the table the scalar slerp takes too) scaling each last
 // term. The two share the d_j, one fused multiply-add each, and each step of a chain is one more
 // on the scaled partial sums E_i = k_i + d_i E_{i+1} (detail::half_angle_scales): three
-// operations a term for both series, where Eberly's pair of series on θ takes five. On the half angle they converge as on an arc cut in two, with no
-// cut's selects. At s = 0 and 1 (v = ∓1) d₁ = 0, so the coefficients come out exactly 1, 0 and
-// 0, 1; at s = 1/2, B = 0 and c0 = c1. U independent vectors are stepped together so that their
-// chains overlap in the pipeline.
+// operations a term for both series, where Eberly's pair of series on θ takes five. On the half
+// angle they converge as on an arc cut in two, with no cut's selects. At s = 0 and 1 (v = ∓1)
+// d₁ = 0, so the coefficients come out exactly 1, 0 and 0, 1; at s = 1/2, B = 0 and c0 = c1. U
+// independent vectors are stepped together so that their chains overlap in the pipeline. This
+// is the series from y and inv = 1/(2 cos φ) (half_angle_setup); half_angle_coefficients takes
+// both from c.
 template <class S, class Series, int U>
-QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const typename S::V (&c)[U],
-                                            typename S::V (&c0)[U], typename S::V (&c1)[U]) {
+QV_SIMD_INLINE void half_angle_series(const typename S::V (&s)[U], const typename S::V (&y)[U],
+                                      const typename S::V (&inv)[U], typename S::V (&c0)[U], typename S::V (&c1)[U]) {
   using T = typename S::T;
   using V = typename S::V;
   constexpr int kSin = Series::kSinTerms, kCos = Series::kCosTerms, kTerms = kSin > kCos ? kSin : kCos;
   // k_i for i = 1 … terms + 1 in double, each rounded once to T where it is used.
   constexpr auto ks = detail::half_angle_scales<Series::kCuts, kSin, kCos>();
-  const V one = S::set1(T(1)), half = S::set1(T(0.5)), two = S::set1(T(2));
-  V y[U], v[U], w[U], inv[U], eb[U], ea[U], d1[U];
+  const V one = S::set1(T(1)), two = S::set1(T(2));
+  V v[U], w[U], eb[U], ea[U], d1[U];
 #pragma GCC unroll 8
   for (int k = 0; k < U; ++k) {
-    V cos_half;
-    half_angle<S>(S::fma(c[k], half, half), cos_half, inv[k]);
-    y[k] = cos_half - one;
     v[k] = S::fms(s[k], two, one);
     w[k] = materialized((v[k] * v[k]) * y[k]);
     eb[k] = S::set1(T(ks.sin[kSin + 1])), ea[k] = S::set1(T(ks.cos[kCos + 1]));
@@ -167,6 +166,26 @@ QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const t
     const V a = (d1[k] * inv[k]) * ea[k], b = v[k] * (d1[k] * eb[k]);
     c1[k] = s[k] + (a + b), c0[k] = (one - s[k]) + (a - b);
   }
+}
+
+// From c = cos θ ∈ [0, 1] of the piece: y = cos φ − 1 and inv = 1/(2 cos φ), φ = θ/2 (half_angle).
+template <class S>
+QV_SIMD_INLINE void half_angle_setup(typename S::V c, typename S::V& y, typename S::V& inv) {
+  using T = typename S::T;
+  const typename S::V one = S::set1(T(1)), half = S::set1(T(0.5));
+  typename S::V cos_half;
+  half_angle<S>(S::fma(c, half, half), cos_half, inv);
+  y = cos_half - one;
+}
+
+// half_angle_series on c = cos θ of the piece.
+template <class S, class Series, int U>
+QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const typename S::V (&c)[U],
+                                            typename S::V (&c0)[U], typename S::V (&c1)[U]) {
+  typename S::V y[U], inv[U];
+#pragma GCC unroll 8
+  for (int k = 0; k < U; ++k) half_angle_setup<S>(c[k], y[k], inv[k]);
+  half_angle_series<S, Series, U>(s, y, inv, c0, c1);
 }
 
 // Eberly's series for both coefficients on the whole arc, for arcs θ ≤ π/4 (JGT 2011):
@@ -253,6 +272,22 @@ QV_SIMD_INLINE void slerp_one_cut(typename S::V (&s)[U], typename S::V (&c)[U], 
   }
 }
 
+// cos θ of the arc the series takes, in [0, 1], from the dot products d = a·b and s; sets outside
+// on the lanes the series cannot do (a raw path across the equator, s outside [0, 1]). The
+// shortest path's flip of b is kept as the sign of b's coefficient (applied at the end).
+template <class S>
+QV_SIMD_INLINE typename S::V arc_cos_in_reach(typename S::V d, typename S::V s, bool shortest, typename S::M& outside) {
+  using T = typename S::T;
+  const typename S::V zero = S::set1(T(0)), one = S::set1(T(1));
+  outside = S::lor(S::lt(s, zero), S::gt(s, one));
+  if (shortest) {
+    d = S::abs(d);
+  } else {
+    outside = S::lor(outside, S::lt(d, zero));
+  }
+  return S::min(S::max(d, zero), one);
+}
+
 // U vectors of slerps by the series: the arc from a to b (θ ≤ π/2 after the shortest-path flip)
 // is cut at its exact midpoint where Series::kCuts is 1 and it is wider than π/4 — m = (a + b)/(2
 // cos(θ/2)) bisects it, cos(θ/2) = sqrt((1 + cos θ)/2) — and the half-angle series
@@ -267,21 +302,9 @@ QV_SIMD_INLINE void slerp_coefficients(const typename S::V (&dot_ab)[U], typenam
                                        typename S::M (&outside)[U]) {
   using T = typename S::T;
   using V = typename S::V;
-  const V zero = S::set1(T(0)), one = S::set1(T(1));
   V c[U];
 #pragma GCC unroll 8
-  for (int k = 0; k < U; ++k) {
-    // The shortest path's flip of b is kept as the sign of b's coefficient (applied at the end).
-    typename S::M out_of_range = S::lor(S::lt(s[k], zero), S::gt(s[k], one));
-    V d = dot_ab[k];
-    if (shortest) {
-      d = S::abs(d);
-    } else {
-      out_of_range = S::lor(out_of_range, S::lt(d, zero));
-    }
-    outside[k] = out_of_range;
-    c[k] = S::min(S::max(d, zero), one);  // cos of the current piece
-  }
+  for (int k = 0; k < U; ++k) c[k] = arc_cos_in_reach<S>(dot_ab[k], s[k], shortest, outside[k]);
   // A cut changes nothing but the rounding once every lane's arc is within the series' reach
   // (θ ≤ π/4): skip it then (smooth curves' nearby keys rarely need one).
   if constexpr (Series::kCuts == 1) {
@@ -353,6 +376,57 @@ QV_SIMD_INLINE void slerp_vectors(const typename S::T* a, const typename S::T* b
   }
 }
 
+// How many vectors a block of slerp_block takes on S: S::kSlerpBlockVectors where it says, else 0
+// (no blocks).
+template <class S>
+constexpr int slerp_block_vectors() {
+  if constexpr (requires { S::kSlerpBlockVectors; })
+    return S::kSlerpBlockVectors;
+  else
+    return 0;
+}
+
+// K vectors of slerps (K·kLanes consecutive elements, from element `first` of the batch) by the
+// uncut half-angle series, in two passes over the block on the array-of-structures primitives:
+// the first takes each vector's dot products, fallback marks, y and 1/(2 cos φ) (its square root
+// and division) into buffers; the second runs the series U vectors at a time on them and forms
+// αa + βb on the quaternions as stored. Each pass's dependency chains are shorter than a whole
+// slerp's and fewer values are live through the series, so that on sixteen vector registers
+// (AVX2) fewer are spilled and more vectors are in flight. The same operations and roundings as
+// slerp_vectors, so the same results (BatchTest.ResultsDoNotDependOnTheBatchLength).
+template <class S, class Series, int K, int U>
+QV_SIMD_INLINE void slerp_block(const typename S::T* a, const typename S::T* b, const typename S::T* t,
+                                typename S::T* out, bool shortest, std::uint64_t* fallback, std::size_t first) {
+  static_assert(Series::kCuts == 0 && K % U == 0, "blocks take the uncut series, U vectors at a time");
+  using V = typename S::V;
+  using T = typename S::T;
+  constexpr std::size_t L = S::kLanes;
+  alignas(64) T y_of[K * L], inv_of[K * L], dot_of[K * L];
+#pragma GCC unroll 2
+  for (int k = 0; k < K; ++k) {
+    const V d = S::dot_quats(a + 4 * k * L, b + 4 * k * L);
+    typename S::M outside;
+    const V c = arc_cos_in_reach<S>(d, S::load_dot_order(t + k * L), shortest, outside);
+    V y, inv;
+    half_angle_setup<S>(c, y, inv);
+    S::store(y_of + k * L, y), S::store(inv_of + k * L, inv), S::store(dot_of + k * L, d);
+    mark_lanes(fallback, first + k * L, S::dot_order_bits(outside), L);
+  }
+  for (int k = 0; k < K; k += U) {
+    V s[U], y[U], inv[U], c0[U], c1[U];
+#pragma GCC unroll 8
+    for (int j = 0; j < U; ++j)
+      s[j] = S::load_dot_order(t + (k + j) * L), y[j] = S::load(y_of + (k + j) * L), inv[j] = S::load(inv_of + (k + j) * L);
+    half_angle_series<S, Series, U>(s, y, inv, c0, c1);
+#pragma GCC unroll 8
+    for (int j = 0; j < U; ++j) {
+      const std::size_t e = 4 * (k + j) * L;
+      const V beta = shortest ? S::negate_where_negative(c1[j], S::load(dot_of + (k + j) * L)) : c1[j];
+      S::template combine_quats<false>(out + e, a + e, b + e, c0[j], beta);
+    }
+  }
+}
+
 // out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); the elements
 // left for the scalar slerp are marked in the bitmap `fallback`. Four vectors a step, then one;
 // partial vectors (the tail, and with non-temporal stores the head up to the first aligned
@@ -394,6 +468,12 @@ QV_SIMD_INLINE void slerp_span(const typename S::T* a, const typename S::T* b, c
       if (head > 0 && head < n) padded(0, head), i = head;
       stream = head < n;
     }
+  }
+  // In cache, where the vector struct asks for them, blocks of two passes first (slerp_block).
+  constexpr int kBlock = !Stream && kHasAosSlerp<S> && Series::kCuts == 0 ? slerp_block_vectors<S>() : 0;
+  if constexpr (kBlock > 0) {
+    for (; i + kBlock * L <= n; i += kBlock * L)
+      slerp_block<S, Series, kBlock, U>(a + 4 * i, b + 4 * i, t + i, out + 4 * i, shortest, fallback, i);
   }
   for (; i + U * L <= n; i += U * L) {
     unsigned bits[U];

@@ -175,6 +175,39 @@ TYPED_TEST(BatchTest, OutsideThePolynomialIsTheScalarSlerp) {
 // elements in small batches, on every instruction set, in both modes, within the mode's bound
 // (not bit for bit: on AVX-512 the streaming loop steps one vector at a time where the cached
 // one steps four together, and the compiler may fuse their operations differently).
+// A batch's results do not depend on its length: 4096 pairs in one call (where the AVX2 kernels
+// take blocks of two passes) and in calls of 8 (one vector each, no block) agree bit for bit, on
+// every instruction set, both paths and both modes, with t past both ends and identical pairs.
+TYPED_TEST(BatchTest, ResultsDoNotDependOnTheBatchLength) {
+  using T = TypeParam;
+  const std::size_t n = 4096 + 77, chunk = 8;
+  std::mt19937_64 rng(127);
+  std::uniform_real_distribution<double> u(-0.1, 1.1);
+  std::vector<Quat<T>> a(n), b(n), whole(n), pieces(n);
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = test::random_unit<T>(rng), t[i] = T(u(rng));
+    b[i] = i % 7 == 0 ? a[i] : test::random_unit<T>(rng);
+  }
+  for_each_batch_isa([&] {
+    for (QuatPath path : {QuatPath::kShortest, QuatPath::kRaw}) {
+      for (SlerpMode mode : {SlerpMode::kExact, SlerpMode::kFast}) {
+        slerp(std::span<const Quat<T>>(a), std::span<const Quat<T>>(b), std::span<const T>(t), std::span<Quat<T>>(whole),
+              path, mode);
+        for (std::size_t start = 0; start < n; start += chunk) {
+          const std::size_t m = std::min(chunk, n - start);
+          slerp(std::span<const Quat<T>>(a).subspan(start, m), std::span<const Quat<T>>(b).subspan(start, m),
+                std::span<const T>(t).subspan(start, m), std::span<Quat<T>>(pieces).subspan(start, m), path, mode);
+        }
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < n; ++i)
+          differ += !(whole[i].w == pieces[i].w && whole[i].x == pieces[i].x && whole[i].y == pieces[i].y && whole[i].z == pieces[i].z);
+        EXPECT_EQ(differ, 0u) << (path == QuatPath::kShortest ? "shortest" : "raw") << (mode == SlerpMode::kExact ? " exact" : " fast");
+      }
+    }
+  });
+}
+
 TYPED_TEST(BatchTest, LargeBatchesStreamTheSameResults) {
   using T = TypeParam;
   const std::size_t n = (std::size_t(8) << 20) / sizeof(Quat<T>) + 77;

@@ -21,12 +21,13 @@
 /// (The curve kernels' slerps cut arcs wider than π/4 once at their exact midpoint first, and take
 /// Eberly's series on the whole arc when every lane of a vector is nearer, so there a sample's
 /// last bits may depend on its neighbours, always within the bound.) Quaternions are read as
-/// array-of-structures: on AVX2 and AVX-512 the dot products
-/// come from the pairs' products summed in registers and the result is αa + βb on the quaternions
-/// as stored; on SSE2 they are transposed in registers. Batches of 8 MB of output or more prefetch
-/// their inputs, and double ones are written with non-temporal stores.
-/// Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator, extrapolation) are computed
-/// by the scalar slerp of sphere.hpp. Bounds measured against long double in
+/// array-of-structures: on AVX2 and AVX-512 the dot products come from the pairs' products summed
+/// in registers and the result is αa + βb on the quaternions as stored (on AVX2, batches in cache
+/// run in blocks of 32 vectors: their dots and half angles first, then the series and the
+/// combination, with the same results); on SSE2 they are transposed in registers. Batches of 8 MB
+/// of output or more prefetch their inputs, and double ones are written with non-temporal stores.
+/// Valid for cos θ ≥ 0 and t ∈ [0, 1]; elements outside that (a raw path across the equator,
+/// extrapolation) are computed by the scalar slerp of sphere.hpp. Bounds measured against long double in
 /// tests/core/batch_test.cpp, on every instruction set.
 ///
 #include <cstddef>
