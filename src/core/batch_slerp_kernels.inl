@@ -428,8 +428,9 @@ QV_SIMD_INLINE void slerp_block(const typename S::T* a, const typename S::T* b, 
 }
 
 // out[i] = slerp(a[i], b[i], t[i]) for n elements (quaternions as 4 scalars each); the elements
-// left for the scalar slerp are marked in the bitmap `fallback`. Four vectors a step, then one;
-// partial vectors (the tail, and with non-temporal stores the head up to the first aligned
+// left for the scalar slerp are marked in the bitmap `fallback`. In cache, blocks of
+// slerp_block first where the vector struct asks for them (AVX2); then four vectors a step, then
+// one; partial vectors (the tail, and with non-temporal stores the head up to the first aligned
 // element) run on padded copies. Stream is for batches far larger than the caches: the inputs
 // are prefetched, and with NonTemporal the output is written with non-temporal stores (no read
 // of the lines written; off when out is not aligned to whole elements): the double kernels do,
