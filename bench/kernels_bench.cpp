@@ -344,10 +344,22 @@ struct PairSet {
   }
 };
 enum class PairKind { kMix, kFresh, kFreshMix };
+// Each set built on its first use only (the fresh ones are 64 batches).
 template <class T>
 PairSet<T>& pair_set(PairKind kind) {
-  static PairSet<T> m(true, 1), f(false, 64), fm(true, 64);
-  return kind == PairKind::kMix ? m : kind == PairKind::kFresh ? f : fm;
+  switch (kind) {
+    case PairKind::kMix: {
+      static PairSet<T> mix(true, 1);
+      return mix;
+    }
+    case PairKind::kFresh: {
+      static PairSet<T> fresh(false, 64);
+      return fresh;
+    }
+    case PairKind::kFreshMix: break;
+  }
+  static PairSet<T> fresh_mix(true, 64);
+  return fresh_mix;
 }
 
 // impl 0: QuatViz exact, 1: Eigen, 2: the branch-free peer (float).

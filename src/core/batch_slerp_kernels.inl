@@ -200,14 +200,7 @@ QV_SIMD_INLINE void direct_coefficients(const typename S::V (&s)[U], const typen
   using V = typename S::V;
   constexpr double kMu = detail::slerp_series_mu(false, 0, N);
   static_assert(kMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
-  constexpr auto k = [] {
-    struct Scales {
-      double v[N + 2];
-    } out{};
-    out.v[1] = 1.0;
-    for (int i = 1; i <= N; ++i) out.v[i + 1] = out.v[i] * (i == N ? kMu : 1.0) / double(i * (2 * i + 1));
-    return out;
-  }();
+  constexpr auto k = detail::eberly_scales<N>(1.0, kMu);
   const V one = S::set1(T(1));
   V x[U], r[U], ws[U], wr[U], a[U], b[U];
 #pragma GCC unroll 8
@@ -215,11 +208,11 @@ QV_SIMD_INLINE void direct_coefficients(const typename S::V (&s)[U], const typen
     x[j] = c[j] - one;
     r[j] = one - s[j];
     ws[j] = (s[j] * s[j]) * x[j], wr[j] = (r[j] * r[j]) * x[j];
-    a[j] = b[j] = S::set1(T(k.v[N + 1]));
+    a[j] = b[j] = S::set1(T(k.k[N + 1]));
   }
 #pragma GCC unroll 16
   for (int i = N; i >= 1; --i) {
-    const V ki = S::set1(T(k.v[i])), i2 = S::set1(T(i * i));
+    const V ki = S::set1(T(k.k[i])), i2 = S::set1(T(i * i));
 #pragma GCC unroll 8
     for (int j = 0; j < U; ++j) {
       const V z = i2 * x[j];

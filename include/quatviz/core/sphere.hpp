@@ -215,9 +215,26 @@ constexpr double slerp_series_mu(bool cosine, int cuts, int terms) {
   return 0.0;                                                    // not searched: refused below
 }
 
+// The constants of Eberly's series of N terms as a Horner chain on scaled partial sums,
+// E_i = k_i + d_i E_{i+1}: k_i for i = 1 … N + 1, k₁ = first, k_{i+1} = k_i/(i(2i + 1)), the last
+// step scaled by mu. first = 1 for his series on a whole arc (the batched kernels' direct series),
+// 1/2 for B of the half-angle series (half_angle_scales).
+template <int N>
+struct EberlyScales {
+  double k[N + 2];
+};
+template <int N>
+constexpr EberlyScales<N> eberly_scales(double first, double mu) {
+  EberlyScales<N> out{};
+  out.k[1] = first;
+  for (int i = 1; i <= N; ++i) out.k[i + 1] = out.k[i] * (i == N ? mu : 1.0) / (i * (2 * i + 1));
+  return out;
+}
+
 // The constants of the half-angle series' Horner chains on scaled partial sums,
 // E_i = k_i + d_i E_{i+1}: k_i for i = 1 … terms + 1, k₁ = 1/2 for B (sin) and 1 for H (cos),
-// k_{i+1} = k_i/(i(2i + 1)) and k_i/((i + 1)(2i + 1)), the last step scaled by slerp_series_mu.
+// k_{i+1} = k_i/(i(2i + 1)) (eberly_scales) and k_i/((i + 1)(2i + 1)), the last step scaled by
+// slerp_series_mu.
 template <int SinTerms, int CosTerms>
 struct HalfAngleScales {
   double sin[SinTerms + 2], cos[CosTerms + 2];
@@ -227,9 +244,9 @@ constexpr HalfAngleScales<SinTerms, CosTerms> half_angle_scales() {
   constexpr double kSinMu = slerp_series_mu(false, Cuts, SinTerms), kCosMu = slerp_series_mu(true, Cuts, CosTerms);
   static_assert(kSinMu > 0 && kCosMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
   HalfAngleScales<SinTerms, CosTerms> out{};
-  out.sin[1] = 0.5, out.cos[1] = 1.0;
-  for (int i = 1; i <= SinTerms; ++i)
-    out.sin[i + 1] = out.sin[i] * (i == SinTerms ? kSinMu : 1.0) / (i * (2 * i + 1));
+  constexpr EberlyScales<SinTerms> kSin = eberly_scales<SinTerms>(0.5, kSinMu);
+  for (int i = 1; i <= SinTerms + 1; ++i) out.sin[i] = kSin.k[i];
+  out.cos[1] = 1.0;
   for (int i = 1; i <= CosTerms; ++i)
     out.cos[i + 1] = out.cos[i] * (i == CosTerms ? kCosMu : 1.0) / ((i + 1) * (2 * i + 1));
   return out;
