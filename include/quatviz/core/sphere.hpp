@@ -173,23 +173,6 @@ enum class QuatPath {
 
 namespace detail {
 
-// Eberly's polynomial for sin(sθ)/sin θ and sin((1−s)θ)/sin θ from xm1 = cos θ − 1 ("A Fast and
-// Accurate Algorithm for Computing SLERP", JGT 2011): s(1 + b₁(1 + b₂(… (1 + b_N)))),
-// b_i = (s²/(i(2i+1)) − i/(2i+1))·xm1, the last term scaled by mu — one pair at a time, on the
-// whole arc (the batched kernels take it on the half angle with a companion series: batch.hpp).
-template <class T, int N>
-[[gnu::always_inline]] inline void eberly_pair(T s, T xm1, T mu, T& c0, T& c1) noexcept {
-  const T r = T(1) - s, s2x = s * s * xm1, r2x = r * r * xm1;
-  T a = T(1), b = T(1);
-  for (int i = N; i >= 1; --i) {
-    const T scale = i == N ? mu : T(1);
-    const T ui = scale / T(i * (2 * i + 1)), vi = scale * T(i) / T(2 * i + 1), v = vi * xm1;
-    b = (ui * s2x - v) * b + T(1);
-    a = (ui * r2x - v) * a + T(1);
-  }
-  c1 = s * b, c0 = r * a;
-}
-
 // The scales μ of the slerp series' last terms that minimize their largest errors over the pieces
 // they are applied to (half angles φ ≤ π/4 with no cut, ≤ π/8 after one), found by a search
 // against long double (bench/eberly_mu.cpp prints this table); the errors in the comments are
@@ -229,6 +212,28 @@ constexpr EberlyScales<N> eberly_scales(double first, double mu) {
   out.k[1] = first;
   for (int i = 1; i <= N; ++i) out.k[i + 1] = out.k[i] * (i == N ? mu : 1.0) / (i * (2 * i + 1));
   return out;
+}
+
+// Eberly's polynomial for sin(sθ)/sin θ and sin((1−s)θ)/sin θ from x = cos θ − 1 ("A Fast and
+// Accurate Algorithm for Computing SLERP", JGT 2011): c1 = s(1 + b₁(1 + b₂(…(1 + μb_N)))),
+// b_i = (s² − i²)x/(i(2i + 1)), and c0 the same in 1 − s, μ = slerp_series_mu(false, Cuts, N) —
+// one pair at a time on the whole arc, the batched kernels' direct series (batch_slerp_kernels.inl's
+// direct_coefficients) in scalars: each step E_i = k_i + (w − z_i)E_{i+1} on the scaled partial
+// sums of eberly_scales, w = s²x, z_i = i²x shared by the two series, so that a step takes one
+// multiply-add on its chain and its subtraction and product off it.
+template <class T, int N, int Cuts>
+[[gnu::always_inline]] inline void eberly_pair(T s, T x, T& c0, T& c1) noexcept {
+  constexpr double kMu = slerp_series_mu(false, Cuts, N);
+  static_assert(kMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
+  constexpr EberlyScales<N> k = eberly_scales<N>(1.0, kMu);
+  const T r = T(1) - s, ws = s * s * x, wr = r * r * x;
+  T a = T(k.k[N + 1]), b = a;
+  for (int i = N; i >= 1; --i) {
+    const T z = T(i * i) * x;
+    b = (ws - z) * b + T(k.k[i]);
+    a = (wr - z) * a + T(k.k[i]);
+  }
+  c1 = s * b, c0 = r * a;
 }
 
 // The constants of the half-angle series' Horner chains on scaled partial sums,
@@ -293,9 +298,8 @@ template <class T, int SinTerms, int CosTerms>
 template <class T>
 [[gnu::always_inline]] inline Quat<T> slerp_series_within(Quat<T> p, Quat<T> q, T c, T t) noexcept {
   constexpr bool kFloat = std::is_same_v<T, float>;
-  constexpr int kTerms = kFloat ? 6 : 9;
-  // Eberly's series on θ ≤ π/4 (float) and π/8 (double): B's rows with no cut and one.
-  constexpr T kMu = T(slerp_series_mu(false, kFloat ? 0 : 1, kTerms));
+  // Eberly's series on θ ≤ π/4 (float) and π/8 (double), its μ from B's rows with no cut and one.
+  constexpr int kTerms = kFloat ? 6 : 9, kMuCuts = kFloat ? 0 : 1;
   // Eberly's series on the whole arc reaches arcs up to π/4 on S^3 (float), π/8 (double): nearer
   // ones (smooth keys, most of a spline's nodes) take it with no cut and no square root.
   constexpr T kReach = kFloat ? T(0.70710678118654752) : T(0.92387953251128675613);
@@ -315,7 +319,7 @@ template <class T>
   };
   if constexpr (kFloat) {
     if (c >= kReach) {
-      eberly_pair<T, kTerms>(t, c - T(1), kMu, c0, c1);
+      eberly_pair<T, kTerms, kMuCuts>(t, c - T(1), c0, c1);
     } else {
       if (c < T(0)) cut();
       half_angle_pair<T, 6, 5>(t, c, c0, c1);
@@ -323,7 +327,7 @@ template <class T>
   } else {
     const int cuts = c < T(0) ? 3 : 2;
     for (int k = 0; k < cuts && c < kReach; ++k) cut();
-    eberly_pair<T, kTerms>(t, c - T(1), kMu, c0, c1);
+    eberly_pair<T, kTerms, kMuCuts>(t, c - T(1), c0, c1);
   }
   return p * c0 + q * c1;
 }
