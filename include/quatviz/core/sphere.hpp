@@ -282,6 +282,23 @@ template <class T, int SinTerms, int CosTerms>
   c1 = s + (a + b), c0 = (T(1) - s) + (a - b);
 }
 
+// The arc p → q (c = p·q, t ∈ [0, 1]) cut at its exact midpoint m = (p + q)/|p + q|: the half
+// holding t, as its ends, cosine and parameter. |p + q| = sqrt(2 + 2c); past the equator 2 + 2c
+// cancels, the sum itself does not. A function of its own, not a lambda over the caller's
+// locals, so that those stay in registers where the cut is not taken.
+template <class T>
+[[gnu::always_inline]] inline void slerp_series_cut(Quat<T>& p, Quat<T>& q, T& c, T& t) noexcept {
+  const Quat<T> sum = p + q;
+  const T n = c < T(0) ? std::sqrt(squared_norm(sum)) : std::sqrt(T(2) + T(2) * c);
+  const Quat<T> m = sum * (T(1) / n);
+  c = n * T(0.5);
+  if (t < T(0.5)) {
+    q = m, t = T(2) * t;
+  } else {
+    p = m, t = T(2) * t - T(1);
+  }
+}
+
 // The slerp of unit quaternions a → b at t by Eberly's polynomial, where it reaches: a·b ≥ −0.9
 // (an arc of up to 2.69 rad on S^3, the raw path's long arcs between keys far apart included) and
 // t in [−1, 2] (one step of extrapolation either way, as Catmull-Rom's level-1 nodes take: the
@@ -304,29 +321,16 @@ template <class T>
   // ones (smooth keys, most of a spline's nodes) take it with no cut and no square root.
   constexpr T kReach = kFloat ? T(0.70710678118654752) : T(0.92387953251128675613);
   T c0, c1;
-  // The midpoint cut: |p + q| = sqrt(2 + 2c); past the equator 2 + 2c cancels, the sum itself
-  // does not.
-  auto cut = [&] {
-    const Quat<T> sum = p + q;
-    const T n = c < T(0) ? std::sqrt(squared_norm(sum)) : std::sqrt(T(2) + T(2) * c);
-    const Quat<T> m = sum * (T(1) / n);
-    c = n * T(0.5);
-    if (t < T(0.5)) {
-      q = m, t = T(2) * t;
-    } else {
-      p = m, t = T(2) * t - T(1);
-    }
-  };
   if constexpr (kFloat) {
     if (c >= kReach) {
       eberly_pair<T, kTerms, kMuCuts>(t, c - T(1), c0, c1);
     } else {
-      if (c < T(0)) cut();
+      if (c < T(0)) slerp_series_cut(p, q, c, t);
       half_angle_pair<T, 6, 5>(t, c, c0, c1);
     }
   } else {
     const int cuts = c < T(0) ? 3 : 2;
-    for (int k = 0; k < cuts && c < kReach; ++k) cut();
+    for (int k = 0; k < cuts && c < kReach; ++k) slerp_series_cut(p, q, c, t);
     eberly_pair<T, kTerms, kMuCuts>(t, c - T(1), c0, c1);
   }
   return p * c0 + q * c1;
