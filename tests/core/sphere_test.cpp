@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <random>
 #include <type_traits>
@@ -196,6 +198,32 @@ TYPED_TEST(SphereTest, ExtraSpinsAddFullTurns) {
   // Identical ends with spins turn about the documented perpendicular, a whole turn.
   const Quat<T> whole = slerp(a, a, T(0.5), QuatPath::kRaw, 2);
   EXPECT_LE(test::max_abs_diff(whole, -a), 8 * kEps<T>);
+}
+
+// Eberly's series one pair at a time (detail::eberly_pair, the scalar slerp's on arcs within its
+// reach: θ ≤ π/4 in float, π/8 in double): both coefficients against sin((1 − s)θ)/sin θ and
+// sin(sθ)/sin θ in long double on random arcs (a tenth of them 1e-6 of the reach to all of it)
+// and s in [0, 1] with its ends, within 1.5e-7 (float) and 3e-16 (double): the products'
+// rounding (1.15e-7 and 2.2e-16 over 2·10⁶ arcs), which the last term's μ keeps the series' own
+// error under (with μ = 1 this test measures 2.4e-7 and 7.0e-16).
+TYPED_TEST(SphereTest, EberlySeriesCoefficientsHoldTheirBound) {
+  using T = TypeParam;
+  constexpr bool kFloat = std::is_same_v<T, float>;
+  const double reach = std::numbers::pi / (kFloat ? 4 : 8), bound = kFloat ? 1.5e-7 : 3e-16;
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(0, 1);
+  long double worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const T c = T(std::cos(reach * (k % 10 == 0 ? std::pow(1e-6, u(rng)) : u(rng))));
+    const T s = k % 97 == 0 ? T(0) : k % 89 == 0 ? T(1) : T(u(rng));
+    const long double theta = std::acos((long double)c), sl = s;
+    const long double want1 = theta == 0 ? sl : std::sin(sl * theta) / std::sin(theta);
+    const long double want0 = theta == 0 ? 1 - sl : std::sin((1 - sl) * theta) / std::sin(theta);
+    T c0, c1;
+    detail::eberly_pair<T, kFloat ? 6 : 9, kFloat ? 0 : 1>(s, c - T(1), c0, c1);
+    worst = std::max({worst, std::fabs(c0 - want0), std::fabs(c1 - want1)});
+  }
+  EXPECT_LE(double(worst), bound);
 }
 
 // Quaternion slerp by Eberly's polynomial (arcs a·b ≥ −0.9, t in [−1, 2]): against the notes'
