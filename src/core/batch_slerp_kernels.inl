@@ -192,15 +192,14 @@ QV_SIMD_INLINE void half_angle_coefficients(const typename S::V (&s)[U], const t
 // c1 = s·(1 + b₁(1 + b₂(…(1 + μ b_N)))), b_i = (s² − i²)(cos θ − 1)/(i(2i + 1)), and c0 the same in
 // 1 − s, the last term's μ that of B's series with no cut (detail::slerp_series_mu: the same
 // function on the same range). Each step E_i = k_i + (w − z_i)E_{i+1} on w = s²(cos θ − 1), z_i = i²(cos θ − 1),
-// z_i shared by the two series.
+// z_i shared by the two series (detail::whole_arc_eberly_scales); sphere.hpp's eberly_pair is the
+// same series one pair at a time.
 template <class S, int N, int U>
 QV_SIMD_INLINE void direct_coefficients(const typename S::V (&s)[U], const typename S::V (&c)[U],
                                         typename S::V (&c0)[U], typename S::V (&c1)[U]) {
   using T = typename S::T;
   using V = typename S::V;
-  constexpr double kMu = detail::slerp_series_mu(false, 0, N);
-  static_assert(kMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
-  constexpr auto k = detail::eberly_scales<N>(1.0, kMu);
+  constexpr auto k = detail::whole_arc_eberly_scales<N, 0>();
   const V one = S::set1(T(1));
   V x[U], r[U], ws[U], wr[U], a[U], b[U];
 #pragma GCC unroll 8

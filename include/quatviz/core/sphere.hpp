@@ -214,6 +214,15 @@ constexpr EberlyScales<N> eberly_scales(double first, double mu) {
   return out;
 }
 
+// The constants of Eberly's series of N terms on a whole arc (eberly_pair, the batched kernels'
+// direct series): eberly_scales from k₁ = 1, the last step scaled by B's μ for Cuts cuts.
+template <int N, int Cuts>
+constexpr EberlyScales<N> whole_arc_eberly_scales() {
+  constexpr double kMu = slerp_series_mu(false, Cuts, N);
+  static_assert(kMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
+  return eberly_scales<N>(1.0, kMu);
+}
+
 // Eberly's polynomial for sin(sθ)/sin θ and sin((1−s)θ)/sin θ from x = cos θ − 1 ("A Fast and
 // Accurate Algorithm for Computing SLERP", JGT 2011): c1 = s(1 + b₁(1 + b₂(…(1 + μb_N)))),
 // b_i = (s² − i²)x/(i(2i + 1)), and c0 the same in 1 − s, μ = slerp_series_mu(false, Cuts, N) —
@@ -223,9 +232,7 @@ constexpr EberlyScales<N> eberly_scales(double first, double mu) {
 // multiply-add on its chain and its subtraction and product off it.
 template <class T, int N, int Cuts>
 [[gnu::always_inline]] inline void eberly_pair(T s, T x, T& c0, T& c1) noexcept {
-  constexpr double kMu = slerp_series_mu(false, Cuts, N);
-  static_assert(kMu > 0, "no last-term scale searched for this series: run bench/eberly_mu.cpp");
-  constexpr EberlyScales<N> k = eberly_scales<N>(1.0, kMu);
+  constexpr EberlyScales<N> k = whole_arc_eberly_scales<N, Cuts>();
   const T r = T(1) - s, ws = s * s * x, wr = r * r * x;
   T a = T(k.k[N + 1]), b = a;
   for (int i = N; i >= 1; --i) {
